@@ -1,0 +1,11 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(selfsim
+  main.cxx
+  selfsimAppOutput.cxx
+  selfsimCommandConvert.cxx
+  selfsimCommandInfo.cxx)
+target_link_libraries(selfsim PRIVATE
+  SelfSim::Mesh VTK::CommonCore VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

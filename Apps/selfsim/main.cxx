@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// selfsim: the SelfSim command line. Subcommands parse arguments, set filter parameters and
+// write files; every default lives in the filters.
+#include "selfsimApp.h"
+
+int main(int argc, char** argv)
+{
+  CLI::App app{ "SelfSim: shape self-similarity on triangle meshes" };
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "selfsim 0.1.0");
+  bool quiet = false;
+  app.add_flag("--quiet-warnings", quiet, "Do not print VTK warnings");
+
+  selfsim::app::Runner info = selfsim::app::AddInfoCommand(app);
+  selfsim::app::Runner convert = selfsim::app::AddConvertCommand(app);
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& error)
+  {
+    return app.exit(error);
+  }
+  selfsim::app::InstallOutputWindow(quiet);
+  if (app.got_subcommand("info"))
+  {
+    return info();
+  }
+  if (app.got_subcommand("convert"))
+  {
+    return convert();
+  }
+  return 2;
+}

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The selfsim command line: shared declarations of the subcommands.
+#ifndef selfsimApp_h
+#define selfsimApp_h
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+class vtkAlgorithm;
+
+namespace selfsim
+{
+namespace app
+{
+/// A subcommand registers its options on the parser and returns the function that runs it
+/// (its exit code: 0 on success).
+using Runner = std::function<int()>;
+
+Runner AddInfoCommand(CLI::App& parent);
+Runner AddConvertCommand(CLI::App& parent);
+
+/// Routes VTK's error and warning messages to stderr as "selfsim: error: ..." lines.
+void InstallOutputWindow(bool quiet);
+
+/// Prints an error to stderr.
+void PrintError(const std::string& message);
+
+/// Updates an algorithm; false (after VTK printed why) when it failed.
+bool Run(vtkAlgorithm* algorithm);
+} // namespace app
+} // namespace selfsim
+
+#endif

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimHeatGeodesics.h"
+
+#include "selfsimMeshOperators.h"
+#include "selfsimMeshTopology.h"
+
+#include <limits>
+
+namespace selfsim
+{
+using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
+
+struct HeatGeodesicSolver::Internals
+{
+  SparseMatrix G;
+  Eigen::VectorXd FaceAreas;
+  Eigen::VectorXi VertexComponent; // -1 for unreferenced vertices
+  int NumberOfComponents = 0;
+  Eigen::VectorXi Boundary;
+  Eigen::VectorXi Pinned; // 1 where a row was replaced by the identity in the Poisson system
+  bool HasBoundary = false;
+  double Time = 0.0;
+  Factorization HeatNeumann;
+  Factorization HeatDirichlet;
+  Factorization Poisson;
+};
+
+namespace
+{
+/// Replaces rows and columns of the marked vertices by the identity (keeps the matrix symmetric).
+SparseMatrix WithIdentityRows(const SparseMatrix& A, const Eigen::VectorXi& marked)
+{
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(static_cast<size_t>(A.nonZeros()));
+  for (int k = 0; k < A.outerSize(); ++k)
+  {
+    for (SparseMatrix::InnerIterator it(A, k); it; ++it)
+    {
+      if (!marked[it.row()] && !marked[it.col()])
+      {
+        triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+      }
+    }
+  }
+  for (Eigen::Index v = 0; v < marked.size(); ++v)
+  {
+    if (marked[v])
+    {
+      triplets.emplace_back(static_cast<int>(v), static_cast<int>(v), 1.0);
+    }
+  }
+  SparseMatrix B(A.rows(), A.cols());
+  B.setFromTriplets(triplets.begin(), triplets.end());
+  return B;
+}
+} // namespace
+
+HeatGeodesicSolver::HeatGeodesicSolver() = default;
+HeatGeodesicSolver::~HeatGeodesicSolver() = default;
+
+bool HeatGeodesicSolver::IsReady() const
+{
+  return this->Impl != nullptr;
+}
+
+double HeatGeodesicSolver::GetTime() const
+{
+  return this->Impl ? this->Impl->Time : 0.0;
+}
+
+bool HeatGeodesicSolver::Precompute(const VertexMatrix& V, const FaceMatrix& F, double timeFactor)
+{
+  this->Impl.reset();
+  auto impl = std::make_unique<Internals>();
+  const int numberOfVertices = static_cast<int>(V.rows());
+  const double h = MeanEdgeLength(V, F);
+  impl->Time = timeFactor * h * h;
+  impl->G = Gradient(V, F);
+  impl->FaceAreas = FaceAreas(V, F);
+
+  const EdgeTopology topology = ComputeEdgeTopology(F);
+  impl->Boundary = BoundaryVertexMask(F, topology, numberOfVertices);
+  impl->HasBoundary = impl->Boundary.any();
+
+  Eigen::VectorXi faceComponent;
+  impl->NumberOfComponents = ConnectedComponents(F, numberOfVertices, faceComponent);
+  impl->VertexComponent = Eigen::VectorXi::Constant(numberOfVertices, -1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      impl->VertexComponent[F(f, c)] = faceComponent[f];
+    }
+  }
+
+  const SparseMatrix L = CotangentLaplacian(V, F);
+  const Eigen::VectorXd areas = VertexAreas(V, F, MassMatrixType::Voronoi);
+  // Vertices without area (unreferenced, or only on degenerate faces) take no part.
+  Eigen::VectorXi isolated(numberOfVertices);
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    isolated[v] = (impl->VertexComponent[v] < 0 || !(areas[v] > 0.0)) ? 1 : 0;
+  }
+
+  SparseMatrix heat = -impl->Time * L;
+  heat += SparseMatrix(areas.asDiagonal());
+  impl->HeatNeumann.compute(WithIdentityRows(heat, isolated));
+  if (impl->HeatNeumann.info() != Eigen::Success)
+  {
+    return false;
+  }
+  if (impl->HasBoundary)
+  {
+    impl->HeatDirichlet.compute(WithIdentityRows(heat, (isolated.array() + impl->Boundary.array()).cwiseMin(1)));
+    if (impl->HeatDirichlet.info() != Eigen::Success)
+    {
+      return false;
+    }
+  }
+
+  // Poisson: −L φ = div X is singular once per component; pin the first vertex of each.
+  impl->Pinned = isolated;
+  std::vector<char> componentPinned(static_cast<size_t>(impl->NumberOfComponents), 0);
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    const int component = impl->VertexComponent[v];
+    if (!isolated[v] && !componentPinned[component])
+    {
+      componentPinned[component] = 1;
+      impl->Pinned[v] = 1;
+    }
+  }
+  impl->Poisson.compute(WithIdentityRows(SparseMatrix(-L), impl->Pinned));
+  if (impl->Poisson.info() != Eigen::Success)
+  {
+    return false;
+  }
+  this->Impl = std::move(impl);
+  return true;
+}
+
+Eigen::VectorXd HeatGeodesicSolver::Compute(const std::vector<int>& sources) const
+{
+  const double infinity = std::numeric_limits<double>::infinity();
+  if (!this->Impl)
+  {
+    return Eigen::VectorXd();
+  }
+  const Internals& impl = *this->Impl;
+  const Eigen::Index numberOfVertices = impl.VertexComponent.size();
+  const Eigen::Index numberOfFaces = impl.FaceAreas.size();
+
+  Eigen::VectorXd initial = Eigen::VectorXd::Zero(numberOfVertices);
+  std::vector<char> hasSource(static_cast<size_t>(impl.NumberOfComponents), 0);
+  std::vector<int> validSources;
+  for (int s : sources)
+  {
+    if (s >= 0 && s < numberOfVertices && impl.VertexComponent[s] >= 0)
+    {
+      initial[s] = 1.0;
+      hasSource[impl.VertexComponent[s]] = 1;
+      validSources.push_back(s);
+    }
+  }
+  Eigen::VectorXd neumannRhs = initial;
+  for (Eigen::Index v = 0; v < numberOfVertices; ++v)
+  {
+    if (impl.VertexComponent[v] < 0)
+    {
+      neumannRhs[v] = 0.0;
+    }
+  }
+  Eigen::VectorXd u = impl.HeatNeumann.solve(neumannRhs);
+  if (impl.HasBoundary)
+  {
+    Eigen::VectorXd dirichletRhs = neumannRhs;
+    for (Eigen::Index v = 0; v < numberOfVertices; ++v)
+    {
+      if (impl.Boundary[v])
+      {
+        dirichletRhs[v] = 0.0;
+      }
+    }
+    u = 0.5 * (u + impl.HeatDirichlet.solve(dirichletRhs));
+  }
+
+  // Unit field pointing away from the sources, then its integrated divergence.
+  const Eigen::VectorXd gradient = impl.G * u;
+  Eigen::VectorXd field(3 * numberOfFaces);
+  for (Eigen::Index f = 0; f < numberOfFaces; ++f)
+  {
+    const Eigen::Vector3d g(
+      gradient[f], gradient[f + numberOfFaces], gradient[f + 2 * numberOfFaces]);
+    const double length = g.norm();
+    const Eigen::Vector3d x = length > 0.0 ? Eigen::Vector3d(-g / length) : Eigen::Vector3d::Zero();
+    for (int d = 0; d < 3; ++d)
+    {
+      field[f + d * numberOfFaces] = impl.FaceAreas[f] * x[d];
+    }
+  }
+  Eigen::VectorXd divergence = impl.G.transpose() * field;
+  for (Eigen::Index v = 0; v < numberOfVertices; ++v)
+  {
+    if (impl.Pinned[v])
+    {
+      divergence[v] = 0.0;
+    }
+  }
+  Eigen::VectorXd distance = impl.Poisson.solve(divergence);
+
+  std::vector<double> shift(static_cast<size_t>(impl.NumberOfComponents), infinity);
+  for (int s : validSources)
+  {
+    double& value = shift[impl.VertexComponent[s]];
+    value = std::min(value, distance[s]);
+  }
+  for (Eigen::Index v = 0; v < numberOfVertices; ++v)
+  {
+    const int component = impl.VertexComponent[v];
+    distance[v] = (component >= 0 && hasSource[component]) ? distance[v] - shift[component] : infinity;
+  }
+  return distance;
+}
+
+} // namespace selfsim

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimMeshOperators.h
+ * @brief Discrete differential operators on triangle meshes (Eigen sparse), following the
+ * conventions of ALGORITHMS.md §1.
+ *
+ * All functions take the #V×3 vertex matrix V and the #F×3 face matrix F first. Degenerate
+ * faces (zero area) contribute nothing to any operator: no infinite cotangents, zero gradients.
+ */
+#ifndef selfsimMeshOperators_h
+#define selfsimMeshOperators_h
+
+#include "SelfSimMeshModule.h"
+#include "selfsimTriangleMesh.h"
+
+#include <Eigen/Sparse>
+
+namespace selfsim
+{
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+enum class MassMatrixType
+{
+  /// Mixed Voronoi areas (Meyer et al. 2003): the default everywhere.
+  Voronoi,
+  /// One third of every incident face's area.
+  Barycentric
+};
+
+enum class VertexNormalWeighting
+{
+  /// Incident face normals weighted by the corner angle (the default).
+  Angle,
+  /// Weighted by face area (the paper's published code).
+  Area,
+  /// Unweighted mean.
+  Uniform
+};
+
+/// #F face areas.
+SELFSIMMESH_EXPORT Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F);
+
+/// #F×3 unit face normals (right-hand rule); zero rows for degenerate faces.
+SELFSIMMESH_EXPORT Eigen::MatrixXd FaceNormals(const VertexMatrix& V, const FaceMatrix& F);
+
+/// #V×3 unit vertex normals; zero rows for vertices without a non-degenerate face.
+SELFSIMMESH_EXPORT Eigen::MatrixXd VertexNormals(const VertexMatrix& V, const FaceMatrix& F,
+  VertexNormalWeighting weighting = VertexNormalWeighting::Angle);
+
+/// #F×3 interior angle at each corner (radians).
+SELFSIMMESH_EXPORT Eigen::MatrixXd CornerAngles(const VertexMatrix& V, const FaceMatrix& F);
+
+/// #V angle defect: 2π − Σθ at interior vertices, π − Σθ on the boundary (integrated Gaussian
+/// curvature plus boundary geodesic curvature, so the sum is 2π·χ for any mesh).
+SELFSIMMESH_EXPORT Eigen::VectorXd AngleDefects(const VertexMatrix& V, const FaceMatrix& F);
+
+/// #V×#V cotangent Laplacian, L_ij = ½(cot α_ij + cot β_ij), L_ii = −Σ_j L_ij (negative
+/// semi-definite, scale-invariant).
+SELFSIMMESH_EXPORT SparseMatrix CotangentLaplacian(const VertexMatrix& V, const FaceMatrix& F);
+
+/// #V lumped vertex areas (the diagonal of the mass matrix).
+SELFSIMMESH_EXPORT Eigen::VectorXd VertexAreas(
+  const VertexMatrix& V, const FaceMatrix& F, MassMatrixType type = MassMatrixType::Voronoi);
+
+/// #V×#V diagonal mass matrix.
+SELFSIMMESH_EXPORT SparseMatrix MassMatrix(
+  const VertexMatrix& V, const FaceMatrix& F, MassMatrixType type = MassMatrixType::Voronoi);
+
+/// 3#F×#V per-face gradient of piecewise-linear functions, rows stacked as all x components,
+/// then all y, then all z: (G u)[f + d·#F] = (∇u)_f,d.
+SELFSIMMESH_EXPORT SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F);
+
+/// #V×#V Hessian energy with natural boundary conditions (Stein et al. 2018): Q = Hᵀ S H with
+/// H the mixed-FEM Hessian (9#V×#V) and S the inverse Voronoi areas, zero on boundary vertices.
+/// Symmetric positive semi-definite; affine functions are in its kernel on flat meshes.
+SELFSIMMESH_EXPORT SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F);
+
+/// Mean length over unique edges.
+SELFSIMMESH_EXPORT double MeanEdgeLength(const VertexMatrix& V, const FaceMatrix& F);
+
+/// Length of the diagonal of the axis-aligned bounding box of the rows of V.
+SELFSIMMESH_EXPORT double BoundingBoxDiagonal(const VertexMatrix& V);
+
+} // namespace selfsim
+
+#endif

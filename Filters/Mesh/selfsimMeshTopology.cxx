@@ -1,0 +1,434 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimMeshTopology.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <queue>
+
+namespace selfsim
+{
+namespace
+{
+class DisjointSets
+{
+public:
+  explicit DisjointSets(int n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+  }
+  int Find(int x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  void Union(int a, int b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      // Keep the smaller id as root so that numbering follows input order.
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+private:
+  std::vector<int> Parent;
+};
+
+inline int CornerVertex(const FaceMatrix& faces, int f, int c)
+{
+  return faces(f, c % 3);
+}
+} // namespace
+
+EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces)
+{
+  const int numberOfFaces = static_cast<int>(faces.rows());
+  struct HalfEdge
+  {
+    std::uint64_t Key;
+    int Corner;
+  };
+  std::vector<HalfEdge> halfEdges(static_cast<size_t>(numberOfFaces) * 3);
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = CornerVertex(faces, f, c + 1);
+      const int b = CornerVertex(faces, f, c + 2);
+      const std::uint64_t lo = static_cast<std::uint32_t>(std::min(a, b));
+      const std::uint64_t hi = static_cast<std::uint32_t>(std::max(a, b));
+      halfEdges[3 * f + c] = { (lo << 32) | hi, 3 * f + c };
+    }
+  }
+  std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y)
+    { return x.Key < y.Key || (x.Key == y.Key && x.Corner < y.Corner); });
+
+  EdgeTopology topology;
+  topology.FaceEdges.resize(numberOfFaces, 3);
+  topology.EdgeFaceCorners.resize(static_cast<Eigen::Index>(halfEdges.size()));
+  std::vector<int> offsets;
+  std::vector<std::uint64_t> keys;
+  for (size_t i = 0; i < halfEdges.size(); ++i)
+  {
+    if (i == 0 || halfEdges[i].Key != halfEdges[i - 1].Key)
+    {
+      offsets.push_back(static_cast<int>(i));
+      keys.push_back(halfEdges[i].Key);
+    }
+    const int corner = halfEdges[i].Corner;
+    topology.EdgeFaceCorners[static_cast<Eigen::Index>(i)] = corner;
+    topology.FaceEdges(corner / 3, corner % 3) = static_cast<int>(keys.size()) - 1;
+  }
+  offsets.push_back(static_cast<int>(halfEdges.size()));
+
+  const int numberOfEdges = static_cast<int>(keys.size());
+  topology.Edges.resize(numberOfEdges, 2);
+  topology.EdgeFaceOffsets.resize(numberOfEdges + 1);
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    topology.Edges(e, 0) = static_cast<int>(keys[e] >> 32);
+    topology.Edges(e, 1) = static_cast<int>(keys[e] & 0xffffffffu);
+    topology.EdgeFaceOffsets[e] = offsets[e];
+  }
+  topology.EdgeFaceOffsets[numberOfEdges] = offsets.back();
+
+  topology.FaceAdjacency.setConstant(numberOfFaces, 3, -1);
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    if (topology.EdgeFaceCount(e) == 2)
+    {
+      const int c0 = topology.EdgeFaceCorners[offsets[e]];
+      const int c1 = topology.EdgeFaceCorners[offsets[e] + 1];
+      topology.FaceAdjacency(c0 / 3, c0 % 3) = c1 / 3;
+      topology.FaceAdjacency(c1 / 3, c1 % 3) = c0 / 3;
+    }
+  }
+  return topology;
+}
+
+Eigen::VectorXi BoundaryVertexMask(
+  const FaceMatrix& faces, const EdgeTopology& topology, int numberOfVertices)
+{
+  (void)faces;
+  Eigen::VectorXi mask = Eigen::VectorXi::Zero(numberOfVertices);
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (topology.EdgeFaceCount(e) == 1)
+    {
+      mask[topology.Edges(e, 0)] = 1;
+      mask[topology.Edges(e, 1)] = 1;
+    }
+  }
+  return mask;
+}
+
+std::vector<std::vector<int>> BoundaryLoops(const FaceMatrix& faces, const EdgeTopology& topology)
+{
+  (void)faces;
+  // Undirected boundary graph: vertex -> incident boundary edges.
+  std::vector<int> boundaryEdges;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (topology.EdgeFaceCount(e) == 1)
+    {
+      boundaryEdges.push_back(e);
+    }
+  }
+  std::vector<std::pair<int, int>> incidence; // (vertex, edge)
+  incidence.reserve(boundaryEdges.size() * 2);
+  for (int e : boundaryEdges)
+  {
+    incidence.emplace_back(topology.Edges(e, 0), e);
+    incidence.emplace_back(topology.Edges(e, 1), e);
+  }
+  std::sort(incidence.begin(), incidence.end());
+  auto edgesAt = [&incidence](int v)
+  {
+    auto first = std::lower_bound(incidence.begin(), incidence.end(), std::make_pair(v, -1));
+    auto last = std::upper_bound(first, incidence.end(), std::make_pair(v, INT32_MAX));
+    return std::make_pair(first, last);
+  };
+
+  std::vector<char> used(static_cast<size_t>(topology.NumberOfEdges()), 0);
+  std::vector<std::vector<int>> loops;
+  for (int start : boundaryEdges)
+  {
+    if (used[start])
+    {
+      continue;
+    }
+    used[start] = 1;
+    const int first = topology.Edges(start, 0);
+    int current = topology.Edges(start, 1);
+    std::vector<int> loop{ first };
+    while (current != first)
+    {
+      loop.push_back(current);
+      int next = -1;
+      auto range = edgesAt(current);
+      for (auto it = range.first; it != range.second; ++it)
+      {
+        if (!used[it->second])
+        {
+          next = it->second;
+          break;
+        }
+      }
+      if (next < 0)
+      {
+        break; // an open chain: only possible next to non-manifold edges
+      }
+      used[next] = 1;
+      current = topology.Edges(next, 0) == current ? topology.Edges(next, 1) : topology.Edges(next, 0);
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+int ConnectedComponents(const FaceMatrix& faces, int numberOfVertices, Eigen::VectorXi& faceComponent)
+{
+  DisjointSets sets(numberOfVertices);
+  const int numberOfFaces = static_cast<int>(faces.rows());
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    sets.Union(faces(f, 0), faces(f, 1));
+    sets.Union(faces(f, 0), faces(f, 2));
+  }
+  std::vector<int> label(static_cast<size_t>(numberOfVertices), -1);
+  faceComponent.resize(numberOfFaces);
+  int count = 0;
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    const int root = sets.Find(faces(f, 0));
+    if (label[root] < 0)
+    {
+      label[root] = count++;
+    }
+    faceComponent[f] = label[root];
+  }
+  return count;
+}
+
+std::vector<int> NonManifoldVertices(
+  const FaceMatrix& faces, const EdgeTopology& topology, int numberOfVertices)
+{
+  const int numberOfFaces = static_cast<int>(faces.rows());
+  // Union corners around a vertex across two-face edges; a vertex with corners in more than one
+  // set has more than one fan.
+  DisjointSets corners(3 * numberOfFaces);
+  auto cornerAt = [&faces](int f, int v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (faces(f, c) == v)
+      {
+        return 3 * f + c;
+      }
+    }
+    return -1;
+  };
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (topology.EdgeFaceCount(e) != 2)
+    {
+      continue;
+    }
+    const int f0 = topology.EdgeFaceCorners[topology.EdgeFaceOffsets[e]] / 3;
+    const int f1 = topology.EdgeFaceCorners[topology.EdgeFaceOffsets[e] + 1] / 3;
+    for (int k = 0; k < 2; ++k)
+    {
+      const int v = topology.Edges(e, k);
+      corners.Union(cornerAt(f0, v), cornerAt(f1, v));
+    }
+  }
+  std::vector<int> firstRoot(static_cast<size_t>(numberOfVertices), -1);
+  std::vector<char> flagged(static_cast<size_t>(numberOfVertices), 0);
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = faces(f, c);
+      const int root = corners.Find(3 * f + c);
+      if (firstRoot[v] < 0)
+      {
+        firstRoot[v] = root;
+      }
+      else if (firstRoot[v] != root)
+      {
+        flagged[v] = 1;
+      }
+    }
+  }
+  std::vector<int> result;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    if (flagged[v])
+    {
+      result.push_back(v);
+    }
+  }
+  return result;
+}
+
+namespace
+{
+/// True when the two faces of a two-face edge traverse it in the same direction.
+bool SameDirection(const FaceMatrix& faces, int corner0, int corner1)
+{
+  const int f0 = corner0 / 3, c0 = corner0 % 3;
+  const int f1 = corner1 / 3, c1 = corner1 % 3;
+  return faces(f0, (c0 + 1) % 3) == faces(f1, (c1 + 1) % 3);
+}
+} // namespace
+
+int CountInconsistentlyOrientedEdges(const FaceMatrix& faces, const EdgeTopology& topology)
+{
+  int count = 0;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (topology.EdgeFaceCount(e) == 2 &&
+      SameDirection(faces, topology.EdgeFaceCorners[topology.EdgeFaceOffsets[e]],
+        topology.EdgeFaceCorners[topology.EdgeFaceOffsets[e] + 1]))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
+OrientationResult OrientFaces(const VertexMatrix& vertices, const FaceMatrix& faces,
+  const EdgeTopology& topology, FaceMatrix& orientedFaces)
+{
+  const int numberOfFaces = static_cast<int>(faces.rows());
+  OrientationResult result;
+  orientedFaces = faces;
+  std::vector<int> patch(static_cast<size_t>(numberOfFaces), -1);
+  std::vector<char> flip(static_cast<size_t>(numberOfFaces), 0);
+  std::vector<std::vector<int>> patches;
+
+  for (int seed = 0; seed < numberOfFaces; ++seed)
+  {
+    if (patch[seed] >= 0)
+    {
+      continue;
+    }
+    const int id = static_cast<int>(patches.size());
+    patches.emplace_back();
+    bool orientable = true;
+    std::queue<int> queue;
+    queue.push(seed);
+    patch[seed] = id;
+    while (!queue.empty())
+    {
+      const int f = queue.front();
+      queue.pop();
+      patches[id].push_back(f);
+      for (int c = 0; c < 3; ++c)
+      {
+        const int g = topology.FaceAdjacency(f, c);
+        if (g < 0)
+        {
+          continue;
+        }
+        const int e = topology.FaceEdges(f, c);
+        const int k0 = topology.EdgeFaceCorners[topology.EdgeFaceOffsets[e]];
+        const int k1 = topology.EdgeFaceCorners[topology.EdgeFaceOffsets[e] + 1];
+        // g must be flipped relative to f iff both traverse the edge the same way.
+        const bool needFlip = SameDirection(faces, k0, k1) != (flip[f] != 0);
+        if (patch[g] < 0)
+        {
+          patch[g] = id;
+          flip[g] = needFlip ? 1 : 0;
+          queue.push(g);
+        }
+        else if ((flip[g] != 0) != needFlip)
+        {
+          orientable = false;
+        }
+      }
+    }
+    if (!orientable)
+    {
+      ++result.NumberOfNonOrientablePatches;
+    }
+  }
+
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    if (flip[f])
+    {
+      std::swap(orientedFaces(f, 1), orientedFaces(f, 2));
+    }
+  }
+
+  // Closed patches: every edge of every face has exactly two faces.
+  for (const auto& faceList : patches)
+  {
+    bool closed = true;
+    double volume = 0.0;
+    for (int f : faceList)
+    {
+      for (int c = 0; c < 3 && closed; ++c)
+      {
+        closed = topology.EdgeFaceCount(topology.FaceEdges(f, c)) == 2;
+      }
+      const Eigen::Vector3d a = vertices.row(orientedFaces(f, 0));
+      const Eigen::Vector3d b = vertices.row(orientedFaces(f, 1));
+      const Eigen::Vector3d c = vertices.row(orientedFaces(f, 2));
+      volume += a.dot(b.cross(c));
+    }
+    if (closed && volume < 0.0)
+    {
+      ++result.NumberOfPatchesTurnedOutward;
+      for (int f : faceList)
+      {
+        std::swap(orientedFaces(f, 1), orientedFaces(f, 2));
+        flip[f] = !flip[f];
+      }
+    }
+  }
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    result.NumberOfFlippedFaces += flip[f] ? 1 : 0;
+  }
+  return result;
+}
+
+VertexFaceIncidence ComputeVertexFaceIncidence(const FaceMatrix& faces, int numberOfVertices)
+{
+  VertexFaceIncidence incidence;
+  incidence.Offsets = Eigen::VectorXi::Zero(numberOfVertices + 1);
+  const int numberOfFaces = static_cast<int>(faces.rows());
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ++incidence.Offsets[faces(f, c) + 1];
+    }
+  }
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    incidence.Offsets[v + 1] += incidence.Offsets[v];
+  }
+  incidence.FaceCorners.resize(3 * numberOfFaces);
+  Eigen::VectorXi fill = incidence.Offsets.head(numberOfVertices);
+  for (int f = 0; f < numberOfFaces; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      incidence.FaceCorners[fill[faces(f, c)]++] = 3 * f + c;
+    }
+  }
+  return incidence;
+}
+
+} // namespace selfsim

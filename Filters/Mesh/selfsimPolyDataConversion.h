@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimPolyDataConversion.h
+ * @brief The bridge between vtkPolyData and the kernel TriangleMesh, shared by all filters.
+ *
+ * Polygons are triangulated (vtkPolygon's ear cutting, fan fallback), triangle strips expanded,
+ * vertices and lines ignored with a warning. Every input point becomes a vertex (point ids are
+ * kept), so point data maps one to one.
+ */
+#ifndef selfsimPolyDataConversion_h
+#define selfsimPolyDataConversion_h
+
+#include "SelfSimMeshModule.h"
+#include "selfsimTriangleMesh.h"
+
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace selfsim
+{
+
+enum class ConversionStatus
+{
+  Ok = 0,
+  EmptyInput,
+  NoPolygons,
+  NonFiniteCoordinates,
+  RepeatedPointIds,
+  InvalidPointIds
+};
+
+struct ConversionResult
+{
+  ConversionStatus Status = ConversionStatus::Ok;
+  /// What went wrong, phrased for the user (empty when Status is Ok).
+  std::string Message;
+  /// Things the user should know that did not stop the conversion.
+  std::vector<std::string> Warnings;
+  /// Polygon cells that repeat a point id (left out of the mesh).
+  std::vector<vtkIdType> CellsWithRepeatedIds;
+  vtkIdType NumberOfIgnoredVertsAndLines = 0;
+
+  bool Ok() const { return this->Status == ConversionStatus::Ok; }
+};
+
+/**
+ * Converts polys and strips of input to a triangle mesh. Polygon cells that repeat a point id
+ * are an error unless allowRepeatedIds is set, in which case they are left out and listed.
+ * Degenerate strip triangles (repeated ids, the usual way strips turn) are always skipped.
+ */
+SELFSIMMESH_EXPORT ConversionResult PolyDataToTriangleMesh(
+  vtkPolyData* input, bool allowRepeatedIds, TriangleMesh& mesh);
+
+/// A new polydata holding V as points (double) and F as triangles; no attributes.
+SELFSIMMESH_EXPORT vtkSmartPointer<vtkPolyData> TriangleMeshToPolyData(
+  const VertexMatrix& V, const FaceMatrix& F);
+
+/// Copies point and cell data of input to output through the given source ids
+/// (output point i takes input point pointSource[i]; likewise for cells).
+SELFSIMMESH_EXPORT void CopyAttributes(vtkPolyData* input, vtkPolyData* output,
+  const std::vector<vtkIdType>& pointSource, const std::vector<vtkIdType>& cellSource);
+
+/// The VTK error code of a failed conversion: vtkErrorCode::UserError + status, matching
+/// vtkMeshValidator::InputErrorCodes.
+inline unsigned long ErrorCodeFor(ConversionStatus status)
+{
+  return 40000ul + static_cast<unsigned long>(status); // vtkErrorCode::UserError == 40000
+}
+
+} // namespace selfsim
+
+#endif

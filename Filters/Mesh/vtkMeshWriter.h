@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkMeshWriter
+ * @brief   Writes a surface mesh in the format given by the file extension.
+ *
+ * Extensions (case-insensitive): `.vtp` (VTK XML PolyData, zlib-compressed, all arrays),
+ * `.vtk` (legacy VTK, all arrays), `.ply`, `.obj`, `.stl` and `.off` (geometry; PLY keeps
+ * point colours named by the input's active scalars when they are unsigned char).
+ *
+ * @warning `.stl` and `.off` keep polygons and strips only; `.obj` and `.ply` drop cell data.
+ *
+ * @sa vtkMeshReader vtkOFFWriter
+ */
+#ifndef vtkMeshWriter_h
+#define vtkMeshWriter_h
+
+#include "SelfSimMeshModule.h"
+
+#include <vtkWriter.h>
+
+class vtkPolyData;
+
+class SELFSIMMESH_EXPORT vtkMeshWriter : public vtkWriter
+{
+public:
+  static vtkMeshWriter* New();
+  vtkTypeMacro(vtkMeshWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to write. Default: none.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// Binary output for formats that offer both (.vtp, .vtk, .ply, .stl). Default on.
+  vtkSetMacro(Binary, bool);
+  vtkGetMacro(Binary, bool);
+  vtkBooleanMacro(Binary, bool);
+  ///@}
+
+  /// True when the file name ends in an extension this writer handles.
+  static bool CanWriteFileExtension(const char* fileName);
+
+  vtkPolyData* GetInput();
+
+protected:
+  vtkMeshWriter();
+  ~vtkMeshWriter() override;
+
+  void WriteData() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  char* FileName = nullptr;
+  bool Binary = true;
+
+private:
+  vtkMeshWriter(const vtkMeshWriter&) = delete;
+  void operator=(const vtkMeshWriter&) = delete;
+};
+
+#endif

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkOFFWriter.h"
+
+#include <vtkCellArray.h>
+#include <vtkErrorCode.h>
+#include <vtkInformation.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <cstdio>
+#include <vector>
+
+vtkStandardNewMacro(vtkOFFWriter);
+
+vtkOFFWriter::vtkOFFWriter() = default;
+
+vtkOFFWriter::~vtkOFFWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+vtkPolyData* vtkOFFWriter::GetInput()
+{
+  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
+}
+
+int vtkOFFWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+void vtkOFFWriter::WriteData()
+{
+  vtkPolyData* input = this->GetInput();
+  if (!input)
+  {
+    return;
+  }
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro(<< "No file name: call SetFileName() first.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+  // Gather faces first so that the header can state the count.
+  std::vector<std::vector<vtkIdType>> faces;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkCellArray* polys = input->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    faces.emplace_back(ids, ids + n);
+  }
+  vtkCellArray* strips = input->GetStrips();
+  for (strips->InitTraversal(); strips->GetNextCell(n, ids);)
+  {
+    for (vtkIdType t = 0; t + 2 < n; ++t)
+    {
+      if (t % 2 == 0)
+      {
+        faces.push_back({ ids[t], ids[t + 1], ids[t + 2] });
+      }
+      else
+      {
+        faces.push_back({ ids[t + 1], ids[t], ids[t + 2] });
+      }
+    }
+  }
+
+  FILE* file = std::fopen(this->FileName, "w");
+  if (!file)
+  {
+    vtkErrorMacro(<< "Cannot open " << this->FileName << " for writing.");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return;
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  std::fprintf(file, "OFF\n%lld %zu 0\n", static_cast<long long>(numberOfPoints), faces.size());
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    double x[3];
+    input->GetPoint(p, x);
+    std::fprintf(file, "%.17g %.17g %.17g\n", x[0], x[1], x[2]);
+  }
+  for (const auto& face : faces)
+  {
+    std::fprintf(file, "%zu", face.size());
+    for (vtkIdType id : face)
+    {
+      std::fprintf(file, " %lld", static_cast<long long>(id));
+    }
+    std::fprintf(file, "\n");
+  }
+  if (std::fclose(file) != 0)
+  {
+    vtkErrorMacro(<< "Writing " << this->FileName << " failed (disk full?).");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+  }
+}
+
+void vtkOFFWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
