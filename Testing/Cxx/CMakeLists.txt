@@ -1,1 +1,27 @@
-# placeholder, filled below
+# GoogleTest suites, one executable per area, each test registered with CTest.
+include(GoogleTest)
+
+set(selfsim_scratch_dir "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
+
+add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
+target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh Eigen3::Eigen VTK::CommonCore
+  VTK::CommonDataModel)
+target_compile_definitions(selfsimTestSupport PUBLIC
+  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  SELFSIM_SCRATCH_DIR="${selfsim_scratch_dir}")
+target_include_directories(selfsimTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
+set(selfsim_tests
+  TestHeatGeodesicDistance
+  TestHeatGeodesics
+  TestMeshIO
+  TestMeshOperators
+  TestMeshTopology
+  TestMeshValidator
+  TestRayCaster)
+foreach (test IN LISTS selfsim_tests)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE selfsimTestSupport GTest::gtest_main OpenMP::OpenMP_CXX)
+  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+endforeach ()

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimTestMeshes.h"
+
+#include "selfsimPolyDataConversion.h"
+
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace selfsim
+{
+namespace test
+{
+TriangleMesh Icosphere(int levels, double radius)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> vertices = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 },
+    { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 },
+    { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+  std::vector<Eigen::Vector3i> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
+    { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
+    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (auto& v : vertices)
+  {
+    v.normalize();
+  }
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<int, int>, int> midpoints;
+    auto midpoint = [&](int a, int b)
+    {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = midpoints.find(key);
+      if (it != midpoints.end())
+      {
+        return it->second;
+      }
+      vertices.push_back((vertices[a] + vertices[b]).normalized());
+      const int id = static_cast<int>(vertices.size()) - 1;
+      midpoints[key] = id;
+      return id;
+    };
+    std::vector<Eigen::Vector3i> refined;
+    for (const auto& f : faces)
+    {
+      const int a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
+      refined.push_back({ f[0], a, c });
+      refined.push_back({ f[1], b, a });
+      refined.push_back({ f[2], c, b });
+      refined.push_back({ a, b, c });
+    }
+    faces = refined;
+  }
+  TriangleMesh mesh;
+  mesh.Vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (size_t i = 0; i < vertices.size(); ++i)
+  {
+    mesh.Vertices.row(static_cast<Eigen::Index>(i)) = radius * vertices[i].transpose();
+  }
+  mesh.Faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    mesh.Faces.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
+  }
+  return mesh;
+}
+
+TriangleMesh Torus(int n, int m, double R, double r)
+{
+  TriangleMesh mesh;
+  mesh.Vertices.resize(n * m, 3);
+  mesh.Faces.resize(2 * n * m, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    const double u = 2.0 * M_PI * i / n;
+    for (int j = 0; j < m; ++j)
+    {
+      const double v = 2.0 * M_PI * j / m;
+      mesh.Vertices.row(i * m + j) << (R + r * std::cos(v)) * std::cos(u),
+        (R + r * std::cos(v)) * std::sin(u), r * std::sin(v);
+    }
+  }
+  int f = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const int a = i * m + j, b = ((i + 1) % n) * m + j, c = ((i + 1) % n) * m + (j + 1) % m,
+                d = i * m + (j + 1) % m;
+      mesh.Faces.row(f++) << a, b, c;
+      mesh.Faces.row(f++) << a, c, d;
+    }
+  }
+  return mesh;
+}
+
+TriangleMesh Grid(int n, double size)
+{
+  TriangleMesh mesh;
+  mesh.Vertices.resize((n + 1) * (n + 1), 3);
+  mesh.Faces.resize(2 * n * n, 3);
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      mesh.Vertices.row(i * (n + 1) + j) << size * j / n, size * i / n, 0.0;
+    }
+  }
+  int f = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 2, d = a + n + 1;
+      mesh.Faces.row(f++) << a, b, c;
+      mesh.Faces.row(f++) << a, c, d;
+    }
+  }
+  return mesh;
+}
+
+TriangleMesh TriangularGrid(double size, double h)
+{
+  const double rowHeight = h * std::sqrt(3.0) / 2.0;
+  const int columns = static_cast<int>(std::ceil(size / h)) + 1;
+  const int rows = static_cast<int>(std::ceil(size / rowHeight)) + 1;
+  TriangleMesh mesh;
+  mesh.Vertices.resize(rows * columns, 3);
+  for (int i = 0; i < rows; ++i)
+  {
+    for (int j = 0; j < columns; ++j)
+    {
+      const double x = j * h + ((i % 2) ? 0.5 * h : 0.0) - 0.5 * (columns - 1) * h;
+      const double y = i * rowHeight - 0.5 * (rows - 1) * rowHeight;
+      mesh.Vertices.row(i * columns + j) << x, y, 0.0;
+    }
+  }
+  std::vector<Eigen::Vector3i> faces;
+  for (int i = 0; i + 1 < rows; ++i)
+  {
+    for (int j = 0; j + 1 < columns; ++j)
+    {
+      const int a = i * columns + j, b = a + 1, c = a + columns, d = c + 1;
+      if (i % 2 == 0)
+      {
+        faces.push_back({ a, b, c });
+        faces.push_back({ b, d, c });
+      }
+      else
+      {
+        faces.push_back({ a, d, c });
+        faces.push_back({ a, b, d });
+      }
+    }
+  }
+  mesh.Faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t k = 0; k < faces.size(); ++k)
+  {
+    mesh.Faces.row(static_cast<Eigen::Index>(k)) = faces[k].transpose();
+  }
+  return mesh;
+}
+
+TriangleMesh Cylinder(int n, int m, double R, double H)
+{
+  TriangleMesh mesh;
+  mesh.Vertices.resize(n * (m + 1), 3);
+  mesh.Faces.resize(2 * n * m, 3);
+  for (int j = 0; j <= m; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double u = 2.0 * M_PI * (i + 0.5 * (j % 2)) / n;
+      mesh.Vertices.row(j * n + i) << R * std::cos(u), R * std::sin(u), H * j / m;
+    }
+  }
+  int f = 0;
+  for (int j = 0; j < m; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = j * n + i, b = j * n + (i + 1) % n, c = (j + 1) * n + (i + 1) % n,
+                d = (j + 1) * n + i;
+      mesh.Faces.row(f++) << a, b, c;
+      mesh.Faces.row(f++) << a, c, d;
+    }
+  }
+  return mesh;
+}
+
+VertexMatrix RigidMotion(const VertexMatrix& V, double scale)
+{
+  const Eigen::Matrix3d R =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d translation(0.3, -1.2, 2.5);
+  VertexMatrix moved = scale * (V * R.transpose());
+  moved.rowwise() += translation;
+  return moved;
+}
+
+vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
+{
+  return TriangleMeshToPolyData(mesh.Vertices, mesh.Faces);
+}
+
+std::string DataFile(const std::string& name)
+{
+  return std::string(SELFSIM_DATA_DIR) + "/" + name;
+}
+
+std::string ScratchFile(const std::string& name)
+{
+  return std::string(SELFSIM_SCRATCH_DIR) + "/" + name;
+}
+} // namespace test
+} // namespace selfsim

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Analytic test meshes shared by the SelfSim tests.
+#ifndef selfsimTestMeshes_h
+#define selfsimTestMeshes_h
+
+#include "selfsimTriangleMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+
+namespace selfsim
+{
+namespace test
+{
+/// Subdivided icosahedron on the sphere of the given radius (levels 5 → 10242 vertices).
+TriangleMesh Icosphere(int levels, double radius = 1.0);
+
+/// Torus around the z axis, major radius R, minor radius r, n×m quads split in two.
+TriangleMesh Torus(int n, int m, double R, double r);
+
+/// Regular (n+1)×(n+1) grid on [0, size]², each square split along the same diagonal.
+TriangleMesh Grid(int n, double size = 1.0);
+
+/// Equilateral triangles covering about [−size/2, size/2]² with spacing h (rows offset by h/2).
+TriangleMesh TriangularGrid(double size, double h);
+
+/// Open cylinder around z, radius R, height H, n around, m along.
+TriangleMesh Cylinder(int n, int m, double R, double H);
+
+/// Applies x ↦ s·Rx + t with R a fixed, generic rotation.
+VertexMatrix RigidMotion(const VertexMatrix& V, double scale = 1.0);
+
+/// vtkPolyData of a kernel mesh (triangles).
+vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh);
+
+/// Path of a file in the project's Data/ folder.
+std::string DataFile(const std::string& name);
+
+/// A fresh scratch path in the build tree for files a test writes.
+std::string ScratchFile(const std::string& name);
+} // namespace test
+} // namespace selfsim
+
+#endif
