@@ -1,2 +1,35 @@
 find_package(GTest REQUIRED)
 add_subdirectory(Cxx)
+add_subdirectory(Apps)
+
+# Python: `import selfsim` from the build tree with Debian's /usr/bin/python3.
+if (SELFSIM_WRAP_PYTHON)
+  add_test(NAME python.selfsim
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSelfSimPython.py")
+  set_tests_properties(python.selfsim PROPERTIES LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination};SELFSIM_DATA=${PROJECT_SOURCE_DIR}/Data")
+endif ()
+
+# The installed CMake package: install into the build tree, then configure, build and run a
+# consumer project against it.
+option(SELFSIM_TEST_INSTALL "Test the installed package with a consumer project" ON)
+if (SELFSIM_TEST_INSTALL)
+  set(prefix "${CMAKE_BINARY_DIR}/_install")
+  set(consumer "${CMAKE_BINARY_DIR}/_consumer")
+  add_test(NAME install.tree
+    COMMAND "${CMAKE_COMMAND}" --install "${CMAKE_BINARY_DIR}" --prefix "${prefix}")
+  add_test(NAME install.consumer.configure
+    COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/Consumer" -B "${consumer}"
+      "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release
+      "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+  add_test(NAME install.consumer.build COMMAND "${CMAKE_COMMAND}" --build "${consumer}")
+  add_test(NAME install.consumer.run COMMAND "${consumer}/consumer" "${PROJECT_SOURCE_DIR}/Data/joint.off")
+  set_tests_properties(install.consumer.run PROPERTIES PASS_REGULAR_EXPRESSION "genus 2")
+  set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS install)
+  set_tests_properties(install.consumer.configure PROPERTIES FIXTURES_REQUIRED installed
+    FIXTURES_SETUP consumer.configured LABELS install)
+  set_tests_properties(install.consumer.build PROPERTIES FIXTURES_REQUIRED consumer.configured
+    FIXTURES_SETUP consumer.built LABELS install)
+  set_tests_properties(install.consumer.run PROPERTIES FIXTURES_REQUIRED "consumer.built;installed"
+    LABELS install)
+endif ()

@@ -4,6 +4,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -75,6 +76,8 @@ namespace app
 {
 void InstallOutputWindow(bool quiet)
 {
+  // VTK also logs every error to stderr with colours and source lines; the window says it once.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<selfsimOutputWindow> window;
   window->Quiet = quiet;
   vtkOutputWindow::SetInstance(window);

@@ -1,0 +1,72 @@
+# Command-line tests of `selfsim`: success paths check the output, error paths check the exit
+# code and that stderr says what went wrong.
+set(data "${PROJECT_SOURCE_DIR}/Data")
+set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+file(MAKE_DIRECTORY "${scratch}")
+set(run "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
+
+function (selfsim_app_test name)
+  cmake_parse_arguments(arg "FAIL" "STDOUT;STDERR;WRITE_FILE;WRITE_CONTENT" "COMMAND;FIXTURES_SETUP;FIXTURES_REQUIRED" ${ARGN})
+  # Arguments travel as one |-separated string: a ;-list would be split by add_test.
+  string(REPLACE ";" "|" command "$<TARGET_FILE:selfsim>;${arg_COMMAND}")
+  set(defines "-DCOMMAND=${command}")
+  if (arg_FAIL)
+    list(APPEND defines "-DEXPECT_FAILURE=ON")
+  endif ()
+  foreach (key STDOUT STDERR)
+    if (DEFINED arg_${key})
+      list(APPEND defines "-D${key}_REGEX=${arg_${key}}")
+    endif ()
+  endforeach ()
+  if (DEFINED arg_WRITE_FILE)
+    list(APPEND defines "-DWRITE_FILE=${arg_WRITE_FILE}" "-DWRITE_CONTENT=${arg_WRITE_CONTENT}")
+  endif ()
+  add_test(NAME "selfsim.${name}" COMMAND "${CMAKE_COMMAND}" ${defines} -P "${run}")
+  set_tests_properties("selfsim.${name}" PROPERTIES LABELS "app")
+  if (arg_FIXTURES_SETUP)
+    set_tests_properties("selfsim.${name}" PROPERTIES FIXTURES_SETUP "${arg_FIXTURES_SETUP}")
+  endif ()
+  if (arg_FIXTURES_REQUIRED)
+    set_tests_properties("selfsim.${name}" PROPERTIES FIXTURES_REQUIRED "${arg_FIXTURES_REQUIRED}")
+  endif ()
+endfunction ()
+
+selfsim_app_test(info.text COMMAND info "${data}/human_man.obj"
+  STDOUT "vertices +6890.*faces +13776.*orientation +consistent, outward.*genus +0")
+selfsim_app_test(info.json COMMAND info --json "${data}/footbones.ply"
+  STDOUT "\"NumberOfComponents\": 26,.*\"Genus\": 0,.*\"OrientationConsistent\": true")
+selfsim_app_test(info.strips COMMAND info "${data}/hand_lowres_strips.vtp"
+  STDOUT "faces +1602.*boundary loops +1")
+selfsim_app_test(info.nonmanifold COMMAND info --json "${data}/nonmanifold_tetrahedra.off"
+  STDOUT "\"NumberOfNonManifoldEdges\": 1,.*\"NumberOfNonManifoldVertices\": 3,.*\"Genus\": -1")
+selfsim_app_test(version COMMAND --version STDOUT "selfsim 0\\.1\\.0")
+
+foreach (extension vtp vtk ply obj stl off)
+  selfsim_app_test(convert.${extension} COMMAND convert "${data}/hand_lowres.obj"
+    "${scratch}/hand.${extension}" STDERR "wrote" FIXTURES_SETUP "converted.${extension}")
+  selfsim_app_test(convert.${extension}.info COMMAND info "${scratch}/hand.${extension}"
+    STDOUT "vertices +810.*faces +1602.*boundary loops +1" FIXTURES_REQUIRED "converted.${extension}")
+endforeach ()
+selfsim_app_test(convert.repair COMMAND convert --repair "${data}/joint.off" "${scratch}/joint.vtp"
+  STDERR "wrote" FIXTURES_SETUP converted.repair)
+selfsim_app_test(convert.repair.info COMMAND info "${scratch}/joint.vtp" STDOUT "genus +2"
+  FIXTURES_REQUIRED converted.repair)
+
+# Errors: non-zero exit, a message on stderr.
+selfsim_app_test(error.nocommand FAIL COMMAND "" STDERR "subcommand")
+selfsim_app_test(error.missing FAIL COMMAND info "${scratch}/missing.obj" STDERR "error: .*no such file")
+selfsim_app_test(error.extension FAIL COMMAND convert "${data}/joint.off" "${scratch}/joint.xyz"
+  STDERR "unknown extension")
+selfsim_app_test(error.malformed FAIL COMMAND info "${scratch}/malformed.off"
+  WRITE_FILE "${scratch}/malformed.off" WRITE_CONTENT "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"
+  STDERR "error: .*malformed.off, line 6: face 0: vertex index '7' is not in .0, 3.")
+selfsim_app_test(error.nan FAIL COMMAND info "${scratch}/nan.off"
+  WRITE_FILE "${scratch}/nan.off" WRITE_CONTENT "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"
+  STDERR "non-finite coordinates")
+selfsim_app_test(error.lines FAIL COMMAND info "${scratch}/lines.vtk"
+  WRITE_FILE "${scratch}/lines.vtk"
+  WRITE_CONTENT "# vtk DataFile Version 3.0\nlines\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 1 1 0\nLINES 1 4\n3 0 1 2\n"
+  STDERR "no polygons")
+selfsim_app_test(error.repeated FAIL COMMAND info "${scratch}/repeated.off"
+  WRITE_FILE "${scratch}/repeated.off" WRITE_CONTENT "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n4 1 3 3 2\n"
+  STDERR "repeat a point id")

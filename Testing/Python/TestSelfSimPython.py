@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The selfsim Python package: import, run filters in a VTK pipeline, read the results."""
+import os
+import sys
+import unittest
+
+import selfsim
+from vtkmodules.vtkCommonCore import vtkIdList
+
+DATA = os.environ.get("SELFSIM_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+
+
+def field(poly, name):
+    return poly.GetFieldData().GetArray(name).GetValue(0)
+
+
+class SelfSimPythonTest(unittest.TestCase):
+    def test_classes_are_exported(self):
+        for name in ("vtkMeshValidator", "vtkMeshReader", "vtkMeshWriter", "vtkOFFReader",
+                     "vtkOFFWriter", "vtkHeatGeodesicDistance"):
+            self.assertTrue(hasattr(selfsim, name), name)
+
+    def test_validator_pipeline(self):
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "hand_lowres.obj"))
+        validator = selfsim.vtkMeshValidator()
+        validator.SetInputConnection(reader.GetOutputPort())
+        validator.Update()
+        output = validator.GetOutput()
+        self.assertEqual(field(output, "NumberOfVertices"), 810)
+        self.assertEqual(field(output, "NumberOfBoundaryLoops"), 1)
+        self.assertEqual(field(output, "Genus"), 0)
+        self.assertIn("boundary loops", validator.GetReportText())
+        report = output.GetFieldData().GetAbstractArray("ValidationReport").GetValue(0)
+        self.assertIn("genus", report)
+
+    def test_parameters(self):
+        validator = selfsim.vtkMeshValidator()
+        self.assertEqual(validator.GetDuplicateTolerance(), 1e-6)
+        validator.SetDuplicateTolerance(2.0)
+        self.assertEqual(validator.GetDuplicateTolerance(), 1.0)
+        validator.SetRepair(True)
+        self.assertTrue(validator.GetMergeDuplicatePoints())
+
+    def test_geodesic_distance(self):
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "joint.off"))
+        geodesic = selfsim.vtkHeatGeodesicDistance()
+        geodesic.SetInputConnection(reader.GetOutputPort())
+        ids = vtkIdList()
+        ids.InsertNextId(0)
+        geodesic.SetSourcePointIds(ids)
+        geodesic.Update()
+        distance = geodesic.GetOutput().GetPointData().GetArray("GeodesicDistance")
+        self.assertEqual(distance.GetNumberOfTuples(), 221)
+        self.assertAlmostEqual(distance.GetValue(0), 0.0, places=9)
+        self.assertGreater(distance.GetRange()[1], 0.5)
+
+    def test_errors_leave_no_output(self):
+        validator = selfsim.vtkMeshValidator()
+        from vtkmodules.vtkCommonDataModel import vtkPolyData
+        validator.SetInputData(vtkPolyData())
+        validator.Update()
+        self.assertEqual(validator.GetErrorCode(), selfsim.vtkMeshValidator.EmptyInputError)
+        self.assertEqual(validator.GetOutput().GetNumberOfPoints(), 0)
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() else 1)
