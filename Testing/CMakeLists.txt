@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 add_subdirectory(Cxx)
 add_subdirectory(Apps)
+if (SELFSIM_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()
 
 # Python: `import selfsim` from the build tree with Debian's /usr/bin/python3.
 if (SELFSIM_WRAP_PYTHON)

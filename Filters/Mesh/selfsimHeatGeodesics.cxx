@@ -27,30 +27,22 @@ struct HeatGeodesicSolver::Internals
 
 namespace
 {
-/// Replaces rows and columns of the marked vertices by the identity (keeps the matrix symmetric).
+/// Replaces rows and columns of the marked vertices by the identity. The pattern is kept
+/// (explicit zeros), so the result stays symmetric and every variant has A's sparsity. A must
+/// store its diagonal.
 SparseMatrix WithIdentityRows(const SparseMatrix& A, const Eigen::VectorXi& marked)
 {
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<size_t>(A.nonZeros()));
-  for (int k = 0; k < A.outerSize(); ++k)
+  SparseMatrix B = A;
+  for (int k = 0; k < B.outerSize(); ++k)
   {
-    for (SparseMatrix::InnerIterator it(A, k); it; ++it)
+    for (SparseMatrix::InnerIterator it(B, k); it; ++it)
     {
-      if (!marked[it.row()] && !marked[it.col()])
+      if (marked[it.row()] || marked[it.col()])
       {
-        triplets.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+        it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
       }
     }
   }
-  for (Eigen::Index v = 0; v < marked.size(); ++v)
-  {
-    if (marked[v])
-    {
-      triplets.emplace_back(static_cast<int>(v), static_cast<int>(v), 1.0);
-    }
-  }
-  SparseMatrix B(A.rows(), A.cols());
-  B.setFromTriplets(triplets.begin(), triplets.end());
   return B;
 }
 } // namespace
@@ -104,19 +96,6 @@ bool HeatGeodesicSolver::Precompute(const VertexMatrix& V, const FaceMatrix& F, 
 
   SparseMatrix heat = -impl->Time * L;
   heat += SparseMatrix(areas.asDiagonal());
-  impl->HeatNeumann.compute(WithIdentityRows(heat, isolated));
-  if (impl->HeatNeumann.info() != Eigen::Success)
-  {
-    return false;
-  }
-  if (impl->HasBoundary)
-  {
-    impl->HeatDirichlet.compute(WithIdentityRows(heat, (isolated.array() + impl->Boundary.array()).cwiseMin(1)));
-    if (impl->HeatDirichlet.info() != Eigen::Success)
-    {
-      return false;
-    }
-  }
 
   // Poisson: −L φ = div X is singular once per component; pin the first vertex of each.
   impl->Pinned = isolated;
@@ -130,8 +109,36 @@ bool HeatGeodesicSolver::Precompute(const VertexMatrix& V, const FaceMatrix& F, 
       impl->Pinned[v] = 1;
     }
   }
-  impl->Poisson.compute(WithIdentityRows(SparseMatrix(-L), impl->Pinned));
-  if (impl->Poisson.info() != Eigen::Success)
+  const SparseMatrix neumann = WithIdentityRows(heat, isolated);
+  const SparseMatrix dirichlet = impl->HasBoundary
+    ? WithIdentityRows(heat, (isolated.array() + impl->Boundary.array()).cwiseMin(1).matrix())
+    : SparseMatrix();
+  const SparseMatrix poisson = WithIdentityRows(SparseMatrix(-L), impl->Pinned);
+
+  // The factorisations are independent and each is serial: run them side by side.
+  bool ok[3] = { true, true, true };
+#pragma omp parallel sections
+  {
+#pragma omp section
+    {
+      impl->HeatNeumann.compute(neumann);
+      ok[0] = impl->HeatNeumann.info() == Eigen::Success;
+    }
+#pragma omp section
+    {
+      impl->Poisson.compute(poisson);
+      ok[1] = impl->Poisson.info() == Eigen::Success;
+    }
+#pragma omp section
+    {
+      if (impl->HasBoundary)
+      {
+        impl->HeatDirichlet.compute(dirichlet);
+        ok[2] = impl->HeatDirichlet.info() == Eigen::Success;
+      }
+    }
+  }
+  if (!ok[0] || !ok[1] || !ok[2])
   {
     return false;
   }

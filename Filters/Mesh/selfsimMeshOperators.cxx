@@ -11,7 +11,6 @@ namespace selfsim
 {
 namespace
 {
-using Triplets = std::vector<Eigen::Triplet<double>>;
 
 inline Eigen::Vector3d Corner(const VertexMatrix& V, const FaceMatrix& F, int f, int c)
 {
@@ -150,30 +149,87 @@ Eigen::VectorXd AngleDefects(const VertexMatrix& V, const FaceMatrix& F)
   return defects;
 }
 
-SparseMatrix CotangentLaplacian(const VertexMatrix& V, const FaceMatrix& F)
+SparseMatrix VertexAdjacencyPattern(const FaceMatrix& F, int numberOfVertices)
 {
-  Triplets triplets;
-  triplets.reserve(static_cast<size_t>(F.rows()) * 12);
-  for (int f = 0; f < static_cast<int>(F.rows()); ++f)
+  const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, numberOfVertices);
+  // Per column: the vertex itself and its neighbours, sorted and unique.
+  std::vector<std::vector<int>> columns(static_cast<size_t>(numberOfVertices));
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < numberOfVertices; ++v)
   {
-    double cot[3];
-    if (!FaceCotangents(V, F, f, cot))
+    std::vector<int>& rows = columns[v];
+    rows.push_back(v);
+    for (int k = incidence.Offsets[v]; k < incidence.Offsets[v + 1]; ++k)
     {
-      continue;
+      const int f = incidence.FaceCorners[k] / 3, c = incidence.FaceCorners[k] % 3;
+      rows.push_back(F(f, (c + 1) % 3));
+      rows.push_back(F(f, (c + 2) % 3));
     }
-    for (int c = 0; c < 3; ++c)
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  }
+  Eigen::Index nonZeros = 0;
+  for (const auto& rows : columns)
+  {
+    nonZeros += static_cast<Eigen::Index>(rows.size());
+  }
+  SparseMatrix pattern(numberOfVertices, numberOfVertices);
+  pattern.resizeNonZeros(nonZeros);
+  int* outer = pattern.outerIndexPtr();
+  int* inner = pattern.innerIndexPtr();
+  outer[0] = 0;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    outer[v + 1] = outer[v] + static_cast<int>(columns[v].size());
+    std::copy(columns[v].begin(), columns[v].end(), inner + outer[v]);
+  }
+  std::fill(pattern.valuePtr(), pattern.valuePtr() + nonZeros, 0.0);
+  return pattern;
+}
+
+namespace
+{
+/// Adds value to entry (row, column) of a matrix whose pattern already holds it.
+inline void AddToColumn(SparseMatrix& A, int row, int column, double value)
+{
+  const int* inner = A.innerIndexPtr();
+  double* values = A.valuePtr();
+  for (int k = A.outerIndexPtr()[column]; k < A.outerIndexPtr()[column + 1]; ++k)
+  {
+    if (inner[k] == row)
     {
-      const int i = F(f, (c + 1) % 3);
-      const int j = F(f, (c + 2) % 3);
-      const double w = 0.5 * cot[c];
-      triplets.emplace_back(i, j, w);
-      triplets.emplace_back(j, i, w);
-      triplets.emplace_back(i, i, -w);
-      triplets.emplace_back(j, j, -w);
+      values[k] += value;
+      return;
     }
   }
-  SparseMatrix L(V.rows(), V.rows());
-  L.setFromTriplets(triplets.begin(), triplets.end());
+}
+} // namespace
+
+SparseMatrix CotangentLaplacian(const VertexMatrix& V, const FaceMatrix& F)
+{
+  const int numberOfVertices = static_cast<int>(V.rows());
+  SparseMatrix L = VertexAdjacencyPattern(F, numberOfVertices);
+  const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, numberOfVertices);
+  // Gather per column: every write of column j happens in iteration j, so the loop runs in
+  // parallel without races and sums in the same order for any thread count.
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int j = 0; j < numberOfVertices; ++j)
+  {
+    for (int k = incidence.Offsets[j]; k < incidence.Offsets[j + 1]; ++k)
+    {
+      const int f = incidence.FaceCorners[k] / 3, c = incidence.FaceCorners[k] % 3;
+      double cot[3];
+      if (!FaceCotangents(V, F, f, cot))
+      {
+        continue;
+      }
+      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+      // Edge (j, F(f,c1)) is opposite corner c2, edge (j, F(f,c2)) opposite corner c1.
+      AddToColumn(L, F(f, c1), j, 0.5 * cot[c2]);
+      AddToColumn(L, F(f, c2), j, 0.5 * cot[c1]);
+      AddToColumn(L, j, j, -0.5 * (cot[c1] + cot[c2]));
+    }
+  }
   return L;
 }
 
@@ -240,12 +296,16 @@ SparseMatrix MassMatrix(const VertexMatrix& V, const FaceMatrix& F, MassMatrixTy
   return M;
 }
 
-SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F)
+namespace
 {
-  const Eigen::Index numberOfFaces = F.rows();
-  Triplets triplets;
-  triplets.reserve(static_cast<size_t>(numberOfFaces) * 9);
-  for (int f = 0; f < static_cast<int>(numberOfFaces); ++f)
+/// #F×9: the gradients of the three hat functions of every face, (∇φ_c)_d at column 3c + d;
+/// zero rows for degenerate faces.
+Eigen::MatrixXd HatGradients(const VertexMatrix& V, const FaceMatrix& F)
+{
+  const int numberOfFaces = static_cast<int>(F.rows());
+  Eigen::MatrixXd hat(numberOfFaces, 9);
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < numberOfFaces; ++f)
   {
     const Eigen::Vector3d p[3] = { Corner(V, F, f, 0), Corner(V, F, f, 1), Corner(V, F, f, 2) };
     const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
@@ -254,6 +314,7 @@ SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F)
       (p[0] - p[2]).squaredNorm() });
     if (IsDegenerate(doubleArea, longest))
     {
+      hat.row(f).setZero();
       continue;
     }
     const Eigen::Vector3d unitNormal = n / doubleArea;
@@ -262,71 +323,196 @@ SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F)
       // ∇φ_c = n × e_c / (2A), e_c the opposite edge traversed counter-clockwise.
       const Eigen::Vector3d e = p[(c + 2) % 3] - p[(c + 1) % 3];
       const Eigen::Vector3d g = unitNormal.cross(e) / doubleArea;
-      for (int d = 0; d < 3; ++d)
+      hat(f, 3 * c) = g[0];
+      hat(f, 3 * c + 1) = g[1];
+      hat(f, 3 * c + 2) = g[2];
+    }
+  }
+  return hat;
+}
+} // namespace
+
+SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F)
+{
+  const int numberOfFaces = static_cast<int>(F.rows());
+  const int numberOfVertices = static_cast<int>(V.rows());
+  // Scattered into CSC columns directly: column v holds, for its incident faces in increasing
+  // order, the x rows, then the y rows, then the z rows.
+  const Eigen::MatrixXd hat = HatGradients(V, F);
+  const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, numberOfVertices);
+  SparseMatrix G(3 * static_cast<Eigen::Index>(numberOfFaces), numberOfVertices);
+  G.resizeNonZeros(3 * incidence.FaceCorners.size());
+  int* outer = G.outerIndexPtr();
+  int* inner = G.innerIndexPtr();
+  double* values = G.valuePtr();
+  for (int v = 0; v <= numberOfVertices; ++v)
+  {
+    outer[v] = 3 * incidence.Offsets[v];
+  }
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    const int begin = incidence.Offsets[v], count = incidence.Offsets[v + 1] - begin;
+    for (int d = 0; d < 3; ++d)
+    {
+      for (int k = 0; k < count; ++k)
       {
-        triplets.emplace_back(static_cast<int>(f + d * numberOfFaces), F(f, c), g[d]);
+        const int corner = incidence.FaceCorners[begin + k];
+        const int f = corner / 3, c = corner % 3;
+        const int slot = 3 * begin + d * count + k;
+        inner[slot] = f + d * numberOfFaces;
+        values[slot] = hat(f, 3 * c + d);
       }
     }
   }
-  SparseMatrix G(3 * numberOfFaces, V.rows());
-  G.setFromTriplets(triplets.begin(), triplets.end());
   return G;
 }
 
 SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
 {
-  const Eigen::Index numberOfFaces = F.rows();
-  const Eigen::Index numberOfVertices = V.rows();
-  const SparseMatrix G = Gradient(V, F);
+  // Q = Hᵀ S H assembled vertex by vertex. The Hessian sample at an interior vertex k,
+  // H_k(u)_aj = Σ_{f∋k} A_f (∂_a u)_f (∂_j φ_k)_f, depends only on u over k's one-ring N(k):
+  // H_k = D_k u|N(k) with D_k a dense 9×|N(k)| block. Then Q = Σ_k D_kᵀ D_k / m_k, a sum of
+  // small dense blocks, gathered column by column (no races, the same summation order for any
+  // number of threads, and exactly symmetric).
+  const int numberOfVertices = static_cast<int>(V.rows());
+  const Eigen::MatrixXd hat = HatGradients(V, F);
   const Eigen::VectorXd faceAreas = FaceAreas(V, F);
-
-  // S: inverse Voronoi areas, zero on boundary vertices (natural boundary conditions).
   const Eigen::VectorXd areas = VertexAreas(V, F, MassMatrixType::Voronoi);
   const Eigen::VectorXi boundary =
-    BoundaryVertexMask(F, ComputeEdgeTopology(F), static_cast<int>(numberOfVertices));
-  Eigen::VectorXd inverseAreas(numberOfVertices);
-  for (Eigen::Index v = 0; v < numberOfVertices; ++v)
-  {
-    inverseAreas[v] = (boundary[v] == 0 && areas[v] > 0.0) ? 1.0 / areas[v] : 0.0;
-  }
+    BoundaryVertexMask(F, ComputeEdgeTopology(F), numberOfVertices);
+  const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, numberOfVertices);
+  const SparseMatrix ring = VertexAdjacencyPattern(F, numberOfVertices);
+  const int* ringOffsets = ring.outerIndexPtr();
+  const int* ringVertices = ring.innerIndexPtr();
 
-  SparseMatrix Gd[3];
-  for (int d = 0; d < 3; ++d)
+  auto slotOf = [ringOffsets, ringVertices](int k, int w)
   {
-    Gd[d] = G.middleRows(d * numberOfFaces, numberOfFaces);
-  }
-  // H_aj = G_jᵀ A G_a is the (a, j) Hessian component, sampled at every vertex;
-  // Q = Σ_aj H_ajᵀ S H_aj.
-  SparseMatrix Q(numberOfVertices, numberOfVertices);
-  for (int a = 0; a < 3; ++a)
+    return static_cast<int>(
+      std::lower_bound(ringVertices + ringOffsets[k], ringVertices + ringOffsets[k + 1], w) -
+      (ringVertices + ringOffsets[k]));
+  };
+
+  // D blocks, 9 values per (k, slot), and 1/m_k (0 on the boundary: no Hessian sample).
+  std::vector<double> blocks(9 * static_cast<size_t>(ring.nonZeros()), 0.0);
+  std::vector<double> inverseArea(static_cast<size_t>(numberOfVertices), 0.0);
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int k = 0; k < numberOfVertices; ++k)
   {
-    const SparseMatrix weighted = faceAreas.asDiagonal() * Gd[a];
-    for (int j = 0; j < 3; ++j)
+    if (boundary[k] || !(areas[k] > 0.0))
     {
-      const SparseMatrix H = (Gd[j].transpose() * weighted).pruned();
-      const SparseMatrix SH = inverseAreas.asDiagonal() * H;
-      Q += SparseMatrix(H.transpose() * SH);
+      continue;
+    }
+    inverseArea[k] = 1.0 / areas[k];
+    double* block = blocks.data() + 9 * static_cast<size_t>(ringOffsets[k]);
+    for (int q = incidence.Offsets[k]; q < incidence.Offsets[k + 1]; ++q)
+    {
+      const int f = incidence.FaceCorners[q] / 3, c = incidence.FaceCorners[q] % 3;
+      const double gk[3] = { hat(f, 3 * c), hat(f, 3 * c + 1), hat(f, 3 * c + 2) };
+      for (int i = 0; i < 3; ++i)
+      {
+        double* column = block + 9 * slotOf(k, F(f, i));
+        for (int a = 0; a < 3; ++a)
+        {
+          const double weighted = faceAreas[f] * hat(f, 3 * i + a);
+          for (int j = 0; j < 3; ++j)
+          {
+            column[3 * a + j] += weighted * gk[j];
+          }
+        }
+      }
     }
   }
-  // Exact symmetry (the sum above is symmetric up to roundoff only).
-  SparseMatrix Qt = Q.transpose();
-  Q = 0.5 * (Q + Qt);
+
+  // Column c of Q: Σ over interior k ∈ N(c) of D_k[:, s]·D_k[:, slot of c] / m_k, rows N(k).
+  std::vector<std::vector<std::pair<int, double>>> columns(static_cast<size_t>(numberOfVertices));
+#pragma omp parallel
+  {
+    std::vector<double> accumulator(static_cast<size_t>(numberOfVertices), 0.0);
+    std::vector<char> touched(static_cast<size_t>(numberOfVertices), 0);
+    std::vector<int> rows;
+#pragma omp for schedule(dynamic, 512)
+    for (int c = 0; c < numberOfVertices; ++c)
+    {
+      rows.clear();
+      rows.push_back(c); // keep the diagonal in the pattern even where it is zero
+      touched[c] = 1;
+      for (int q = ringOffsets[c]; q < ringOffsets[c + 1]; ++q)
+      {
+        const int k = ringVertices[q];
+        if (inverseArea[k] == 0.0)
+        {
+          continue;
+        }
+        const double* block = blocks.data() + 9 * static_cast<size_t>(ringOffsets[k]);
+        const double* dc = block + 9 * slotOf(k, c);
+        for (int s = 0; s < ringOffsets[k + 1] - ringOffsets[k]; ++s)
+        {
+          const int i = ringVertices[ringOffsets[k] + s];
+          const double* di = block + 9 * s;
+          double dot = 0.0;
+          for (int e = 0; e < 9; ++e)
+          {
+            dot += di[e] * dc[e];
+          }
+          if (!touched[i])
+          {
+            touched[i] = 1;
+            rows.push_back(i);
+          }
+          accumulator[i] += dot * inverseArea[k];
+        }
+      }
+      std::sort(rows.begin(), rows.end());
+      auto& column = columns[c];
+      column.reserve(rows.size());
+      for (int i : rows)
+      {
+        column.emplace_back(i, accumulator[i]);
+        accumulator[i] = 0.0;
+        touched[i] = 0;
+      }
+    }
+  }
+
+  Eigen::Index nonZeros = 0;
+  for (const auto& column : columns)
+  {
+    nonZeros += static_cast<Eigen::Index>(column.size());
+  }
+  SparseMatrix Q(numberOfVertices, numberOfVertices);
+  Q.resizeNonZeros(nonZeros);
+  int* outer = Q.outerIndexPtr();
+  outer[0] = 0;
+  for (int c = 0; c < numberOfVertices; ++c)
+  {
+    outer[c + 1] = outer[c] + static_cast<int>(columns[c].size());
+    for (size_t r = 0; r < columns[c].size(); ++r)
+    {
+      Q.innerIndexPtr()[outer[c] + r] = columns[c][r].first;
+      Q.valuePtr()[outer[c] + r] = columns[c][r].second;
+    }
+  }
   return Q;
 }
 
 double MeanEdgeLength(const VertexMatrix& V, const FaceMatrix& F)
 {
-  const EdgeTopology topology = ComputeEdgeTopology(F);
-  if (topology.NumberOfEdges() == 0)
-  {
-    return 0.0;
-  }
+  const SparseMatrix pattern = VertexAdjacencyPattern(F, static_cast<int>(V.rows()));
   double sum = 0.0;
-  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  long long count = 0;
+  for (int j = 0; j < pattern.outerSize(); ++j)
   {
-    sum += (V.row(topology.Edges(e, 0)) - V.row(topology.Edges(e, 1))).norm();
+    for (SparseMatrix::InnerIterator it(pattern, j); it; ++it)
+    {
+      if (it.row() < j)
+      {
+        sum += (V.row(it.row()) - V.row(j)).norm();
+        ++count;
+      }
+    }
   }
-  return sum / topology.NumberOfEdges();
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
 }
 
 double BoundingBoxDiagonal(const VertexMatrix& V)

@@ -55,6 +55,10 @@ SELFSIMMESH_EXPORT Eigen::MatrixXd CornerAngles(const VertexMatrix& V, const Fac
 /// curvature plus boundary geodesic curvature, so the sum is 2π·χ for any mesh).
 SELFSIMMESH_EXPORT Eigen::VectorXd AngleDefects(const VertexMatrix& V, const FaceMatrix& F);
 
+/// #V×#V matrix holding the diagonal and every edge (i, j), i ≠ j, as explicit zeros (CSC,
+/// sorted). Operators with this pattern (L, M − tL) share one symbolic factorisation.
+SELFSIMMESH_EXPORT SparseMatrix VertexAdjacencyPattern(const FaceMatrix& F, int numberOfVertices);
+
 /// #V×#V cotangent Laplacian, L_ij = ½(cot α_ij + cot β_ij), L_ii = −Σ_j L_ij (negative
 /// semi-definite, scale-invariant).
 SELFSIMMESH_EXPORT SparseMatrix CotangentLaplacian(const VertexMatrix& V, const FaceMatrix& F);

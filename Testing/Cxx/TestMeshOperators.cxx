@@ -31,6 +31,45 @@ double MaxAbsDifference(const SparseMatrix& A, const SparseMatrix& B)
   return MaxAbs(SparseMatrix(A - B));
 }
 
+/// The Hessian energy exactly as ALGORITHMS.md §1 writes it: GG = [Gx Gy Gz],
+/// D = blockdiag(GG, GG, GG), H = Dᵀ Af G, Q = Hᵀ S H. Slow; the reference for the fast one.
+SparseMatrix ReferenceHessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
+{
+  const Eigen::Index nF = F.rows(), nV = V.rows();
+  const SparseMatrix G = Gradient(V, F);
+  std::vector<Eigen::Triplet<double>> gg, d;
+  for (int k = 0; k < G.outerSize(); ++k)
+  {
+    for (SparseMatrix::InnerIterator it(G, k); it; ++it)
+    {
+      const Eigen::Index component = it.row() / nF, f = it.row() % nF;
+      gg.emplace_back(static_cast<int>(f), static_cast<int>(component * nV + it.col()), it.value());
+    }
+  }
+  for (const auto& t : gg)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      d.emplace_back(static_cast<int>(t.row() + b * nF), static_cast<int>(t.col() + 3 * b * nV), t.value());
+    }
+  }
+  SparseMatrix D(3 * nF, 9 * nV);
+  D.setFromTriplets(d.begin(), d.end());
+  const Eigen::VectorXd a = FaceAreas(V, F);
+  Eigen::VectorXd af(3 * nF);
+  af << a, a, a;
+  const SparseMatrix H = D.transpose() * af.asDiagonal() * G;
+  const Eigen::VectorXd m = VertexAreas(V, F);
+  const Eigen::VectorXi boundary = BoundaryVertexMask(F, ComputeEdgeTopology(F), static_cast<int>(nV));
+  Eigen::VectorXd s(9 * nV);
+  for (Eigen::Index i = 0; i < 9 * nV; ++i)
+  {
+    const Eigen::Index v = i % nV;
+    s[i] = (boundary[v] || m[v] <= 0.0) ? 0.0 : 1.0 / m[v];
+  }
+  return H.transpose() * s.asDiagonal() * H;
+}
+
 /// A mildly irregular flat mesh: the grid with interior vertices jittered in the plane.
 TriangleMesh JitteredGrid(int n)
 {
@@ -180,6 +219,19 @@ TEST(MeshOperators, HessianEnergyIsSymmetricPositiveSemidefinite)
   EXPECT_GT(eigenOpen.eigenvalues().minCoeff(), -1e-10 * eigenOpen.eigenvalues().maxCoeff());
   const Eigen::VectorXd onesOpen = Eigen::VectorXd::Ones(open.NumberOfVertices());
   EXPECT_LT((Qo * onesOpen).cwiseAbs().maxCoeff(), 1e-10 * MaxAbs(Qo));
+}
+
+TEST(MeshOperators, HessianEnergyMatchesTheLiteralFormula)
+{
+  for (const TriangleMesh& mesh :
+    { test::Torus(24, 12, 2.0, 0.7), JitteredGrid(9), test::Cylinder(16, 6, 1.0, 2.0) })
+  {
+    const SparseMatrix Q = HessianEnergy(mesh.Vertices, mesh.Faces);
+    const SparseMatrix R = ReferenceHessianEnergy(mesh.Vertices, mesh.Faces);
+    EXPECT_LT(MaxAbsDifference(Q, R), 1e-12 * MaxAbs(R));
+    // Exactly symmetric, not just to roundoff.
+    EXPECT_EQ(MaxAbsDifference(Q, SparseMatrix(Q.transpose())), 0.0);
+  }
 }
 
 TEST(MeshOperators, InvariantUnderRigidMotion)

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Benchmarks of the Mesh module: operator assembly, validation, ray casting, and heat-method
+// geodesics against CGAL's Heat_method_3 (same mesh, same run; the ratio is printed).
+//
+// Meshes: a synthetic sphere, and from ../shared/data when present (skipped otherwise) the
+// Isidore horse (19k vertices) and the VTK turbine blade (100k vertices).
+#include "selfsimHeatGeodesics.h"
+#include "selfsimMeshOperators.h"
+#include "selfsimMeshValidation.h"
+#include "selfsimPolyDataConversion.h"
+#include "selfsimRayCaster.h"
+#include "selfsimTestMeshes.h"
+#include "vtkMeshReader.h"
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <benchmark/benchmark.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = SurfaceMesh::Vertex_index;
+using CGALHeat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh>;
+
+struct BenchMesh
+{
+  std::string Name;
+  selfsim::TriangleMesh Mesh;
+  SurfaceMesh Cgal;
+};
+
+std::vector<std::unique_ptr<BenchMesh>>& Meshes()
+{
+  static std::vector<std::unique_ptr<BenchMesh>> meshes;
+  return meshes;
+}
+
+void AddMesh(const std::string& name, selfsim::TriangleMesh mesh)
+{
+  auto entry = std::make_unique<BenchMesh>();
+  entry->Name = name + std::to_string(mesh.NumberOfVertices());
+  std::vector<VertexIndex> vertices;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    vertices.push_back(entry->Cgal.add_vertex(
+      Kernel::Point_3(mesh.Vertices(v, 0), mesh.Vertices(v, 1), mesh.Vertices(v, 2))));
+  }
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    entry->Cgal.add_face(vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)], vertices[mesh.Faces(f, 2)]);
+  }
+  entry->Mesh = std::move(mesh);
+  Meshes().push_back(std::move(entry));
+}
+
+bool AddFile(const std::string& name, const std::string& path)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    std::fprintf(stderr, "skipping %s: %s not found (../shared/data is optional)\n", name.c_str(), path.c_str());
+    return false;
+  }
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  selfsim::TriangleMesh mesh;
+  if (!selfsim::PolyDataToTriangleMesh(reader->GetOutput(), false, mesh).Ok())
+  {
+    return false;
+  }
+  // Drop unreferenced points so that both libraries see the same mesh.
+  selfsim::RepairOptions options;
+  options.RemoveUnreferencedVertices = true;
+  selfsim::TriangleMesh clean;
+  selfsim::RepairMesh(mesh.Vertices, mesh.Faces, options, clean.Vertices, clean.Faces);
+  AddMesh(name, std::move(clean));
+  return true;
+}
+
+void OperatorAssembly(benchmark::State& state, BenchMesh* mesh)
+{
+  for (auto _ : state)
+  {
+    auto L = selfsim::CotangentLaplacian(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+    auto M = selfsim::MassMatrix(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+    benchmark::DoNotOptimize(L.nonZeros() + M.nonZeros());
+  }
+}
+
+void HessianAssembly(benchmark::State& state, BenchMesh* mesh)
+{
+  for (auto _ : state)
+  {
+    auto Q = selfsim::HessianEnergy(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+    benchmark::DoNotOptimize(Q.nonZeros());
+  }
+}
+
+void Validation(benchmark::State& state, BenchMesh* mesh)
+{
+  for (auto _ : state)
+  {
+    auto report = selfsim::ValidateMesh(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+    benchmark::DoNotOptimize(report.Genus);
+  }
+}
+
+void RayCasting(benchmark::State& state, BenchMesh* mesh)
+{
+  selfsim::RayCaster caster;
+  caster.Build(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+  const Eigen::MatrixXd normals = selfsim::VertexNormals(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+  const Eigen::MatrixXd origins = mesh->Mesh.Vertices;
+  const Eigen::MatrixXd directions = -normals;
+  Eigen::VectorXd distances;
+  Eigen::VectorXi faces, inside;
+  for (auto _ : state)
+  {
+    caster.CastMany(origins, directions, distances, faces, inside);
+    benchmark::DoNotOptimize(distances.data());
+  }
+  state.counters["rays/s"] = benchmark::Counter(
+    static_cast<double>(origins.rows()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void HeatPrecomputeSelfSim(benchmark::State& state, BenchMesh* mesh)
+{
+  for (auto _ : state)
+  {
+    selfsim::HeatGeodesicSolver solver;
+    solver.Precompute(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+    benchmark::DoNotOptimize(solver.GetTime());
+  }
+}
+
+void HeatPrecomputeCGAL(benchmark::State& state, BenchMesh* mesh)
+{
+  for (auto _ : state)
+  {
+    CGALHeat solver(mesh->Cgal);
+    benchmark::DoNotOptimize(&solver);
+  }
+}
+
+void HeatQuerySelfSim(benchmark::State& state, BenchMesh* mesh)
+{
+  selfsim::HeatGeodesicSolver solver;
+  solver.Precompute(mesh->Mesh.Vertices, mesh->Mesh.Faces);
+  int source = 0;
+  for (auto _ : state)
+  {
+    Eigen::VectorXd d = solver.Compute({ source });
+    source = (source + 7919) % mesh->Mesh.NumberOfVertices();
+    benchmark::DoNotOptimize(d.data());
+  }
+}
+
+void HeatQueryCGAL(benchmark::State& state, BenchMesh* mesh)
+{
+  CGALHeat solver(mesh->Cgal);
+  auto distance = mesh->Cgal.add_property_map<VertexIndex, double>("v:bench_distance", 0.0).first;
+  int source = 0;
+  for (auto _ : state)
+  {
+    solver.clear_sources();
+    solver.add_source(VertexIndex(source));
+    solver.estimate_geodesic_distances(distance);
+    source = (source + 7919) % mesh->Mesh.NumberOfVertices();
+    benchmark::DoNotOptimize(distance[VertexIndex(0)]);
+  }
+  mesh->Cgal.remove_property_map(distance);
+}
+
+/// Console output plus the median of every benchmark, for the ratio lines at the end.
+class RatioReporter : public benchmark::ConsoleReporter
+{
+public:
+  std::map<std::string, double> Medians; // name without aggregate suffix -> real time (ms)
+
+  void ReportRuns(const std::vector<Run>& runs) override
+  {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs)
+    {
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
+      if (median || single)
+      {
+        Medians[run.run_name.function_name] =
+          run.GetAdjustedRealTime() * benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
+          benchmark::GetTimeUnitMultiplier(run.time_unit);
+      }
+    }
+  }
+};
+} // namespace
+
+int main(int argc, char** argv)
+{
+  AddMesh("sphere", selfsim::test::Icosphere(4));
+  AddMesh("sphere", selfsim::test::Icosphere(6));
+  const std::string shared = SELFSIM_SHARED_DATA_DIR;
+  AddFile("horse", shared + "/HexOpt/isidore_horse.obj");
+  AddFile("turbineblade", shared + "/vtk-data/turbineblade.ply");
+
+  for (const auto& mesh : Meshes())
+  {
+    BenchMesh* m = mesh.get();
+    const std::string& n = m->Name;
+    benchmark::RegisterBenchmark(("Assembly_L_M/" + n).c_str(), OperatorAssembly, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Assembly_Hessian/" + n).c_str(), HessianAssembly, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Validation/" + n).c_str(), Validation, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("RayCasting_1perVertex/" + n).c_str(), RayCasting, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatPrecompute_SelfSim/" + n).c_str(), HeatPrecomputeSelfSim, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatPrecompute_CGAL/" + n).c_str(), HeatPrecomputeCGAL, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatQuery_SelfSim/" + n).c_str(), HeatQuerySelfSim, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatQuery_CGAL/" + n).c_str(), HeatQueryCGAL, m)->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  std::printf("\nHeat-method geodesics, median wall time (ms), same run:\n");
+  for (const auto& mesh : Meshes())
+  {
+    for (const char* phase : { "HeatPrecompute", "HeatQuery" })
+    {
+      const std::string ours = std::string(phase) + "_SelfSim/" + mesh->Name;
+      const std::string peer = std::string(phase) + "_CGAL/" + mesh->Name;
+      if (reporter.Medians.count(ours) && reporter.Medians.count(peer))
+      {
+        std::printf("  %-16s %-20s SelfSim %9.2f  CGAL %9.2f  ratio CGAL/SelfSim %.2f\n", phase,
+          mesh->Name.c_str(), reporter.Medians[ours], reporter.Medians[peer],
+          reporter.Medians[peer] / reporter.Medians[ours]);
+      }
+    }
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,18 @@
+# Benchmarks (Google Benchmark). Each compares SelfSim with a named peer in the same run.
+find_package(benchmark REQUIRED)
+find_package(CGAL REQUIRED)
+
+add_executable(BenchMesh BenchMesh.cxx "${PROJECT_SOURCE_DIR}/Testing/Cxx/selfsimTestMeshes.cxx")
+target_link_libraries(BenchMesh PRIVATE SelfSim::Mesh Eigen3::Eigen OpenMP::OpenMP_CXX
+  benchmark::benchmark CGAL::CGAL VTK::CommonCore VTK::CommonDataModel)
+target_include_directories(BenchMesh PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_compile_definitions(BenchMesh PRIVATE CGAL_EIGEN3_ENABLED
+  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  SELFSIM_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# A smoke run on a small synthetic mesh, so that the benchmark itself stays working.
+add_test(NAME bench.mesh.smoke
+  COMMAND BenchMesh --benchmark_filter=sphere2562 --benchmark_min_time=0.01 --benchmark_repetitions=1)
+set_tests_properties(bench.mesh.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim")

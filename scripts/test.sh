@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Builds what is needed and runs every test: the release build (C++, command line, Python,
+# installed package) and the AddressSanitizer + UndefinedBehaviorSanitizer build. Tests run
+# under xvfb-run so that rendering tests have a display.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+scripts/install-packages.sh
+
+display=()
+if command -v xvfb-run >/dev/null; then
+  display=(xvfb-run -a -s "-screen 0 1280x1024x24")
+fi
+
+status=0
+for preset in release asan; do
+  if [ ! -f "build/$preset/CMakeCache.txt" ]; then
+    cmake --preset "$preset"
+  fi
+  cmake --build --preset "$preset"
+  echo "== tests: $preset"
+  "${display[@]}" ctest --preset "$preset" || status=1
+done
+exit "$status"
