@@ -34,21 +34,22 @@ struct ConvertOptions
 Runner AddConvertCommand(CLI::App& parent)
 {
   auto options = std::make_shared<ConvertOptions>();
-  CLI::App* command = parent.add_subcommand(
-    "convert", "Convert a mesh between formats (.vtp .vtk .ply .obj .stl .off), optionally repairing it");
+  CLI::App* command = parent.add_subcommand("convert",
+    "Convert a mesh between formats (.vtp .vtk .ply .obj .stl .off), optionally repairing it");
   command->add_option("IN", options->Input, "Input mesh")->required();
   command->add_option("OUT", options->Output, "Output mesh; the format follows the extension")
     ->required();
   command->add_flag("--repair", options->Repair,
     "All repairs below: merge duplicates, drop unreferenced points and degenerate faces, orient");
   command->add_flag("--merge-duplicates", options->MergeDuplicates, "Merge duplicate points");
-  command->add_option("--tolerance", options->Tolerance,
-    "Merge distance relative to the bounding-box diagonal (default: the validator's)")
+  command
+    ->add_option("--tolerance", options->Tolerance,
+      "Merge distance relative to the bounding-box diagonal (default: the validator's)")
     ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--drop-unreferenced", options->DropUnreferenced, "Remove unused points");
   command->add_flag("--drop-degenerate", options->DropDegenerate, "Remove degenerate faces");
-  command->add_flag("--orient", options->Orient,
-    "Make orientation consistent, outward on closed components");
+  command->add_flag(
+    "--orient", options->Orient, "Make orientation consistent, outward on closed components");
   command->add_flag("--ascii", options->Ascii, "Write ASCII where the format offers a choice");
   command->add_flag("-q,--quiet", options->Quiet, "Print nothing on success");
   return [options]()

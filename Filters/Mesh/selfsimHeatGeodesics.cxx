@@ -224,7 +224,8 @@ Eigen::VectorXd HeatGeodesicSolver::Compute(const std::vector<int>& sources) con
   for (Eigen::Index v = 0; v < numberOfVertices; ++v)
   {
     const int component = impl.VertexComponent[v];
-    distance[v] = (component >= 0 && hasSource[component]) ? distance[v] - shift[component] : infinity;
+    distance[v] =
+      (component >= 0 && hasSource[component]) ? distance[v] - shift[component] : infinity;
   }
   return distance;
 }

@@ -30,8 +30,8 @@ bool FaceCotangents(const VertexMatrix& V, const FaceMatrix& F, int f, double co
 {
   const Eigen::Vector3d p[3] = { Corner(V, F, f, 0), Corner(V, F, f, 1), Corner(V, F, f, 2) };
   const double doubleArea = (p[1] - p[0]).cross(p[2] - p[0]).norm();
-  const double longest = std::max({ (p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(),
-    (p[0] - p[2]).squaredNorm() });
+  const double longest = std::max(
+    { (p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm() });
   if (IsDegenerate(doubleArea, longest))
   {
     return false;
@@ -310,8 +310,8 @@ Eigen::MatrixXd HatGradients(const VertexMatrix& V, const FaceMatrix& F)
     const Eigen::Vector3d p[3] = { Corner(V, F, f, 0), Corner(V, F, f, 1), Corner(V, F, f, 2) };
     const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
     const double doubleArea = n.norm();
-    const double longest = std::max({ (p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(),
-      (p[0] - p[2]).squaredNorm() });
+    const double longest = std::max(
+      { (p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm() });
     if (IsDegenerate(doubleArea, longest))
     {
       hat.row(f).setZero();
@@ -379,8 +379,7 @@ SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
   const Eigen::MatrixXd hat = HatGradients(V, F);
   const Eigen::VectorXd faceAreas = FaceAreas(V, F);
   const Eigen::VectorXd areas = VertexAreas(V, F, MassMatrixType::Voronoi);
-  const Eigen::VectorXi boundary =
-    BoundaryVertexMask(F, ComputeEdgeTopology(F), numberOfVertices);
+  const Eigen::VectorXi boundary = BoundaryVertexMask(F, ComputeEdgeTopology(F), numberOfVertices);
   const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, numberOfVertices);
   const SparseMatrix ring = VertexAdjacencyPattern(F, numberOfVertices);
   const int* ringOffsets = ring.outerIndexPtr();

@@ -68,7 +68,8 @@ EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces)
       halfEdges[3 * f + c] = { (lo << 32) | hi, 3 * f + c };
     }
   }
-  std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y)
+  std::sort(halfEdges.begin(), halfEdges.end(),
+    [](const HalfEdge& x, const HalfEdge& y)
     { return x.Key < y.Key || (x.Key == y.Key && x.Corner < y.Corner); });
 
   EdgeTopology topology;
@@ -187,14 +188,16 @@ std::vector<std::vector<int>> BoundaryLoops(const FaceMatrix& faces, const EdgeT
         break; // an open chain: only possible next to non-manifold edges
       }
       used[next] = 1;
-      current = topology.Edges(next, 0) == current ? topology.Edges(next, 1) : topology.Edges(next, 0);
+      current =
+        topology.Edges(next, 0) == current ? topology.Edges(next, 1) : topology.Edges(next, 0);
     }
     loops.push_back(std::move(loop));
   }
   return loops;
 }
 
-int ConnectedComponents(const FaceMatrix& faces, int numberOfVertices, Eigen::VectorXi& faceComponent)
+int ConnectedComponents(
+  const FaceMatrix& faces, int numberOfVertices, Eigen::VectorXi& faceComponent)
 {
   DisjointSets sets(numberOfVertices);
   const int numberOfFaces = static_cast<int>(faces.rows());

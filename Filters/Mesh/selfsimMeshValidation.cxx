@@ -36,7 +36,8 @@ struct CellKeyHash
 };
 } // namespace
 
-int ClusterVertices(const VertexMatrix& V, double absoluteTolerance, Eigen::VectorXi& representative)
+int ClusterVertices(
+  const VertexMatrix& V, double absoluteTolerance, Eigen::VectorXi& representative)
 {
   const int n = static_cast<int>(V.rows());
   representative.resize(n);
@@ -129,7 +130,8 @@ int ClusterVertices(const VertexMatrix& V, double absoluteTolerance, Eigen::Vect
   return clusters;
 }
 
-ValidationReport ValidateMesh(const VertexMatrix& V, const FaceMatrix& F, const ValidationOptions& options)
+ValidationReport ValidateMesh(
+  const VertexMatrix& V, const FaceMatrix& F, const ValidationOptions& options)
 {
   ValidationReport report;
   report.NumberOfVertices = static_cast<int>(V.rows());
@@ -267,7 +269,8 @@ std::string FormatReport(const ValidationReport& r)
   line("unreferenced vertices", r.NumberOfUnreferencedVertices);
   line("non-finite coordinates", r.NumberOfNonFiniteCoordinates);
   line("inconsistent edges", r.NumberOfInconsistentEdges);
-  line("orientation", r.OrientationConsistent
+  line("orientation",
+    r.OrientationConsistent
       ? (r.OutwardOriented ? "consistent, outward" : "consistent, inward")
       : (r.NumberOfNonOrientablePatches > 0 ? "non-orientable" : "inconsistent"));
   line("Euler characteristic", r.EulerCharacteristic);
@@ -291,7 +294,8 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
   const double diagonal = BoundingBoxDiagonal(V);
 
   // 1. Merge duplicates onto the lowest index of each cluster.
-  Eigen::VectorXi representative = Eigen::VectorXi::LinSpaced(numberOfVertices, 0, numberOfVertices - 1);
+  Eigen::VectorXi representative =
+    Eigen::VectorXi::LinSpaced(numberOfVertices, 0, numberOfVertices - 1);
   if (options.MergeDuplicateVertices)
   {
     const int clusters = ClusterVertices(V, options.DuplicateTolerance * diagonal, representative);
@@ -329,8 +333,8 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
   std::vector<int> newIndex(static_cast<size_t>(numberOfVertices), -1);
   for (int v = 0; v < numberOfVertices; ++v)
   {
-    const bool keep = representative[v] == v &&
-      (referenced[v] || !options.RemoveUnreferencedVertices);
+    const bool keep =
+      representative[v] == v && (referenced[v] || !options.RemoveUnreferencedVertices);
     if (keep)
     {
       newIndex[v] = static_cast<int>(result.VertexSource.size());

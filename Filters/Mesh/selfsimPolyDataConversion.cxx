@@ -18,7 +18,8 @@
 namespace selfsim
 {
 
-ConversionResult PolyDataToTriangleMesh(vtkPolyData* input, bool allowRepeatedIds, TriangleMesh& mesh)
+ConversionResult PolyDataToTriangleMesh(
+  vtkPolyData* input, bool allowRepeatedIds, TriangleMesh& mesh)
 {
   ConversionResult result;
   const vtkIdType numberOfPoints = input ? input->GetNumberOfPoints() : 0;
@@ -55,7 +56,8 @@ ConversionResult PolyDataToTriangleMesh(vtkPolyData* input, bool allowRepeatedId
     result.Message = message.str();
     return result;
   }
-  mesh.InputPointIds = Eigen::VectorXi::LinSpaced(numberOfPoints, 0, static_cast<int>(numberOfPoints - 1));
+  mesh.InputPointIds =
+    Eigen::VectorXi::LinSpaced(numberOfPoints, 0, static_cast<int>(numberOfPoints - 1));
 
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
   const vtkIdType stripOffset = polyOffset + input->GetNumberOfPolys();
@@ -108,14 +110,16 @@ ConversionResult PolyDataToTriangleMesh(vtkPolyData* input, bool allowRepeatedId
     }
     if (n == 3)
     {
-      faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+      faces.push_back(
+        { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
       faceCells.push_back(static_cast<int>(cellId));
       continue;
     }
     // Ear cutting handles non-convex planar polygons; a fan is the fallback for the rest.
     polygon->Initialize(static_cast<int>(n), const_cast<vtkIdType*>(ids), points);
     triangleIds->Reset();
-    const bool cut = polygon->Triangulate(triangleIds) != 0 && triangleIds->GetNumberOfIds() == 3 * (n - 2);
+    const bool cut =
+      polygon->Triangulate(triangleIds) != 0 && triangleIds->GetNumberOfIds() == 3 * (n - 2);
     for (vtkIdType t = 0; t < n - 2; ++t)
     {
       std::array<int, 3> face;
@@ -147,8 +151,10 @@ ConversionResult PolyDataToTriangleMesh(vtkPolyData* input, bool allowRepeatedId
     {
       // Every other strip triangle is reversed so that all share one orientation.
       std::array<int, 3> face = (t % 2 == 0)
-        ? std::array<int, 3>{ static_cast<int>(ids[t]), static_cast<int>(ids[t + 1]), static_cast<int>(ids[t + 2]) }
-        : std::array<int, 3>{ static_cast<int>(ids[t + 1]), static_cast<int>(ids[t]), static_cast<int>(ids[t + 2]) };
+        ? std::array<int, 3>{ static_cast<int>(ids[t]), static_cast<int>(ids[t + 1]),
+            static_cast<int>(ids[t + 2]) }
+        : std::array<int, 3>{ static_cast<int>(ids[t + 1]), static_cast<int>(ids[t]),
+            static_cast<int>(ids[t + 2]) };
       if (face[0] == face[1] || face[1] == face[2] || face[0] == face[2])
       {
         continue;

@@ -118,7 +118,7 @@ RayHit RayCaster::Cast(
   query.ray.dir_z = static_cast<float>(direction[2]);
   query.ray.tnear = static_cast<float>(this->Impl->Offset / std::max(direction.norm(), 1e-300));
   query.ray.tfar = std::isfinite(maxDistance) ? static_cast<float>(maxDistance)
-                                               : std::numeric_limits<float>::infinity();
+                                              : std::numeric_limits<float>::infinity();
   query.ray.time = 0.0f;
   query.ray.mask = 0xFFFFFFFFu;
   query.ray.id = 0;

@@ -101,7 +101,8 @@ int vtkHeatGeodesicDistance::RequestData(
   if (stale)
   {
     selfsim::TriangleMesh mesh;
-    const selfsim::ConversionResult conversion = selfsim::PolyDataToTriangleMesh(input, false, mesh);
+    const selfsim::ConversionResult conversion =
+      selfsim::PolyDataToTriangleMesh(input, false, mesh);
     if (!conversion.Ok())
     {
       vtkErrorMacro(<< conversion.Message);

@@ -48,11 +48,12 @@ const char* vtkMeshReader::GetSupportedExtensions()
 bool vtkMeshReader::CanReadFileExtension(const char* fileName)
 {
   const std::string extension = LowerExtension(fileName);
-  return extension == ".vtp" || extension == ".vtk" || extension == ".ply" ||
-    extension == ".obj" || extension == ".stl" || extension == ".off";
+  return extension == ".vtp" || extension == ".vtk" || extension == ".ply" || extension == ".obj" ||
+    extension == ".stl" || extension == ".off";
 }
 
-int vtkMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMeshReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
@@ -128,8 +129,9 @@ int vtkMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   {
     vtkErrorMacro(<< "Could not read a mesh from " << this->FileName
                   << " (the file is empty or malformed).");
-    this->SetErrorCode(reader->GetErrorCode() != vtkErrorCode::NoError ? reader->GetErrorCode()
-                                                                       : vtkErrorCode::FileFormatError);
+    this->SetErrorCode(reader->GetErrorCode() != vtkErrorCode::NoError
+        ? reader->GetErrorCode()
+        : vtkErrorCode::FileFormatError);
     return 0;
   }
   output->ShallowCopy(result);

@@ -51,8 +51,8 @@ int vtkMeshWriter::FillInputPortInformation(int, vtkInformation* info)
 bool vtkMeshWriter::CanWriteFileExtension(const char* fileName)
 {
   const std::string extension = LowerExtension(fileName);
-  return extension == ".vtp" || extension == ".vtk" || extension == ".ply" ||
-    extension == ".obj" || extension == ".stl" || extension == ".off";
+  return extension == ".vtp" || extension == ".vtk" || extension == ".ply" || extension == ".obj" ||
+    extension == ".stl" || extension == ".off";
 }
 
 void vtkMeshWriter::WriteData()

@@ -98,7 +98,8 @@ vtkOFFReader::~vtkOFFReader()
   this->SetFileName(nullptr);
 }
 
-int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkOFFReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
@@ -147,7 +148,8 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
       }
       else
       {
-        return fail("unsupported OFF variant '" + keyword + "' (supported: OFF, COFF, NOFF, CNOFF).");
+        return fail(
+          "unsupported OFF variant '" + keyword + "' (supported: OFF, COFF, NOFF, CNOFF).");
       }
     }
     first = 1;
@@ -236,7 +238,8 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
       {
         double c = rgba[k] < 0.0 ? (floats ? 1.0 : 255.0) : rgba[k];
         c = floats ? c * 255.0 : c;
-        colors->SetTypedComponent(v, k, static_cast<unsigned char>(std::lround(std::min(255.0, std::max(0.0, c)))));
+        colors->SetTypedComponent(
+          v, k, static_cast<unsigned char>(std::lround(std::min(255.0, std::max(0.0, c)))));
       }
     }
   }

@@ -59,7 +59,8 @@ void AddMesh(const std::string& name, selfsim::TriangleMesh mesh)
   }
   for (int f = 0; f < mesh.NumberOfFaces(); ++f)
   {
-    entry->Cgal.add_face(vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)], vertices[mesh.Faces(f, 2)]);
+    entry->Cgal.add_face(
+      vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)], vertices[mesh.Faces(f, 2)]);
   }
   entry->Mesh = std::move(mesh);
   Meshes().push_back(std::move(entry));
@@ -69,7 +70,8 @@ bool AddFile(const std::string& name, const std::string& path)
 {
   if (!vtksys::SystemTools::FileExists(path, true))
   {
-    std::fprintf(stderr, "skipping %s: %s not found (../shared/data is optional)\n", name.c_str(), path.c_str());
+    std::fprintf(stderr, "skipping %s: %s not found (../shared/data is optional)\n", name.c_str(),
+      path.c_str());
     return false;
   }
   vtkNew<vtkMeshReader> reader;
@@ -198,8 +200,8 @@ public:
       const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
       if (median || single)
       {
-        Medians[run.run_name.function_name] =
-          run.GetAdjustedRealTime() * benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
+        Medians[run.run_name.function_name] = run.GetAdjustedRealTime() *
+          benchmark::GetTimeUnitMultiplier(benchmark::kMillisecond) /
           benchmark::GetTimeUnitMultiplier(run.time_unit);
       }
     }
@@ -219,14 +221,22 @@ int main(int argc, char** argv)
   {
     BenchMesh* m = mesh.get();
     const std::string& n = m->Name;
-    benchmark::RegisterBenchmark(("Assembly_L_M/" + n).c_str(), OperatorAssembly, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("Assembly_Hessian/" + n).c_str(), HessianAssembly, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("Validation/" + n).c_str(), Validation, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("RayCasting_1perVertex/" + n).c_str(), RayCasting, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatPrecompute_SelfSim/" + n).c_str(), HeatPrecomputeSelfSim, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatPrecompute_CGAL/" + n).c_str(), HeatPrecomputeCGAL, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatQuery_SelfSim/" + n).c_str(), HeatQuerySelfSim, m)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatQuery_CGAL/" + n).c_str(), HeatQueryCGAL, m)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Assembly_L_M/" + n).c_str(), OperatorAssembly, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Assembly_Hessian/" + n).c_str(), HessianAssembly, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Validation/" + n).c_str(), Validation, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("RayCasting_1perVertex/" + n).c_str(), RayCasting, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatPrecompute_SelfSim/" + n).c_str(), HeatPrecomputeSelfSim, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatPrecompute_CGAL/" + n).c_str(), HeatPrecomputeCGAL, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatQuery_SelfSim/" + n).c_str(), HeatQuerySelfSim, m)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatQuery_CGAL/" + n).c_str(), HeatQueryCGAL, m)
+      ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

@@ -82,7 +82,8 @@ TEST(OFFReader, HeaderVariantsCommentsAndPolygons)
   EXPECT_EQ(colors->GetTypedComponent(2, 3), 128);
 
   auto normals = ReadOFF(
-    WriteText("normals.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n"), &code);
+    WriteText("normals.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n"),
+    &code);
   EXPECT_EQ(code, 0u);
   ASSERT_NE(normals->GetPointData()->GetNormals(), nullptr);
   EXPECT_EQ(normals->GetPointData()->GetNormals()->GetComponent(2, 2), 1.0);
@@ -154,7 +155,8 @@ TEST(MeshReaderWriter, RoundTripThroughEveryFormat)
   {
     for (bool binary : { true, false })
     {
-      const std::string path = ScratchFile(std::string("roundtrip") + (binary ? "b" : "a") + extension);
+      const std::string path =
+        ScratchFile(std::string("roundtrip") + (binary ? "b" : "a") + extension);
       vtkNew<vtkMeshWriter> writer;
       writer->SetInputData(original);
       writer->SetFileName(path.c_str());
@@ -183,7 +185,8 @@ TEST(MeshReaderWriter, Errors)
 
   reader->SetFileName(WriteText("mesh.xyz", "1 2 3\n").c_str());
   reader->Update();
-  EXPECT_EQ(reader->GetErrorCode(), static_cast<unsigned long>(vtkErrorCode::UnrecognizedFileTypeError));
+  EXPECT_EQ(
+    reader->GetErrorCode(), static_cast<unsigned long>(vtkErrorCode::UnrecognizedFileTypeError));
 
   reader->SetFileName(WriteText("garbage.vtp", "this is not xml").c_str());
   reader->Update();
@@ -194,5 +197,6 @@ TEST(MeshReaderWriter, Errors)
   writer->SetInputData(selfsim::test::ToPolyData(selfsim::test::Grid(2)));
   writer->SetFileName(ScratchFile("mesh.xyz").c_str());
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_EQ(writer->GetErrorCode(), static_cast<unsigned long>(vtkErrorCode::UnrecognizedFileTypeError));
+  EXPECT_EQ(
+    writer->GetErrorCode(), static_cast<unsigned long>(vtkErrorCode::UnrecognizedFileTypeError));
 }

@@ -7,6 +7,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 using namespace selfsim;
@@ -50,7 +52,8 @@ SparseMatrix ReferenceHessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
   {
     for (int b = 0; b < 3; ++b)
     {
-      d.emplace_back(static_cast<int>(t.row() + b * nF), static_cast<int>(t.col() + 3 * b * nV), t.value());
+      d.emplace_back(
+        static_cast<int>(t.row() + b * nF), static_cast<int>(t.col() + 3 * b * nV), t.value());
     }
   }
   SparseMatrix D(3 * nF, 9 * nV);
@@ -60,7 +63,8 @@ SparseMatrix ReferenceHessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
   af << a, a, a;
   const SparseMatrix H = D.transpose() * af.asDiagonal() * G;
   const Eigen::VectorXd m = VertexAreas(V, F);
-  const Eigen::VectorXi boundary = BoundaryVertexMask(F, ComputeEdgeTopology(F), static_cast<int>(nV));
+  const Eigen::VectorXi boundary =
+    BoundaryVertexMask(F, ComputeEdgeTopology(F), static_cast<int>(nV));
   Eigen::VectorXd s(9 * nV);
   for (Eigen::Index i = 0; i < 9 * nV; ++i)
   {
@@ -95,8 +99,8 @@ TEST(MeshOperators, UnitSphereAreaWithinHalfPercent)
   const double exact = 4.0 * M_PI;
   EXPECT_NEAR(FaceAreas(sphere.Vertices, sphere.Faces).sum(), exact, 0.005 * exact);
   EXPECT_NEAR(VertexAreas(sphere.Vertices, sphere.Faces).sum(), exact, 0.005 * exact);
-  EXPECT_NEAR(VertexAreas(sphere.Vertices, sphere.Faces, MassMatrixType::Barycentric).sum(),
-    exact, 0.005 * exact);
+  EXPECT_NEAR(VertexAreas(sphere.Vertices, sphere.Faces, MassMatrixType::Barycentric).sum(), exact,
+    0.005 * exact);
   // Both mass matrices partition the face areas exactly.
   const double faceSum = FaceAreas(sphere.Vertices, sphere.Faces).sum();
   EXPECT_NEAR(VertexAreas(sphere.Vertices, sphere.Faces).sum(), faceSum, 1e-12 * faceSum);
@@ -155,7 +159,8 @@ TEST(MeshOperators, GradientOfLinearFunctionIsExact)
 {
   const TriangleMesh plane = JitteredGrid(8);
   const SparseMatrix G = Gradient(plane.Vertices, plane.Faces);
-  const Eigen::VectorXd u = (2.0 * plane.Vertices.col(0) - 3.0 * plane.Vertices.col(1)).array() + 1.0;
+  const Eigen::VectorXd u =
+    (2.0 * plane.Vertices.col(0) - 3.0 * plane.Vertices.col(1)).array() + 1.0;
   const Eigen::VectorXd g = G * u;
   const Eigen::Index F = plane.Faces.rows();
   for (Eigen::Index f = 0; f < F; ++f)
@@ -169,14 +174,16 @@ TEST(MeshOperators, GradientOfLinearFunctionIsExact)
   Eigen::VectorXd stacked(3 * F);
   stacked << areas, areas, areas;
   const SparseMatrix K = G.transpose() * stacked.asDiagonal() * G;
-  EXPECT_LT(MaxAbsDifference(K, SparseMatrix(-CotangentLaplacian(plane.Vertices, plane.Faces))), 1e-10);
+  EXPECT_LT(
+    MaxAbsDifference(K, SparseMatrix(-CotangentLaplacian(plane.Vertices, plane.Faces))), 1e-10);
 }
 
 TEST(MeshOperators, HessianEnergyOfAffineFunctionVanishesOnFlatMesh)
 {
   const TriangleMesh plane = JitteredGrid(12);
   const SparseMatrix Q = HessianEnergy(plane.Vertices, plane.Faces);
-  const Eigen::VectorXd u = (0.5 * plane.Vertices.col(0) + 4.0 * plane.Vertices.col(1)).array() - 2.0;
+  const Eigen::VectorXd u =
+    (0.5 * plane.Vertices.col(0) + 4.0 * plane.Vertices.col(1)).array() - 2.0;
   EXPECT_LT(std::abs(u.dot(Q * u)), 1e-10);
   EXPECT_LT((Q * u).cwiseAbs().maxCoeff(), 1e-9);
 }
@@ -311,4 +318,22 @@ TEST(MeshOperators, VertexNormalsOnSphere)
   }
   EXPECT_NEAR(BoundingBoxDiagonal(sphere.Vertices), 2.0 * std::sqrt(3.0), 0.05);
   EXPECT_GT(MeanEdgeLength(sphere.Vertices, sphere.Faces), 0.0);
+}
+
+TEST(MeshOperators, ResultsDoNotDependOnThreadCount)
+{
+  const TriangleMesh torus = test::Torus(80, 40, 2.0, 0.7);
+  const int threads = omp_get_max_threads();
+  SparseMatrix L[2], G[2], Q[2];
+  for (int t = 0; t < 2; ++t)
+  {
+    omp_set_num_threads(t + 1);
+    L[t] = CotangentLaplacian(torus.Vertices, torus.Faces);
+    G[t] = Gradient(torus.Vertices, torus.Faces);
+    Q[t] = HessianEnergy(torus.Vertices, torus.Faces);
+  }
+  omp_set_num_threads(threads);
+  EXPECT_EQ(MaxAbsDifference(L[0], L[1]), 0.0);
+  EXPECT_EQ(MaxAbsDifference(G[0], G[1]), 0.0);
+  EXPECT_EQ(MaxAbsDifference(Q[0], Q[1]), 0.0);
 }

@@ -89,7 +89,8 @@ TEST(MeshTopology, OrientationRepairTurnsSphereOutward)
   FaceMatrix inward = sphere.Faces;
   inward.col(1).swap(inward.col(2));
   FaceMatrix oriented;
-  OrientationResult result = OrientFaces(sphere.Vertices, inward, ComputeEdgeTopology(inward), oriented);
+  OrientationResult result =
+    OrientFaces(sphere.Vertices, inward, ComputeEdgeTopology(inward), oriented);
   EXPECT_EQ(result.NumberOfPatchesTurnedOutward, 1);
   EXPECT_EQ(result.NumberOfFlippedFaces, sphere.NumberOfFaces());
   EXPECT_EQ(oriented, sphere.Faces);
@@ -140,7 +141,8 @@ TEST(MeshTopology, MoebiusStripIsNonOrientable)
 TEST(MeshTopology, VertexFaceIncidence)
 {
   const TriangleMesh sphere = test::Icosphere(1);
-  const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(sphere.Faces, sphere.NumberOfVertices());
+  const VertexFaceIncidence incidence =
+    ComputeVertexFaceIncidence(sphere.Faces, sphere.NumberOfVertices());
   EXPECT_EQ(incidence.Offsets[sphere.NumberOfVertices()], 3 * sphere.NumberOfFaces());
   for (int v = 0; v < sphere.NumberOfVertices(); ++v)
   {

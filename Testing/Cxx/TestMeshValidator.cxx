@@ -55,8 +55,8 @@ void ExpectCounts(vtkPolyData* output, const Counts& expected, const std::string
 }
 
 /// Runs the validator on data; returns its output (empty on error) and the error code.
-vtkSmartPointer<vtkPolyData> Validate(vtkPolyData* input, unsigned long* errorCode = nullptr,
-  bool repair = false)
+vtkSmartPointer<vtkPolyData> Validate(
+  vtkPolyData* input, unsigned long* errorCode = nullptr, bool repair = false)
 {
   vtkNew<vtkMeshValidator> validator;
   validator->SetInputData(input);
@@ -107,8 +107,8 @@ TEST(MeshValidator, OpenMesh)
   auto output = Validate(Read("hand_lowres.obj"));
   ExpectCounts(output,
     { { "NumberOfVertices", 810 }, { "NumberOfFaces", 1602 }, { "NumberOfEdges", 2411 },
-      { "NumberOfBoundaryLoops", 1 }, { "NumberOfBoundaryEdges", 16 },
-      { "EulerCharacteristic", 1 }, { "Genus", 0 }, { "NumberOfNonManifoldEdges", 0 } },
+      { "NumberOfBoundaryLoops", 1 }, { "NumberOfBoundaryEdges", 16 }, { "EulerCharacteristic", 1 },
+      { "Genus", 0 }, { "NumberOfNonManifoldEdges", 0 } },
     "hand_lowres");
 }
 
@@ -120,9 +120,8 @@ TEST(MeshValidator, TriangleStripsGiveTheSameReport)
   auto output = Validate(strips);
   ExpectCounts(output,
     { { "NumberOfVertices", 810 }, { "NumberOfFaces", 1602 }, { "NumberOfEdges", 2411 },
-      { "NumberOfBoundaryLoops", 1 }, { "NumberOfBoundaryEdges", 16 },
-      { "EulerCharacteristic", 1 }, { "Genus", 0 }, { "OrientationConsistent", 1 },
-      { "OutwardOriented", 1 } },
+      { "NumberOfBoundaryLoops", 1 }, { "NumberOfBoundaryEdges", 16 }, { "EulerCharacteristic", 1 },
+      { "Genus", 0 }, { "OrientationConsistent", 1 }, { "OutwardOriented", 1 } },
     "hand_lowres_strips");
   // Repairing expands the strips into triangles that keep their strip's cell data.
   vtkNew<vtkIdTypeArray> stripIds;
@@ -170,8 +169,8 @@ TEST(MeshValidator, RepairsDuplicatesUnreferencedDegenerateAndOrientation)
   vtkSmartPointer<vtkPolyData> input = selfsim::test::ToPolyData(sphere);
   double p0[3];
   input->GetPoint(0, p0);
-  input->GetPoints()->InsertNextPoint(p0); // n: duplicate of 0
-  input->GetPoints()->InsertNextPoint(7.0, 7.0, 7.0);      // n + 1: unreferenced
+  input->GetPoints()->InsertNextPoint(p0);            // n: duplicate of 0
+  input->GetPoints()->InsertNextPoint(7.0, 7.0, 7.0); // n + 1: unreferenced
   double p1[3], p2[3];
   input->GetPoint(1, p1);
   input->GetPoint(2, p2);
@@ -230,8 +229,8 @@ TEST(MeshValidator, RepairsDuplicatesUnreferencedDegenerateAndOrientation)
   auto again = Validate(repaired);
   ExpectCounts(again,
     { { "NumberOfDuplicateVertices", 0 }, { "NumberOfUnreferencedVertices", 0 },
-      { "NumberOfDegenerateFaces", 0 }, { "OrientationConsistent", 1 },
-      { "OutwardOriented", 1 }, { "Genus", 0 }, { "NumberOfFaces", sphere.NumberOfFaces() } },
+      { "NumberOfDegenerateFaces", 0 }, { "OrientationConsistent", 1 }, { "OutwardOriented", 1 },
+      { "Genus", 0 }, { "NumberOfFaces", sphere.NumberOfFaces() } },
     "repaired sphere");
   // Point data follows the points; InputPointIds maps back.
   vtkDataArray* markers = repaired->GetPointData()->GetArray("Marker");
@@ -270,7 +269,8 @@ TEST(MeshValidator, NearDuplicatesWithinTolerance)
   const vtkIdType face[3] = { 6, 7, 25 }; // uses the near duplicate
   input->GetPolys()->InsertNextCell(3, face);
   auto report = Validate(input);
-  ExpectCounts(report, { { "NumberOfDuplicateVertices", 0 }, { "NumberOfNearDuplicateVertices", 1 } },
+  ExpectCounts(report,
+    { { "NumberOfDuplicateVertices", 0 }, { "NumberOfNearDuplicateVertices", 1 } },
     "near duplicate");
   vtkNew<vtkMeshValidator> merge;
   merge->SetInputData(input);
@@ -390,8 +390,9 @@ TEST(MeshValidator, ParametersAreClampedAndPrinted)
   EXPECT_EQ(validator->GetDegenerateAreaTolerance(), 0.0);
   std::ostringstream printed;
   validator->Print(printed);
-  for (const char* name : { "DegenerateAreaTolerance", "DuplicateTolerance", "RemoveUnreferencedPoints",
-         "MergeDuplicatePoints", "RemoveDegenerateFaces", "MakeOrientationConsistent", "PassInputIds" })
+  for (const char* name : { "DegenerateAreaTolerance", "DuplicateTolerance",
+         "RemoveUnreferencedPoints", "MergeDuplicatePoints", "RemoveDegenerateFaces",
+         "MakeOrientationConsistent", "PassInputIds" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }
