@@ -22,6 +22,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdio>
+#include <unistd.h>
 #include <map>
 #include <memory>
 #include <string>
@@ -190,6 +191,12 @@ class RatioReporter : public benchmark::ConsoleReporter
 {
 public:
   std::map<std::string, double> Medians; // name without aggregate suffix -> real time (ms)
+
+  // Colours only on a terminal, so that saved output stays readable.
+  RatioReporter()
+    : benchmark::ConsoleReporter(isatty(fileno(stdout)) ? OO_Defaults : OO_Tabular)
+  {
+  }
 
   void ReportRuns(const std::vector<Run>& runs) override
   {
