@@ -149,6 +149,39 @@ Eigen::VectorXd AngleDefects(const VertexMatrix& V, const FaceMatrix& F)
   return defects;
 }
 
+namespace
+{
+/// A square CSC matrix from per-column sorted row lists (and values; zeros when null).
+SparseMatrix AssembleColumns(
+  const std::vector<std::vector<int>>& rows, const std::vector<std::vector<double>>* values)
+{
+  const int size = static_cast<int>(rows.size());
+  Eigen::Index nonZeros = 0;
+  for (const auto& column : rows)
+  {
+    nonZeros += static_cast<Eigen::Index>(column.size());
+  }
+  SparseMatrix A(size, size);
+  A.resizeNonZeros(nonZeros);
+  int* outer = A.outerIndexPtr();
+  outer[0] = 0;
+  for (int c = 0; c < size; ++c)
+  {
+    outer[c + 1] = outer[c] + static_cast<int>(rows[c].size());
+    std::copy(rows[c].begin(), rows[c].end(), A.innerIndexPtr() + outer[c]);
+    if (values)
+    {
+      std::copy((*values)[c].begin(), (*values)[c].end(), A.valuePtr() + outer[c]);
+    }
+    else
+    {
+      std::fill(A.valuePtr() + outer[c], A.valuePtr() + outer[c + 1], 0.0);
+    }
+  }
+  return A;
+}
+} // namespace
+
 SparseMatrix VertexAdjacencyPattern(const FaceMatrix& F, int numberOfVertices)
 {
   const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, numberOfVertices);
@@ -168,23 +201,7 @@ SparseMatrix VertexAdjacencyPattern(const FaceMatrix& F, int numberOfVertices)
     std::sort(rows.begin(), rows.end());
     rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
   }
-  Eigen::Index nonZeros = 0;
-  for (const auto& rows : columns)
-  {
-    nonZeros += static_cast<Eigen::Index>(rows.size());
-  }
-  SparseMatrix pattern(numberOfVertices, numberOfVertices);
-  pattern.resizeNonZeros(nonZeros);
-  int* outer = pattern.outerIndexPtr();
-  int* inner = pattern.innerIndexPtr();
-  outer[0] = 0;
-  for (int v = 0; v < numberOfVertices; ++v)
-  {
-    outer[v + 1] = outer[v] + static_cast<int>(columns[v].size());
-    std::copy(columns[v].begin(), columns[v].end(), inner + outer[v]);
-  }
-  std::fill(pattern.valuePtr(), pattern.valuePtr() + nonZeros, 0.0);
-  return pattern;
+  return AssembleColumns(columns, nullptr);
 }
 
 namespace
@@ -424,7 +441,8 @@ SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
   }
 
   // Column c of Q: Σ over interior k ∈ N(c) of D_k[:, s]·D_k[:, slot of c] / m_k, rows N(k).
-  std::vector<std::vector<std::pair<int, double>>> columns(static_cast<size_t>(numberOfVertices));
+  std::vector<std::vector<int>> columnRows(static_cast<size_t>(numberOfVertices));
+  std::vector<std::vector<double>> columnValues(static_cast<size_t>(numberOfVertices));
 #pragma omp parallel
   {
     std::vector<double> accumulator(static_cast<size_t>(numberOfVertices), 0.0);
@@ -463,36 +481,18 @@ SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
         }
       }
       std::sort(rows.begin(), rows.end());
-      auto& column = columns[c];
-      column.reserve(rows.size());
+      columnRows[c] = rows;
+      columnValues[c].reserve(rows.size());
       for (int i : rows)
       {
-        column.emplace_back(i, accumulator[i]);
+        columnValues[c].push_back(accumulator[i]);
         accumulator[i] = 0.0;
         touched[i] = 0;
       }
     }
   }
 
-  Eigen::Index nonZeros = 0;
-  for (const auto& column : columns)
-  {
-    nonZeros += static_cast<Eigen::Index>(column.size());
-  }
-  SparseMatrix Q(numberOfVertices, numberOfVertices);
-  Q.resizeNonZeros(nonZeros);
-  int* outer = Q.outerIndexPtr();
-  outer[0] = 0;
-  for (int c = 0; c < numberOfVertices; ++c)
-  {
-    outer[c + 1] = outer[c] + static_cast<int>(columns[c].size());
-    for (size_t r = 0; r < columns[c].size(); ++r)
-    {
-      Q.innerIndexPtr()[outer[c] + r] = columns[c][r].first;
-      Q.valuePtr()[outer[c] + r] = columns[c][r].second;
-    }
-  }
-  return Q;
+  return AssembleColumns(columnRows, &columnValues);
 }
 
 double MeanEdgeLength(const VertexMatrix& V, const FaceMatrix& F)

@@ -228,22 +228,17 @@ int main(int argc, char** argv)
   {
     BenchMesh* m = mesh.get();
     const std::string& n = m->Name;
-    benchmark::RegisterBenchmark(("Assembly_L_M/" + n).c_str(), OperatorAssembly, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("Assembly_Hessian/" + n).c_str(), HessianAssembly, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("Validation/" + n).c_str(), Validation, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("RayCasting_1perVertex/" + n).c_str(), RayCasting, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatPrecompute_SelfSim/" + n).c_str(), HeatPrecomputeSelfSim, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatPrecompute_CGAL/" + n).c_str(), HeatPrecomputeCGAL, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatQuery_SelfSim/" + n).c_str(), HeatQuerySelfSim, m)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatQuery_CGAL/" + n).c_str(), HeatQueryCGAL, m)
-      ->Unit(benchmark::kMillisecond);
+    using Function = void (*)(benchmark::State&, BenchMesh*);
+    const std::pair<const char*, Function> benchmarks[] = { { "Assembly_L_M", OperatorAssembly },
+      { "Assembly_Hessian", HessianAssembly }, { "Validation", Validation },
+      { "RayCasting_1perVertex", RayCasting }, { "HeatPrecompute_SelfSim", HeatPrecomputeSelfSim },
+      { "HeatPrecompute_CGAL", HeatPrecomputeCGAL }, { "HeatQuery_SelfSim", HeatQuerySelfSim },
+      { "HeatQuery_CGAL", HeatQueryCGAL } };
+    for (const auto& entry : benchmarks)
+    {
+      benchmark::RegisterBenchmark((std::string(entry.first) + "/" + n).c_str(), entry.second, m)
+        ->Unit(benchmark::kMillisecond);
+    }
   }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

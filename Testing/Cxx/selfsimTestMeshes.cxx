@@ -13,6 +13,19 @@ namespace selfsim
 {
 namespace test
 {
+namespace
+{
+FaceMatrix ToFaceMatrix(const std::vector<Eigen::Vector3i>& faces)
+{
+  FaceMatrix matrix(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    matrix.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
+  }
+  return matrix;
+}
+} // namespace
+
 TriangleMesh Icosphere(int levels, double radius)
 {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
@@ -60,11 +73,7 @@ TriangleMesh Icosphere(int levels, double radius)
   {
     mesh.Vertices.row(static_cast<Eigen::Index>(i)) = radius * vertices[i].transpose();
   }
-  mesh.Faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (size_t i = 0; i < faces.size(); ++i)
-  {
-    mesh.Faces.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
-  }
+  mesh.Faces = ToFaceMatrix(faces);
   return mesh;
 }
 
@@ -156,11 +165,7 @@ TriangleMesh TriangularGrid(double size, double h)
       }
     }
   }
-  mesh.Faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (size_t k = 0; k < faces.size(); ++k)
-  {
-    mesh.Faces.row(static_cast<Eigen::Index>(k)) = faces[k].transpose();
-  }
+  mesh.Faces = ToFaceMatrix(faces);
   return mesh;
 }
 
