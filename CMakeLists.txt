@@ -33,6 +33,11 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Found here so that every module sees the same dependencies: Spectra (eigenpairs for the
+# spectral signatures) and the BK maxflow library (segmentation), which has no CMake package.
+find_package(Spectra 1.0 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 
 set(selfsim_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/SelfSim")
 set(selfsim_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")

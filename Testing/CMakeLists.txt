@@ -28,6 +28,13 @@ if (SELFSIM_TEST_INSTALL)
   add_test(NAME install.consumer.build COMMAND "${CMAKE_COMMAND}" --build "${consumer}")
   add_test(NAME install.consumer.run COMMAND "${consumer}/consumer" "${PROJECT_SOURCE_DIR}/Data/joint.off")
   set_tests_properties(install.consumer.run PROPERTIES PASS_REGULAR_EXPRESSION "genus 2")
+  if (SELFSIM_WRAP_PYTHON)
+    add_test(NAME install.python COMMAND "${Python3_EXECUTABLE}" -c
+      "import selfsim; v = selfsim.vtkMeshValidator(); print(v.GetClassName(), selfsim.__file__)")
+    set_tests_properties(install.python PROPERTIES FIXTURES_REQUIRED installed LABELS install
+      ENVIRONMENT "PYTHONPATH=${prefix}/${selfsim_python_destination}"
+      PASS_REGULAR_EXPRESSION "vtkMeshValidator ${prefix}")
+  endif ()
   set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS install)
   set_tests_properties(install.consumer.configure PROPERTIES FIXTURES_REQUIRED installed
     FIXTURES_SETUP consumer.configured LABELS install)
