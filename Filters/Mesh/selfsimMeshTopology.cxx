@@ -309,7 +309,7 @@ int CountInconsistentlyOrientedEdges(const FaceMatrix& faces, const EdgeTopology
 }
 
 OrientationResult OrientFaces(const VertexMatrix& vertices, const FaceMatrix& faces,
-  const EdgeTopology& topology, FaceMatrix& orientedFaces)
+  const EdgeTopology& topology, FaceMatrix& orientedFaces, bool guessOpenPatches)
 {
   const int numberOfFaces = static_cast<int>(faces.rows());
   OrientationResult result;
@@ -373,23 +373,31 @@ OrientationResult OrientFaces(const VertexMatrix& vertices, const FaceMatrix& fa
     }
   }
 
-  // Closed patches: every edge of every face has exactly two faces.
+  // Closed patches (every edge of every face has exactly two faces) must enclose positive
+  // volume. The volume is taken relative to the patch centroid, which changes nothing for a
+  // closed patch and makes the guess for open ones translation-invariant.
   for (const auto& faceList : patches)
   {
     bool closed = true;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int f : faceList)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        closed = closed && topology.EdgeFaceCount(topology.FaceEdges(f, c)) == 2;
+        centroid += vertices.row(orientedFaces(f, c)).transpose();
+      }
+    }
+    centroid /= 3.0 * static_cast<double>(faceList.size());
     double volume = 0.0;
     for (int f : faceList)
     {
-      for (int c = 0; c < 3 && closed; ++c)
-      {
-        closed = topology.EdgeFaceCount(topology.FaceEdges(f, c)) == 2;
-      }
-      const Eigen::Vector3d a = vertices.row(orientedFaces(f, 0));
-      const Eigen::Vector3d b = vertices.row(orientedFaces(f, 1));
-      const Eigen::Vector3d c = vertices.row(orientedFaces(f, 2));
+      const Eigen::Vector3d a = vertices.row(orientedFaces(f, 0)).transpose() - centroid;
+      const Eigen::Vector3d b = vertices.row(orientedFaces(f, 1)).transpose() - centroid;
+      const Eigen::Vector3d c = vertices.row(orientedFaces(f, 2)).transpose() - centroid;
       volume += a.dot(b.cross(c));
     }
-    if (closed && volume < 0.0)
+    if ((closed || guessOpenPatches) && volume < 0.0)
     {
       ++result.NumberOfPatchesTurnedOutward;
       for (int f : faceList)

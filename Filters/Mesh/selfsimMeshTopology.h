@@ -71,10 +71,14 @@ struct OrientationResult
 };
 
 /// Makes the orientation consistent within every edge-connected patch (breadth-first from its
-/// first face), then turns every closed patch so that it encloses positive volume. Writes the
-/// reoriented faces (same order, corners 1 and 2 swapped where flipped).
+/// first face), then turns every closed patch so that it encloses positive volume. With
+/// guessOpenPatches, open patches are turned too, by the sign of the volume they sweep seen from
+/// their centroid: exact for closed patches, a guess for open ones (right for a scan with holes,
+/// meaningless for a flat sheet), so repairs leave it off. Writes the reoriented faces (same
+/// order, corners 1 and 2 swapped where flipped).
 SELFSIMMESH_EXPORT OrientationResult OrientFaces(const VertexMatrix& vertices,
-  const FaceMatrix& faces, const EdgeTopology& topology, FaceMatrix& orientedFaces);
+  const FaceMatrix& faces, const EdgeTopology& topology, FaceMatrix& orientedFaces,
+  bool guessOpenPatches = false);
 
 /// Vertex-to-face incidence (CSR): faces of v are FaceCorners[Offsets[v] .. Offsets[v+1]) as f*3+c.
 struct VertexFaceIncidence

@@ -16,6 +16,9 @@ struct RayCaster::Internals
   RTCDevice Device = nullptr;
   RTCScene Scene = nullptr;
   Eigen::MatrixXd FaceNormals;
+  /// The scene is stored relative to the bounding-box centre: float coordinates then keep
+  /// their precision however far the mesh sits from the origin.
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
   double Offset = 0.0;
 
   ~Internals()
@@ -71,11 +74,12 @@ bool RayCaster::Build(const VertexMatrix& V, const FaceMatrix& F, double relativ
     rtcReleaseGeometry(geometry);
     return false;
   }
+  impl->Center = 0.5 * (V.colwise().minCoeff() + V.colwise().maxCoeff()).transpose();
   for (Eigen::Index v = 0; v < V.rows(); ++v)
   {
     for (int d = 0; d < 3; ++d)
     {
-      vertices[3 * v + d] = static_cast<float>(V(v, d));
+      vertices[3 * v + d] = static_cast<float>(V(v, d) - impl->Center[d]);
     }
   }
   for (Eigen::Index f = 0; f < F.rows(); ++f)
@@ -110,9 +114,10 @@ RayHit RayCaster::Cast(
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit query;
-  query.ray.org_x = static_cast<float>(origin[0]);
-  query.ray.org_y = static_cast<float>(origin[1]);
-  query.ray.org_z = static_cast<float>(origin[2]);
+  const Eigen::Vector3d local = origin - this->Impl->Center;
+  query.ray.org_x = static_cast<float>(local[0]);
+  query.ray.org_y = static_cast<float>(local[1]);
+  query.ray.org_z = static_cast<float>(local[2]);
   query.ray.dir_x = static_cast<float>(direction[0]);
   query.ray.dir_y = static_cast<float>(direction[1]);
   query.ray.dir_z = static_cast<float>(direction[2]);
@@ -152,6 +157,69 @@ void RayCaster::CastMany(const Eigen::MatrixXd& origins, const Eigen::MatrixXd& 
     distances[r] = hit.Distance;
     faces[r] = hit.Face;
     fromInside[r] = hit.FromInside ? 1 : 0;
+  }
+}
+
+void RayCaster::CastBundle(const Eigen::Vector3d& origin, const Eigen::MatrixXd& directions,
+  double maxDistance, double* distances, int* faces, char* fromInside) const
+{
+  const int count = static_cast<int>(directions.rows());
+  if (!this->Impl)
+  {
+    for (int k = 0; k < count; ++k)
+    {
+      distances[k] = std::numeric_limits<double>::infinity();
+      faces[k] = -1;
+      fromInside[k] = 0;
+    }
+    return;
+  }
+  const Eigen::Vector3d local = origin - this->Impl->Center;
+  const float far = std::isfinite(maxDistance) ? static_cast<float>(maxDistance)
+                                                : std::numeric_limits<float>::infinity();
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[16];
+  for (int first = 0; first < count; first += 16)
+  {
+    const int size = std::min(16, count - first);
+    for (int lane = 0; lane < 16; ++lane)
+    {
+      const int k = first + std::min(lane, size - 1);
+      valid[lane] = lane < size ? -1 : 0;
+      packet.ray.org_x[lane] = static_cast<float>(local[0]);
+      packet.ray.org_y[lane] = static_cast<float>(local[1]);
+      packet.ray.org_z[lane] = static_cast<float>(local[2]);
+      packet.ray.dir_x[lane] = static_cast<float>(directions(k, 0));
+      packet.ray.dir_y[lane] = static_cast<float>(directions(k, 1));
+      packet.ray.dir_z[lane] = static_cast<float>(directions(k, 2));
+      packet.ray.tnear[lane] = static_cast<float>(this->Impl->Offset);
+      packet.ray.tfar[lane] = far;
+      packet.ray.time[lane] = 0.0f;
+      packet.ray.mask[lane] = 0xFFFFFFFFu;
+      packet.ray.id[lane] = static_cast<unsigned>(lane);
+      packet.ray.flags[lane] = 0;
+      packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, this->Impl->Scene, &context, &packet);
+    for (int lane = 0; lane < size; ++lane)
+    {
+      const int k = first + lane;
+      if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID)
+      {
+        distances[k] = std::numeric_limits<double>::infinity();
+        faces[k] = -1;
+        fromInside[k] = 0;
+        continue;
+      }
+      const int face = static_cast<int>(packet.hit.primID[lane]);
+      distances[k] = packet.ray.tfar[lane];
+      faces[k] = face;
+      fromInside[k] = this->Impl->FaceNormals.row(face).dot(directions.row(k)) > 0.0 ? 1 : 0;
+    }
   }
 }
 

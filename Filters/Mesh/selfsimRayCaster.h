@@ -69,6 +69,15 @@ public:
   void CastMany(const Eigen::MatrixXd& origins, const Eigen::MatrixXd& directions,
     Eigen::VectorXd& distances, Eigen::VectorXi& faces, Eigen::VectorXi& fromInside) const;
 
+  /**
+   * Casts the #K rays origin + s·directions.row(k) (unit directions, #K×3), which share one
+   * origin, in coherent packets of 16; fills #K distances (+infinity on a miss), hit faces (−1
+   * on a miss) and FromInside flags. Thread-safe; meant to be called once per sample point from
+   * parallel workers. maxDistance bounds every ray.
+   */
+  void CastBundle(const Eigen::Vector3d& origin, const Eigen::MatrixXd& directions,
+    double maxDistance, double* distances, int* faces, char* fromInside) const;
+
 private:
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <functional>
+
 namespace selfsim
 {
 
@@ -20,6 +22,10 @@ namespace selfsim
 using VertexMatrix = Eigen::MatrixXd;
 /// #F×3 vertex indices (one row per triangle, counter-clockwise seen from outside).
 using FaceMatrix = Eigen::MatrixXi;
+
+/// Called by long kernels from the calling thread with the fraction done (0..1); returning
+/// false asks the kernel to stop early (its results are then incomplete).
+using ProgressCallback = std::function<bool(double)>;
 
 struct TriangleMesh
 {

@@ -5,7 +5,7 @@ set(selfsim_scratch_dir "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
-target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh Eigen3::Eigen VTK::CommonCore
+target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures Eigen3::Eigen VTK::CommonCore
   VTK::CommonDataModel)
 target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
@@ -19,7 +19,9 @@ set(selfsim_tests
   TestMeshOperators
   TestMeshTopology
   TestMeshValidator
-  TestRayCaster)
+  TestRayCaster
+  TestShapeDiameter
+  TestSmoothShapeDiameter)
 foreach (test IN LISTS selfsim_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE selfsimTestSupport GTest::gtest_main OpenMP::OpenMP_CXX)

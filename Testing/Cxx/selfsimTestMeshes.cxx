@@ -196,6 +196,40 @@ TriangleMesh Cylinder(int n, int m, double R, double H)
   return mesh;
 }
 
+TriangleMesh UVSphere(int n, int m, double radius)
+{
+  // Vertex 0 is the north pole, 1 the south pole, then m − 1 rings of n from north to south.
+  TriangleMesh mesh;
+  mesh.Vertices.resize(2 + n * (m - 1), 3);
+  mesh.Vertices.row(0) << 0, 0, radius;
+  mesh.Vertices.row(1) << 0, 0, -radius;
+  for (int ring = 1; ring < m; ++ring)
+  {
+    const double theta = M_PI * ring / m;
+    for (int i = 0; i < n; ++i)
+    {
+      const double phi = 2.0 * M_PI * i / n;
+      mesh.Vertices.row(2 + (ring - 1) * n + i) << radius * std::sin(theta) * std::cos(phi),
+        radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta);
+    }
+  }
+  std::vector<Eigen::Vector3i> faces;
+  auto at = [n](int ring, int i) { return 2 + (ring - 1) * n + i % n; };
+  for (int i = 0; i < n; ++i)
+  {
+    faces.push_back({ 0, at(1, i), at(1, i + 1) });
+    faces.push_back({ 1, at(m - 1, i + 1), at(m - 1, i) });
+    for (int ring = 1; ring + 1 < m; ++ring)
+    {
+      // Counter-clockwise seen from outside: south, then east.
+      faces.push_back({ at(ring, i), at(ring + 1, i), at(ring + 1, i + 1) });
+      faces.push_back({ at(ring, i), at(ring + 1, i + 1), at(ring, i + 1) });
+    }
+  }
+  mesh.Faces = ToFaceMatrix(faces);
+  return mesh;
+}
+
 VertexMatrix RigidMotion(const VertexMatrix& V, double scale)
 {
   const Eigen::Matrix3d R =

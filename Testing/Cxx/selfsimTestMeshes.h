@@ -30,6 +30,10 @@ TriangleMesh TriangularGrid(double size, double h);
 /// Open cylinder around z, radius R, height H, n around, m along.
 TriangleMesh Cylinder(int n, int m, double R, double H);
 
+/// Latitude–longitude sphere: n around, m from pole to pole (a different tessellation from
+/// the icosphere, with poles).
+TriangleMesh UVSphere(int n, int m, double radius = 1.0);
+
 /// Applies x ↦ s·Rx + t with R a fixed, generic rotation.
 VertexMatrix RigidMotion(const VertexMatrix& V, double scale = 1.0);
 

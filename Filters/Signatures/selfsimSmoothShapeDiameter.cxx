@@ -1,0 +1,482 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimSmoothShapeDiameter.h"
+
+#include "selfsimMeshTopology.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace selfsim
+{
+namespace
+{
+using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
+
+/// Largest smoothing length of the log-length grid (unit-area units).
+constexpr double MaximumSmoothingLength = 0.3;
+/// Anchors stop at this λ (unit-area units): beyond it the factorisation of M + λQ loses the
+/// kernel directions to roundoff, while with the kernel split off M + λQ is already ≈ λQ on
+/// the rest, so the capped anchor stays an excellent preconditioner.
+constexpr double MaximumAnchor = 1e4;
+
+/// Everything the scales share: operators of the unit-area mesh and the kernel of Q.
+struct SmoothingSystem
+{
+  SparseMatrix Q;
+  Eigen::VectorXd Mass;
+  Eigen::VectorXi Isolated; // 1 for decoupled vertices (no area, or no Hessian sample): f = s
+  Eigen::MatrixXd Kernel;   // #V×k, M-orthonormal basis of ker Q
+  Eigen::VectorXd DiagonalQ;
+};
+
+VertexMatrix UnitArea(const VertexMatrix& V, const FaceMatrix& F)
+{
+  const double area = FaceAreas(V, F).sum();
+  return area > 0.0 ? VertexMatrix(V / std::sqrt(area)) : V;
+}
+
+/// Per component, the functions among {1, x, y, z} that Q annihilates (numerically).
+Eigen::MatrixXd KernelBasis(const VertexMatrix& V, const FaceMatrix& F, const SparseMatrix& Q,
+  const Eigen::VectorXd& mass, const Eigen::VectorXi& isolated)
+{
+  const int numberOfVertices = static_cast<int>(V.rows());
+  Eigen::VectorXi faceComponent;
+  const int components = ConnectedComponents(F, numberOfVertices, faceComponent);
+  Eigen::VectorXi vertexComponent = Eigen::VectorXi::Constant(numberOfVertices, -1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      vertexComponent[F(f, c)] = faceComponent[f];
+    }
+  }
+  std::vector<Eigen::VectorXd> basis;
+  for (int component = 0; component < components; ++component)
+  {
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(numberOfVertices, 4);
+    Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
+    double weight = 0.0;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      if (vertexComponent[v] == component && !isolated[v])
+      {
+        centre += mass[v] * V.row(v);
+        weight += mass[v];
+      }
+    }
+    if (!(weight > 0.0))
+    {
+      continue;
+    }
+    centre /= weight;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      if (vertexComponent[v] == component && !isolated[v])
+      {
+        C(v, 0) = 1.0;
+        C.block<1, 3>(v, 1) = V.row(v) - centre;
+      }
+    }
+    const Eigen::MatrixXd gram = C.transpose() * mass.asDiagonal() * C;
+    const Eigen::MatrixXd energy = C.transpose() * (Q * C);
+    // Drop candidates that are dependent in the M inner product (e.g. a planar component's
+    // normal coordinate), then take the generalised eigenvectors with zero energy.
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gramEigen(gram);
+    const double largest = gramEigen.eigenvalues().maxCoeff();
+    std::vector<int> kept;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (gramEigen.eigenvalues()[k] > 1e-12 * largest)
+      {
+        kept.push_back(k);
+      }
+    }
+    Eigen::MatrixXd reduce(4, static_cast<Eigen::Index>(kept.size()));
+    for (size_t k = 0; k < kept.size(); ++k)
+    {
+      reduce.col(static_cast<Eigen::Index>(k)) =
+        gramEigen.eigenvectors().col(kept[k]) / std::sqrt(gramEigen.eigenvalues()[kept[k]]);
+    }
+    // In the reduced basis the Gram matrix is the identity: an ordinary eigenproblem.
+    const Eigen::MatrixXd reducedEnergy = reduce.transpose() * energy * reduce;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> energyEigen(reducedEnergy);
+    for (Eigen::Index k = 0; k < energyEigen.eigenvalues().size(); ++k)
+    {
+      // Unit-area units: curvature-induced energies are O(1); roundoff is ~1e-12.
+      if (energyEigen.eigenvalues()[k] < 1e-8)
+      {
+        basis.push_back(C * (reduce * energyEigen.eigenvectors().col(k)));
+      }
+    }
+  }
+  Eigen::MatrixXd kernel(numberOfVertices, static_cast<Eigen::Index>(basis.size()));
+  for (size_t k = 0; k < basis.size(); ++k)
+  {
+    kernel.col(static_cast<Eigen::Index>(k)) = basis[k];
+  }
+  return kernel;
+}
+
+SmoothingSystem Prepare(const VertexMatrix& V, const FaceMatrix& F, MassMatrixType massType)
+{
+  SmoothingSystem system;
+  const VertexMatrix unit = UnitArea(V, F);
+  system.Q = HessianEnergy(unit, F);
+  system.Mass = VertexAreas(unit, F, massType);
+  system.DiagonalQ = system.Q.diagonal();
+  // Vertices without area, and vertices no Hessian sample sees (all their faces lie on the
+  // boundary, e.g. a grid corner cut off by a diagonal), are decoupled: f = s there for every
+  // t, and each is a kernel direction of Q of its own.
+  system.Isolated.resize(V.rows());
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+  {
+    system.Isolated[v] = (system.Mass[v] > 0.0 && system.DiagonalQ[v] > 0.0) ? 0 : 1;
+  }
+  system.Kernel = KernelBasis(unit, F, system.Q, system.Mass, system.Isolated);
+  return system;
+}
+
+Eigen::VectorXd Project(const SmoothingSystem& system, const Eigen::VectorXd& s)
+{
+  return system.Kernel * (system.Kernel.transpose() * system.Mass.cwiseProduct(s));
+}
+
+/// (1−t)M + tQ with identity rows for isolated vertices (pattern of Q plus the diagonal).
+SparseMatrix ScaledSystem(const SmoothingSystem& system, double massWeight, double energyWeight)
+{
+  SparseMatrix A = energyWeight * system.Q;
+  Eigen::VectorXd diagonal = massWeight * system.Mass;
+  for (Eigen::Index v = 0; v < diagonal.size(); ++v)
+  {
+    if (system.Isolated[v])
+    {
+      diagonal[v] = 1.0;
+    }
+  }
+  A += SparseMatrix(diagonal.asDiagonal());
+  return A;
+}
+
+/// Largest eigenvalue of M⁻¹Q, by power iteration (an upper estimate, 10% margin).
+double SpectralRadius(const SmoothingSystem& system)
+{
+  const Eigen::Index n = system.Mass.size();
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    x[i] = system.Isolated[i] ? 0.0 : std::sin(1.0 + 12.9898 * static_cast<double>(i));
+  }
+  double estimate = 0.0;
+  for (int iteration = 0; iteration < 60; ++iteration)
+  {
+    Eigen::VectorXd y = system.Q * x;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      y[i] = system.Isolated[i] ? 0.0 : y[i] / system.Mass[i];
+    }
+    const double norm = y.norm();
+    if (!(norm > 0.0))
+    {
+      return 0.0;
+    }
+    estimate = norm / x.norm();
+    x = y / norm;
+  }
+  return 1.1 * estimate;
+}
+
+struct Window
+{
+  double Anchor = 0.0;         // λ of the factorised preconditioner; 0: diagonal preconditioner
+  std::vector<int> Columns;    // indices into the scale list, in solve order
+};
+
+/// Preconditioned conjugate gradients on (M + λQ) x = b; x holds the warm start.
+int ConjugateGradients(const SmoothingSystem& system, double lambda, const Eigen::VectorXd& b,
+  const Factorization* anchor, Eigen::VectorXd& x, double absoluteTolerance, int maximumIterations,
+  double& residualNorm)
+{
+  const Eigen::Index n = b.size();
+  Eigen::VectorXd jacobi;
+  if (!anchor)
+  {
+    jacobi = system.Mass + lambda * system.DiagonalQ;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      jacobi[i] = jacobi[i] > 0.0 ? 1.0 / jacobi[i] : 0.0;
+    }
+  }
+  auto apply = [&](const Eigen::VectorXd& p)
+  {
+    Eigen::VectorXd result = system.Mass.cwiseProduct(p) + lambda * (system.Q * p);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      if (system.Isolated[i])
+      {
+        result[i] = 0.0;
+      }
+    }
+    return result;
+  };
+  auto precondition = [&](const Eigen::VectorXd& r)
+  {
+    return anchor ? Eigen::VectorXd(anchor->solve(r)) : Eigen::VectorXd(jacobi.cwiseProduct(r));
+  };
+  int iteration = 0;
+  // Restart from the true residual when the recursive one has drifted (ill-conditioned λ).
+  for (int restart = 0; restart < 4 && iteration < maximumIterations; ++restart)
+  {
+    Eigen::VectorXd r = b - apply(x);
+    residualNorm = r.norm();
+    if (residualNorm <= absoluteTolerance)
+    {
+      break;
+    }
+    Eigen::VectorXd z = precondition(r);
+    Eigen::VectorXd p = z;
+    double rz = r.dot(z);
+    while (iteration < maximumIterations)
+    {
+      ++iteration;
+      const Eigen::VectorXd Ap = apply(p);
+      const double curvature = p.dot(Ap);
+      if (!(curvature > 0.0))
+      {
+        break;
+      }
+      const double alpha = rz / curvature;
+      x += alpha * p;
+      r -= alpha * Ap;
+      if (r.norm() <= absoluteTolerance)
+      {
+        break;
+      }
+      z = precondition(r);
+      const double rzNext = r.dot(z);
+      p = z + (rzNext / rz) * p;
+      rz = rzNext;
+    }
+  }
+  residualNorm = (b - apply(x)).norm();
+  return iteration;
+}
+} // namespace
+
+Eigen::VectorXd PaperScaleGrid(int count)
+{
+  count = std::max(1, count);
+  Eigen::VectorXd t(count);
+  for (int i = 0; i < count; ++i)
+  {
+    t[i] = static_cast<double>(i) / count;
+  }
+  return t;
+}
+
+double SmoothingLength(double t)
+{
+  if (t <= 0.0)
+  {
+    return 0.0;
+  }
+  if (t >= 1.0)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::pow(t / (1.0 - t), 0.25);
+}
+
+Eigen::VectorXd LogLengthScaleGrid(const VertexMatrix& V, const FaceMatrix& F, int count)
+{
+  count = std::max(1, count);
+  const VertexMatrix unit = UnitArea(V, F);
+  // From one mean edge length to 0.3 unit-area units, where measured fields (an ellipsoid's
+  // and a human body's shape diameter) keep about 1% of their spread: beyond it every column
+  // would be nearly constant.
+  const double shortest = std::max(MeanEdgeLength(unit, F), 1e-12);
+  const double longest = std::max(MaximumSmoothingLength, 2.0 * shortest);
+  Eigen::VectorXd t(count);
+  for (int i = 0; i < count; ++i)
+  {
+    const double fraction = count > 1 ? static_cast<double>(i) / (count - 1) : 0.0;
+    const double length = shortest * std::pow(longest / shortest, fraction);
+    const double lambda = std::pow(length, 4.0);
+    t[i] = lambda / (1.0 + lambda);
+  }
+  return t;
+}
+
+Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
+  const Eigen::VectorXd& s, const Eigen::VectorXd& scales, const SmoothShapeDiameterOptions& options,
+  SmoothShapeDiameterStatistics* statistics, const ProgressCallback& progress)
+{
+  SmoothShapeDiameterStatistics stats;
+  const Eigen::Index n = V.rows();
+  const int count = static_cast<int>(scales.size());
+  Eigen::MatrixXd result(n, count);
+  const SmoothingSystem system = Prepare(V, F, options.Mass);
+  const Eigen::VectorXd kernelPart = Project(system, s);
+  auto keepIsolated = [&](Eigen::VectorXd f)
+  {
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      if (system.Isolated[v])
+      {
+        f[v] = s[v];
+      }
+    }
+    return f;
+  };
+
+  std::vector<int> interior; // scales with 0 < t < 1
+  for (int j = 0; j < count; ++j)
+  {
+    const double t = scales[j];
+    if (!(t > 0.0))
+    {
+      result.col(j) = s;
+    }
+    else if (!(t < 1.0))
+    {
+      result.col(j) = keepIsolated(kernelPart);
+    }
+    else
+    {
+      interior.push_back(j);
+    }
+  }
+
+  if (options.Solver == SmoothingSolver::Direct)
+  {
+    for (size_t k = 0; k < interior.size(); ++k)
+    {
+      const int j = interior[k];
+      const double t = scales[j];
+      Factorization solver(ScaledSystem(system, 1.0 - t, t));
+      ++stats.NumberOfFactorizations;
+      Eigen::VectorXd rhs = (1.0 - t) * system.Mass.cwiseProduct(s);
+      for (Eigen::Index v = 0; v < n; ++v)
+      {
+        if (system.Isolated[v])
+        {
+          rhs[v] = s[v];
+        }
+      }
+      result.col(j) = solver.solve(rhs);
+      if (progress && !progress(static_cast<double>(k + 1) / interior.size()))
+      {
+        break;
+      }
+    }
+    if (statistics)
+    {
+      *statistics = stats;
+    }
+    return result;
+  }
+
+  // Anchored: the deflated right-hand side M(s − Πs), the same for every scale.
+  Eigen::VectorXd rhs = system.Mass.cwiseProduct(s - kernelPart);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    if (system.Isolated[v])
+    {
+      rhs[v] = 0.0;
+    }
+  }
+  const double absoluteTolerance = options.Tolerance * system.Mass.cwiseProduct(s).norm();
+  const double radius = SpectralRadius(system);
+
+  // Group the scales: small λ need only the diagonal preconditioner; the rest go to windows
+  // of λ-ratio AnchorRatio, each factorised once at the geometric mean of its range.
+  std::vector<int> order = interior;
+  auto lambdaOf = [&scales](int j) { return scales[j] / (1.0 - scales[j]); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return lambdaOf(a) < lambdaOf(b); });
+  std::vector<Window> windows;
+  const double ratio = std::max(options.AnchorRatio, 2.0);
+  Window diagonal;
+  size_t next = 0;
+  while (next < order.size() && lambdaOf(order[next]) * radius <= 3.0)
+  {
+    diagonal.Columns.push_back(order[next++]);
+  }
+  if (!diagonal.Columns.empty())
+  {
+    windows.push_back(diagonal);
+  }
+  while (next < order.size())
+  {
+    Window window;
+    const double low = lambdaOf(order[next]);
+    double high = low;
+    while (next < order.size() && (lambdaOf(order[next]) <= low * ratio || low >= MaximumAnchor))
+    {
+      high = lambdaOf(order[next]);
+      window.Columns.push_back(order[next++]);
+    }
+    window.Anchor = std::min(std::sqrt(low * high), MaximumAnchor);
+    // Solve outward from the anchor so that every warm start is a close neighbour.
+    std::stable_sort(window.Columns.begin(), window.Columns.end(), [&](int a, int b) {
+      return std::abs(std::log(lambdaOf(a) / window.Anchor)) <
+        std::abs(std::log(lambdaOf(b) / window.Anchor));
+    });
+    windows.push_back(window);
+  }
+
+  // Windows are independent: solve them side by side, in waves so that progress is reported
+  // from this thread between waves.
+  const int wave = std::max(1, omp_get_max_threads());
+  std::vector<int> iterations(windows.size(), 0), factorizations(windows.size(), 0);
+  std::vector<double> residuals(windows.size(), 0.0);
+  for (size_t first = 0; first < windows.size(); first += static_cast<size_t>(wave))
+  {
+    const int last = static_cast<int>(std::min(windows.size(), first + static_cast<size_t>(wave)));
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int w = static_cast<int>(first); w < last; ++w)
+    {
+      const Window& window = windows[w];
+      Factorization anchor;
+      if (window.Anchor > 0.0)
+      {
+        anchor.compute(ScaledSystem(system, 1.0, window.Anchor));
+        factorizations[w] = 1;
+      }
+      const Factorization* preconditioner = window.Anchor > 0.0 ? &anchor : nullptr;
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+      for (int j : window.Columns)
+      {
+        double residual = 0.0;
+        iterations[w] += ConjugateGradients(system, lambdaOf(j), rhs, preconditioner, x,
+          absoluteTolerance, options.MaximumIterations, residual);
+        residuals[w] = std::max(residuals[w], residual / std::max(absoluteTolerance / options.Tolerance, 1e-300));
+        // Remove what roundoff put into the kernel, then add the exact kernel part back.
+        const Eigen::VectorXd g = x - Project(system, x);
+        result.col(j) = keepIsolated(kernelPart + g);
+      }
+    }
+    if (progress && !progress(static_cast<double>(last) / windows.size()))
+    {
+      break;
+    }
+  }
+  for (size_t w = 0; w < windows.size(); ++w)
+  {
+    stats.NumberOfIterations += iterations[w];
+    stats.NumberOfFactorizations += factorizations[w];
+    stats.LargestResidual = std::max(stats.LargestResidual, residuals[w]);
+  }
+  if (statistics)
+  {
+    *statistics = stats;
+  }
+  return result;
+}
+
+} // namespace selfsim

@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkSmoothShapeDiameterSignature.h"
+
+#include "vtkShapeDiameterFunction.h"
+
+#include "selfsimPolyDataConversion.h"
+#include "selfsimSmoothShapeDiameter.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkSmoothShapeDiameterSignature);
+
+vtkSmoothShapeDiameterSignature::vtkSmoothShapeDiameterSignature()
+  : ShapeDiameter(vtkSmartPointer<vtkShapeDiameterFunction>::New())
+{
+}
+
+vtkSmoothShapeDiameterSignature::~vtkSmoothShapeDiameterSignature()
+{
+  this->SetShapeDiameterArrayName(nullptr);
+}
+
+vtkShapeDiameterFunction* vtkSmoothShapeDiameterSignature::GetShapeDiameterFunction()
+{
+  return this->ShapeDiameter;
+}
+
+vtkMTimeType vtkSmoothShapeDiameterSignature::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->ShapeDiameter->GetMTime());
+}
+
+void vtkSmoothShapeDiameterSignature::SetScales(vtkDoubleArray* scales)
+{
+  if (!scales)
+  {
+    this->Scales = nullptr;
+  }
+  else
+  {
+    this->Scales = vtkSmartPointer<vtkDoubleArray>::New();
+    this->Scales->DeepCopy(scales);
+  }
+  this->Modified();
+}
+
+vtkDoubleArray* vtkSmoothShapeDiameterSignature::GetScales()
+{
+  return this->Scales;
+}
+
+void vtkSmoothShapeDiameterSignature::SetPresetToPaper()
+{
+  this->SetScaleGrid(PAPER_GRID);
+  this->SetNumberOfScales(100);
+  this->SetMassMatrix(BARYCENTRIC_MASS);
+  this->ShapeDiameter->SetPresetToPaper();
+}
+
+int vtkSmoothShapeDiameterSignature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->SetErrorCode(vtkErrorCode::NoError);
+
+  selfsim::TriangleMesh mesh;
+  const selfsim::ConversionResult conversion = selfsim::PolyDataToTriangleMesh(input, false, mesh);
+  if (!conversion.Ok())
+  {
+    vtkErrorMacro(<< conversion.Message);
+    this->SetErrorCode(selfsim::ErrorCodeFor(conversion.Status));
+    return 0;
+  }
+
+  // The signal: a named input array, or the (cached) internal shape diameter.
+  const bool internal = !this->ShapeDiameterArrayName || !*this->ShapeDiameterArrayName;
+  vtkDataArray* signal = nullptr;
+  if (internal)
+  {
+    const bool stale = !this->CachedShapeDiameter || this->CachedInput != input ||
+      this->CachedInputTime != input->GetMTime() ||
+      this->CachedFilterTime != this->ShapeDiameter->GetMTime();
+    if (stale)
+    {
+      vtkNew<vtkPolyData> copy;
+      copy->ShallowCopy(input);
+      this->ShapeDiameter->SetSampleLocationToPoints();
+      this->ShapeDiameter->SetInputData(copy);
+      this->ShapeDiameter->Update();
+      this->ShapeDiameter->SetInputData(nullptr);
+      if (this->ShapeDiameter->GetErrorCode() != vtkErrorCode::NoError)
+      {
+        vtkErrorMacro(<< "The shape diameter could not be computed (see the error above).");
+        this->SetErrorCode(this->ShapeDiameter->GetErrorCode());
+        return 0;
+      }
+      this->CachedShapeDiameter = vtkSmartPointer<vtkPolyData>::New();
+      this->CachedShapeDiameter->ShallowCopy(this->ShapeDiameter->GetOutput());
+      this->CachedInput = input;
+      this->CachedInputTime = input->GetMTime();
+      this->CachedFilterTime = this->ShapeDiameter->GetMTime();
+    }
+    signal = this->CachedShapeDiameter->GetPointData()->GetArray("ShapeDiameter");
+  }
+  else
+  {
+    signal = input->GetPointData()->GetArray(this->ShapeDiameterArrayName);
+    if (!signal || signal->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro(<< "The input has no 1-component point array named '"
+                    << this->ShapeDiameterArrayName
+                    << "'. Name an existing array, or clear ShapeDiameterArrayName to compute "
+                       "the shape diameter.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.5);
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+
+  Eigen::VectorXd s(mesh.NumberOfVertices());
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    s[v] = signal->GetTuple1(v);
+    if (!std::isfinite(s[v]))
+    {
+      vtkErrorMacro(<< "The shape diameter array has a non-finite value at point " << v << ".");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return 0;
+    }
+  }
+
+  Eigen::VectorXd scales;
+  if (this->Scales && this->Scales->GetNumberOfTuples() > 0)
+  {
+    scales.resize(this->Scales->GetNumberOfTuples());
+    for (Eigen::Index j = 0; j < scales.size(); ++j)
+    {
+      scales[j] = std::min(1.0, std::max(0.0, this->Scales->GetValue(j)));
+    }
+  }
+  else if (this->ScaleGrid == PAPER_GRID)
+  {
+    scales = selfsim::PaperScaleGrid(this->NumberOfScales);
+  }
+  else
+  {
+    scales = selfsim::LogLengthScaleGrid(mesh.Vertices, mesh.Faces, this->NumberOfScales);
+  }
+
+  selfsim::SmoothShapeDiameterOptions options;
+  options.Mass = this->MassMatrix == BARYCENTRIC_MASS ? selfsim::MassMatrixType::Barycentric
+                                                     : selfsim::MassMatrixType::Voronoi;
+  options.Solver = this->Solver == DIRECT_SOLVER ? selfsim::SmoothingSolver::Direct
+                                                : selfsim::SmoothingSolver::Anchored;
+  selfsim::SmoothShapeDiameterStatistics statistics;
+  const Eigen::MatrixXd ssds = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, scales,
+    options, &statistics,
+    [this](double fraction)
+    {
+      this->UpdateProgress(0.5 + 0.5 * fraction);
+      return !this->GetAbortExecute();
+    });
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+  this->NumberOfFactorizations = statistics.NumberOfFactorizations;
+  this->NumberOfIterations = static_cast<vtkIdType>(statistics.NumberOfIterations);
+
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  vtkSmartPointer<vtkDataArray> array;
+  if (this->OutputPrecision == DOUBLE_PRECISION)
+  {
+    array = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    array = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  array->SetName("SSDS");
+  array->SetNumberOfComponents(static_cast<int>(scales.size()));
+  array->SetNumberOfTuples(mesh.NumberOfVertices());
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    for (Eigen::Index j = 0; j < scales.size(); ++j)
+    {
+      array->SetComponent(v, static_cast<int>(j), ssds(v, j));
+    }
+  }
+  output->GetPointData()->AddArray(array);
+  if (internal)
+  {
+    output->GetPointData()->AddArray(signal);
+    output->GetPointData()->AddArray(
+      this->CachedShapeDiameter->GetPointData()->GetArray("ShapeDiameterValid"));
+  }
+
+  vtkNew<vtkDoubleArray> scaleArray;
+  scaleArray->SetName("SSDSScales");
+  scaleArray->SetNumberOfValues(scales.size());
+  for (Eigen::Index j = 0; j < scales.size(); ++j)
+  {
+    scaleArray->SetValue(j, scales[j]);
+  }
+  output->GetFieldData()->AddArray(scaleArray);
+  vtkNew<vtkStringArray> kind;
+  kind->SetName("SSDSScaleKind");
+  kind->InsertNextValue(this->ScaleGrid == PAPER_GRID ? "linear" : "log-length");
+  output->GetFieldData()->AddArray(kind);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSmoothShapeDiameterSignature::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfScales: " << this->NumberOfScales << "\n";
+  os << indent << "ScaleGrid: " << (this->ScaleGrid == PAPER_GRID ? "Paper" : "LogLength") << "\n";
+  os << indent << "Scales: " << (this->Scales ? this->Scales->GetNumberOfTuples() : 0)
+     << " explicit values\n";
+  os << indent << "MassMatrix: " << (this->MassMatrix == BARYCENTRIC_MASS ? "Barycentric" : "Voronoi")
+     << "\n";
+  os << indent << "Solver: " << (this->Solver == DIRECT_SOLVER ? "Direct" : "Anchored") << "\n";
+  os << indent << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
+     << "\n";
+  os << indent << "ShapeDiameterArrayName: "
+     << (this->ShapeDiameterArrayName ? this->ShapeDiameterArrayName : "(internal)") << "\n";
+  os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "ShapeDiameterFunction:\n";
+  this->ShapeDiameter->PrintSelf(os, indent.GetNextIndent());
+}
