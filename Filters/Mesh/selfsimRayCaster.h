@@ -70,13 +70,16 @@ public:
     Eigen::VectorXd& distances, Eigen::VectorXi& faces, Eigen::VectorXi& fromInside) const;
 
   /**
-   * Casts the #K rays origin + s·directions.row(k) (unit directions, #K×3), which share one
-   * origin, in coherent packets of 16; fills #K distances (+infinity on a miss), hit faces (−1
-   * on a miss) and FromInside flags. Thread-safe; meant to be called once per sample point from
-   * parallel workers. maxDistance bounds every ray.
+   * Casts up to 16 rays with their own origins and unit directions (count×3 row-major arrays)
+   * as one packet of 16 (meant for nearly parallel rays from nearby points); fills count
+   * distances (+infinity on a miss), hit faces (−1 on a miss) and FromInside flags.
+   * Thread-safe; maxDistance bounds every ray.
    */
-  void CastBundle(const Eigen::Vector3d& origin, const Eigen::MatrixXd& directions,
-    double maxDistance, double* distances, int* faces, char* fromInside) const;
+  void CastPacket(int count, const double* origins, const double* directions, double maxDistance,
+    double* distances, int* faces, char* fromInside) const;
+
+  /// The bounding-box diagonal of the scene (mesh units).
+  double GetBoundingBoxDiagonal() const;
 
 private:
   struct Internals;

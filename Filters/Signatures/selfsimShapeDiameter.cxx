@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -130,91 +132,177 @@ void ConeDirections(
   }
 }
 
+namespace
+{
+/// Points in Morton (Z-curve) order of their positions: consecutive points are close, so
+/// their rays along one local direction are nearly parallel and travel together.
+std::vector<int> SpatialOrder(const Eigen::MatrixXd& points)
+{
+  const int n = static_cast<int>(points.rows());
+  std::vector<int> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  if (n == 0)
+  {
+    return order;
+  }
+  const Eigen::RowVector3d low = points.colwise().minCoeff();
+  const Eigen::RowVector3d span = (points.colwise().maxCoeff() - low).cwiseMax(1e-300);
+  auto spread = [](std::uint64_t x)
+  {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+  };
+  std::vector<std::uint64_t> codes(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    std::uint64_t code = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      const double unit = (points(i, d) - low[d]) / span[d];
+      const auto cell = static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, unit * 2097151.0)));
+      code |= spread(cell) << d;
+    }
+    codes[i] = code;
+  }
+  std::stable_sort(order.begin(), order.end(), [&codes](int a, int b) { return codes[a] < codes[b]; });
+  return order;
+}
+} // namespace
+
 ShapeDiameterResult ShapeDiameterAtPoints(const RayCaster& caster, const Eigen::MatrixXd& origins,
   const Eigen::MatrixXd& inwardAxes, const Eigen::MatrixXd& references,
-  const Eigen::MatrixXd& localDirections,
-  const Eigen::VectorXd& weights, bool rejectOutliers, bool useWeights,
-  const ProgressCallback& progress)
+  const Eigen::MatrixXd& localDirections, const Eigen::VectorXd& weights, bool rejectOutliers,
+  bool useWeights, const ProgressCallback& progress)
 {
   const int numberOfPoints = static_cast<int>(origins.rows());
   const int count = static_cast<int>(localDirections.rows());
   ShapeDiameterResult result;
   result.Values = Eigen::VectorXd::Zero(numberOfPoints);
   result.Valid = Eigen::VectorXi::Zero(numberOfPoints);
+  // No chord is longer than the bounding-box diagonal (and coherent traversal wants finite
+  // rays).
+  const double maximumLength = 1.01 * caster.GetBoundingBoxDiagonal() + 2.0 * caster.GetOffset();
+
+  // Samples that cast rays, in spatial order; packets take one local direction of 16
+  // consecutive samples.
+  std::vector<int> active;
+  for (int p : SpatialOrder(origins))
+  {
+    if (inwardAxes.row(p).squaredNorm() > 0.5)
+    {
+      active.push_back(p);
+    }
+  }
+  constexpr int PacketSize = 16;
+  const int groups = static_cast<int>((active.size() + PacketSize - 1) / PacketSize);
   long long rays = 0;
   // Blocks of about 1% let the calling thread report progress between parallel sweeps.
-  const int blockSize = std::max(256, numberOfPoints / 100 + 1);
-  for (int begin = 0; begin < numberOfPoints; begin += blockSize)
+  const int blockSize = std::max(16, groups / 100 + 1);
+  for (int begin = 0; begin < groups; begin += blockSize)
   {
-    const int end = std::min(numberOfPoints, begin + blockSize);
+    const int end = std::min(groups, begin + blockSize);
 #pragma omp parallel reduction(+ : rays)
     {
-      Eigen::MatrixXd directions(count, 3);
-      std::vector<double> distances(static_cast<size_t>(count));
-      std::vector<int> faces(static_cast<size_t>(count));
-      std::vector<char> inside(static_cast<size_t>(count));
+      // Per group: frames, then distances[lane][k].
+      std::vector<Eigen::Matrix3d> frames(PacketSize);
+      std::vector<double> distances(static_cast<size_t>(PacketSize * count));
+      std::vector<int> faces(static_cast<size_t>(PacketSize * count));
+      std::vector<char> inside(static_cast<size_t>(PacketSize * count));
+      double packetOrigins[3 * PacketSize], packetDirections[3 * PacketSize];
+      double packetDistances[PacketSize];
+      int packetFaces[PacketSize];
+      char packetInside[PacketSize];
       std::vector<std::pair<double, double>> accepted;
       std::vector<double> scratch;
-#pragma omp for schedule(dynamic, 16)
-      for (int p = begin; p < end; ++p)
+#pragma omp for schedule(dynamic, 4)
+      for (int group = begin; group < end; ++group)
       {
-        const Eigen::Vector3d axis = inwardAxes.row(p).transpose();
-        if (!(axis.squaredNorm() > 0.5))
+        const int first = group * PacketSize;
+        const int lanes = std::min(PacketSize, static_cast<int>(active.size()) - first);
+        for (int lane = 0; lane < lanes; ++lane)
         {
-          continue;
-        }
-        Eigen::Vector3d u = axis.unitOrthogonal();
-        if (references.rows() == numberOfPoints)
-        {
-          const Eigen::Vector3d r = references.row(p).transpose();
-          const Eigen::Vector3d projected = r - r.dot(axis) * axis;
-          if (projected.norm() > 1e-6 * r.norm())
+          const int p = active[first + lane];
+          const Eigen::Vector3d axis = inwardAxes.row(p).transpose();
+          Eigen::Vector3d u = axis.unitOrthogonal();
+          if (references.rows() == numberOfPoints)
           {
-            u = projected.normalized();
+            const Eigen::Vector3d r = references.row(p).transpose();
+            const Eigen::Vector3d projected = r - r.dot(axis) * axis;
+            if (projected.norm() > 1e-6 * r.norm())
+            {
+              u = projected.normalized();
+            }
+          }
+          frames[lane].col(0) = u;
+          frames[lane].col(1) = axis.cross(u);
+          frames[lane].col(2) = axis;
+          for (int d = 0; d < 3; ++d)
+          {
+            packetOrigins[3 * lane + d] = origins(p, d);
           }
         }
-        const Eigen::Vector3d w = axis.cross(u);
         for (int k = 0; k < count; ++k)
         {
-          directions.row(k) = (localDirections(k, 0) * u + localDirections(k, 1) * w +
-            localDirections(k, 2) * axis)
-                                .transpose();
-        }
-        caster.CastBundle(origins.row(p).transpose(), directions,
-          std::numeric_limits<double>::infinity(), distances.data(), faces.data(), inside.data());
-        rays += count;
-        accepted.clear();
-        for (int k = 0; k < count; ++k)
-        {
-          if (faces[k] >= 0 && inside[k])
+          const Eigen::Vector3d localDirection = localDirections.row(k).transpose();
+          for (int lane = 0; lane < lanes; ++lane)
           {
-            accepted.emplace_back(distances[k], useWeights ? weights[k] : 1.0);
+            const Eigen::Vector3d direction = frames[lane] * localDirection;
+            for (int d = 0; d < 3; ++d)
+            {
+              packetDirections[3 * lane + d] = direction[d];
+            }
+          }
+          caster.CastPacket(lanes, packetOrigins, packetDirections, maximumLength,
+            packetDistances, packetFaces, packetInside);
+          for (int lane = 0; lane < lanes; ++lane)
+          {
+            distances[lane * count + k] = packetDistances[lane];
+            faces[lane * count + k] = packetFaces[lane];
+            inside[lane * count + k] = packetInside[lane];
           }
         }
-        if (accepted.empty())
+        rays += static_cast<long long>(lanes) * count;
+        for (int lane = 0; lane < lanes; ++lane)
         {
-          continue;
-        }
-        double value;
-        if (rejectOutliers)
-        {
-          value = RobustMean(accepted, scratch);
-        }
-        else
-        {
-          double total = 0.0, sum = 0.0;
-          for (const auto& ray : accepted)
+          const int p = active[first + lane];
+          accepted.clear();
+          for (int k = 0; k < count; ++k)
           {
-            total += ray.first * ray.second;
-            sum += ray.second;
+            if (faces[lane * count + k] >= 0 && inside[lane * count + k])
+            {
+              accepted.emplace_back(distances[lane * count + k], useWeights ? weights[k] : 1.0);
+            }
           }
-          value = total / sum;
+          if (accepted.empty())
+          {
+            continue;
+          }
+          double value;
+          if (rejectOutliers)
+          {
+            value = RobustMean(accepted, scratch);
+          }
+          else
+          {
+            double total = 0.0, sum = 0.0;
+            for (const auto& ray : accepted)
+            {
+              total += ray.first * ray.second;
+              sum += ray.second;
+            }
+            value = total / sum;
+          }
+          result.Values[p] = value;
+          result.Valid[p] = 1;
         }
-        result.Values[p] = value;
-        result.Valid[p] = 1;
       }
     }
-    if (progress && !progress(static_cast<double>(end) / numberOfPoints))
+    if (progress && !progress(static_cast<double>(end) / groups))
     {
       break;
     }

@@ -27,3 +27,9 @@ foreach (test IN LISTS selfsim_tests)
   target_link_libraries(${test} PRIVATE selfsimTestSupport GTest::gtest_main OpenMP::OpenMP_CXX)
   gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 endforeach ()
+
+# Against CGAL's sdf_values (CGAL is GPL-3, like SelfSim).
+find_package(CGAL REQUIRED)
+add_executable(TestShapeDiameterCGAL TestShapeDiameterCGAL.cxx)
+target_link_libraries(TestShapeDiameterCGAL PRIVATE selfsimTestSupport GTest::gtest_main CGAL::CGAL)
+gtest_discover_tests(TestShapeDiameterCGAL DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")

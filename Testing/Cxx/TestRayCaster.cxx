@@ -98,3 +98,34 @@ TEST(RayCaster, EmptyMeshIsRefused)
   EXPECT_FALSE(caster.IsBuilt());
   EXPECT_FALSE(caster.Cast(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()).IsHit());
 }
+
+TEST(RayCaster, PacketsMatchSingleRays)
+{
+  const TriangleMesh sphere = test::Icosphere(4, 1.0);
+  VertexMatrix far = sphere.Vertices;
+  far.rowwise() += Eigen::RowVector3d(3e3, 0.0, -1e3); // float precision far from the origin
+  RayCaster caster;
+  ASSERT_TRUE(caster.Build(far, sphere.Faces));
+  EXPECT_NEAR(caster.GetBoundingBoxDiagonal(), 2.0 * std::sqrt(3.0), 0.05);
+  double origins[48], directions[48], distances[16];
+  int faces[16];
+  char inside[16];
+  for (int lane = 0; lane < 13; ++lane)
+  {
+    const Eigen::Vector3d p = far.row(10 * lane).transpose();
+    const Eigen::Vector3d d = (Eigen::Vector3d(3e3, 0.0, -1e3) - p).normalized();
+    for (int k = 0; k < 3; ++k)
+    {
+      origins[3 * lane + k] = p[k];
+      directions[3 * lane + k] = d[k];
+    }
+  }
+  caster.CastPacket(13, origins, directions, 10.0, distances, faces, inside);
+  for (int lane = 0; lane < 13; ++lane)
+  {
+    const RayHit hit = caster.Cast(Eigen::Vector3d(origins + 3 * lane), Eigen::Vector3d(directions + 3 * lane), 10.0);
+    EXPECT_EQ(faces[lane], hit.Face);
+    EXPECT_NEAR(distances[lane], 2.0, 2e-3); // through the centre: a diameter
+    EXPECT_EQ(inside[lane], 1);
+  }
+}
