@@ -113,7 +113,9 @@ TEST(RayCaster, PacketsMatchSingleRays)
   for (int lane = 0; lane < 13; ++lane)
   {
     const Eigen::Vector3d p = far.row(10 * lane).transpose();
-    const Eigen::Vector3d d = (Eigen::Vector3d(3e3, 0.0, -1e3) - p).normalized();
+    // Aim just off the centre: through it, the icosphere's antipodal vertex is hit exactly,
+    // where even Embree's robust mode may let the ray through.
+    const Eigen::Vector3d d = (Eigen::Vector3d(3e3 + 0.013, 0.007, -1e3 - 0.011) - p).normalized();
     for (int k = 0; k < 3; ++k)
     {
       origins[3 * lane + k] = p[k];
@@ -125,7 +127,7 @@ TEST(RayCaster, PacketsMatchSingleRays)
   {
     const RayHit hit = caster.Cast(Eigen::Vector3d(origins + 3 * lane), Eigen::Vector3d(directions + 3 * lane), 10.0);
     EXPECT_EQ(faces[lane], hit.Face);
-    EXPECT_NEAR(distances[lane], 2.0, 2e-3); // through the centre: a diameter
+    EXPECT_NEAR(distances[lane], 2.0, 2e-3) << "lane " << lane << " face " << faces[lane]; // a diameter
     EXPECT_EQ(inside[lane], 1);
   }
 }
