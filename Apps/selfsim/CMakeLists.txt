@@ -5,7 +5,8 @@ add_executable(selfsim
   main.cxx
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
-  selfsimCommandInfo.cxx)
+  selfsimCommandInfo.cxx
+  selfsimCommandSignatures.cxx)
 target_link_libraries(selfsim PRIVATE
-  SelfSim::Mesh VTK::CommonCore VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
+  SelfSim::Mesh SelfSim::Signatures VTK::CommonCore VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -13,6 +13,8 @@ int main(int argc, char** argv)
 
   selfsim::app::Runner info = selfsim::app::AddInfoCommand(app);
   selfsim::app::Runner convert = selfsim::app::AddConvertCommand(app);
+  selfsim::app::Runner sdf = selfsim::app::AddShapeDiameterCommand(app);
+  selfsim::app::Runner ssds = selfsim::app::AddSmoothShapeDiameterCommand(app);
 
   try
   {
@@ -30,6 +32,14 @@ int main(int argc, char** argv)
   if (app.got_subcommand("convert"))
   {
     return convert();
+  }
+  if (app.got_subcommand("sdf"))
+  {
+    return sdf();
+  }
+  if (app.got_subcommand("ssds"))
+  {
+    return ssds();
   }
   return 2;
 }

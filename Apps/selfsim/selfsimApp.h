@@ -20,6 +20,17 @@ using Runner = std::function<int()>;
 
 Runner AddInfoCommand(CLI::App& parent);
 Runner AddConvertCommand(CLI::App& parent);
+Runner AddShapeDiameterCommand(CLI::App& parent);
+Runner AddSmoothShapeDiameterCommand(CLI::App& parent);
+
+/// Shows the algorithm's progress as a bar on stderr while it updates, when stderr is a
+/// terminal and quiet is false; prints nothing otherwise.
+void ShowProgress(vtkAlgorithm* algorithm, const std::string& label, bool quiet);
+
+/// Reads MESH, runs filter on it, writes OUT; returns the exit code. Shared by the
+/// signature commands.
+int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::string& out,
+  const std::string& label, bool quiet);
 
 /// Routes VTK's error and warning messages to stderr as "selfsim: error: ..." lines.
 void InstallOutputWindow(bool quiet);

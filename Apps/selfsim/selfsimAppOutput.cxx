@@ -9,6 +9,14 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkMeshReader.h>
+#include <vtkMeshWriter.h>
+
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 
 namespace
@@ -86,6 +94,79 @@ void InstallOutputWindow(bool quiet)
 void PrintError(const std::string& message)
 {
   std::cerr << "selfsim: error: " << message << "\n";
+}
+
+namespace
+{
+struct ProgressState
+{
+  std::string Label;
+  int Shown = -1;
+};
+
+void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* state = static_cast<ProgressState*>(clientData);
+  const double fraction = *static_cast<double*>(callData);
+  const int percent = static_cast<int>(fraction * 100.0 + 0.5);
+  if (percent == state->Shown)
+  {
+    return;
+  }
+  state->Shown = percent;
+  const int width = 30, filled = percent * width / 100;
+  std::fprintf(stderr, "\r%-6s [%.*s%*s] %3d%%", state->Label.c_str(), filled,
+    "##############################", width - filled, "", percent);
+  if (percent >= 100)
+  {
+    std::fprintf(stderr, "\n");
+  }
+  std::fflush(stderr);
+}
+} // namespace
+
+void ShowProgress(vtkAlgorithm* algorithm, const std::string& label, bool quiet)
+{
+  if (quiet || !isatty(fileno(stderr)))
+  {
+    return;
+  }
+  // One state per process and label is enough for a command line; it lives until exit.
+  auto* state = new ProgressState{ label, -1 };
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetCallback(OnProgress);
+  callback->SetClientData(state);
+  algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
+}
+
+int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::string& out,
+  const std::string& label, bool quiet)
+{
+  if (!vtkMeshWriter::CanWriteFileExtension(out.c_str()))
+  {
+    PrintError("cannot write '" + out + "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
+    return 2;
+  }
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(mesh.c_str());
+  filter->SetInputConnection(reader->GetOutputPort());
+  ShowProgress(filter, label, quiet);
+  if (!Run(filter))
+  {
+    return 1;
+  }
+  vtkNew<vtkMeshWriter> writer;
+  writer->SetFileName(out.c_str());
+  writer->SetInputConnection(filter->GetOutputPort());
+  if (writer->Write() == 0 || writer->GetErrorCode() != 0)
+  {
+    return 1;
+  }
+  if (!quiet)
+  {
+    std::cerr << "selfsim: wrote " << out << "\n";
+  }
+  return 0;
 }
 
 bool Run(vtkAlgorithm* algorithm)

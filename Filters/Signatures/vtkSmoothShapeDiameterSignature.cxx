@@ -6,7 +6,9 @@
 #include "selfsimPolyDataConversion.h"
 #include "selfsimSmoothShapeDiameter.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
@@ -102,7 +104,18 @@ int vtkSmoothShapeDiameterSignature::RequestData(
       copy->ShallowCopy(input);
       this->ShapeDiameter->SetSampleLocationToPoints();
       this->ShapeDiameter->SetInputData(copy);
+      // The rays are the first half of the work: forward their progress.
+      vtkNew<vtkCallbackCommand> forward;
+      forward->SetClientData(this);
+      forward->SetCallback([](vtkObject*, unsigned long, void* self, void* fraction)
+        {
+          static_cast<vtkSmoothShapeDiameterSignature*>(self)->UpdateProgress(
+            0.5 * *static_cast<double*>(fraction));
+        });
+      const unsigned long observer =
+        this->ShapeDiameter->AddObserver(vtkCommand::ProgressEvent, forward);
       this->ShapeDiameter->Update();
+      this->ShapeDiameter->RemoveObserver(observer);
       this->ShapeDiameter->SetInputData(nullptr);
       if (this->ShapeDiameter->GetErrorCode() != vtkErrorCode::NoError)
       {

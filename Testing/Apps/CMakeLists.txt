@@ -52,6 +52,22 @@ selfsim_app_test(convert.repair COMMAND convert --repair "${data}/joint.off" "${
 selfsim_app_test(convert.repair.info COMMAND info "${scratch}/joint.vtp" STDOUT "genus +2"
   FIXTURES_REQUIRED converted.repair)
 
+# Signatures.
+selfsim_app_test(sdf COMMAND sdf "${data}/joint.off" -o "${scratch}/joint_sdf.vtp" --rays 32
+  --normalized STDERR "wrote" FIXTURES_SETUP sdf.written)
+selfsim_app_test(sdf.info COMMAND info "${scratch}/joint_sdf.vtp" STDOUT "genus +2"
+  FIXTURES_REQUIRED sdf.written)
+selfsim_app_test(sdf.perface COMMAND sdf "${data}/hand_lowres.obj" -o "${scratch}/hand_sdf.vtp"
+  --per-face --cone 90 --quiet)
+selfsim_app_test(ssds COMMAND ssds "${data}/joint.off" -o "${scratch}/joint_ssds.vtp" --scales 12
+  --grid paper --rays 16 STDERR "wrote")
+selfsim_app_test(ssds.preset COMMAND ssds "${data}/joint.off" -o "${scratch}/joint_ssds_paper.vtp"
+  --preset paper --scales 5 --quiet)
+selfsim_app_test(error.ssds.grid FAIL COMMAND ssds "${data}/joint.off" -o "${scratch}/x.vtp"
+  --grid cubic STDERR "grid")
+selfsim_app_test(error.sdf.missing FAIL COMMAND sdf "${scratch}/none.off" -o "${scratch}/x.vtp"
+  STDERR "no such file")
+
 # Errors: non-zero exit, a message on stderr.
 selfsim_app_test(error.nocommand FAIL COMMAND "" STDERR "subcommand")
 selfsim_app_test(error.missing FAIL COMMAND info "${scratch}/missing.obj" STDERR "error: .*no such file")

@@ -17,7 +17,8 @@ def field(poly, name):
 class SelfSimPythonTest(unittest.TestCase):
     def test_classes_are_exported(self):
         for name in ("vtkMeshValidator", "vtkMeshReader", "vtkMeshWriter", "vtkOFFReader",
-                     "vtkOFFWriter", "vtkHeatGeodesicDistance"):
+                     "vtkOFFWriter", "vtkHeatGeodesicDistance", "vtkShapeDiameterFunction",
+                     "vtkSmoothShapeDiameterSignature"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
@@ -55,6 +56,20 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(distance.GetNumberOfTuples(), 221)
         self.assertAlmostEqual(distance.GetValue(0), 0.0, places=9)
         self.assertGreater(distance.GetRange()[1], 0.5)
+
+    def test_signatures(self):
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "joint.off"))
+        ssds = selfsim.vtkSmoothShapeDiameterSignature()
+        ssds.SetInputConnection(reader.GetOutputPort())
+        ssds.SetNumberOfScales(8)
+        ssds.GetShapeDiameterFunction().SetNumberOfRays(16)
+        ssds.Update()
+        out = ssds.GetOutput()
+        self.assertEqual(out.GetPointData().GetArray("SSDS").GetNumberOfComponents(), 8)
+        self.assertEqual(out.GetFieldData().GetArray("SSDSScales").GetNumberOfTuples(), 8)
+        self.assertEqual(out.GetFieldData().GetAbstractArray("SSDSScaleKind").GetValue(0), "log-length")
+        self.assertGreater(out.GetPointData().GetArray("ShapeDiameter").GetRange()[0], 0.0)
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
