@@ -16,3 +16,13 @@ add_test(NAME bench.mesh.smoke
   COMMAND BenchMesh --benchmark_filter=sphere2562 --benchmark_min_time=0.01 --benchmark_repetitions=1)
 set_tests_properties(bench.mesh.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim")
+
+add_executable(BenchSignatures BenchSignatures.cxx)
+target_link_libraries(BenchSignatures PRIVATE SelfSim::Mesh SelfSim::Signatures Eigen3::Eigen
+  OpenMP::OpenMP_CXX CGAL::CGAL VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(BenchSignatures PRIVATE CGAL_EIGEN3_ENABLED
+  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+add_test(NAME bench.signatures.smoke COMMAND BenchSignatures --quick)
+set_tests_properties(bench.signatures.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim.*ssds")

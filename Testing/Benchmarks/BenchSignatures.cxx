@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Benchmarks of the signatures against their peers, in one run:
+// - shape diameter: SelfSim (Embree, per face) against CGAL 5.5 sdf_values (AABB tree), same
+//   cone, ray count and sampler, raw values on both sides;
+// - SSDS: the anchored solver against the per-scale SimplicialLDLT loop (the published code's
+//   method), with the largest difference between their columns.
+//
+// Usage: BenchSignatures [--quick]   (--quick: the bundled human mesh only, fewer scales)
+// Meshes from ../shared/data are used when present (skipped otherwise).
+#include "selfsimPolyDataConversion.h"
+#include "selfsimMeshValidation.h"
+#include "selfsimShapeDiameter.h"
+#include "selfsimSmoothShapeDiameter.h"
+#include "vtkMeshReader.h"
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/mesh_segmentation.h>
+
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+double Seconds(const std::function<void()>& work)
+{
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Median wall time of repeats runs.
+double Median(int repeats, const std::function<void()>& work)
+{
+  std::vector<double> times;
+  for (int r = 0; r < repeats; ++r)
+  {
+    times.push_back(Seconds(work));
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+long PeakMemoryMiB()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
+
+bool Load(const std::string& path, selfsim::TriangleMesh& mesh)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    std::printf("skipping %s (not found; ../shared/data is optional)\n", path.c_str());
+    return false;
+  }
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  selfsim::TriangleMesh raw;
+  if (!selfsim::PolyDataToTriangleMesh(reader->GetOutput(), false, raw).Ok())
+  {
+    return false;
+  }
+  selfsim::RepairOptions options;
+  options.RemoveUnreferencedVertices = true;
+  selfsim::RepairMesh(raw.Vertices, raw.Faces, options, mesh.Vertices, mesh.Faces);
+  return true;
+}
+
+void BenchShapeDiameter(const std::string& name, const selfsim::TriangleMesh& mesh, int rays,
+  int repeats)
+{
+  SurfaceMesh cgal;
+  std::vector<SurfaceMesh::Vertex_index> vertices;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    vertices.push_back(cgal.add_vertex(
+      Kernel::Point_3(mesh.Vertices(v, 0), mesh.Vertices(v, 1), mesh.Vertices(v, 2))));
+  }
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    cgal.add_face(vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)], vertices[mesh.Faces(f, 2)]);
+  }
+  auto sdf = cgal.add_property_map<SurfaceMesh::Face_index, double>("f:sdf", 0.0).first;
+  selfsim::ShapeDiameterOptions options;
+  options.NumberOfRays = rays;
+  long long cast = 0;
+  const double ours = Median(repeats, [&] {
+    cast = selfsim::ShapeDiameterPerFace(mesh.Vertices, mesh.Faces, options).NumberOfRays;
+  });
+  const double theirs = Median(std::max(1, repeats / 2), [&] {
+    CGAL::sdf_values(cgal, sdf, 2.0 * M_PI / 3.0, static_cast<std::size_t>(rays), false);
+  });
+  std::printf("sdf  %-22s %7d faces %5d rays/face  SelfSim %8.3f s (%5.2f M rays/s)  CGAL %8.3f s  "
+              "ratio CGAL/SelfSim %6.1f\n",
+    name.c_str(), mesh.NumberOfFaces(), rays, ours, cast / ours / 1e6, theirs, theirs / ours);
+  std::fflush(stdout);
+}
+
+void BenchSSDS(const std::string& name, const selfsim::TriangleMesh& mesh, int scales,
+  int directScales)
+{
+  const Eigen::VectorXd s =
+    selfsim::ShapeDiameterPerVertex(mesh.Vertices, mesh.Faces, {}).Values;
+  for (const char* gridName : { "log-length", "paper" })
+  {
+    const bool paper = std::strcmp(gridName, "paper") == 0;
+    const Eigen::VectorXd t = paper ? selfsim::PaperScaleGrid(scales)
+                                    : selfsim::LogLengthScaleGrid(mesh.Vertices, mesh.Faces, scales);
+    selfsim::SmoothShapeDiameterOptions options;
+    selfsim::SmoothShapeDiameterStatistics statistics;
+    Eigen::MatrixXd fast;
+    const long before = PeakMemoryMiB();
+    const double anchored = Seconds([&] {
+      fast = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options, &statistics);
+    });
+    const long peak = PeakMemoryMiB();
+    // The per-scale loop on every (scales / directScales)-th scale, timed and scaled up.
+    std::vector<int> columns;
+    for (int j = 0; j < scales; j += std::max(1, scales / directScales))
+    {
+      columns.push_back(j);
+    }
+    Eigen::VectorXd subset(static_cast<Eigen::Index>(columns.size()));
+    for (size_t k = 0; k < columns.size(); ++k)
+    {
+      subset[static_cast<Eigen::Index>(k)] = t[columns[k]];
+    }
+    options.Solver = selfsim::SmoothingSolver::Direct;
+    Eigen::MatrixXd direct;
+    const double loop = Seconds([&] {
+      direct = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, subset, options);
+    }) * static_cast<double>(scales) / static_cast<double>(columns.size());
+    double difference = 0.0;
+    for (size_t k = 0; k < columns.size(); ++k)
+    {
+      const Eigen::VectorXd a = fast.col(columns[k]), b = direct.col(static_cast<Eigen::Index>(k));
+      difference = std::max(difference, (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff());
+    }
+    std::printf("ssds %-22s %7d vertices %4d scales (%s)  anchored %7.2f s (%d factorisations, "
+                "%lld iterations, peak %ld MiB, +%ld)  per-scale LDLT %8.2f s%s  ratio %5.1f  "
+                "max column difference %.1e\n",
+      name.c_str(), static_cast<int>(mesh.Vertices.rows()), scales, gridName, anchored,
+      statistics.NumberOfFactorizations, statistics.NumberOfIterations, peak, peak - before, loop,
+      static_cast<int>(columns.size()) < scales ? " (extrapolated)" : "", loop / anchored,
+      difference);
+    std::fflush(stdout);
+  }
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  std::printf("threads: %d\n", omp_get_max_threads());
+  const std::string shared = SELFSIM_SHARED_DATA_DIR;
+  selfsim::TriangleMesh mesh;
+  if (quick)
+  {
+    if (Load(std::string(SELFSIM_DATA_DIR) + "/joint.off", mesh))
+    {
+      BenchShapeDiameter("joint", mesh, 25, 1);
+      BenchSSDS("joint", mesh, 10, 10);
+    }
+    return 0;
+  }
+  if (Load(std::string(SELFSIM_DATA_DIR) + "/human_man.obj", mesh))
+  {
+    BenchShapeDiameter("human_man", mesh, 25, 3);
+    BenchShapeDiameter("human_man", mesh, 64, 3);
+  }
+  if (Load(shared + "/HexOpt/isidore_horse.obj", mesh))
+  {
+    BenchShapeDiameter("isidore_horse", mesh, 25, 3);
+    BenchShapeDiameter("isidore_horse", mesh, 64, 3);
+    BenchSSDS("isidore_horse", mesh, 100, 100);
+  }
+  if (Load(shared + "/vtk-data/turbineblade.ply", mesh))
+  {
+    BenchShapeDiameter("turbineblade", mesh, 25, 1);
+    BenchShapeDiameter("turbineblade", mesh, 64, 1);
+    BenchSSDS("turbineblade", mesh, 100, 10);
+  }
+  return 0;
+}
