@@ -11,6 +11,11 @@ if (SELFSIM_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSelfSimPython.py")
   set_tests_properties(python.selfsim PROPERTIES LABELS "python"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination};SELFSIM_DATA=${PROJECT_SOURCE_DIR}/Data")
+  # Renders (needs a display: scripts/test.sh runs CTest under xvfb-run).
+  add_test(NAME python.ssds_picture
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSSDSPicture.py")
+  set_tests_properties(python.ssds_picture PROPERTIES LABELS "python;render"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
 endif ()
 
 # The installed CMake package: install into the build tree, then configure, build and run a

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One command from a fresh Debian 12 (as root): install every package SelfSim needs, build
-# it (release preset), and run the main job on a bundled mesh. Running it again only rebuilds
+# it (release preset), and run the main job on a bundled mesh (validation report, SSDS and a
+# rendered picture). Running it again only rebuilds
 # what changed and reruns the job.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -13,11 +14,15 @@ if [ ! -f build/release/CMakeCache.txt ]; then
 fi
 cmake --build --preset release
 
-# The main job: validate the bundled mesh, then write the validated (repaired) mesh as .vtp.
+# The main job: validate the bundled mesh, compute its Smoothed Shape Diameter Signature
+# (100 scales) and render one scale to a PNG offscreen (Debian's VTK renders through X11:
+# xvfb-run provides the display).
 mesh=Data/human_man.obj
 out=build/release/out
 mkdir -p "$out"
 build/release/bin/selfsim info "$mesh"
-build/release/bin/selfsim convert --repair --quiet "$mesh" "$out/human_man.vtp"
+PYTHONPATH="$(pwd)/build/release/lib/python3/dist-packages" xvfb-run -a /usr/bin/python3 \
+  Documentation/examples/ssds_picture.py "$mesh" "$out/human_man_ssds.png" \
+  --vtp "$out/human_man_ssds.vtp" --scale 0.4
 echo
-echo "Result: $(pwd)/$out/human_man.vtp (validated mesh; the report is above)"
+echo "Result: $(pwd)/$out/human_man_ssds.vtp (SSDS, 100 scales) and $(pwd)/$out/human_man_ssds.png"

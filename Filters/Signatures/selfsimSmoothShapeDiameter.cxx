@@ -267,6 +267,121 @@ int ConjugateGradients(const SmoothingSystem& system, double lambda, const Eigen
   residualNorm = (b - apply(x)).norm();
   return iteration;
 }
+
+/**
+ * Solves (M + λ_k Q) f_k = b for all λ_k ≤ λ_a at once. With A_a = M + λ_a Q and B = A_a⁻¹M
+ * (self-adjoint and positive in the M inner product), M + λQ = A_a((1−μ)B + μI), μ = λ/λ_a, so
+ * every scale is the shifted system (B + σI) y = A_a⁻¹b, σ = μ/(1−μ), f = y/(1−μ): one Krylov
+ * space serves them all (multi-shift CG, Jegerlehner 1996), one anchor solve per iteration
+ * whatever the number of scales. Returns the number of iterations.
+ */
+int MultiShiftConjugateGradients(const SmoothingSystem& system, const Factorization& anchor,
+  double anchorLambda, const std::vector<double>& lambdas, const Eigen::VectorXd& b,
+  double absoluteTolerance, int maximumIterations, std::vector<Eigen::VectorXd>& solutions)
+{
+  const Eigen::Index n = b.size();
+  const size_t count = lambdas.size();
+  const Eigen::VectorXd& m = system.Mass;
+  auto inner = [&m](const Eigen::VectorXd& u, const Eigen::VectorXd& v)
+  { return (u.array() * m.array() * v.array()).sum(); };
+  const Eigen::VectorXd c = anchor.solve(b);
+  solutions.assign(count, Eigen::VectorXd::Zero(n));
+  std::vector<double> mu(count), sigma(count);
+  double lowest = std::numeric_limits<double>::infinity();
+  std::vector<size_t> shifted;
+  for (size_t k = 0; k < count; ++k)
+  {
+    mu[k] = lambdas[k] / anchorLambda;
+    if (mu[k] >= 1.0 - 1e-12)
+    {
+      solutions[k] = c; // the anchor itself
+      continue;
+    }
+    sigma[k] = mu[k] / (1.0 - mu[k]);
+    lowest = std::min(lowest, sigma[k]);
+    shifted.push_back(k);
+  }
+  if (shifted.empty())
+  {
+    return 0;
+  }
+  // Seed: B + σ_min I; the other systems are shifted from it by σ_k − σ_min ≥ 0.
+  std::vector<Eigen::VectorXd> directions(count);
+  std::vector<double> zeta(count, 1.0), zetaPrevious(count, 1.0);
+  std::vector<char> done(count, 0);
+  for (size_t k : shifted)
+  {
+    directions[k] = c;
+  }
+  Eigen::VectorXd r = c, p = c;
+  double rr = inner(r, r);
+  // The residual of scale k in its original system is −ζ_k A_a r (r the seed residual): stop
+  // on that, so that the results need no polishing.
+  auto anchorTimes = [&](const Eigen::VectorXd& v)
+  {
+    Eigen::VectorXd result = m.cwiseProduct(v) + anchorLambda * (system.Q * v);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      if (system.Isolated[i])
+      {
+        result[i] = v[i];
+      }
+    }
+    return result;
+  };
+  double alphaPrevious = 1.0, betaPrevious = 0.0;
+  int iteration = 0;
+  while (iteration < maximumIterations)
+  {
+    ++iteration;
+    const Eigen::VectorXd w = Eigen::VectorXd(anchor.solve(m.cwiseProduct(p))) + lowest * p;
+    const double alpha = rr / inner(p, w);
+    std::vector<double> zetaNext(count, 0.0);
+    for (size_t k : shifted)
+    {
+      if (done[k])
+      {
+        continue;
+      }
+      const double shift = sigma[k] - lowest;
+      zetaNext[k] = zeta[k] * zetaPrevious[k] * alphaPrevious /
+        (alpha * betaPrevious * (zetaPrevious[k] - zeta[k]) +
+          zetaPrevious[k] * alphaPrevious * (1.0 + shift * alpha));
+      solutions[k] += (alpha * zetaNext[k] / zeta[k]) * directions[k];
+    }
+    r -= alpha * w;
+    const double rrNext = inner(r, r);
+    const double beta = rrNext / rr;
+    const double originalResidual = anchorTimes(r).norm();
+    bool all = true;
+    for (size_t k : shifted)
+    {
+      if (done[k])
+      {
+        continue;
+      }
+      const double ratio = zetaNext[k] / zeta[k];
+      directions[k] = zetaNext[k] * r + beta * ratio * ratio * directions[k];
+      zetaPrevious[k] = zeta[k];
+      zeta[k] = zetaNext[k];
+      done[k] = std::abs(zeta[k]) * originalResidual <= 0.5 * absoluteTolerance ? 1 : 0;
+      all = all && done[k];
+    }
+    p = r + beta * p;
+    alphaPrevious = alpha;
+    betaPrevious = beta;
+    rr = rrNext;
+    if (all)
+    {
+      break;
+    }
+  }
+  for (size_t k : shifted)
+  {
+    solutions[k] /= (1.0 - mu[k]);
+  }
+  return iteration;
+}
 } // namespace
 
 Eigen::VectorXd PaperScaleGrid(int count)
@@ -395,7 +510,8 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
   const double radius = SpectralRadius(system);
 
   // Group the scales: small λ need only the diagonal preconditioner; the rest go to windows
-  // of λ-ratio AnchorRatio, each factorised once at the geometric mean of its range.
+  // of λ-ratio AnchorRatio, each factorised once at the top of its range (all its scales are
+  // then solved together by multi-shift CG); beyond the largest anchor, capped-anchor PCG.
   std::vector<int> order = interior;
   auto lambdaOf = [&scales](int j) { return scales[j] / (1.0 - scales[j]); };
   std::sort(order.begin(), order.end(), [&](int a, int b) { return lambdaOf(a) < lambdaOf(b); });
@@ -421,12 +537,7 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
       high = lambdaOf(order[next]);
       window.Columns.push_back(order[next++]);
     }
-    window.Anchor = std::min(std::sqrt(low * high), MaximumAnchor);
-    // Solve outward from the anchor so that every warm start is a close neighbour.
-    std::stable_sort(window.Columns.begin(), window.Columns.end(), [&](int a, int b) {
-      return std::abs(std::log(lambdaOf(a) / window.Anchor)) <
-        std::abs(std::log(lambdaOf(b) / window.Anchor));
-    });
+    window.Anchor = std::min(high, MaximumAnchor);
     windows.push_back(window);
   }
 
@@ -449,9 +560,33 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
         factorizations[w] = 1;
       }
       const Factorization* preconditioner = window.Anchor > 0.0 ? &anchor : nullptr;
+      // Scales at or below the anchor: one multi-shift solve gives first answers for all.
+      std::vector<int> below;
+      std::vector<double> belowLambdas;
+      for (int j : window.Columns)
+      {
+        if (window.Anchor > 0.0 && lambdaOf(j) <= window.Anchor)
+        {
+          below.push_back(j);
+          belowLambdas.push_back(lambdaOf(j));
+        }
+      }
+      std::vector<Eigen::VectorXd> starts;
+      if (!below.empty())
+      {
+        iterations[w] += MultiShiftConjugateGradients(system, anchor, window.Anchor, belowLambdas,
+          rhs, absoluteTolerance, options.MaximumIterations, starts);
+      }
       Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
       for (int j : window.Columns)
       {
+        const auto found = std::find(below.begin(), below.end(), j);
+        if (found != below.end())
+        {
+          x = starts[static_cast<size_t>(found - below.begin())];
+        }
+        // Polishes (usually zero iterations) and checks the true residual; scales above the
+        // capped anchor are solved here, warm-started from their neighbour.
         double residual = 0.0;
         iterations[w] += ConjugateGradients(system, lambdaOf(j), rhs, preconditioner, x,
           absoluteTolerance, options.MaximumIterations, residual);
