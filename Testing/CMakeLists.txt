@@ -12,8 +12,14 @@ if (SELFSIM_WRAP_PYTHON)
   set_tests_properties(python.selfsim PROPERTIES LABELS "python"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination};SELFSIM_DATA=${PROJECT_SOURCE_DIR}/Data")
   # Renders (needs a display: scripts/test.sh runs CTest under xvfb-run).
+  # xvfb-run gives it a display of its own, also when CTest runs outside scripts/test.sh.
+  find_program(SELFSIM_XVFB_RUN xvfb-run)
+  set(display_launcher "")
+  if (SELFSIM_XVFB_RUN)
+    set(display_launcher "${SELFSIM_XVFB_RUN}" -a)
+  endif ()
   add_test(NAME python.ssds_picture
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSSDSPicture.py")
+    COMMAND ${display_launcher} "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSSDSPicture.py")
   set_tests_properties(python.ssds_picture PROPERTIES LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
 endif ()

@@ -144,7 +144,8 @@ int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::strin
 {
   if (!vtkMeshWriter::CanWriteFileExtension(out.c_str()))
   {
-    PrintError("cannot write '" + out + "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
+    PrintError(
+      "cannot write '" + out + "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
     return 2;
   }
   vtkNew<vtkMeshReader> reader;

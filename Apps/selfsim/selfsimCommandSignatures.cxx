@@ -29,12 +29,14 @@ void AddShapeDiameterOptions(CLI::App* command, ShapeDiameterOptions& options)
     ->check(CLI::Range(1, 10000));
   command->add_option("--cone", options.Cone, "Cone opening angle in degrees (default 120)")
     ->check(CLI::Range(1.0, 180.0));
-  command->add_option("--preset", options.Preset,
-    "paper: the published code's choices (180°, 1000 rays, plain mean, ...)")
+  command
+    ->add_option("--preset", options.Preset,
+      "paper: the published code's choices (180°, 1000 rays, plain mean, ...)")
     ->check(CLI::IsMember({ "default", "paper" }));
 }
 
-void ApplyShapeDiameterOptions(vtkShapeDiameterFunction* filter, const ShapeDiameterOptions& options)
+void ApplyShapeDiameterOptions(
+  vtkShapeDiameterFunction* filter, const ShapeDiameterOptions& options)
 {
   if (options.Preset == "paper")
   {
@@ -79,8 +81,8 @@ Runner AddShapeDiameterCommand(CLI::App& parent)
     ->required();
   AddShapeDiameterOptions(command, options->Rays);
   command->add_flag("--per-face", options->PerFace, "One value per face instead of per point");
-  command->add_flag("--normalized", options->Normalized,
-    "Also write ShapeDiameterNormalized and ShapeDiameterLog");
+  command->add_flag(
+    "--normalized", options->Normalized, "Also write ShapeDiameterNormalized and ShapeDiameterLog");
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
   {
@@ -106,8 +108,9 @@ Runner AddSmoothShapeDiameterCommand(CLI::App& parent)
   AddShapeDiameterOptions(command, options->Rays);
   command->add_option("--scales", options->Scales, "Number of scales (default 100)")
     ->check(CLI::Range(1, 10000));
-  command->add_option("--grid", options->Grid,
-    "Scale grid: log-length (default, uniform in log smoothing length) or paper (t = i/N)")
+  command
+    ->add_option("--grid", options->Grid,
+      "Scale grid: log-length (default, uniform in log smoothing length) or paper (t = i/N)")
     ->check(CLI::IsMember({ "paper", "log-length" }));
   command->add_flag("--double", options->Double, "Store SSDS as double instead of float");
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");

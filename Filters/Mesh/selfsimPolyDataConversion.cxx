@@ -4,7 +4,9 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkObject.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -200,6 +202,30 @@ ConversionResult PolyDataToTriangleMesh(
     mesh.InputCellIds[static_cast<Eigen::Index>(f)] = faceCells[f];
   }
   return result;
+}
+
+unsigned long ConvertFilterInput(
+  vtkObject* reporter, vtkPolyData* input, bool allowRepeatedIds, TriangleMesh& mesh)
+{
+  const ConversionResult conversion = PolyDataToTriangleMesh(input, allowRepeatedIds, mesh);
+  if (!conversion.Ok())
+  {
+    vtkErrorWithObjectMacro(reporter, << conversion.Message);
+    return ErrorCodeFor(conversion.Status);
+  }
+  for (const std::string& warning : conversion.Warnings)
+  {
+    vtkWarningWithObjectMacro(reporter, << warning);
+  }
+  return 0;
+}
+
+void PassInputToOutput(vtkPolyData* input, vtkPolyData* output)
+{
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
 }
 
 vtkSmartPointer<vtkPolyData> TriangleMeshToPolyData(const VertexMatrix& V, const FaceMatrix& F)

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkObject;
 class vtkPolyData;
 
 namespace selfsim
@@ -64,6 +65,17 @@ SELFSIMMESH_EXPORT vtkSmartPointer<vtkPolyData> TriangleMeshToPolyData(
 /// (output point i takes input point pointSource[i]; likewise for cells).
 SELFSIMMESH_EXPORT void CopyAttributes(vtkPolyData* input, vtkPolyData* output,
   const std::vector<vtkIdType>& pointSource, const std::vector<vtkIdType>& cellSource);
+
+/**
+ * The first step of every filter's RequestData: converts input (see PolyDataToTriangleMesh),
+ * reports a failure as an error of reporter and warnings as its warnings. Returns 0 on success,
+ * else the VTK error code for the filter to set (its output then stays empty).
+ */
+SELFSIMMESH_EXPORT unsigned long ConvertFilterInput(
+  vtkObject* reporter, vtkPolyData* input, bool allowRepeatedIds, TriangleMesh& mesh);
+
+/// Output = input's structure and point, cell and field data (the filters then add arrays).
+SELFSIMMESH_EXPORT void PassInputToOutput(vtkPolyData* input, vtkPolyData* output);
 
 /// The VTK error code of a failed conversion: vtkErrorCode::UserError + status, matching
 /// vtkMeshValidator::InputErrorCodes.

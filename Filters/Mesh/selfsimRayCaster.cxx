@@ -185,7 +185,7 @@ void RayCaster::CastPacket(int count, const double* origins, const double* direc
     return;
   }
   const float far = std::isfinite(maxDistance) ? static_cast<float>(maxDistance)
-                                                : std::numeric_limits<float>::infinity();
+                                               : std::numeric_limits<float>::infinity();
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;

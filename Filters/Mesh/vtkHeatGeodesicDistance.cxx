@@ -101,17 +101,10 @@ int vtkHeatGeodesicDistance::RequestData(
   if (stale)
   {
     selfsim::TriangleMesh mesh;
-    const selfsim::ConversionResult conversion =
-      selfsim::PolyDataToTriangleMesh(input, false, mesh);
-    if (!conversion.Ok())
+    if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
     {
-      vtkErrorMacro(<< conversion.Message);
-      this->SetErrorCode(selfsim::ErrorCodeFor(conversion.Status));
+      this->SetErrorCode(code);
       return 0;
-    }
-    for (const std::string& warning : conversion.Warnings)
-    {
-      vtkWarningMacro(<< warning);
     }
     this->UpdateProgress(0.1);
     if (!cache.Solver.Precompute(mesh.Vertices, mesh.Faces, this->TimeFactor))
@@ -129,10 +122,7 @@ int vtkHeatGeodesicDistance::RequestData(
   this->UpdateProgress(0.8);
 
   const Eigen::VectorXd distance = cache.Solver.Compute(sources);
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
+  selfsim::PassInputToOutput(input, output);
   vtkNew<vtkDoubleArray> array;
   array->SetName("GeodesicDistance");
   array->SetNumberOfValues(numberOfPoints);

@@ -132,10 +132,7 @@ int vtkMeshValidator::RequestData(
   }
   else
   {
-    output->CopyStructure(input);
-    output->GetPointData()->PassData(input->GetPointData());
-    output->GetCellData()->PassData(input->GetCellData());
-    output->GetFieldData()->PassData(input->GetFieldData());
+    selfsim::PassInputToOutput(input, output);
     if (this->PassInputIds)
     {
       for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)

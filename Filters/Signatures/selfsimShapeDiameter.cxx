@@ -27,7 +27,8 @@ double Median(std::vector<double>& values)
   double median = values[half];
   if (values.size() % 2 == 0)
   {
-    median = 0.5 * (median + *std::max_element(values.begin(), values.begin() + static_cast<long>(half)));
+    median =
+      0.5 * (median + *std::max_element(values.begin(), values.begin() + static_cast<long>(half)));
   }
   return median;
 }
@@ -64,8 +65,8 @@ double RobustMean(const std::vector<std::pair<double, double>>& rays, std::vecto
 }
 
 /// Neighbour lists (CSC-like) of the vertex graph, without the vertex itself.
-void VertexNeighbours(const FaceMatrix& F, int numberOfVertices, Eigen::VectorXi& offsets,
-  Eigen::VectorXi& neighbours)
+void VertexNeighbours(
+  const FaceMatrix& F, int numberOfVertices, Eigen::VectorXi& offsets, Eigen::VectorXi& neighbours)
 {
   const SparseMatrix pattern = VertexAdjacencyPattern(F, numberOfVertices);
   offsets.resize(numberOfVertices + 1);
@@ -86,12 +87,22 @@ void VertexNeighbours(const FaceMatrix& F, int numberOfVertices, Eigen::VectorXi
   neighbours.conservativeResize(fill);
 }
 
-/// Consistent, outward faces (open patches by the centroid-volume guess).
-FaceMatrix OutwardFaces(const VertexMatrix& V, const FaceMatrix& F)
+/// Orients the faces consistently and outward (open patches by the centroid-volume guess;
+/// the edge topology does not change) and builds the ray caster on them. On failure the
+/// result holds zeros for the samples and false is returned.
+bool Prepare(const VertexMatrix& V, const FaceMatrix& F, const ShapeDiameterOptions& options,
+  Eigen::Index samples, EdgeTopology& topology, FaceMatrix& oriented, RayCaster& caster,
+  ShapeDiameterResult& result)
 {
-  FaceMatrix oriented;
-  OrientFaces(V, F, ComputeEdgeTopology(F), oriented, true);
-  return oriented;
+  topology = ComputeEdgeTopology(F);
+  OrientFaces(V, F, topology, oriented, true);
+  if (!caster.Build(V, oriented, options.RelativeOffset))
+  {
+    result.Values = Eigen::VectorXd::Zero(samples);
+    result.Valid = Eigen::VectorXi::Zero(samples);
+    return false;
+  }
+  return true;
 }
 } // namespace
 
@@ -164,12 +175,14 @@ std::vector<int> SpatialOrder(const Eigen::MatrixXd& points)
     for (int d = 0; d < 3; ++d)
     {
       const double unit = (points(i, d) - low[d]) / span[d];
-      const auto cell = static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, unit * 2097151.0)));
+      const auto cell =
+        static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, unit * 2097151.0)));
       code |= spread(cell) << d;
     }
     codes[i] = code;
   }
-  std::stable_sort(order.begin(), order.end(), [&codes](int a, int b) { return codes[a] < codes[b]; });
+  std::stable_sort(
+    order.begin(), order.end(), [&codes](int a, int b) { return codes[a] < codes[b]; });
   return order;
 }
 } // namespace
@@ -257,8 +270,8 @@ ShapeDiameterResult ShapeDiameterAtPoints(const RayCaster& caster, const Eigen::
               packetDirections[3 * lane + d] = direction[d];
             }
           }
-          caster.CastPacket(lanes, packetOrigins, packetDirections, maximumLength,
-            packetDistances, packetFaces, packetInside);
+          caster.CastPacket(lanes, packetOrigins, packetDirections, maximumLength, packetDistances,
+            packetFaces, packetInside);
           for (int lane = 0; lane < lanes; ++lane)
           {
             distances[lane * count + k] = packetDistances[lane];
@@ -377,18 +390,18 @@ void FillInvalidFromNeighbours(const Eigen::VectorXi& offsets, const Eigen::Vect
 ShapeDiameterResult ShapeDiameterPerVertex(const VertexMatrix& V, const FaceMatrix& F,
   const ShapeDiameterOptions& options, const ProgressCallback& progress)
 {
-  const FaceMatrix oriented = OutwardFaces(V, F);
+  EdgeTopology topology;
+  FaceMatrix oriented;
   RayCaster caster;
   ShapeDiameterResult result;
-  if (!caster.Build(V, oriented, options.RelativeOffset))
+  if (!Prepare(V, F, options, V.rows(), topology, oriented, caster, result))
   {
-    result.Values = Eigen::VectorXd::Zero(V.rows());
-    result.Valid = Eigen::VectorXi::Zero(V.rows());
     return result;
   }
   const Eigen::MatrixXd axes = -VertexNormals(V, oriented, options.Normals);
   // Reference direction of a vertex: its edge to the next corner of its first incident face.
-  const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(oriented, static_cast<int>(V.rows()));
+  const VertexFaceIncidence incidence =
+    ComputeVertexFaceIncidence(oriented, static_cast<int>(V.rows()));
   Eigen::MatrixXd references = Eigen::MatrixXd::Zero(V.rows(), 3);
   for (Eigen::Index v = 0; v < V.rows(); ++v)
   {
@@ -412,13 +425,12 @@ ShapeDiameterResult ShapeDiameterPerVertex(const VertexMatrix& V, const FaceMatr
 ShapeDiameterResult ShapeDiameterPerFace(const VertexMatrix& V, const FaceMatrix& F,
   const ShapeDiameterOptions& options, const ProgressCallback& progress)
 {
-  const FaceMatrix oriented = OutwardFaces(V, F);
+  EdgeTopology topology;
+  FaceMatrix oriented;
   RayCaster caster;
   ShapeDiameterResult result;
-  if (!caster.Build(V, oriented, options.RelativeOffset))
+  if (!Prepare(V, F, options, F.rows(), topology, oriented, caster, result))
   {
-    result.Values = Eigen::VectorXd::Zero(F.rows());
-    result.Valid = Eigen::VectorXi::Zero(F.rows());
     return result;
   }
   Eigen::MatrixXd centroids(F.rows(), 3);
@@ -438,7 +450,6 @@ ShapeDiameterResult ShapeDiameterPerFace(const VertexMatrix& V, const FaceMatrix
   result = ShapeDiameterAtPoints(caster, centroids, axes, references, local, weights,
     options.RejectOutliers, options.UseWeights, progress);
   // Face neighbours across two-face edges.
-  const EdgeTopology topology = ComputeEdgeTopology(oriented);
   Eigen::VectorXi offsets(F.rows() + 1), neighbours(3 * F.rows());
   int fill = 0;
   for (Eigen::Index f = 0; f < F.rows(); ++f)

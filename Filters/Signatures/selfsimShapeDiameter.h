@@ -48,8 +48,8 @@ struct ShapeDiameterOptions
 };
 
 /// #K×3 unit directions in the local frame whose z axis is the cone axis, and #K weights.
-SELFSIMSIGNATURES_EXPORT void ConeDirections(const ShapeDiameterOptions& options,
-  Eigen::MatrixXd& localDirections, Eigen::VectorXd& weights);
+SELFSIMSIGNATURES_EXPORT void ConeDirections(
+  const ShapeDiameterOptions& options, Eigen::MatrixXd& localDirections, Eigen::VectorXd& weights);
 
 struct ShapeDiameterResult
 {
@@ -71,9 +71,9 @@ struct ShapeDiameterResult
  */
 SELFSIMSIGNATURES_EXPORT ShapeDiameterResult ShapeDiameterAtPoints(const RayCaster& caster,
   const Eigen::MatrixXd& origins, const Eigen::MatrixXd& inwardAxes,
-  const Eigen::MatrixXd& references,
-  const Eigen::MatrixXd& localDirections, const Eigen::VectorXd& weights, bool rejectOutliers,
-  bool useWeights, const ProgressCallback& progress = {});
+  const Eigen::MatrixXd& references, const Eigen::MatrixXd& localDirections,
+  const Eigen::VectorXd& weights, bool rejectOutliers, bool useWeights,
+  const ProgressCallback& progress = {});
 
 /**
  * Replaces values with Valid 0 by the mean of valid neighbours, repeatedly, so that values

@@ -194,8 +194,8 @@ double SpectralRadius(const SmoothingSystem& system)
 
 struct Window
 {
-  double Anchor = 0.0;         // λ of the factorised preconditioner; 0: diagonal preconditioner
-  std::vector<int> Columns;    // indices into the scale list, in solve order
+  double Anchor = 0.0;      // λ of the factorised preconditioner; 0: diagonal preconditioner
+  std::vector<int> Columns; // indices into the scale list, in solve order
 };
 
 /// Preconditioned conjugate gradients on (M + λQ) x = b; x holds the warm start.
@@ -226,9 +226,7 @@ int ConjugateGradients(const SmoothingSystem& system, double lambda, const Eigen
     return result;
   };
   auto precondition = [&](const Eigen::VectorXd& r)
-  {
-    return anchor ? Eigen::VectorXd(anchor->solve(r)) : Eigen::VectorXd(jacobi.cwiseProduct(r));
-  };
+  { return anchor ? Eigen::VectorXd(anchor->solve(r)) : Eigen::VectorXd(jacobi.cwiseProduct(r)); };
   int iteration = 0;
   // Restart from the true residual when the recursive one has drifted (ill-conditioned λ).
   for (int restart = 0; restart < 4 && iteration < maximumIterations; ++restart)
@@ -429,8 +427,9 @@ Eigen::VectorXd LogLengthScaleGrid(const VertexMatrix& V, const FaceMatrix& F, i
 }
 
 Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
-  const Eigen::VectorXd& s, const Eigen::VectorXd& scales, const SmoothShapeDiameterOptions& options,
-  SmoothShapeDiameterStatistics* statistics, const ProgressCallback& progress)
+  const Eigen::VectorXd& s, const Eigen::VectorXd& scales,
+  const SmoothShapeDiameterOptions& options, SmoothShapeDiameterStatistics* statistics,
+  const ProgressCallback& progress)
 {
   SmoothShapeDiameterStatistics stats;
   const Eigen::Index n = V.rows();
@@ -590,7 +589,8 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
         double residual = 0.0;
         iterations[w] += ConjugateGradients(system, lambdaOf(j), rhs, preconditioner, x,
           absoluteTolerance, options.MaximumIterations, residual);
-        residuals[w] = std::max(residuals[w], residual / std::max(absoluteTolerance / options.Tolerance, 1e-300));
+        residuals[w] = std::max(
+          residuals[w], residual / std::max(absoluteTolerance / options.Tolerance, 1e-300));
         // Remove what roundoff put into the kernel, then add the exact kernel part back.
         const Eigen::VectorXd g = x - Project(system, x);
         result.col(j) = keepIsolated(kernelPart + g);

@@ -40,7 +40,8 @@ struct SmoothShapeDiameterOptions
   /// Largest ratio of λ between a scale and its anchor's window (condition number ≤ √ratio).
   double AnchorRatio = 100.0;
   /// Stop when ‖residual‖ ≤ Tolerance·‖M s‖.
-  double Tolerance = 1e-12;
+  /// 1e-10 keeps columns within ~1e-10 of the exact solution; 1e-12 costs 1.6× the time.
+  double Tolerance = 1e-10;
   int MaximumIterations = 300;
 };
 
@@ -69,13 +70,14 @@ SELFSIMSIGNATURES_EXPORT double SmoothingLength(double t);
 /**
  * #V×#scales signature of s (#V) at the scales t (each in [0, 1]). Vertices used by no
  * face, and vertices that no Hessian sample sees (every face of theirs lies on the boundary,
- * e.g. a grid corner cut off by a diagonal), keep their value of s: they are decoupled. Columns are computed independently (in parallel over anchors),
- * so the result does not depend on the number of threads.
+ * e.g. a grid corner cut off by a diagonal), keep their value of s: they are decoupled. Columns are
+ * computed independently (in parallel over anchors), so the result does not depend on the number of
+ * threads.
  */
 SELFSIMSIGNATURES_EXPORT Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V,
   const FaceMatrix& F, const Eigen::VectorXd& s, const Eigen::VectorXd& scales,
-  const SmoothShapeDiameterOptions& options = {}, SmoothShapeDiameterStatistics* statistics = nullptr,
-  const ProgressCallback& progress = {});
+  const SmoothShapeDiameterOptions& options = {},
+  SmoothShapeDiameterStatistics* statistics = nullptr, const ProgressCallback& progress = {});
 
 } // namespace selfsim
 

@@ -54,16 +54,10 @@ int vtkShapeDiameterFunction::RequestData(
   this->NumberOfRaysCast = 0;
 
   selfsim::TriangleMesh mesh;
-  const selfsim::ConversionResult conversion = selfsim::PolyDataToTriangleMesh(input, false, mesh);
-  if (!conversion.Ok())
+  if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
   {
-    vtkErrorMacro(<< conversion.Message);
-    this->SetErrorCode(selfsim::ErrorCodeFor(conversion.Status));
+    this->SetErrorCode(code);
     return 0;
-  }
-  for (const std::string& warning : conversion.Warnings)
-  {
-    vtkWarningMacro(<< warning);
   }
   this->UpdateProgress(0.05);
 
@@ -101,7 +95,8 @@ int vtkShapeDiameterFunction::RequestData(
   if (perCell)
   {
     const Eigen::VectorXd areas = selfsim::FaceAreas(mesh.Vertices, mesh.Faces);
-    std::vector<double> sum(static_cast<size_t>(tuples), 0.0), weight(static_cast<size_t>(tuples), 0.0);
+    std::vector<double> sum(static_cast<size_t>(tuples), 0.0),
+      weight(static_cast<size_t>(tuples), 0.0);
     std::vector<unsigned char> anyValid(static_cast<size_t>(tuples), 0);
     for (int f = 0; f < mesh.NumberOfFaces(); ++f)
     {
@@ -126,10 +121,7 @@ int vtkShapeDiameterFunction::RequestData(
     }
   }
 
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
+  selfsim::PassInputToOutput(input, output);
   vtkDataSetAttributes* attributes = perCell
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());
@@ -164,7 +156,8 @@ int vtkShapeDiameterFunction::RequestData(
 void vtkShapeDiameterFunction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SampleLocation: " << (this->SampleLocation == CELLS ? "Cells" : "Points") << "\n";
+  os << indent << "SampleLocation: " << (this->SampleLocation == CELLS ? "Cells" : "Points")
+     << "\n";
   os << indent << "ConeAngle: " << this->ConeAngle << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
   os << indent << "Sampler: " << this->Sampler << "\n";

@@ -82,11 +82,9 @@ int vtkSmoothShapeDiameterSignature::RequestData(
   this->SetErrorCode(vtkErrorCode::NoError);
 
   selfsim::TriangleMesh mesh;
-  const selfsim::ConversionResult conversion = selfsim::PolyDataToTriangleMesh(input, false, mesh);
-  if (!conversion.Ok())
+  if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
   {
-    vtkErrorMacro(<< conversion.Message);
-    this->SetErrorCode(selfsim::ErrorCodeFor(conversion.Status));
+    this->SetErrorCode(code);
     return 0;
   }
 
@@ -107,7 +105,8 @@ int vtkSmoothShapeDiameterSignature::RequestData(
       // The rays are the first half of the work: forward their progress.
       vtkNew<vtkCallbackCommand> forward;
       forward->SetClientData(this);
-      forward->SetCallback([](vtkObject*, unsigned long, void* self, void* fraction)
+      forward->SetCallback(
+        [](vtkObject*, unsigned long, void* self, void* fraction)
         {
           static_cast<vtkSmoothShapeDiameterSignature*>(self)->UpdateProgress(
             0.5 * *static_cast<double*>(fraction));
@@ -182,17 +181,17 @@ int vtkSmoothShapeDiameterSignature::RequestData(
 
   selfsim::SmoothShapeDiameterOptions options;
   options.Mass = this->MassMatrix == BARYCENTRIC_MASS ? selfsim::MassMatrixType::Barycentric
-                                                     : selfsim::MassMatrixType::Voronoi;
+                                                      : selfsim::MassMatrixType::Voronoi;
   options.Solver = this->Solver == DIRECT_SOLVER ? selfsim::SmoothingSolver::Direct
-                                                : selfsim::SmoothingSolver::Anchored;
+                                                 : selfsim::SmoothingSolver::Anchored;
   selfsim::SmoothShapeDiameterStatistics statistics;
-  const Eigen::MatrixXd ssds = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, scales,
-    options, &statistics,
-    [this](double fraction)
-    {
-      this->UpdateProgress(0.5 + 0.5 * fraction);
-      return !this->GetAbortExecute();
-    });
+  const Eigen::MatrixXd ssds =
+    selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, scales, options, &statistics,
+      [this](double fraction)
+      {
+        this->UpdateProgress(0.5 + 0.5 * fraction);
+        return !this->GetAbortExecute();
+      });
   if (this->GetAbortExecute())
   {
     return 1;
@@ -200,10 +199,7 @@ int vtkSmoothShapeDiameterSignature::RequestData(
   this->NumberOfFactorizations = statistics.NumberOfFactorizations;
   this->NumberOfIterations = static_cast<vtkIdType>(statistics.NumberOfIterations);
 
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
+  selfsim::PassInputToOutput(input, output);
 
   vtkSmartPointer<vtkDataArray> array;
   if (this->OutputPrecision == DOUBLE_PRECISION)
@@ -255,10 +251,12 @@ void vtkSmoothShapeDiameterSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScaleGrid: " << (this->ScaleGrid == PAPER_GRID ? "Paper" : "LogLength") << "\n";
   os << indent << "Scales: " << (this->Scales ? this->Scales->GetNumberOfTuples() : 0)
      << " explicit values\n";
-  os << indent << "MassMatrix: " << (this->MassMatrix == BARYCENTRIC_MASS ? "Barycentric" : "Voronoi")
+  os << indent
+     << "MassMatrix: " << (this->MassMatrix == BARYCENTRIC_MASS ? "Barycentric" : "Voronoi")
      << "\n";
   os << indent << "Solver: " << (this->Solver == DIRECT_SOLVER ? "Direct" : "Anchored") << "\n";
-  os << indent << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
+  os << indent
+     << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
      << "\n";
   os << indent << "ShapeDiameterArrayName: "
      << (this->ShapeDiameterArrayName ? this->ShapeDiameterArrayName : "(internal)") << "\n";

@@ -9,12 +9,11 @@
 #include "selfsimMeshValidation.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimRayCaster.h"
+#include "selfsimTestCGAL.h"
 #include "selfsimTestMeshes.h"
 #include "vtkMeshReader.h"
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <benchmark/benchmark.h>
 #include <vtkNew.h>
@@ -30,8 +29,7 @@
 
 namespace
 {
-using Kernel = CGAL::Simple_cartesian<double>;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using SurfaceMesh = selfsim::test::CGALMesh;
 using VertexIndex = SurfaceMesh::Vertex_index;
 using CGALHeat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh>;
 
@@ -52,43 +50,19 @@ void AddMesh(const std::string& name, selfsim::TriangleMesh mesh)
 {
   auto entry = std::make_unique<BenchMesh>();
   entry->Name = name + std::to_string(mesh.NumberOfVertices());
-  std::vector<VertexIndex> vertices;
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    vertices.push_back(entry->Cgal.add_vertex(
-      Kernel::Point_3(mesh.Vertices(v, 0), mesh.Vertices(v, 1), mesh.Vertices(v, 2))));
-  }
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    entry->Cgal.add_face(
-      vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)], vertices[mesh.Faces(f, 2)]);
-  }
+  entry->Cgal = selfsim::test::ToCGAL(mesh);
   entry->Mesh = std::move(mesh);
   Meshes().push_back(std::move(entry));
 }
 
 bool AddFile(const std::string& name, const std::string& path)
 {
-  if (!vtksys::SystemTools::FileExists(path, true))
-  {
-    std::fprintf(stderr, "skipping %s: %s not found (../shared/data is optional)\n", name.c_str(),
-      path.c_str());
-    return false;
-  }
-  vtkNew<vtkMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
   selfsim::TriangleMesh mesh;
-  if (!selfsim::PolyDataToTriangleMesh(reader->GetOutput(), false, mesh).Ok())
+  if (!selfsim::test::LoadCleanMesh(path, mesh))
   {
     return false;
   }
-  // Drop unreferenced points so that both libraries see the same mesh.
-  selfsim::RepairOptions options;
-  options.RemoveUnreferencedVertices = true;
-  selfsim::TriangleMesh clean;
-  selfsim::RepairMesh(mesh.Vertices, mesh.Faces, options, clean.Vertices, clean.Faces);
-  AddMesh(name, std::move(clean));
+  AddMesh(name, std::move(mesh));
   return true;
 }
 

@@ -11,10 +11,9 @@
 #include "selfsimMeshValidation.h"
 #include "selfsimShapeDiameter.h"
 #include "selfsimSmoothShapeDiameter.h"
-#include "vtkMeshReader.h"
+#include "selfsimTestCGAL.h"
+#include "selfsimTestMeshes.h"
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/mesh_segmentation.h>
 
 #include <vtkNew.h>
@@ -34,8 +33,7 @@
 
 namespace
 {
-using Kernel = CGAL::Simple_cartesian<double>;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using SurfaceMesh = selfsim::test::CGALMesh;
 
 double Seconds(const std::function<void()>& work)
 {
@@ -65,72 +63,45 @@ long PeakMemoryMiB()
 
 bool Load(const std::string& path, selfsim::TriangleMesh& mesh)
 {
-  if (!vtksys::SystemTools::FileExists(path, true))
-  {
-    std::printf("skipping %s (not found; ../shared/data is optional)\n", path.c_str());
-    return false;
-  }
-  vtkNew<vtkMeshReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  selfsim::TriangleMesh raw;
-  if (!selfsim::PolyDataToTriangleMesh(reader->GetOutput(), false, raw).Ok())
-  {
-    return false;
-  }
-  selfsim::RepairOptions options;
-  options.RemoveUnreferencedVertices = true;
-  selfsim::RepairMesh(raw.Vertices, raw.Faces, options, mesh.Vertices, mesh.Faces);
-  return true;
+  return selfsim::test::LoadCleanMesh(path, mesh);
 }
 
-void BenchShapeDiameter(const std::string& name, const selfsim::TriangleMesh& mesh, int rays,
-  int repeats)
+void BenchShapeDiameter(
+  const std::string& name, const selfsim::TriangleMesh& mesh, int rays, int repeats)
 {
-  SurfaceMesh cgal;
-  std::vector<SurfaceMesh::Vertex_index> vertices;
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    vertices.push_back(cgal.add_vertex(
-      Kernel::Point_3(mesh.Vertices(v, 0), mesh.Vertices(v, 1), mesh.Vertices(v, 2))));
-  }
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    cgal.add_face(vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)], vertices[mesh.Faces(f, 2)]);
-  }
+  SurfaceMesh cgal = selfsim::test::ToCGAL(mesh);
   auto sdf = cgal.add_property_map<SurfaceMesh::Face_index, double>("f:sdf", 0.0).first;
   selfsim::ShapeDiameterOptions options;
   options.NumberOfRays = rays;
   long long cast = 0;
-  const double ours = Median(repeats, [&] {
-    cast = selfsim::ShapeDiameterPerFace(mesh.Vertices, mesh.Faces, options).NumberOfRays;
-  });
-  const double theirs = Median(std::max(1, repeats / 2), [&] {
-    CGAL::sdf_values(cgal, sdf, 2.0 * M_PI / 3.0, static_cast<std::size_t>(rays), false);
-  });
+  const double ours = Median(repeats,
+    [&] { cast = selfsim::ShapeDiameterPerFace(mesh.Vertices, mesh.Faces, options).NumberOfRays; });
+  const double theirs = Median(std::max(1, repeats / 2),
+    [&] { CGAL::sdf_values(cgal, sdf, 2.0 * M_PI / 3.0, static_cast<std::size_t>(rays), false); });
   std::printf("sdf  %-22s %7d faces %5d rays/face  SelfSim %8.3f s (%5.2f M rays/s)  CGAL %8.3f s  "
               "ratio CGAL/SelfSim %6.1f\n",
     name.c_str(), mesh.NumberOfFaces(), rays, ours, cast / ours / 1e6, theirs, theirs / ours);
   std::fflush(stdout);
 }
 
-void BenchSSDS(const std::string& name, const selfsim::TriangleMesh& mesh, int scales,
-  int directScales)
+void BenchSSDS(
+  const std::string& name, const selfsim::TriangleMesh& mesh, int scales, int directScales)
 {
-  const Eigen::VectorXd s =
-    selfsim::ShapeDiameterPerVertex(mesh.Vertices, mesh.Faces, {}).Values;
+  const Eigen::VectorXd s = selfsim::ShapeDiameterPerVertex(mesh.Vertices, mesh.Faces, {}).Values;
   for (const char* gridName : { "log-length", "paper" })
   {
     const bool paper = std::strcmp(gridName, "paper") == 0;
-    const Eigen::VectorXd t = paper ? selfsim::PaperScaleGrid(scales)
-                                    : selfsim::LogLengthScaleGrid(mesh.Vertices, mesh.Faces, scales);
+    const Eigen::VectorXd t = paper
+      ? selfsim::PaperScaleGrid(scales)
+      : selfsim::LogLengthScaleGrid(mesh.Vertices, mesh.Faces, scales);
     selfsim::SmoothShapeDiameterOptions options;
     selfsim::SmoothShapeDiameterStatistics statistics;
     Eigen::MatrixXd fast;
     const long before = PeakMemoryMiB();
-    const double anchored = Seconds([&] {
-      fast = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options, &statistics);
-    });
+    const double anchored = Seconds(
+      [&] {
+        fast = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options, &statistics);
+      });
     const long peak = PeakMemoryMiB();
     // The per-scale loop on every (scales / directScales)-th scale, timed and scaled up.
     std::vector<int> columns;
@@ -145,9 +116,10 @@ void BenchSSDS(const std::string& name, const selfsim::TriangleMesh& mesh, int s
     }
     options.Solver = selfsim::SmoothingSolver::Direct;
     Eigen::MatrixXd direct;
-    const double loop = Seconds([&] {
-      direct = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, subset, options);
-    }) * static_cast<double>(scales) / static_cast<double>(columns.size());
+    const double loop =
+      Seconds([&]
+        { direct = selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, subset, options); }) *
+      static_cast<double>(scales) / static_cast<double>(columns.size());
     double difference = 0.0;
     for (size_t k = 0; k < columns.size(); ++k)
     {

@@ -17,10 +17,12 @@ add_test(NAME bench.mesh.smoke
 set_tests_properties(bench.mesh.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim")
 
-add_executable(BenchSignatures BenchSignatures.cxx)
+add_executable(BenchSignatures BenchSignatures.cxx "${PROJECT_SOURCE_DIR}/Testing/Cxx/selfsimTestMeshes.cxx")
 target_link_libraries(BenchSignatures PRIVATE SelfSim::Mesh SelfSim::Signatures Eigen3::Eigen
   OpenMP::OpenMP_CXX CGAL::CGAL VTK::CommonCore VTK::CommonDataModel)
+target_include_directories(BenchSignatures PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 target_compile_definitions(BenchSignatures PRIVATE CGAL_EIGEN3_ENABLED
+  SELFSIM_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 add_test(NAME bench.signatures.smoke COMMAND BenchSignatures --quick)

@@ -125,9 +125,11 @@ TEST(RayCaster, PacketsMatchSingleRays)
   caster.CastPacket(13, origins, directions, 10.0, distances, faces, inside);
   for (int lane = 0; lane < 13; ++lane)
   {
-    const RayHit hit = caster.Cast(Eigen::Vector3d(origins + 3 * lane), Eigen::Vector3d(directions + 3 * lane), 10.0);
+    const RayHit hit = caster.Cast(
+      Eigen::Vector3d(origins + 3 * lane), Eigen::Vector3d(directions + 3 * lane), 10.0);
     EXPECT_EQ(faces[lane], hit.Face);
-    EXPECT_NEAR(distances[lane], 2.0, 2e-3) << "lane " << lane << " face " << faces[lane]; // a diameter
+    EXPECT_NEAR(distances[lane], 2.0, 2e-3)
+      << "lane " << lane << " face " << faces[lane]; // a diameter
     EXPECT_EQ(inside[lane], 1);
   }
 }

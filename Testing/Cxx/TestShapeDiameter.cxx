@@ -95,10 +95,11 @@ TEST(ShapeDiameter, SphereMatchesTwoRCosAlpha)
         weightSum += weights[k];
       }
       const double expected = robust ? ExpectedRobustMean(lengths, w) : plain / weightSum;
-      const ShapeDiameterResult result = ShapeDiameterPerVertex(sphere.Vertices, sphere.Faces, options);
+      const ShapeDiameterResult result =
+        ShapeDiameterPerVertex(sphere.Vertices, sphere.Faces, options);
       EXPECT_EQ(result.Valid.sum(), sphere.NumberOfVertices());
-      EXPECT_LT(MaxRelativeDifference(result.Values,
-                  Eigen::VectorXd::Constant(sphere.NumberOfVertices(), expected)),
+      EXPECT_LT(MaxRelativeDifference(
+                  result.Values, Eigen::VectorXd::Constant(sphere.NumberOfVertices(), expected)),
         0.01)
         << "sampler " << static_cast<int>(sampler) << " robust " << robust;
     }
@@ -180,7 +181,8 @@ TEST(ShapeDiameter, ScalesLinearlyAndIgnoresRigidMotion)
   // Far from the origin (float geometry is kept relative to the bounding box).
   VertexMatrix far = mesh.Vertices;
   far.rowwise() += Eigen::RowVector3d(1e4, -2e4, 5e3);
-  EXPECT_LT(MaxRelativeDifference(ShapeDiameterPerVertex(far, mesh.Faces, options).Values, base), 1e-3);
+  EXPECT_LT(
+    MaxRelativeDifference(ShapeDiameterPerVertex(far, mesh.Faces, options).Values, base), 1e-3);
 }
 
 TEST(ShapeDiameter, InvariantToRemeshing)
@@ -340,9 +342,9 @@ TEST(ShapeDiameterFunction, FilterArraysPresetsAndCells)
   EXPECT_EQ(filter->GetConeAngle(), 180.0);
   std::ostringstream printed;
   filter->Print(printed);
-  for (const char* name : { "SampleLocation", "ConeAngle", "NumberOfRays", "Sampler",
-         "RejectOutliers", "UseWeights", "NormalWeighting", "RelativeRayOffset",
-         "ComputeNormalizedValues" })
+  for (const char* name :
+    { "SampleLocation", "ConeAngle", "NumberOfRays", "Sampler", "RejectOutliers", "UseWeights",
+      "NormalWeighting", "RelativeRayOffset", "ComputeNormalizedValues" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }

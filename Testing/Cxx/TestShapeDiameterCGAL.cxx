@@ -3,11 +3,10 @@
 // sides; same cone angle, ray count and sampler) on real meshes.
 #include "selfsimPolyDataConversion.h"
 #include "selfsimShapeDiameter.h"
+#include "selfsimTestCGAL.h"
 #include "selfsimTestMeshes.h"
 #include "vtkMeshReader.h"
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/mesh_segmentation.h>
 
 #include <vtkNew.h>
@@ -21,8 +20,7 @@
 
 namespace
 {
-using Kernel = CGAL::Simple_cartesian<double>;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using SurfaceMesh = selfsim::test::CGALMesh;
 
 double Pearson(const std::vector<double>& a, const std::vector<double>& b)
 {
@@ -45,25 +43,9 @@ double Pearson(const std::vector<double>& a, const std::vector<double>& b)
 
 void Compare(const std::string& file, int rays)
 {
-  vtkNew<vtkMeshReader> reader;
-  reader->SetFileName(selfsim::test::DataFile(file).c_str());
-  reader->Update();
   selfsim::TriangleMesh mesh;
-  ASSERT_TRUE(selfsim::PolyDataToTriangleMesh(reader->GetOutput(), false, mesh).Ok());
-
-  SurfaceMesh cgal;
-  std::vector<SurfaceMesh::Vertex_index> vertices;
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    vertices.push_back(cgal.add_vertex(
-      Kernel::Point_3(mesh.Vertices(v, 0), mesh.Vertices(v, 1), mesh.Vertices(v, 2))));
-  }
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    ASSERT_NE(cgal.add_face(vertices[mesh.Faces(f, 0)], vertices[mesh.Faces(f, 1)],
-                vertices[mesh.Faces(f, 2)]),
-      SurfaceMesh::null_face());
-  }
+  ASSERT_TRUE(selfsim::test::LoadCleanMesh(selfsim::test::DataFile(file), mesh));
+  SurfaceMesh cgal = selfsim::test::ToCGAL(mesh);
   auto sdf = cgal.add_property_map<SurfaceMesh::Face_index, double>("f:sdf", 0.0).first;
   const double cone = 2.0 * M_PI / 3.0;
   CGAL::sdf_values(cgal, sdf, cone, static_cast<std::size_t>(rays), false);

@@ -130,7 +130,8 @@ TEST(SmoothShapeDiameter, LimitAtOneIsTheKernelProjection)
   // Flat mesh: the M-weighted least-squares affine fit. Two grid corners are cut off by the
   // diagonals (no Hessian sample sees them): they are decoupled and keep s.
   const TriangleMesh flat = test::Grid(12, 2.0);
-  const Eigen::VectorXd g = (2.0 * flat.Vertices.col(0)).array().exp() + flat.Vertices.col(1).array();
+  const Eigen::VectorXd g =
+    (2.0 * flat.Vertices.col(0)).array().exp() + flat.Vertices.col(1).array();
   const Eigen::MatrixXd affine = SmoothShapeDiameter(flat.Vertices, flat.Faces, g, one);
   SparseMatrix Qf;
   Eigen::VectorXd Mf;
@@ -147,7 +148,8 @@ TEST(SmoothShapeDiameter, LimitAtOneIsTheKernelProjection)
   }
   EXPECT_EQ(decoupled, 2);
   Eigen::MatrixXd basis(flat.NumberOfVertices(), 3);
-  basis << Eigen::VectorXd::Ones(flat.NumberOfVertices()), flat.Vertices.col(0), flat.Vertices.col(1);
+  basis << Eigen::VectorXd::Ones(flat.NumberOfVertices()), flat.Vertices.col(0),
+    flat.Vertices.col(1);
   const Eigen::MatrixXd gram = basis.transpose() * coupled.asDiagonal() * basis;
   Eigen::VectorXd fit = basis * gram.ldlt().solve(basis.transpose() * coupled.cwiseProduct(g));
   for (int v = 0; v < flat.NumberOfVertices(); ++v)
@@ -168,7 +170,8 @@ TEST(SmoothShapeDiameter, ScaleInvariant)
   const Eigen::VectorXd s = Signal(mesh.Vertices);
   const double k = 7.5;
   const Eigen::VectorXd t = LogLengthScaleGrid(mesh.Vertices, mesh.Faces, 30);
-  EXPECT_LT((LogLengthScaleGrid(k * mesh.Vertices, mesh.Faces, 30) - t).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(
+    (LogLengthScaleGrid(k * mesh.Vertices, mesh.Faces, 30) - t).cwiseAbs().maxCoeff(), 1e-12);
   const Eigen::MatrixXd a = SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t);
   const Eigen::MatrixXd b = SmoothShapeDiameter(k * mesh.Vertices, mesh.Faces, k * s, t);
   for (int j = 0; j < t.size(); ++j)
@@ -188,7 +191,9 @@ TEST(SmoothShapeDiameter, LogLengthGridHasNoNearDuplicates)
     for (int j = 0; j + 1 < t.size(); ++j)
     {
       // Adjacent columns that differ by less than 0.01% of the signal's range.
-      count += (f.col(j + 1) - f.col(j)).cwiseAbs().maxCoeff() < 1e-4 * (s.maxCoeff() - s.minCoeff()) ? 1 : 0;
+      count +=
+        (f.col(j + 1) - f.col(j)).cwiseAbs().maxCoeff() < 1e-4 * (s.maxCoeff() - s.minCoeff()) ? 1
+                                                                                               : 0;
     }
     return count;
   };
@@ -223,7 +228,8 @@ TEST(SmoothShapeDiameter, AnchoredAgreesWithDirect)
   {
     SmoothShapeDiameterOptions options;
     SmoothShapeDiameterStatistics statistics;
-    const Eigen::MatrixXd fast = SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options, &statistics);
+    const Eigen::MatrixXd fast =
+      SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options, &statistics);
     EXPECT_LT(statistics.NumberOfFactorizations, 20);
     options.Solver = SmoothingSolver::Direct;
     const Eigen::MatrixXd direct = SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options);
@@ -245,7 +251,8 @@ TEST(SmoothShapeDiameter, AnchoredAgreesWithDirect)
       worstFast = std::max(worstFast, RelativeMax(fast.col(j), refined));
       worstDirect = std::max(worstDirect, RelativeMax(direct.col(j), refined));
     }
-    std::printf("against refined solutions: anchored %.2e, per-scale LDLT %.2e\n", worstFast, worstDirect);
+    std::printf(
+      "against refined solutions: anchored %.2e, per-scale LDLT %.2e\n", worstFast, worstDirect);
     // Log-length grid (λ ≤ 0.008): both within 1e-10. Paper grid (λ up to 99, condition
     // number ~1e9 on this mesh): every double-precision solver lands within ~3e-7 of the
     // refined solution and of each other; 1e-8 is not reachable there.
@@ -271,7 +278,8 @@ TEST(SmoothShapeDiameterSignature, FilterOutputsAndCache)
   vtkDataArray* scales = output->GetFieldData()->GetArray("SSDSScales");
   ASSERT_NE(scales, nullptr);
   EXPECT_EQ(scales->GetNumberOfTuples(), 20);
-  auto* kind = vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("SSDSScaleKind"));
+  auto* kind =
+    vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("SSDSScaleKind"));
   ASSERT_NE(kind, nullptr);
   EXPECT_EQ(kind->GetValue(0), "log-length");
   // First column (ℓ = one edge length) is close to the shape diameter.
@@ -287,7 +295,8 @@ TEST(SmoothShapeDiameterSignature, FilterOutputsAndCache)
   vtkDataArray* paper = filter->GetOutput()->GetPointData()->GetArray("SSDS");
   EXPECT_TRUE(vtkDoubleArray::SafeDownCast(paper) != nullptr);
   EXPECT_EQ(paper->GetComponent(5, 0), sdf->GetTuple1(5)); // t = 0
-  kind = vtkStringArray::SafeDownCast(filter->GetOutput()->GetFieldData()->GetAbstractArray("SSDSScaleKind"));
+  kind = vtkStringArray::SafeDownCast(
+    filter->GetOutput()->GetFieldData()->GetAbstractArray("SSDSScaleKind"));
   EXPECT_EQ(kind->GetValue(0), "linear");
   // A changed SDF parameter recomputes.
   filter->GetShapeDiameterFunction()->SetNumberOfRays(16);

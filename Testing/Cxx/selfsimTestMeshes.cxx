@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimTestMeshes.h"
 
+#include "selfsimMeshValidation.h"
 #include "selfsimPolyDataConversion.h"
+#include "vtkMeshReader.h"
 
+#include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <cstdio>
 
 #include <cmath>
 #include <map>
@@ -243,6 +249,27 @@ VertexMatrix RigidMotion(const VertexMatrix& V, double scale)
 vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
 {
   return TriangleMeshToPolyData(mesh.Vertices, mesh.Faces);
+}
+
+bool LoadCleanMesh(const std::string& path, TriangleMesh& mesh)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    std::printf("skipping %s (not found; ../shared/data is optional)\n", path.c_str());
+    return false;
+  }
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  TriangleMesh raw;
+  if (!PolyDataToTriangleMesh(reader->GetOutput(), false, raw).Ok())
+  {
+    return false;
+  }
+  RepairOptions options;
+  options.RemoveUnreferencedVertices = true;
+  RepairMesh(raw.Vertices, raw.Faces, options, mesh.Vertices, mesh.Faces);
+  return true;
 }
 
 std::string DataFile(const std::string& name)

@@ -40,6 +40,10 @@ VertexMatrix RigidMotion(const VertexMatrix& V, double scale = 1.0);
 /// vtkPolyData of a kernel mesh (triangles).
 vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh);
 
+/// Reads a mesh file and drops unreferenced points (so that peers see the same mesh); false
+/// (and a message on stdout) when the file is missing or unreadable.
+bool LoadCleanMesh(const std::string& path, TriangleMesh& mesh);
+
 /// Path of a file in the project's Data/ folder.
 std::string DataFile(const std::string& name);
 
