@@ -192,7 +192,7 @@ TEST(ShapeDiameter, InvariantToRemeshing)
   const TriangleMesh uv = Ellipsoid(test::UVSphere(160, 80));
   ASSERT_TRUE(ValidateMesh(uv.Vertices, uv.Faces).OutwardOriented);
   // Enough rays that sampling noise (the two meshes turn their ray sets differently) stays
-  // well below the tolerance: 64 rays give up to 5%, 256 rays 3.0%, 1024 rays (below) less.
+  // well below the tolerance (measured with median/MAD: 256 rays 3.0%, 1024 rays 1.4%).
   ShapeDiameterOptions options;
   options.NumberOfRays = 1024;
   const Eigen::VectorXd a = ShapeDiameterPerVertex(ico.Vertices, ico.Faces, options).Values;
