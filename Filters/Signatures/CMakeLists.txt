@@ -1,11 +1,14 @@
 set(classes
+  vtkLaplaceBeltramiEigenpairs
   vtkShapeDiameterFunction
   vtkSmoothShapeDiameterSignature)
 
 set(private_sources
+  selfsimLaplaceBeltrami.cxx
   selfsimShapeDiameter.cxx
   selfsimSmoothShapeDiameter.cxx)
 set(private_headers
+  selfsimLaplaceBeltrami.h
   selfsimShapeDiameter.h
   selfsimSmoothShapeDiameter.h)
 
@@ -13,4 +16,4 @@ vtk_module_add_module(SelfSim::Signatures
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SelfSim::Signatures PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+vtk_module_link(SelfSim::Signatures PRIVATE Eigen3::Eigen Spectra::Spectra OpenMP::OpenMP_CXX)

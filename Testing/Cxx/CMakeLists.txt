@@ -15,6 +15,7 @@ target_include_directories(selfsimTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 set(selfsim_tests
   TestHeatGeodesicDistance
   TestHeatGeodesics
+  TestLaplaceBeltrami
   TestMeshIO
   TestMeshOperators
   TestMeshTopology

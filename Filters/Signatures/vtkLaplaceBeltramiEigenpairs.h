@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkLaplaceBeltramiEigenpairs
+ * @brief   The smallest eigenpairs of the Laplace–Beltrami operator, stored for reuse.
+ *
+ * Solves −L φ = λ M φ (cotangent Laplacian L, Voronoi mass M by default) for the k smallest
+ * eigenvalues with Spectra's shift-invert Lanczos around a small negative shift (pyFM's
+ * convention, −0.01 on a unit-area copy of the mesh); the shifted stiffness matrix is
+ * factorised once with a sparse LDLT. Eigenvalues are in mesh units⁻², eigenvectors
+ * M-orthonormal. A mesh with c connected components has c eigenvalues ≈ 0 (constants on each
+ * component). Spectral signatures (HKS, WKS) read these arrays instead of recomputing them.
+ *
+ * Output arrays:
+ * - `Eigenvalues` (field data, vtkDoubleArray, k values, ascending, mesh units⁻²).
+ * - `Eigenvectors` (point data, vtkDoubleArray, k components; 0 on points used by no face).
+ *
+ * @warning k is clamped (with a warning) below the number of points with area. A solver that
+ * does not converge is an error naming k, the tolerance and the iterations reached.
+ *
+ * @sa vtkSmoothShapeDiameterSignature
+ */
+#ifndef vtkLaplaceBeltramiEigenpairs_h
+#define vtkLaplaceBeltramiEigenpairs_h
+
+#include "SelfSimSignaturesModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class SELFSIMSIGNATURES_EXPORT vtkLaplaceBeltramiEigenpairs : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkLaplaceBeltramiEigenpairs* New();
+  vtkTypeMacro(vtkLaplaceBeltramiEigenpairs, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Number of eigenpairs k. Default 200, range [1, 100000].
+  vtkSetClampMacro(NumberOfEigenpairs, int, 1, 100000);
+  vtkGetMacro(NumberOfEigenpairs, int);
+  ///@}
+
+  ///@{
+  /// When positive, k = this fraction of the number of points instead. Default 0, range [0, 1].
+  vtkSetClampMacro(EigenpairFraction, double, 0.0, 1.0);
+  vtkGetMacro(EigenpairFraction, double);
+  ///@}
+
+  ///@{
+  /// Shift of the shift-invert transform, unit-area units. Default −0.01, range [−10, 0).
+  vtkSetClampMacro(Shift, double, -10.0, -1e-12);
+  vtkGetMacro(Shift, double);
+  ///@}
+
+  ///@{
+  /// Relative tolerance of the Ritz values. Default 1e-10, range [1e-14, 1e-2].
+  vtkSetClampMacro(Tolerance, double, 1e-14, 1e-2);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /// Restart limit of the eigensolver. Default 1000, range [1, 1000000].
+  vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /// 0: Voronoi mass matrix (default); 1: barycentric.
+  vtkSetClampMacro(MassMatrix, int, 0, 1);
+  vtkGetMacro(MassMatrix, int);
+  ///@}
+
+protected:
+  vtkLaplaceBeltramiEigenpairs();
+  ~vtkLaplaceBeltramiEigenpairs() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfEigenpairs = 200;
+  double EigenpairFraction = 0.0;
+  double Shift = -0.01;
+  double Tolerance = 1e-10;
+  int MaximumIterations = 1000;
+  int MassMatrix = 0;
+
+private:
+  vtkLaplaceBeltramiEigenpairs(const vtkLaplaceBeltramiEigenpairs&) = delete;
+  void operator=(const vtkLaplaceBeltramiEigenpairs&) = delete;
+};
+
+#endif
