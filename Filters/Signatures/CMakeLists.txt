@@ -1,16 +1,22 @@
 set(classes
+  vtkHeatKernelSignature
   vtkLaplaceBeltramiEigenpairs
   vtkShapeDiameterFunction
-  vtkSmoothShapeDiameterSignature)
+  vtkSmoothShapeDiameterSignature
+  vtkWaveKernelSignature)
 
 set(private_sources
   selfsimLaplaceBeltrami.cxx
   selfsimShapeDiameter.cxx
-  selfsimSmoothShapeDiameter.cxx)
+  selfsimSignatureArrays.cxx
+  selfsimSmoothShapeDiameter.cxx
+  selfsimSpectralSignatures.cxx)
 set(private_headers
   selfsimLaplaceBeltrami.h
   selfsimShapeDiameter.h
-  selfsimSmoothShapeDiameter.h)
+  selfsimSignatureArrays.h
+  selfsimSmoothShapeDiameter.h
+  selfsimSpectralSignatures.h)
 
 vtk_module_add_module(SelfSim::Signatures
   CLASSES ${classes}

@@ -4,6 +4,7 @@
 #include "vtkShapeDiameterFunction.h"
 
 #include "selfsimPolyDataConversion.h"
+#include "selfsimSignatureArrays.h"
 #include "selfsimSmoothShapeDiameter.h"
 
 #include <vtkCallbackCommand.h>
@@ -201,26 +202,9 @@ int vtkSmoothShapeDiameterSignature::RequestData(
 
   selfsim::PassInputToOutput(input, output);
 
-  vtkSmartPointer<vtkDataArray> array;
-  if (this->OutputPrecision == DOUBLE_PRECISION)
-  {
-    array = vtkSmartPointer<vtkDoubleArray>::New();
-  }
-  else
-  {
-    array = vtkSmartPointer<vtkFloatArray>::New();
-  }
-  array->SetName("SSDS");
-  array->SetNumberOfComponents(static_cast<int>(scales.size()));
-  array->SetNumberOfTuples(mesh.NumberOfVertices());
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    for (Eigen::Index j = 0; j < scales.size(); ++j)
-    {
-      array->SetComponent(v, static_cast<int>(j), ssds(v, j));
-    }
-  }
-  output->GetPointData()->AddArray(array);
+  selfsim::AttachMultiScaleArrays(output, "SSDS", ssds, scales,
+    this->ScaleGrid == PAPER_GRID ? "linear" : "log-length",
+    this->OutputPrecision == DOUBLE_PRECISION);
   if (internal)
   {
     output->GetPointData()->AddArray(signal);
@@ -228,18 +212,6 @@ int vtkSmoothShapeDiameterSignature::RequestData(
       this->CachedShapeDiameter->GetPointData()->GetArray("ShapeDiameterValid"));
   }
 
-  vtkNew<vtkDoubleArray> scaleArray;
-  scaleArray->SetName("SSDSScales");
-  scaleArray->SetNumberOfValues(scales.size());
-  for (Eigen::Index j = 0; j < scales.size(); ++j)
-  {
-    scaleArray->SetValue(j, scales[j]);
-  }
-  output->GetFieldData()->AddArray(scaleArray);
-  vtkNew<vtkStringArray> kind;
-  kind->SetName("SSDSScaleKind");
-  kind->InsertNextValue(this->ScaleGrid == PAPER_GRID ? "linear" : "log-length");
-  output->GetFieldData()->AddArray(kind);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -22,7 +22,8 @@ set(selfsim_tests
   TestMeshValidator
   TestRayCaster
   TestShapeDiameter
-  TestSmoothShapeDiameter)
+  TestSmoothShapeDiameter
+  TestSpectralSignatures)
 foreach (test IN LISTS selfsim_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE selfsimTestSupport GTest::gtest_main OpenMP::OpenMP_CXX)

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimSignatureArrays.h
+ * @brief The VTK side shared by the signature filters: the multi-scale array convention
+ * (ALGORITHMS.md §1) and reading or computing Laplace–Beltrami eigenpairs.
+ */
+#ifndef selfsimSignatureArrays_h
+#define selfsimSignatureArrays_h
+
+#include "SelfSimSignaturesModule.h"
+
+#include <Eigen/Core>
+
+#include <string>
+
+class vtkAlgorithm;
+class vtkDoubleArray;
+class vtkLaplaceBeltramiEigenpairs;
+class vtkPolyData;
+
+namespace selfsim
+{
+/**
+ * Attaches the point array `name` (#V×#scales values, float32 unless doublePrecision), the
+ * field array `<name>Scales` and the field string array `<name>ScaleKind` to output.
+ */
+SELFSIMSIGNATURES_EXPORT void AttachMultiScaleArrays(vtkPolyData* output, const std::string& name,
+  const Eigen::MatrixXd& values, const Eigen::VectorXd& scales, const std::string& kind,
+  bool doublePrecision);
+
+/// The explicit scales of a filter (nullptr or empty: none).
+SELFSIMSIGNATURES_EXPORT Eigen::VectorXd ExplicitScales(vtkDoubleArray* scales);
+
+/**
+ * Eigenpairs for a spectral filter: the input's `Eigenvalues` (field) and `Eigenvectors`
+ * (point) arrays when present (the output of vtkLaplaceBeltramiEigenpairs), else computed by
+ * internal on a copy of input. Returns false (after reporting an error on reporter) on failure.
+ */
+SELFSIMSIGNATURES_EXPORT bool GetEigenpairs(vtkAlgorithm* reporter, vtkPolyData* input,
+  vtkLaplaceBeltramiEigenpairs* internal, Eigen::VectorXd& eigenvalues,
+  Eigen::MatrixXd& eigenvectors);
+} // namespace selfsim
+
+#endif

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkWaveKernelSignature
+ * @brief   Wave kernel signature WKS(x, e) = C_e Σ_k φ_k(x)² exp(−(e − log λ_k)²/(2σ²)).
+ *
+ * Aubry, Schlickewei and Cremers, "The wave kernel signature" (ICCV workshops 2011); paper
+ * 000 eq. 3 (printed with φ_k² twice: a typo). C_e = 1/Σ_k exp(…) over the non-zero
+ * eigenvalues, so WKS is a weighted mean of φ_k² and Σ_x M_xx WKS(x, e) = 1. Eigenpairs as for
+ * vtkWaveKernelSignature. Energies (log-eigenvalue units): AUBRY (default) NumberOfScales
+ * linearly spaced in [log λ₂, log λ_max/1.02] with σ = 6·(e₂ − e₁); PYFM σ = 7·(log λ_max −
+ * log λ₂)/N in [log λ₂ + 2σ, log λ_max − 2σ]. With explicit energies σ comes from the variant's
+ * default grid.
+ *
+ * Output arrays (multi-scale convention):
+ * - `WKS` (point data, one component per energy, mesh units⁻²; float32 by default).
+ * - `WKSScales` (field data, vtkDoubleArray): the energies e.
+ * - `WKSScaleKind` (field data, vtkStringArray): `linear`.
+ * - `WKSSigma` (field data, vtkDoubleArray, 1 value); `Eigenvalues` (field data) and, when
+ *   computed here, `Eigenvectors` (point data).
+ *
+ * @sa vtkLaplaceBeltramiEigenpairs vtkWaveKernelSignature
+ */
+#ifndef vtkWaveKernelSignature_h
+#define vtkWaveKernelSignature_h
+
+#include "SelfSimSignaturesModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+class vtkDoubleArray;
+class vtkLaplaceBeltramiEigenpairs;
+
+class SELFSIMSIGNATURES_EXPORT vtkWaveKernelSignature : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkWaveKernelSignature* New();
+  vtkTypeMacro(vtkWaveKernelSignature, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Number of default energies. Default 100, range [1, 10000].
+  vtkSetClampMacro(NumberOfScales, int, 1, 10000);
+  vtkGetMacro(NumberOfScales, int);
+  ///@}
+
+  ///@{
+  /// Explicit energies (copied); nullptr (default) uses the default grid.
+  void SetScales(vtkDoubleArray* scales);
+  vtkDoubleArray* GetScales();
+  ///@}
+
+  enum Variants
+  {
+    AUBRY = 0,
+    PYFM = 1
+  };
+
+  ///@{
+  /// Energy grid and σ: AUBRY (default) or PYFM.
+  vtkSetClampMacro(Variant, int, AUBRY, PYFM);
+  vtkGetMacro(Variant, int);
+  ///@}
+
+  ///@{
+  /// vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION storage of `WKS`.
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+  /// The internal eigenpair filter, used when the input carries no eigenpairs.
+  vtkLaplaceBeltramiEigenpairs* GetEigenpairs();
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkWaveKernelSignature();
+  ~vtkWaveKernelSignature() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfScales = 100;
+  int Variant = AUBRY;
+  int OutputPrecision = SINGLE_PRECISION;
+  vtkSmartPointer<vtkDoubleArray> Scales;
+  vtkSmartPointer<vtkLaplaceBeltramiEigenpairs> Eigenpairs;
+
+private:
+  vtkWaveKernelSignature(const vtkWaveKernelSignature&) = delete;
+  void operator=(const vtkWaveKernelSignature&) = delete;
+};
+
+#endif
