@@ -15,6 +15,9 @@ int main(int argc, char** argv)
   selfsim::app::Runner convert = selfsim::app::AddConvertCommand(app);
   selfsim::app::Runner sdf = selfsim::app::AddShapeDiameterCommand(app);
   selfsim::app::Runner ssds = selfsim::app::AddSmoothShapeDiameterCommand(app);
+  selfsim::app::Runner eigen = selfsim::app::AddEigenpairsCommand(app);
+  selfsim::app::Runner hks = selfsim::app::AddHeatKernelCommand(app);
+  selfsim::app::Runner wks = selfsim::app::AddWaveKernelCommand(app);
 
   try
   {
@@ -40,6 +43,18 @@ int main(int argc, char** argv)
   if (app.got_subcommand("ssds"))
   {
     return ssds();
+  }
+  if (app.got_subcommand("eigen"))
+  {
+    return eigen();
+  }
+  if (app.got_subcommand("hks"))
+  {
+    return hks();
+  }
+  if (app.got_subcommand("wks"))
+  {
+    return wks();
   }
   return 2;
 }

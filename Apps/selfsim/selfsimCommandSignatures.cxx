@@ -2,7 +2,10 @@
 // selfsim sdf and selfsim ssds: the shape diameter and its multi-scale smoothing.
 #include "selfsimApp.h"
 
+#include <vtkHeatKernelSignature.h>
+#include <vtkLaplaceBeltramiEigenpairs.h>
 #include <vtkNew.h>
+#include <vtkWaveKernelSignature.h>
 #include <vtkShapeDiameterFunction.h>
 #include <vtkSmoothShapeDiameterSignature.h>
 
@@ -139,6 +142,85 @@ Runner AddSmoothShapeDiameterCommand(CLI::App& parent)
       filter->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
     }
     return ReadRunWrite(options->Mesh, filter, options->Output, "ssds", options->Quiet);
+  };
+}
+namespace
+{
+struct SpectralOptions
+{
+  std::string Mesh, Output;
+  int Eigenpairs = 0; // 0: the filter's default
+  int Scales = 0;
+  bool Quiet = false;
+};
+
+std::shared_ptr<SpectralOptions> AddSpectralOptions(
+  CLI::App& parent, const char* name, const char* description, bool scales)
+{
+  auto options = std::make_shared<SpectralOptions>();
+  CLI::App* command = parent.add_subcommand(name, description);
+  command->add_option("MESH", options->Mesh, "Input mesh")->required();
+  command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)")
+    ->required();
+  command->add_option("--eigenpairs", options->Eigenpairs, "Number of eigenpairs (default 200)")
+    ->check(CLI::Range(1, 100000));
+  if (scales)
+  {
+    command->add_option("--scales", options->Scales, "Number of scales (default 100)")
+      ->check(CLI::Range(1, 10000));
+  }
+  command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
+  return options;
+}
+} // namespace
+
+Runner AddEigenpairsCommand(CLI::App& parent)
+{
+  auto options = AddSpectralOptions(parent, "eigen", "Laplace-Beltrami eigenpairs", false);
+  return [options]()
+  {
+    vtkNew<vtkLaplaceBeltramiEigenpairs> filter;
+    if (options->Eigenpairs > 0)
+    {
+      filter->SetNumberOfEigenpairs(options->Eigenpairs);
+    }
+    return ReadRunWrite(options->Mesh, filter, options->Output, "eigen", options->Quiet);
+  };
+}
+
+Runner AddHeatKernelCommand(CLI::App& parent)
+{
+  auto options = AddSpectralOptions(parent, "hks", "Heat kernel signature", true);
+  return [options]()
+  {
+    vtkNew<vtkHeatKernelSignature> filter;
+    if (options->Eigenpairs > 0)
+    {
+      filter->GetEigenpairs()->SetNumberOfEigenpairs(options->Eigenpairs);
+    }
+    if (options->Scales > 0)
+    {
+      filter->SetNumberOfScales(options->Scales);
+    }
+    return ReadRunWrite(options->Mesh, filter, options->Output, "hks", options->Quiet);
+  };
+}
+
+Runner AddWaveKernelCommand(CLI::App& parent)
+{
+  auto options = AddSpectralOptions(parent, "wks", "Wave kernel signature", true);
+  return [options]()
+  {
+    vtkNew<vtkWaveKernelSignature> filter;
+    if (options->Eigenpairs > 0)
+    {
+      filter->GetEigenpairs()->SetNumberOfEigenpairs(options->Eigenpairs);
+    }
+    if (options->Scales > 0)
+    {
+      filter->SetNumberOfScales(options->Scales);
+    }
+    return ReadRunWrite(options->Mesh, filter, options->Output, "wks", options->Quiet);
   };
 }
 } // namespace app

@@ -63,6 +63,14 @@ selfsim_app_test(ssds COMMAND ssds "${data}/joint.off" -o "${scratch}/joint_ssds
   --grid paper --rays 16 STDERR "wrote")
 selfsim_app_test(ssds.preset COMMAND ssds "${data}/joint.off" -o "${scratch}/joint_ssds_paper.vtp"
   --preset paper --scales 5 --quiet)
+selfsim_app_test(eigen COMMAND eigen "${data}/joint.off" -o "${scratch}/joint_eigen.vtp" --eigenpairs 20
+  STDERR "wrote" FIXTURES_SETUP eigen.written)
+selfsim_app_test(hks COMMAND hks "${data}/joint.off" -o "${scratch}/joint_hks.vtp" --eigenpairs 30
+  --scales 8 --quiet)
+selfsim_app_test(wks COMMAND wks "${data}/hand_lowres.obj" -o "${scratch}/hand_wks.vtp" --eigenpairs 30
+  --scales 8 STDERR "wrote")
+selfsim_app_test(error.eigen.range FAIL COMMAND eigen "${data}/joint.off" -o "${scratch}/x.vtp"
+  --eigenpairs 0 STDERR "eigenpairs")
 selfsim_app_test(error.ssds.grid FAIL COMMAND ssds "${data}/joint.off" -o "${scratch}/x.vtp"
   --grid cubic STDERR "grid")
 selfsim_app_test(error.sdf.missing FAIL COMMAND sdf "${scratch}/none.off" -o "${scratch}/x.vtp"

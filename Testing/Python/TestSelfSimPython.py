@@ -18,7 +18,8 @@ class SelfSimPythonTest(unittest.TestCase):
     def test_classes_are_exported(self):
         for name in ("vtkMeshValidator", "vtkMeshReader", "vtkMeshWriter", "vtkOFFReader",
                      "vtkOFFWriter", "vtkHeatGeodesicDistance", "vtkShapeDiameterFunction",
-                     "vtkSmoothShapeDiameterSignature"):
+                     "vtkSmoothShapeDiameterSignature", "vtkLaplaceBeltramiEigenpairs",
+                     "vtkHeatKernelSignature", "vtkWaveKernelSignature"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
@@ -70,6 +71,20 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(out.GetFieldData().GetArray("SSDSScales").GetNumberOfTuples(), 8)
         self.assertEqual(out.GetFieldData().GetAbstractArray("SSDSScaleKind").GetValue(0), "log-length")
         self.assertGreater(out.GetPointData().GetArray("ShapeDiameter").GetRange()[0], 0.0)
+
+    def test_spectral(self):
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "joint.off"))
+        eigen = selfsim.vtkLaplaceBeltramiEigenpairs()
+        eigen.SetInputConnection(reader.GetOutputPort())
+        eigen.SetNumberOfEigenpairs(20)
+        hks = selfsim.vtkHeatKernelSignature()
+        hks.SetInputConnection(eigen.GetOutputPort())
+        hks.SetNumberOfScales(5)
+        hks.Update()
+        out = hks.GetOutput()
+        self.assertEqual(out.GetPointData().GetArray("HKS").GetNumberOfComponents(), 5)
+        self.assertEqual(out.GetFieldData().GetArray("Eigenvalues").GetNumberOfTuples(), 20)
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
