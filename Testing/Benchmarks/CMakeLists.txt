@@ -28,3 +28,12 @@ target_compile_definitions(BenchSignatures PRIVATE CGAL_EIGEN3_ENABLED
 add_test(NAME bench.signatures.smoke COMMAND BenchSignatures --quick)
 set_tests_properties(bench.signatures.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim.*ssds")
+
+# Eigenpairs against SciPy's eigsh (Debian python3-scipy), run from Python in one process.
+if (SELFSIM_WRAP_PYTHON)
+  add_test(NAME bench.eigen_scipy.smoke COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/bench_eigen_scipy.py" --quick)
+  set_tests_properties(bench.eigen_scipy.smoke PROPERTIES LABELS "bench"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
+    PASS_REGULAR_EXPRESSION "ratio SciPy/SelfSim")
+endif ()
