@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Compute the Smoothed Shape Diameter Signature of a mesh and render one scale to a PNG.
+"""Compute a multi-scale signature of a mesh (SSDS, HKS or WKS) and render one scale to a PNG.
 
 Usage (Debian's python3-vtk9; rendering needs a display, e.g. under xvfb-run):
     PYTHONPATH=build/release/lib/python3/dist-packages \\
     xvfb-run -a /usr/bin/python3 Documentation/examples/ssds_picture.py MESH OUT.png \\
-        [--vtp OUT.vtp] [--scale FRACTION] [--scales N] [--rays N]
+        [--signature ssds|hks|wks] [--vtp OUT.vtp] [--scale FRACTION] [--scales N] [--rays N]
+        [--eigenpairs N]
 
 --scale picks the column at that fraction of the scale list (default 0.5).
 """
@@ -36,10 +37,24 @@ def compute_ssds(mesh_file, scales=100, rays=64):
     return ssds.GetOutput(), ssds
 
 
-def render(polydata, component, png_file, size=(800, 800)):
-    """Renders SSDS column `component` of polydata to png_file, offscreen."""
-    array = polydata.GetPointData().GetArray("SSDS")
-    polydata.GetPointData().SetActiveScalars("SSDS")
+def compute_spectral(mesh_file, kind, scales=100, eigenpairs=200):
+    """Reads a mesh and returns vtkPolyData with the HKS or WKS array."""
+    reader = selfsim.vtkMeshReader()
+    reader.SetFileName(mesh_file)
+    signature = selfsim.vtkHeatKernelSignature() if kind == "hks" else selfsim.vtkWaveKernelSignature()
+    signature.SetInputConnection(reader.GetOutputPort())
+    signature.SetNumberOfScales(scales)
+    signature.GetEigenpairs().SetNumberOfEigenpairs(eigenpairs)
+    signature.Update()
+    if signature.GetErrorCode() != 0:
+        raise RuntimeError("%s failed on %s" % (kind.upper(), mesh_file))
+    return signature.GetOutput()
+
+
+def render(polydata, component, png_file, size=(800, 800), name="SSDS"):
+    """Renders column `component` of the multi-scale array `name` to png_file, offscreen."""
+    array = polydata.GetPointData().GetArray(name)
+    polydata.GetPointData().SetActiveScalars(name)
     normals = vtkPolyDataNormals()
     normals.SetInputData(polydata)
     normals.SplittingOff()
@@ -49,7 +64,7 @@ def render(polydata, component, png_file, size=(800, 800)):
     mapper = vtkPolyDataMapper()
     mapper.SetInputConnection(normals.GetOutputPort())
     mapper.SetScalarModeToUsePointFieldData()
-    mapper.SelectColorArray("SSDS")
+    mapper.SelectColorArray(name)
     mapper.SetArrayComponent(component)
     mapper.SetLookupTable(lut)
     mapper.SetScalarRange(array.GetRange(component))
@@ -83,18 +98,24 @@ def main(argv):
     parser.add_argument("--scale", type=float, default=0.5)
     parser.add_argument("--scales", type=int, default=100)
     parser.add_argument("--rays", type=int, default=64)
+    parser.add_argument("--eigenpairs", type=int, default=200)
+    parser.add_argument("--signature", choices=("ssds", "hks", "wks"), default="ssds")
     args = parser.parse_args(argv)
-    polydata, _ = compute_ssds(args.mesh, args.scales, args.rays)
-    count = polydata.GetPointData().GetArray("SSDS").GetNumberOfComponents()
+    name = args.signature.upper()
+    if args.signature == "ssds":
+        polydata, _ = compute_ssds(args.mesh, args.scales, args.rays)
+    else:
+        polydata = compute_spectral(args.mesh, args.signature, args.scales, args.eigenpairs)
+    count = polydata.GetPointData().GetArray(name).GetNumberOfComponents()
     component = min(count - 1, max(0, int(round(args.scale * (count - 1)))))
-    t = polydata.GetFieldData().GetArray("SSDSScales").GetValue(component)
+    t = polydata.GetFieldData().GetArray(name + "Scales").GetValue(component)
     if args.vtp:
         writer = vtkXMLPolyDataWriter()
         writer.SetFileName(args.vtp)
         writer.SetInputData(polydata)
         writer.Write()
-    render(polydata, component, args.png)
-    print("SSDS column %d of %d (t = %.6g) rendered to %s" % (component, count, t, args.png))
+    render(polydata, component, args.png, name=name)
+    print("%s column %d of %d (scale %.6g) rendered to %s" % (name, component, count, t, args.png))
     return 0
 
 
