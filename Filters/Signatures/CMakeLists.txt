@@ -3,6 +3,7 @@ set(classes
   vtkLaplaceBeltramiEigenpairs
   vtkShapeDiameterFunction
   vtkSmoothShapeDiameterSignature
+  vtkSpectralSignature
   vtkWaveKernelSignature)
 
 set(private_sources

@@ -9,6 +9,9 @@
 
 #include "SelfSimSignaturesModule.h"
 
+#include "selfsimTriangleMesh.h"
+#include "vtkSpectralSignature.h"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -17,6 +20,17 @@ class vtkAlgorithm;
 class vtkDoubleArray;
 class vtkLaplaceBeltramiEigenpairs;
 class vtkPolyData;
+
+/// What vtkSpectralSignature hands its subclasses.
+struct vtkSpectralSignature::Spectrum
+{
+  selfsim::TriangleMesh Mesh;
+  /// k eigenvalues, ascending (mesh units⁻²), and the #V×k M-orthonormal eigenvectors.
+  Eigen::VectorXd Eigenvalues;
+  Eigen::MatrixXd Eigenvectors;
+  /// The filter's explicit scales (empty: use the default grid).
+  Eigen::VectorXd ExplicitScales;
+};
 
 namespace selfsim
 {

@@ -24,31 +24,14 @@
 #define vtkHeatKernelSignature_h
 
 #include "SelfSimSignaturesModule.h"
+#include "vtkSpectralSignature.h"
 
-#include <vtkPolyDataAlgorithm.h>
-#include <vtkSmartPointer.h>
-
-class vtkDoubleArray;
-class vtkLaplaceBeltramiEigenpairs;
-
-class SELFSIMSIGNATURES_EXPORT vtkHeatKernelSignature : public vtkPolyDataAlgorithm
+class SELFSIMSIGNATURES_EXPORT vtkHeatKernelSignature : public vtkSpectralSignature
 {
 public:
   static vtkHeatKernelSignature* New();
-  vtkTypeMacro(vtkHeatKernelSignature, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkHeatKernelSignature, vtkSpectralSignature);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// Number of default times. Default 100, range [1, 10000].
-  vtkSetClampMacro(NumberOfScales, int, 1, 10000);
-  vtkGetMacro(NumberOfScales, int);
-  ///@}
-
-  ///@{
-  /// Explicit times (copied); nullptr (default) uses the default range.
-  void SetScales(vtkDoubleArray* scales);
-  vtkDoubleArray* GetScales();
-  ///@}
 
   ///@{
   /// Divide by the heat trace (times the area). Default off.
@@ -57,28 +40,13 @@ public:
   vtkBooleanMacro(HeatTraceScaling, bool);
   ///@}
 
-  ///@{
-  /// vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION storage of `HKS`.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
-  vtkGetMacro(OutputPrecision, int);
-  ///@}
-
-  /// The internal eigenpair filter, used when the input carries no eigenpairs.
-  vtkLaplaceBeltramiEigenpairs* GetEigenpairs();
-
-  vtkMTimeType GetMTime() override;
-
 protected:
   vtkHeatKernelSignature();
   ~vtkHeatKernelSignature() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ComputeSignature(const Spectrum& spectrum, vtkPolyData* output) override;
 
-  int NumberOfScales = 100;
   bool HeatTraceScaling = false;
-  int OutputPrecision = SINGLE_PRECISION;
-  vtkSmartPointer<vtkDoubleArray> Scales;
-  vtkSmartPointer<vtkLaplaceBeltramiEigenpairs> Eigenpairs;
 
 private:
   vtkHeatKernelSignature(const vtkHeatKernelSignature&) = delete;

@@ -24,31 +24,14 @@
 #define vtkWaveKernelSignature_h
 
 #include "SelfSimSignaturesModule.h"
+#include "vtkSpectralSignature.h"
 
-#include <vtkPolyDataAlgorithm.h>
-#include <vtkSmartPointer.h>
-
-class vtkDoubleArray;
-class vtkLaplaceBeltramiEigenpairs;
-
-class SELFSIMSIGNATURES_EXPORT vtkWaveKernelSignature : public vtkPolyDataAlgorithm
+class SELFSIMSIGNATURES_EXPORT vtkWaveKernelSignature : public vtkSpectralSignature
 {
 public:
   static vtkWaveKernelSignature* New();
-  vtkTypeMacro(vtkWaveKernelSignature, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkWaveKernelSignature, vtkSpectralSignature);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// Number of default energies. Default 100, range [1, 10000].
-  vtkSetClampMacro(NumberOfScales, int, 1, 10000);
-  vtkGetMacro(NumberOfScales, int);
-  ///@}
-
-  ///@{
-  /// Explicit energies (copied); nullptr (default) uses the default grid.
-  void SetScales(vtkDoubleArray* scales);
-  vtkDoubleArray* GetScales();
-  ///@}
 
   enum Variants
   {
@@ -62,28 +45,13 @@ public:
   vtkGetMacro(Variant, int);
   ///@}
 
-  ///@{
-  /// vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION storage of `WKS`.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
-  vtkGetMacro(OutputPrecision, int);
-  ///@}
-
-  /// The internal eigenpair filter, used when the input carries no eigenpairs.
-  vtkLaplaceBeltramiEigenpairs* GetEigenpairs();
-
-  vtkMTimeType GetMTime() override;
-
 protected:
   vtkWaveKernelSignature();
   ~vtkWaveKernelSignature() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ComputeSignature(const Spectrum& spectrum, vtkPolyData* output) override;
 
-  int NumberOfScales = 100;
   int Variant = AUBRY;
-  int OutputPrecision = SINGLE_PRECISION;
-  vtkSmartPointer<vtkDoubleArray> Scales;
-  vtkSmartPointer<vtkLaplaceBeltramiEigenpairs> Eigenpairs;
 
 private:
   vtkWaveKernelSignature(const vtkWaveKernelSignature&) = delete;
