@@ -188,12 +188,17 @@ Runner AddEigenpairsCommand(CLI::App& parent)
   };
 }
 
-Runner AddHeatKernelCommand(CLI::App& parent)
+namespace
 {
-  auto options = AddSpectralOptions(parent, "hks", "Heat kernel signature", true);
-  return [options]()
+/// hks and wks differ only in their filter: both are vtkSpectralSignature subclasses.
+template <typename Signature>
+Runner AddSpectralSignatureCommand(CLI::App& parent, const char* name, const char* description)
+{
+  auto options = AddSpectralOptions(parent, name, description, true);
+  const std::string label = name;
+  return [options, label]()
   {
-    vtkNew<vtkHeatKernelSignature> filter;
+    vtkNew<Signature> filter;
     if (options->Eigenpairs > 0)
     {
       filter->GetEigenpairs()->SetNumberOfEigenpairs(options->Eigenpairs);
@@ -202,26 +207,21 @@ Runner AddHeatKernelCommand(CLI::App& parent)
     {
       filter->SetNumberOfScales(options->Scales);
     }
-    return ReadRunWrite(options->Mesh, filter, options->Output, "hks", options->Quiet);
+    return ReadRunWrite(options->Mesh, filter, options->Output, label, options->Quiet);
   };
+}
+} // namespace
+
+Runner AddHeatKernelCommand(CLI::App& parent)
+{
+  return AddSpectralSignatureCommand<vtkHeatKernelSignature>(
+    parent, "hks", "Heat kernel signature");
 }
 
 Runner AddWaveKernelCommand(CLI::App& parent)
 {
-  auto options = AddSpectralOptions(parent, "wks", "Wave kernel signature", true);
-  return [options]()
-  {
-    vtkNew<vtkWaveKernelSignature> filter;
-    if (options->Eigenpairs > 0)
-    {
-      filter->GetEigenpairs()->SetNumberOfEigenpairs(options->Eigenpairs);
-    }
-    if (options->Scales > 0)
-    {
-      filter->SetNumberOfScales(options->Scales);
-    }
-    return ReadRunWrite(options->Mesh, filter, options->Output, "wks", options->Quiet);
-  };
+  return AddSpectralSignatureCommand<vtkWaveKernelSignature>(
+    parent, "wks", "Wave kernel signature");
 }
 } // namespace app
 } // namespace selfsim
