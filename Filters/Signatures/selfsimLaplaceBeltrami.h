@@ -26,10 +26,12 @@ struct EigenpairOptions
   int Count = 200;
   /// Shift of the shift-invert transform, unit-area units (pyFM: −0.01).
   double Shift = -0.01;
-  /// Spectra's relative tolerance on the Ritz values.
+  /// Spectra's relative tolerance on the Ritz values (of each slice).
   double Tolerance = 1e-10;
   int MaximumIterations = 1000;
   MassMatrixType Mass = MassMatrixType::Voronoi;
+  /// Spectrum slices solved independently and in parallel (0: about one per 50 eigenpairs).
+  int Slices = 0;
 };
 
 struct EigenpairResult
@@ -41,6 +43,7 @@ struct EigenpairResult
   Eigen::VectorXd Values;
   /// #V×k eigenvectors, M-orthonormal.
   Eigen::MatrixXd Vectors;
+  /// Restarts of the slowest slice.
   int Iterations = 0;
 };
 

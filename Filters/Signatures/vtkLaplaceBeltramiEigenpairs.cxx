@@ -43,6 +43,7 @@ int vtkLaplaceBeltramiEigenpairs::RequestData(
   options.Shift = this->Shift;
   options.Tolerance = this->Tolerance;
   options.MaximumIterations = this->MaximumIterations;
+  options.Slices = this->NumberOfSlices;
   options.Mass =
     this->MassMatrix == 1 ? selfsim::MassMatrixType::Barycentric : selfsim::MassMatrixType::Voronoi;
   const selfsim::EigenpairResult result =
@@ -92,5 +93,6 @@ void vtkLaplaceBeltramiEigenpairs::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shift: " << this->Shift << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
   os << indent << "MassMatrix: " << (this->MassMatrix == 1 ? "Barycentric" : "Voronoi") << "\n";
 }

@@ -4,11 +4,16 @@
  * @brief   The smallest eigenpairs of the Laplace–Beltrami operator, stored for reuse.
  *
  * Solves −L φ = λ M φ (cotangent Laplacian L, Voronoi mass M by default) for the k smallest
- * eigenvalues with Spectra's shift-invert Lanczos around a small negative shift (pyFM's
- * convention, −0.01 on a unit-area copy of the mesh); the shifted stiffness matrix is
- * factorised once with a sparse LDLT. Eigenvalues are in mesh units⁻², eigenvectors
- * M-orthonormal. A mesh with c connected components has c eigenvalues ≈ 0 (constants on each
- * component). Spectral signatures (HKS, WKS) read these arrays instead of recomputing them.
+ * eigenvalues with Spectra's shift-invert Lanczos (on a unit-area copy of the mesh, sparse
+ * LDLT factorisations sharing one fill-reducing order). The range holding the k smallest
+ * eigenvalues is cut into slices by spectrum slicing: the inertia of K − σM (Sylvester's law)
+ * counts the eigenvalues below σ exactly, so each slice is solved independently (the first
+ * around pyFM's small negative shift, −0.01; the others around their centres), in parallel,
+ * and a Rayleigh–Ritz step on the union makes the basis M-orthonormal across slices. Meshes of
+ * at most 800 points are solved densely. Eigenvalues are in mesh units⁻², eigenvectors
+ * M-orthonormal, each signed so that its largest-magnitude entry is positive. A mesh with c
+ * connected components has c eigenvalues ≈ 0 (constants on each component). Spectral signatures
+ * (HKS, WKS) read these arrays instead of recomputing them.
  *
  * Output arrays:
  * - `Eigenvalues` (field data, vtkDoubleArray, k values, ascending, mesh units⁻²).
@@ -64,6 +69,14 @@ public:
   ///@}
 
   ///@{
+  /// Spectrum slices solved independently; 0 (default) picks about one per 50 eigenpairs (at
+  /// least 2 from k = 30), never from the thread count, so results do not depend on it.
+  /// Range [0, 64].
+  vtkSetClampMacro(NumberOfSlices, int, 0, 64);
+  vtkGetMacro(NumberOfSlices, int);
+  ///@}
+
+  ///@{
   /// 0: Voronoi mass matrix (default); 1: barycentric.
   vtkSetClampMacro(MassMatrix, int, 0, 1);
   vtkGetMacro(MassMatrix, int);
@@ -81,6 +94,7 @@ protected:
   double Tolerance = 1e-10;
   int MaximumIterations = 1000;
   int MassMatrix = 0;
+  int NumberOfSlices = 0;
 
 private:
   vtkLaplaceBeltramiEigenpairs(const vtkLaplaceBeltramiEigenpairs&) = delete;

@@ -3,14 +3,19 @@
 // - shape diameter: SelfSim (Embree, per face) against CGAL 5.5 sdf_values (AABB tree), same
 //   cone, ray count and sampler, raw values on both sides;
 // - SSDS: the anchored solver against the per-scale SimplicialLDLT loop (the published code's
-//   method), with the largest difference between their columns.
+//   method), with the largest difference between their columns;
+// - signature cost: SSDS (shape diameter + 100 smoothing scales, the defaults) against HKS
+//   (200 Laplace–Beltrami eigenpairs + 100 times, the defaults), both from the mesh: the SSDS
+//   paper's claim is that SSDS is far cheaper than a spectral signature.
 //
 // Usage: BenchSignatures [--quick]   (--quick: the bundled human mesh only, fewer scales)
 // Meshes from ../shared/data are used when present (skipped otherwise).
+#include "selfsimLaplaceBeltrami.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimMeshValidation.h"
 #include "selfsimShapeDiameter.h"
 #include "selfsimSmoothShapeDiameter.h"
+#include "selfsimSpectralSignatures.h"
 #include "selfsimTestCGAL.h"
 #include "selfsimTestMeshes.h"
 
@@ -136,6 +141,34 @@ void BenchSSDS(
     std::fflush(stdout);
   }
 }
+
+void BenchSignatureCost(const std::string& name, const selfsim::TriangleMesh& mesh, int repeats)
+{
+  double sdfTime = 0.0, eigenTime = 0.0;
+  const double ssds = Median(repeats,
+    [&]
+    {
+      Eigen::VectorXd s;
+      sdfTime =
+        Seconds([&] { s = selfsim::ShapeDiameterPerVertex(mesh.Vertices, mesh.Faces, {}).Values; });
+      const Eigen::VectorXd t = selfsim::LogLengthScaleGrid(mesh.Vertices, mesh.Faces, 100);
+      selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, {});
+    });
+  const double hks = Median(repeats,
+    [&]
+    {
+      selfsim::EigenpairResult pairs;
+      eigenTime =
+        Seconds([&] { pairs = selfsim::LaplaceBeltramiEigenpairs(mesh.Vertices, mesh.Faces, {}); });
+      const Eigen::VectorXd t = selfsim::HeatKernelTimes(pairs.Values, 100);
+      selfsim::HeatKernelSignature(pairs.Values, pairs.Vectors, t);
+    });
+  std::printf("cost %-22s %7d vertices  SSDS %7.2f s (SDF %.2f s)  HKS %7.2f s (eigenpairs "
+              "%.2f s)  ratio HKS/SSDS %5.2f\n",
+    name.c_str(), static_cast<int>(mesh.Vertices.rows()), ssds, sdfTime, hks, eigenTime,
+    hks / ssds);
+  std::fflush(stdout);
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -150,6 +183,7 @@ int main(int argc, char** argv)
     {
       BenchShapeDiameter("joint", mesh, 25, 1);
       BenchSSDS("joint", mesh, 10, 10);
+      BenchSignatureCost("joint", mesh, 1);
     }
     return 0;
   }
@@ -157,18 +191,21 @@ int main(int argc, char** argv)
   {
     BenchShapeDiameter("human_man", mesh, 25, 3);
     BenchShapeDiameter("human_man", mesh, 64, 3);
+    BenchSignatureCost("human_man", mesh, 3);
   }
   if (Load(shared + "/HexOpt/isidore_horse.obj", mesh))
   {
     BenchShapeDiameter("isidore_horse", mesh, 25, 3);
     BenchShapeDiameter("isidore_horse", mesh, 64, 3);
     BenchSSDS("isidore_horse", mesh, 100, 100);
+    BenchSignatureCost("isidore_horse", mesh, 3);
   }
   if (Load(shared + "/vtk-data/turbineblade.ply", mesh))
   {
     BenchShapeDiameter("turbineblade", mesh, 25, 1);
     BenchShapeDiameter("turbineblade", mesh, 64, 1);
     BenchSSDS("turbineblade", mesh, 100, 10);
+    BenchSignatureCost("turbineblade", mesh, 1);
   }
   return 0;
 }

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -61,6 +63,52 @@ TEST(LaplaceBeltrami, UnitSquareNeumannSpectrum)
     EXPECT_NEAR(
       result.Values[j], M_PI * M_PI * expected[j], 0.02 * M_PI * M_PI * std::max(1.0, expected[j]));
   }
+}
+
+// Spectrum slicing: one Lanczos run or four slices give the same spectrum and an M-orthonormal
+// basis across the slices' boundaries (the sphere's bands are near-degenerate clusters that a
+// boundary may cut), and the thread count changes no bit.
+TEST(LaplaceBeltrami, SlicesAgreeAndThreadCountDoesNotMatter)
+{
+  const TriangleMesh sphere = test::Icosphere(4); // 2562 vertices
+  EigenpairOptions options;
+  options.Count = 64;
+  options.Slices = 1;
+  const EigenpairResult one = LaplaceBeltramiEigenpairs(sphere.Vertices, sphere.Faces, options);
+  options.Slices = 4;
+  const EigenpairResult four = LaplaceBeltramiEigenpairs(sphere.Vertices, sphere.Faces, options);
+  ASSERT_TRUE(one.Converged) << one.Message;
+  ASSERT_TRUE(four.Converged) << four.Message;
+  ASSERT_EQ(four.Values.size(), 64);
+  for (int j = 1; j < 64; ++j)
+  {
+    EXPECT_NEAR(four.Values[j], one.Values[j], 1e-9 * one.Values[j]) << "index " << j;
+  }
+  const Eigen::VectorXd M = VertexAreas(sphere.Vertices, sphere.Faces);
+  const Eigen::MatrixXd gram = four.Vectors.transpose() * M.asDiagonal() * four.Vectors;
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(64, 64)).cwiseAbs().maxCoeff(), 1e-8);
+  const SparseMatrix L = CotangentLaplacian(sphere.Vertices, sphere.Faces);
+  for (int j = 0; j < 64; ++j)
+  {
+    const Eigen::VectorXd residual =
+      L * four.Vectors.col(j) + four.Values[j] * M.cwiseProduct(four.Vectors.col(j));
+    EXPECT_LT(residual.norm(), 1e-6 * std::max(1.0, four.Values[j])) << "pair " << j;
+  }
+  // The last full band (l = 7, 15 values from index 49) spans the same space either way.
+  const Eigen::MatrixXd overlap =
+    one.Vectors.middleCols(49, 15).transpose() * M.asDiagonal() * four.Vectors.middleCols(49, 15);
+  const Eigen::VectorXd cosines = Eigen::JacobiSVD<Eigen::MatrixXd>(overlap).singularValues();
+  EXPECT_GT(cosines.minCoeff(), 1.0 - 1e-8);
+
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const EigenpairResult serial = LaplaceBeltramiEigenpairs(sphere.Vertices, sphere.Faces, options);
+  omp_set_num_threads(2);
+  const EigenpairResult parallel =
+    LaplaceBeltramiEigenpairs(sphere.Vertices, sphere.Faces, options);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(serial.Values, parallel.Values);
+  EXPECT_EQ(serial.Vectors, parallel.Vectors);
 }
 
 TEST(LaplaceBeltrami, ComponentsAndScaling)
@@ -117,7 +165,7 @@ TEST(LaplaceBeltramiEigenpairs, FilterArraysAndClamp)
   std::ostringstream printed;
   filter->Print(printed);
   for (const char* name : { "NumberOfEigenpairs", "EigenpairFraction", "Shift", "Tolerance",
-         "MaximumIterations", "MassMatrix" })
+         "MaximumIterations", "NumberOfSlices", "MassMatrix" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }

@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -144,6 +145,68 @@ TEST(SpectralSignatures, RobustToRemeshing)
   }
   std::printf("HKS remeshing: worst relative difference %.4f\n", worst);
   EXPECT_LT(worst, 0.05);
+}
+
+namespace
+{
+/// The tube bent by `angle` over its axial span [begin, end] (a circular arc of the centre
+/// line, straight beyond it): lengths along the centre line are kept, so the deformation is
+/// isometric away from the bend and near-isometric on it (axial stretch 1 ± R/ρ).
+TriangleMesh BendTube(const TriangleMesh& tube, double begin, double end, double angle)
+{
+  TriangleMesh bent = tube;
+  const double rho = (end - begin) / angle;
+  for (Eigen::Index v = 0; v < tube.Vertices.rows(); ++v)
+  {
+    const double x = tube.Vertices(v, 0), y = tube.Vertices(v, 1), z = tube.Vertices(v, 2);
+    const double theta = std::clamp(z - begin, 0.0, end - begin) / rho;
+    const double beyond = std::max(0.0, z - end), before = std::min(0.0, z - begin);
+    const Eigen::Vector3d tangent(std::sin(theta), 0.0, std::cos(theta));
+    const Eigen::Vector3d normal(std::cos(theta), 0.0, -std::sin(theta));
+    const Eigen::Vector3d centre = Eigen::Vector3d(0.0, 0.0, begin + before) +
+      rho * Eigen::Vector3d(1.0 - std::cos(theta), 0.0, std::sin(theta)) + beyond * tangent;
+    bent.Vertices.row(v) = (centre + x * normal + Eigen::Vector3d(0.0, y, 0.0)).transpose();
+  }
+  return bent;
+}
+} // namespace
+
+TEST(SpectralSignatures, NearIsometricBendKeepsHKSAwayFromTheBend)
+{
+  const double R = 0.3, H = 8.0, begin = 3.0, end = 5.0;
+  const TriangleMesh straight = test::Cylinder(40, 160, R, H); // 6440 vertices
+  const TriangleMesh bent = BendTube(straight, begin, end, M_PI / 3.0);
+  // Lengths along the axis are kept: the straight parts are rigidly moved.
+  EXPECT_NEAR(FaceAreas(bent.Vertices, bent.Faces).sum(),
+    FaceAreas(straight.Vertices, straight.Faces).sum(), 1e-3);
+  const EigenpairResult a = Pairs(straight.Vertices, straight.Faces, 100);
+  const EigenpairResult b = Pairs(bent.Vertices, bent.Faces, 100);
+  const Eigen::VectorXd times = HeatKernelTimes(a.Values, 10);
+  const Eigen::MatrixXd ha = HeatKernelSignature(a.Values, a.Vectors, times);
+  const Eigen::MatrixXd hb = HeatKernelSignature(b.Values, b.Vectors, times);
+  double far = 0.0, near = 0.0;
+  for (Eigen::Index v = 0; v < straight.Vertices.rows(); ++v)
+  {
+    const double z = straight.Vertices(v, 2);
+    const double distance = std::max(begin - z, z - end);
+    for (int j = 0; j < 6; ++j) // the smaller six of ten times (up to about half the length²/16)
+    {
+      const double difference = std::abs(hb(v, j) - ha(v, j)) / ha(v, j);
+      if (distance > 1.5)
+      {
+        far = std::max(far, difference);
+      }
+      else if (distance < 0.0 && j < 3)
+      {
+        near = std::max(near, difference);
+      }
+    }
+  }
+  std::printf("HKS straight vs bent tube (t ≤ %.2f): worst relative difference %.4f beyond 1.5 "
+              "from the bend, %.4f on it\n",
+    times[5], far, near);
+  EXPECT_LT(far, 0.03);
+  EXPECT_GT(near, 2.0 * far); // the comparison does see the bend
 }
 
 TEST(SpectralSignatureFilters, OutputsAndReuse)
