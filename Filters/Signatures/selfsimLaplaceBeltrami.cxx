@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -19,6 +20,14 @@ namespace selfsim
 namespace
 {
 using NaturalLDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+
+/// A number as a person writes it (std::to_string prints 1e-14 as 0.000000).
+std::string Short(double value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
 
 /// Meshes up to this many vertices are solved densely (exact, and cheaper than Lanczos).
 constexpr Eigen::Index DenseLimit = 800;
@@ -186,8 +195,8 @@ void SolveSlice(const SparseMatrix& K, const Eigen::VectorXd& mass, const Sparse
     if (solver.info() != Spectra::CompInfo::Successful)
     {
       slice.Failure = "the eigensolver did not converge for " + std::to_string(slice.Count) +
-        " eigenpairs near " + std::to_string(slice.Shift) + " (tolerance " +
-        std::to_string(options.Tolerance) + ", " + std::to_string(solver.num_iterations()) +
+        " eigenpairs near " + Short(slice.Shift) + " (tolerance " +
+        Short(options.Tolerance) + ", " + std::to_string(solver.num_iterations()) +
         " of " + std::to_string(options.MaximumIterations) +
         " iterations); raise MaximumIterations or the tolerance, or ask for fewer eigenpairs";
       return;
@@ -202,8 +211,8 @@ void SolveSlice(const SparseMatrix& K, const Eigen::VectorXd& mass, const Sparse
       slice.Failure.clear();
       return;
     }
-    slice.Failure = "the eigensolver missed eigenvalues in [" + std::to_string(slice.Lower) + ", " +
-      std::to_string(slice.Upper) + ")";
+    slice.Failure = "the eigensolver missed eigenvalues in [" + Short(slice.Lower) + ", " +
+      Short(slice.Upper) + ")";
   }
 }
 } // namespace

@@ -111,6 +111,22 @@ TEST(LaplaceBeltrami, SlicesAgreeAndThreadCountDoesNotMatter)
   EXPECT_EQ(serial.Vectors, parallel.Vectors);
 }
 
+TEST(LaplaceBeltrami, NonConvergenceIsAnError)
+{
+  const TriangleMesh sphere = test::Icosphere(4);
+  EigenpairOptions options;
+  options.Count = 64;
+  options.Tolerance = 1e-14;
+  options.MaximumIterations = 1;
+  const EigenpairResult result = LaplaceBeltramiEigenpairs(sphere.Vertices, sphere.Faces, options);
+  EXPECT_FALSE(result.Converged);
+  EXPECT_EQ(result.Values.size(), 0);
+  // The message names the count, the tolerance and the iterations reached.
+  EXPECT_NE(result.Message.find("did not converge"), std::string::npos) << result.Message;
+  EXPECT_NE(result.Message.find("tolerance 1e-14"), std::string::npos) << result.Message;
+  EXPECT_NE(result.Message.find("of 1 iterations"), std::string::npos) << result.Message;
+}
+
 TEST(LaplaceBeltrami, ComponentsAndScaling)
 {
   const TriangleMesh a = test::Icosphere(3);
