@@ -36,6 +36,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # Found here so that every module sees the same dependencies: Spectra (eigenpairs for the
 # spectral signatures) and the BK maxflow library (segmentation), which has no CMake package.
 find_package(Spectra 1.0 REQUIRED)
+# Similarity models are saved as JSON; the command line parses with CLI11.
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 

@@ -5,10 +5,11 @@ set(selfsim_scratch_dir "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
-target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures Eigen3::Eigen VTK::CommonCore
-  VTK::CommonDataModel)
+target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures
+  SelfSim::Similarity Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
 target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   SELFSIM_SCRATCH_DIR="${selfsim_scratch_dir}")
 target_include_directories(selfsimTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -22,6 +23,8 @@ set(selfsim_tests
   TestMeshValidator
   TestRayCaster
   TestShapeDiameter
+  TestSimilarityModel
+  TestSimilarityMap
   TestSmoothShapeDiameter
   TestSpectralSignatures)
 foreach (test IN LISTS selfsim_tests)

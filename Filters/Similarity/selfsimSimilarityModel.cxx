@@ -1,0 +1,586 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimSimilarityModel.h"
+
+#include <LBFGSB.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <utility>
+
+namespace selfsim
+{
+namespace
+{
+/// Floor of the discriminative ratio's terms (MAD units).
+constexpr double DiscriminativeFloor = 1e-3;
+/// Unlabeled vertices sampled for the discriminative rule.
+constexpr int UnlabeledSample = 4096;
+/// Classification tolerance (MAD units): exactly symmetric vertices are not lost to roundoff.
+constexpr double IntervalTolerance = 1e-9;
+/// The ε of the exception offsets (MAD units).
+constexpr double ExceptionGap = 1e-7;
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Values (and derivatives) sorted by value.
+struct SortedSample
+{
+  std::vector<std::pair<double, double>> Items;
+
+  void Assign(const Eigen::VectorXd& values, const Eigen::VectorXd* derivatives)
+  {
+    this->Items.resize(static_cast<size_t>(values.size()));
+    for (Eigen::Index i = 0; i < values.size(); ++i)
+    {
+      this->Items[static_cast<size_t>(i)] = { values[i], derivatives ? (*derivatives)[i] : 0.0 };
+    }
+    std::sort(this->Items.begin(), this->Items.end(),
+      [](const std::pair<double, double>& a, const std::pair<double, double>& b)
+      { return a.first < b.first; });
+  }
+  size_t Size() const { return this->Items.size(); }
+};
+
+/// Σ_{i<j} |x_i − x_j| = Σ_i (2i − k + 1) x_(i) on sorted values, and its derivative.
+void PairSum(const SortedSample& x, double& sum, double& derivative)
+{
+  sum = derivative = 0.0;
+  const double k = static_cast<double>(x.Size());
+  for (size_t i = 0; i < x.Size(); ++i)
+  {
+    const double weight = 2.0 * static_cast<double>(i) - k + 1.0;
+    sum += weight * x.Items[i].first;
+    derivative += weight * x.Items[i].second;
+  }
+}
+
+/// Σ_{x∈X, y∈Y} |x − y| by a merge of the sorted sets, and its derivative.
+void CrossSum(const SortedSample& x, const SortedSample& y, double& sum, double& derivative)
+{
+  sum = derivative = 0.0;
+  double totalY = 0.0;
+  for (const auto& item : y.Items)
+  {
+    totalY += item.first;
+  }
+  // For each x: the y below it (count, sum) give Σ_y |x − y|; sign counts give d/du.
+  size_t below = 0;
+  double sumBelow = 0.0;
+  const double b = static_cast<double>(y.Size());
+  for (const auto& item : x.Items)
+  {
+    while (below < y.Size() && y.Items[below].first < item.first)
+    {
+      sumBelow += y.Items[below].first;
+      ++below;
+    }
+    const double c = static_cast<double>(below);
+    sum += c * item.first - sumBelow + (totalY - sumBelow) - (b - c) * item.first;
+    derivative += item.second * (c - (b - c));
+  }
+  size_t xBelow = 0;
+  const double a = static_cast<double>(x.Size());
+  for (const auto& item : y.Items)
+  {
+    while (xBelow < x.Size() && x.Items[xBelow].first < item.first)
+    {
+      ++xBelow;
+    }
+    const double c = static_cast<double>(xBelow);
+    derivative += item.second * (c - (a - c));
+  }
+}
+
+/// The objective of ALGORITHMS.md §4 on sorted samples of P, N and (discriminative) U.
+double Objective(const SortedSample& P, const SortedSample& N, const SortedSample& U,
+  NoDissimilarRule rule, double* derivative)
+{
+  double pp = 0.0, dpp = 0.0;
+  PairSum(P, pp, dpp);
+  double value = 0.0, slope = 0.0;
+  if (N.Size() > 0)
+  {
+    double nn = 0.0, dnn = 0.0, pn = 0.0, dpn = 0.0;
+    PairSum(N, nn, dnn);
+    CrossSum(P, N, pn, dpn);
+    value = (1.0 + pp + nn) / (1.0 + pn);
+    slope = (dpp + dnn) / (1.0 + pn) - (1.0 + pp + nn) * dpn / ((1.0 + pn) * (1.0 + pn));
+  }
+  else if (rule == NoDissimilarRule::Paper || U.Size() == 0)
+  {
+    value = 1.0 + pp;
+    slope = dpp;
+  }
+  else
+  {
+    const double n = static_cast<double>(P.Size());
+    const double pairs = n > 1.0 ? 0.5 * n * (n - 1.0) : 1.0;
+    double pu = 0.0, dpu = 0.0;
+    CrossSum(P, U, pu, dpu);
+    const double cross = n * static_cast<double>(U.Size());
+    const double top = DiscriminativeFloor + pp / pairs, bottom = DiscriminativeFloor + pu / cross;
+    value = top / bottom;
+    slope = (dpp / pairs) / bottom - top * (dpu / cross) / (bottom * bottom);
+  }
+  if (derivative)
+  {
+    *derivative = slope;
+  }
+  return value;
+}
+
+/// The 1-D objective for LBFGSpp, remembering the best point it was evaluated at.
+class ScaleObjective
+{
+public:
+  ScaleObjective(const MultiScaleSignature& signature, const std::vector<int>& similar,
+    const std::vector<int>& dissimilar, const std::vector<int>& unlabeled, NoDissimilarRule rule)
+    : Signature(signature)
+    , SimilarVertices(similar)
+    , DissimilarVertices(dissimilar)
+    , UnlabeledVertices(unlabeled)
+    , Rule(rule)
+  {
+  }
+
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
+  {
+    const double u = x[0];
+    double slope = 0.0;
+    const double value = this->Evaluate(u, &slope);
+    gradient.resize(1);
+    gradient[0] = slope;
+    if (std::isfinite(value) && value < this->BestValue)
+    {
+      this->BestValue = value;
+      this->BestU = u;
+    }
+    return value;
+  }
+
+  double Evaluate(double u, double* slope)
+  {
+    this->Sorted(this->SimilarVertices, u, this->P);
+    this->Sorted(this->DissimilarVertices, u, this->N);
+    this->Sorted(this->UnlabeledVertices, u, this->U);
+    return Objective(this->P, this->N, this->U, this->Rule, slope);
+  }
+
+  double BestValue = std::numeric_limits<double>::infinity();
+  double BestU = 0.0;
+
+private:
+  void Sorted(const std::vector<int>& vertices, double u, SortedSample& out)
+  {
+    this->Signature.Sample(vertices, u, this->Values, &this->Derivatives);
+    out.Assign(this->Values, &this->Derivatives);
+  }
+
+  const MultiScaleSignature& Signature;
+  const std::vector<int>& SimilarVertices;
+  const std::vector<int>& DissimilarVertices;
+  const std::vector<int>& UnlabeledVertices;
+  NoDissimilarRule Rule;
+  SortedSample P, N, U;
+  Eigen::VectorXd Values, Derivatives;
+};
+} // namespace
+
+std::string SimilarityModel::SetSignature(const std::string& name, const Eigen::MatrixXd& values,
+  const Eigen::VectorXd& scales, ScaleKind kind)
+{
+  MultiScaleSignature signature;
+  const std::string error = signature.Set(name, values, scales, kind);
+  if (!error.empty())
+  {
+    return error;
+  }
+  this->Perturbed = std::move(signature);
+  this->Sets.clear();
+  return {};
+}
+
+std::string SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVertices,
+  const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts)
+{
+  if (faceLabels.size() != static_cast<size_t>(F.rows()))
+  {
+    return "there are " + std::to_string(faceLabels.size()) + " face labels for " +
+      std::to_string(F.rows()) + " faces";
+  }
+  std::vector<unsigned char> seen(static_cast<size_t>(numberOfVertices), 0); // bit 1, bit 2
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    const int label = faceLabels[static_cast<size_t>(f)];
+    if (label < 0 || label > 2)
+    {
+      return "face " + std::to_string(f) + " has label " + std::to_string(label) +
+        " (0 none, 1 similar, 2 dissimilar)";
+    }
+    if (label > 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        seen[static_cast<size_t>(F(f, c))] |= static_cast<unsigned char>(label);
+      }
+    }
+  }
+  vertexLabels.assign(static_cast<size_t>(numberOfVertices), Unlabeled);
+  conflicts = 0;
+  for (size_t v = 0; v < seen.size(); ++v)
+  {
+    if (seen[v] == 3)
+    {
+      ++conflicts; // adjacent strokes: the shared vertex is left unlabeled
+    }
+    else
+    {
+      vertexLabels[v] = static_cast<signed char>(seen[v]);
+    }
+  }
+  return {};
+}
+
+std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabels,
+  const SimilarityOptions& options, SimilarityResult& result) const
+{
+  const MultiScaleSignature& S = this->Perturbed;
+  if (!this->HasSignature())
+  {
+    return "no signature: give the mesh a multi-scale signature array first";
+  }
+  const int n = S.NumberOfVertices();
+  if (vertexLabels.size() != static_cast<size_t>(n))
+  {
+    return "there are " + std::to_string(vertexLabels.size()) + " vertex labels for " +
+      std::to_string(n) + " vertices";
+  }
+  std::vector<int> similar, dissimilar, unlabeled;
+  for (int v = 0; v < n; ++v)
+  {
+    switch (vertexLabels[static_cast<size_t>(v)])
+    {
+      case SimilarLabel:
+        similar.push_back(v);
+        break;
+      case DissimilarLabel:
+        dissimilar.push_back(v);
+        break;
+      case Unlabeled:
+        unlabeled.push_back(v);
+        break;
+      default:
+        return "vertex " + std::to_string(v) + " has a label out of range";
+    }
+  }
+  if (similar.empty())
+  {
+    return "no similar label: mark at least one face similar";
+  }
+  if (unlabeled.empty())
+  {
+    return "every vertex is labeled: nothing is left to classify";
+  }
+  std::vector<int> sample;
+  if (dissimilar.empty() && options.Rule == NoDissimilarRule::Discriminative)
+  {
+    const size_t stride =
+      std::max<size_t>(1, (unlabeled.size() + UnlabeledSample - 1) / UnlabeledSample);
+    for (size_t i = 0; i < unlabeled.size(); i += stride)
+    {
+      sample.push_back(unlabeled[i]);
+    }
+  }
+
+  // Coarse search over the samples (each independent, so any thread count gives the same).
+  double start = Now();
+  const int a = S.NumberOfScales();
+  const Eigen::VectorXd& grid = S.Grid();
+  result.Objective.resize(a);
+#pragma omp parallel
+  {
+    SortedSample P, N, U;
+    Eigen::VectorXd values;
+#pragma omp for schedule(static)
+    for (int j = 0; j < a; ++j)
+    {
+      S.SampleAt(similar, j, values);
+      P.Assign(values, nullptr);
+      S.SampleAt(dissimilar, j, values);
+      N.Assign(values, nullptr);
+      S.SampleAt(sample, j, values);
+      U.Assign(values, nullptr);
+      result.Objective[j] = Objective(P, N, U, options.Rule, nullptr);
+    }
+  }
+  Eigen::Index best = 0;
+  result.Objective.minCoeff(&best);
+  result.CoarseObjective = result.Objective[best];
+  double chosen = grid[best];
+  result.ChosenObjective = result.CoarseObjective;
+  result.SearchSeconds = Now() - start;
+
+  // L-BFGS-B within [first sample, last sample], from the best sample; the best point
+  // evaluated is kept (line searches may throw on this piecewise-smooth objective).
+  start = Now();
+  if (options.Refine)
+  {
+    ScaleObjective objective(S, similar, dissimilar, sample, options.Rule);
+    LBFGSpp::LBFGSBParam<double> parameters;
+    parameters.m = 5;
+    parameters.epsilon = 1e-10;
+    parameters.max_iterations = options.MaximumRefinementIterations;
+    parameters.max_linesearch = 30;
+    LBFGSpp::LBFGSBSolver<double> solver(parameters);
+    Eigen::VectorXd x(1), lower(1), upper(1);
+    x[0] = grid[best];
+    lower[0] = grid[0];
+    upper[0] = grid[a - 1];
+    double fx = 0.0;
+    try
+    {
+      solver.minimize(objective, x, fx, lower, upper);
+    }
+    catch (const std::exception&)
+    {
+      // keep the best point evaluated so far
+    }
+    if (objective.BestValue < result.ChosenObjective)
+    {
+      result.ChosenObjective = objective.BestValue;
+      chosen = objective.BestU;
+    }
+  }
+  result.RefineSeconds = Now() - start;
+
+  // Interval at t_s.
+  start = Now();
+  RelationSet& set = result.Set;
+  set = RelationSet();
+  set.GridScale = chosen;
+  set.Scale = ScaleFromGrid(S.Kind(), chosen);
+  set.Similar = similar;
+  set.Dissimilar = dissimilar;
+  Eigen::VectorXd column, similarValues, dissimilarValues;
+  S.Column(chosen, column);
+  similarValues.resize(static_cast<Eigen::Index>(similar.size()));
+  for (size_t i = 0; i < similar.size(); ++i)
+  {
+    similarValues[static_cast<Eigen::Index>(i)] = column[similar[i]];
+  }
+  dissimilarValues.resize(static_cast<Eigen::Index>(dissimilar.size()));
+  for (size_t i = 0; i < dissimilar.size(); ++i)
+  {
+    dissimilarValues[static_cast<Eigen::Index>(i)] = column[dissimilar[i]];
+  }
+  if (similar.size() == 1)
+  {
+    const double s0 = similarValues[0];
+    double d0 = column.minCoeff(), d1 = column.maxCoeff();
+    bool below = false, above = false;
+    for (Eigen::Index i = 0; i < dissimilarValues.size(); ++i)
+    {
+      const double d = dissimilarValues[i];
+      if (d < s0 && (!below || d > d0))
+      {
+        d0 = d;
+        below = true;
+      }
+      if (d > s0 && (!above || d < d1))
+      {
+        d1 = d;
+        above = true;
+      }
+    }
+    set.IntervalMin = 0.5 * (s0 + d0);
+    set.IntervalMax = 0.5 * (s0 + d1);
+  }
+  else
+  {
+    set.IntervalMin = similarValues.minCoeff();
+    set.IntervalMax = similarValues.maxCoeff();
+  }
+  const double low = set.IntervalMin, high = set.IntervalMax;
+
+  // Exceptions: dissimilar values inside the interval leave it through the nearer end; the
+  // unlabeled vertices whose nearest labeled value is one of theirs follow them.
+  std::vector<double> offsets(dissimilar.size(), 0.0);
+  result.PushedDissimilar = result.PushedUnlabeled = 0;
+  if (!dissimilar.empty())
+  {
+    std::vector<double> sortedSimilar(similarValues.data(), similarValues.data() + similar.size());
+    std::sort(sortedSimilar.begin(), sortedSimilar.end());
+    auto nearestSimilar = [&sortedSimilar](double value)
+    {
+      const auto it = std::lower_bound(sortedSimilar.begin(), sortedSimilar.end(), value);
+      double distance = std::numeric_limits<double>::infinity();
+      if (it != sortedSimilar.end())
+      {
+        distance = *it - value;
+      }
+      if (it != sortedSimilar.begin())
+      {
+        distance = std::min(distance, value - *(it - 1));
+      }
+      return distance;
+    };
+    // The bump width: the distance to the closest earlier scale or scale bound.
+    std::vector<double> neighbours = { grid[0], grid[a - 1] };
+    for (const RelationSet& earlier : this->Sets)
+    {
+      neighbours.push_back(earlier.GridScale);
+    }
+    const double range = grid[a - 1] - grid[0];
+    double width = std::numeric_limits<double>::infinity();
+    for (double u : neighbours)
+    {
+      const double distance = std::abs(u - chosen);
+      if (distance > 1e-12 * range)
+      {
+        width = std::min(width, distance);
+      }
+    }
+    if (!std::isfinite(width))
+    {
+      width = range;
+    }
+    for (size_t i = 0; i < dissimilar.size(); ++i)
+    {
+      const double value = dissimilarValues[static_cast<Eigen::Index>(i)];
+      if (value < low || value > high)
+      {
+        continue;
+      }
+      const double toLow = value - low, toHigh = high - value;
+      const double push = std::min(toLow, toHigh) + 0.5 * nearestSimilar(value) + ExceptionGap;
+      offsets[i] = toLow < toHigh ? -push : push;
+      set.Bumps.push_back({ dissimilar[i], chosen, offsets[i], width });
+      ++result.PushedDissimilar;
+    }
+    if (result.PushedDissimilar > 0)
+    {
+      // Labeled values sorted; ties prefer similar values (nothing is pushed), then the lower
+      // vertex, so the rule is deterministic.
+      struct LabeledValue
+      {
+        double Value;
+        int Kind; // 0 similar, 1 dissimilar
+        int Index;
+      };
+      std::vector<LabeledValue> labeled;
+      labeled.reserve(similar.size() + dissimilar.size());
+      for (size_t i = 0; i < similar.size(); ++i)
+      {
+        labeled.push_back({ similarValues[static_cast<Eigen::Index>(i)], 0, static_cast<int>(i) });
+      }
+      for (size_t i = 0; i < dissimilar.size(); ++i)
+      {
+        labeled.push_back(
+          { dissimilarValues[static_cast<Eigen::Index>(i)], 1, static_cast<int>(i) });
+      }
+      std::sort(labeled.begin(), labeled.end(),
+        [](const LabeledValue& x, const LabeledValue& y)
+        {
+          return x.Value < y.Value ||
+            (x.Value == y.Value && (x.Kind < y.Kind || (x.Kind == y.Kind && x.Index < y.Index)));
+        });
+      std::vector<double> keys(labeled.size());
+      for (size_t i = 0; i < labeled.size(); ++i)
+      {
+        keys[i] = labeled[i].Value;
+      }
+      for (int v : unlabeled)
+      {
+        const double value = column[v];
+        if (value < low || value > high)
+        {
+          continue;
+        }
+        const size_t at =
+          static_cast<size_t>(std::lower_bound(keys.begin(), keys.end(), value) - keys.begin());
+        // Candidates: the first labeled value at or above, the last one below (and its ties).
+        const LabeledValue* nearest = nullptr;
+        double distance = std::numeric_limits<double>::infinity();
+        auto consider = [&](size_t i)
+        {
+          const double d = std::abs(labeled[i].Value - value);
+          if (d < distance ||
+            (d == distance && nearest &&
+              (labeled[i].Kind < nearest->Kind ||
+                (labeled[i].Kind == nearest->Kind && labeled[i].Index < nearest->Index))))
+          {
+            distance = d;
+            nearest = &labeled[i];
+          }
+        };
+        if (at < labeled.size())
+        {
+          consider(at);
+        }
+        if (at > 0)
+        {
+          size_t i = at - 1;
+          consider(i);
+          while (i > 0 && labeled[i - 1].Value == labeled[at - 1].Value)
+          {
+            consider(--i);
+          }
+        }
+        if (nearest && nearest->Kind == 1 && offsets[static_cast<size_t>(nearest->Index)] != 0.0)
+        {
+          set.Bumps.push_back({ v, chosen, offsets[static_cast<size_t>(nearest->Index)], width });
+          ++result.PushedUnlabeled;
+        }
+      }
+    }
+  }
+  result.ExceptionSeconds = Now() - start;
+
+  // Classification on S' with this set's own bumps (f(0) = 1 at t_s).
+  start = Now();
+  for (const Bump& bump : set.Bumps)
+  {
+    column[bump.Vertex] += bump.Offset;
+  }
+  result.Similar.assign(static_cast<size_t>(n), 0);
+  result.Score.resize(n);
+  for (int v = 0; v < n; ++v)
+  {
+    const double value = column[v];
+    result.Score[v] = std::min(value - low, high - value);
+    const signed char label = vertexLabels[static_cast<size_t>(v)];
+    result.Similar[static_cast<size_t>(v)] = label == SimilarLabel ||
+      (label == Unlabeled && value >= low - IntervalTolerance && value <= high + IntervalTolerance);
+  }
+  result.ClassifySeconds = Now() - start;
+  return {};
+}
+
+void SimilarityModel::Commit(const RelationSet& set)
+{
+  this->Sets.push_back(set);
+  this->ApplyCommittedBumps();
+}
+
+void SimilarityModel::ClearCommitted()
+{
+  this->Sets.clear();
+  this->ApplyCommittedBumps();
+}
+
+void SimilarityModel::ApplyCommittedBumps()
+{
+  std::vector<Bump> all;
+  for (const RelationSet& set : this->Sets)
+  {
+    all.insert(all.end(), set.Bumps.begin(), set.Bumps.end());
+  }
+  this->Perturbed.SetBumps(std::move(all));
+}
+} // namespace selfsim

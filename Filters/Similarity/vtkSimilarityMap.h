@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkSimilarityMap
+ * @brief   Classifies every vertex as similar or not to a few labeled regions (paper 000 §4).
+ *
+ * The user labels faces similar or dissimilar; the filter finds the scale t_s of a multi-scale
+ * signature that best separates them (E_scale of ALGORITHMS.md §4 on the signature divided by
+ * its median absolute deviation, coarse over the samples then L-BFGS-B), takes the interval of
+ * the similar values at t_s, pushes dissimilar values out of it with the exception map (C¹
+ * impulse falloff of eq. 5 across scales), and marks every vertex whose perturbed value lies in
+ * the interval. Committed relation sets are remembered: later labelings see their exceptions.
+ * Graus, Jacobson, Gingold, "Shape Diameter Signature…", CAD 2021, §4.
+ *
+ * Input: a triangle mesh (polygons and strips are triangulated; labels stay per input cell)
+ * with a multi-scale point array (ALGORITHMS.md §1: `<Name>`, field `<Name>Scales`, field
+ * string `<Name>ScaleKind`; SSDS, HKS, WKS or any array following it) and, optionally, a cell
+ * array of labels (`Label` by default: 0 none, 1 similar, 2 dissimilar). Regions added with
+ * AddRegion() override the array's labels, later regions over earlier ones. Changing labels
+ * re-runs only this cheap step: the signature is read once (keyed on the array's MTime).
+ *
+ * Output arrays (the input's arrays are passed through):
+ * - `Similar` (point, vtkUnsignedCharArray, 1 component): 1 similar, 0 not; labeled vertices
+ *   keep their label.
+ * - `SimilarityScore` (point, vtkDoubleArray, 1): signed distance of S'(x, t_s) to the nearer
+ *   end of the interval in MAD units (positive inside the interval).
+ * - `Similar` (cell, vtkUnsignedCharArray, 1): 1 when all the cell's vertices are similar.
+ * - `SimilarityScale` (field, vtkDoubleArray, 1): t_s in the signature's scale parameter.
+ * - `SimilarityInterval` (field, vtkDoubleArray, 2): [I_min, I_max] in signature units.
+ * - `ScaleObjective` (field, vtkDoubleArray, one value per scale sample): E_scale at each
+ *   sample of `<Name>Scales` (Figure 4).
+ * - `SimilarityConflicts` (field, vtkIntArray, 1): vertices shared by a similar and a
+ *   dissimilar face, left unlabeled.
+ * - `SimilarityExceptions` (field, vtkIntArray, 2): dissimilar and unlabeled vertices pushed
+ *   out of the interval by this labeling.
+ *
+ * @warning The signature needs at least 2 scales; there must be at least one similar label
+ * and at least one unlabeled vertex. A vertex of both a similar and a dissimilar face becomes
+ * unlabeled (counted in `SimilarityConflicts`), which is not an error.
+ *
+ * @sa vtkSmoothShapeDiameterSignature vtkHeatKernelSignature vtkWaveKernelSignature
+ */
+#ifndef vtkSimilarityMap_h
+#define vtkSimilarityMap_h
+
+#include "SelfSimSimilarityModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
+#include <string>
+
+class vtkIdList;
+
+class SELFSIMSIMILARITY_EXPORT vtkSimilarityMap : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSimilarityMap* New();
+  vtkTypeMacro(vtkSimilarityMap, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The signature point array. Default none: the first point array that has a
+  /// `<Name>Scales` field array.
+  vtkSetStringMacro(SignatureArrayName);
+  vtkGetStringMacro(SignatureArrayName);
+  ///@}
+
+  ///@{
+  /// The cell array of labels (0 none, 1 similar, 2 dissimilar); absent is allowed when regions
+  /// are added through AddRegion(). Default `Label`.
+  vtkSetStringMacro(LabelArrayName);
+  vtkGetStringMacro(LabelArrayName);
+  ///@}
+
+  enum
+  {
+    PaperRule = 0,
+    DiscriminativeRule = 1
+  };
+  ///@{
+  /// The objective when there are no dissimilar labels (ALGORITHMS.md §4): 0 the paper's
+  /// (the flattest scale), 1 discriminative (within-P over P-to-unlabeled differences).
+  /// Default 0 (chosen by measurement, see Documentation/Architecture.md).
+  vtkSetClampMacro(NoDissimilarRule, int, 0, 1);
+  vtkGetMacro(NoDissimilarRule, int);
+  ///@}
+
+  ///@{
+  /// Refine the best scale sample with L-BFGS-B. Default on.
+  vtkSetMacro(RefineScale, bool);
+  vtkGetMacro(RefineScale, bool);
+  vtkBooleanMacro(RefineScale, bool);
+  ///@}
+
+  /// Adds a labeled region (input cell ids, label 1 similar or 2 dissimilar); returns its id,
+  /// or −1 (with an error) for a bad label.
+  int AddRegion(vtkIdList* cells, int label);
+  /// Removes a region: the labels are exactly as if it had never been added. False if unknown.
+  bool RemoveRegion(int id);
+  void ClearRegions();
+  int GetNumberOfRegions();
+
+  /// Updates, then remembers the current relation set (scale, interval, exceptions) and clears
+  /// the regions. Returns 1 on success, 0 (with an error) when there is nothing to commit.
+  int Commit();
+  /// Forgets every committed relation set.
+  void ClearCommitted();
+  int GetNumberOfCommittedSets();
+
+  /// Writes the model (signature identity, current labels, committed sets) as JSON, atomically.
+  /// Needs a successful update first. Returns 1 on success.
+  int SaveModel(const char* fileName);
+  /// Reads a model saved for this mesh and signature (updating the input first if needed):
+  /// its labels replace the regions and its committed sets the current ones. On any error
+  /// (another mesh, a changed signature, a corrupt file) nothing changes. Returns 1 on success.
+  int LoadModel(const char* fileName);
+
+protected:
+  vtkSimilarityMap();
+  ~vtkSimilarityMap() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* SignatureArrayName = nullptr;
+  char* LabelArrayName = nullptr;
+  int NoDissimilarRule = PaperRule;
+  bool RefineScale = true;
+
+private:
+  vtkSimilarityMap(const vtkSimilarityMap&) = delete;
+  void operator=(const vtkSimilarityMap&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  /// Reads the signature into the model when its source changed; "" on success.
+  std::string PrepareSignature(vtkPolyData* input, bool& droppedCommitted);
+};
+
+#endif
