@@ -1,12 +1,12 @@
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(selfsim
   main.cxx
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
   selfsimCommandInfo.cxx
-  selfsimCommandSignatures.cxx)
+  selfsimCommandSignatures.cxx
+  selfsimCommandSimilar.cxx)
 target_link_libraries(selfsim PRIVATE
-  SelfSim::Mesh SelfSim::Signatures VTK::CommonCore VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
+  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity VTK::CommonCore VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

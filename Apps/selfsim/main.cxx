@@ -18,6 +18,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner eigen = selfsim::app::AddEigenpairsCommand(app);
   selfsim::app::Runner hks = selfsim::app::AddHeatKernelCommand(app);
   selfsim::app::Runner wks = selfsim::app::AddWaveKernelCommand(app);
+  selfsim::app::Runner similar = selfsim::app::AddSimilarCommand(app);
 
   try
   {
@@ -39,6 +40,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("sdf"))
   {
     return sdf();
+  }
+  if (app.got_subcommand("similar"))
+  {
+    return similar();
   }
   if (app.got_subcommand("ssds"))
   {

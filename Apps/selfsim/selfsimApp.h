@@ -25,6 +25,7 @@ Runner AddSmoothShapeDiameterCommand(CLI::App& parent);
 Runner AddEigenpairsCommand(CLI::App& parent);
 Runner AddHeatKernelCommand(CLI::App& parent);
 Runner AddWaveKernelCommand(CLI::App& parent);
+Runner AddSimilarCommand(CLI::App& parent);
 
 /// Shows the algorithm's progress as a bar on stderr while it updates, when stderr is a
 /// terminal and quiet is false; prints nothing otherwise.

@@ -37,3 +37,14 @@ if (SELFSIM_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
     PASS_REGULAR_EXPRESSION "ratio SciPy/SelfSim")
 endif ()
+
+add_executable(BenchSimilarity BenchSimilarity.cxx "${PROJECT_SOURCE_DIR}/Testing/Cxx/selfsimTestMeshes.cxx")
+target_link_libraries(BenchSimilarity PRIVATE SelfSim::Mesh SelfSim::Similarity Eigen3::Eigen
+  OpenMP::OpenMP_CXX VTK::CommonCore VTK::CommonDataModel)
+target_include_directories(BenchSimilarity PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_compile_definitions(BenchSimilarity PRIVATE
+  SELFSIM_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+add_test(NAME bench.similarity.smoke COMMAND BenchSimilarity --quick)
+set_tests_properties(bench.similarity.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "pair loops")

@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// selfsim similar: a self-similarity map from labels, with an optional saved model.
+#include "selfsimApp.h"
+
+#include "vtkMeshReader.h"
+#include "vtkMeshWriter.h"
+#include "vtkSimilarityMap.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace selfsim
+{
+namespace app
+{
+namespace
+{
+struct SimilarOptions
+{
+  std::string Mesh, Output, Labels, Signature, Model, Rule;
+  bool Commit = false;
+  bool Quiet = false;
+};
+
+/**
+ * A labels file: JSON {"similar": [cell ids], "dissimilar": [cell ids]}, or text lines
+ * "similar: 3 4 5" / "dissimilar: 9 10" (0-based input cell ids; # starts a comment). Returns
+ * an error message, empty on success.
+ */
+std::string ReadLabels(
+  const std::string& path, std::vector<vtkIdType>& similar, std::vector<vtkIdType>& dissimilar)
+{
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{')
+  {
+    try
+    {
+      const nlohmann::json labels = nlohmann::json::parse(text);
+      for (const auto& [key, value] : labels.items())
+      {
+        if (key != "similar" && key != "dissimilar")
+        {
+          return "unknown key \"" + key + "\" (use \"similar\" and \"dissimilar\")";
+        }
+        std::vector<vtkIdType>& target = key == "similar" ? similar : dissimilar;
+        for (const auto& id : value)
+        {
+          if (!id.is_number_integer() || id.get<long long>() < 0)
+          {
+            return "\"" + key + "\" holds " + id.dump() + ", not a cell id";
+          }
+          target.push_back(id.get<vtkIdType>());
+        }
+      }
+    }
+    catch (const std::exception& error)
+    {
+      return std::string("not valid JSON: ") + error.what();
+    }
+    return {};
+  }
+  std::istringstream lines(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(lines, line))
+  {
+    ++number;
+    line = line.substr(0, line.find('#'));
+    if (line.find_first_not_of(" \t\r") == std::string::npos)
+    {
+      continue;
+    }
+    const size_t colon = line.find(':');
+    std::string key;
+    if (colon != std::string::npos)
+    {
+      std::istringstream(line.substr(0, colon)) >> key;
+    }
+    if (key != "similar" && key != "dissimilar")
+    {
+      return "line " + std::to_string(number) +
+        ": expected \"similar: ids...\" or \"dissimilar: ids...\"";
+    }
+    std::istringstream ids(line.substr(colon + 1));
+    std::string token;
+    while (ids >> token)
+    {
+      char* end = nullptr;
+      const long long id = std::strtoll(token.c_str(), &end, 10);
+      if (*end != '\0' || id < 0)
+      {
+        return "line " + std::to_string(number) + ": '" + token + "' is not a cell id";
+      }
+      (key == "similar" ? similar : dissimilar).push_back(static_cast<vtkIdType>(id));
+    }
+  }
+  return {};
+}
+
+vtkSmartPointer<vtkIdList> ToIdList(const std::vector<vtkIdType>& ids)
+{
+  vtkNew<vtkIdList> list;
+  for (vtkIdType id : ids)
+  {
+    list->InsertNextId(id);
+  }
+  return list;
+}
+} // namespace
+
+Runner AddSimilarCommand(CLI::App& parent)
+{
+  auto options = std::make_shared<SimilarOptions>();
+  CLI::App* command = parent.add_subcommand(
+    "similar", "Self-similarity map: classify every vertex as similar or not to labeled faces");
+  command->add_option("MESH", options->Mesh, "Mesh with a multi-scale signature (e.g. from ssds)")
+    ->required();
+  command
+    ->add_option("--labels", options->Labels,
+      "A cell array of the mesh (0 none, 1 similar, 2 dissimilar), or a file: JSON "
+      "{\"similar\": [ids], \"dissimilar\": [ids]} or lines \"similar: ids\" / \"dissimilar: "
+      "ids\" (0-based cell ids)")
+    ->required();
+  command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)")
+    ->required();
+  command->add_option(
+    "--signature", options->Signature, "Signature array (default: the first multi-scale one)");
+  command->add_option("--model", options->Model,
+    "Similarity model (JSON): read if it exists; with --commit, written back");
+  command->add_flag(
+    "--commit", options->Commit, "Remember this relation set in the model file (needs --model)");
+  command->add_option("--rule", options->Rule, "Objective without dissimilar labels")
+    ->check(CLI::IsMember({ "paper", "discriminative" }));
+  command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
+  return [options]()
+  {
+    if (options->Commit && options->Model.empty())
+    {
+      PrintError("--commit needs --model FILE");
+      return 2;
+    }
+    if (!vtkMeshWriter::CanWriteFileExtension(options->Output.c_str()))
+    {
+      PrintError("cannot write '" + options->Output +
+        "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
+      return 2;
+    }
+    vtkNew<vtkMeshReader> reader;
+    reader->SetFileName(options->Mesh.c_str());
+    vtkNew<vtkSimilarityMap> map;
+    map->SetInputConnection(reader->GetOutputPort());
+    if (!options->Signature.empty())
+    {
+      map->SetSignatureArrayName(options->Signature.c_str());
+    }
+    if (options->Rule == "discriminative")
+    {
+      map->SetNoDissimilarRule(vtkSimilarityMap::DiscriminativeRule);
+    }
+    if (!options->Model.empty() && vtksys::SystemTools::FileExists(options->Model, true))
+    {
+      if (!map->LoadModel(options->Model.c_str()))
+      {
+        return 1;
+      }
+      map->ClearRegions(); // this query's labels replace the saved ones
+    }
+    const bool labelFile = vtksys::SystemTools::FileExists(options->Labels, true);
+    if (labelFile)
+    {
+      std::vector<vtkIdType> similar, dissimilar;
+      const std::string error = ReadLabels(options->Labels, similar, dissimilar);
+      if (!error.empty())
+      {
+        PrintError("the labels file '" + options->Labels + "' is malformed: " + error);
+        return 2;
+      }
+      map->SetLabelArrayName(nullptr);
+      map->AddRegion(ToIdList(similar), 1);
+      map->AddRegion(ToIdList(dissimilar), 2);
+    }
+    else
+    {
+      if (!Run(reader))
+      {
+        return 1;
+      }
+      if (!reader->GetOutput()->GetCellData()->GetArray(options->Labels.c_str()))
+      {
+        PrintError(
+          "'" + options->Labels + "' is neither a labels file nor a cell array of the mesh");
+        return 2;
+      }
+      map->SetLabelArrayName(options->Labels.c_str());
+    }
+    ShowProgress(map, "similar", options->Quiet);
+    if (!Run(map))
+    {
+      return 1;
+    }
+    // Written before committing: the output is this query's map.
+    vtkNew<vtkPolyData> result;
+    result->ShallowCopy(map->GetOutput());
+    vtkNew<vtkMeshWriter> writer;
+    writer->SetFileName(options->Output.c_str());
+    writer->SetInputData(result);
+    if (writer->Write() == 0 || writer->GetErrorCode() != 0)
+    {
+      return 1;
+    }
+    if (options->Commit)
+    {
+      if (!map->Commit() || !map->SaveModel(options->Model.c_str()))
+      {
+        return 1;
+      }
+    }
+    if (!options->Quiet)
+    {
+      vtkDataArray* similar = result->GetPointData()->GetArray("Similar");
+      vtkIdType count = 0;
+      for (vtkIdType v = 0; v < similar->GetNumberOfTuples(); ++v)
+      {
+        count += similar->GetComponent(v, 0) > 0.5;
+      }
+      vtkDataArray* interval = result->GetFieldData()->GetArray("SimilarityInterval");
+      std::cout << "scale "
+                << result->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0)
+                << "\ninterval " << interval->GetComponent(0, 0) << " "
+                << interval->GetComponent(1, 0) << "\nsimilar vertices " << count << " of "
+                << similar->GetNumberOfTuples() << "\n";
+      std::cerr << "selfsim: wrote " << options->Output;
+      if (options->Commit)
+      {
+        std::cerr << " and " << options->Model << " (" << map->GetNumberOfCommittedSets()
+                  << " committed sets)";
+      }
+      std::cerr << "\n";
+    }
+    return 0;
+  };
+}
+} // namespace app
+} // namespace selfsim
