@@ -22,6 +22,14 @@ if (SELFSIM_WRAP_PYTHON)
     COMMAND ${display_launcher} "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSSDSPicture.py")
   set_tests_properties(python.ssds_picture PROPERTIES LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
+  # Scenario A from Python, with its before/after pictures (exit 3 if the IoU is below 0.8).
+  add_test(NAME python.similarity_scenario
+    COMMAND ${display_launcher} "${Python3_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Documentation/examples/similarity_scenario.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/similarity_scenario")
+  set_tests_properties(python.similarity_scenario PROPERTIES LABELS "python;render"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
+    PASS_REGULAR_EXPRESSION "toe dissimilar: IoU with the fingers 0\\.(8|9)")
 endif ()
 
 # The installed CMake package: install into the build tree, then configure, build and run a
