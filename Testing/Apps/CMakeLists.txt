@@ -97,24 +97,24 @@ selfsim_app_test(error.repeated FAIL COMMAND info "${scratch}/repeated.off"
 
 # Similarity maps: a query with a labels file committed to a model, then scenario B's second
 # query reading it; malformed labels and unknown arrays are refused.
-selfsim_app_test(similar.signature COMMAND hks "${data}/joint.off" -o "${scratch}/joint_hks.vtp"
+selfsim_app_test(similar.signature COMMAND hks "${data}/joint.off" -o "${scratch}/joint_similar_hks.vtp"
   --eigenpairs 60 --scales 40 -q FIXTURES_SETUP similar.signature)
-selfsim_app_test(similar.commit COMMAND similar "${scratch}/joint_hks.vtp"
+selfsim_app_test(similar.commit COMMAND similar "${scratch}/joint_similar_hks.vtp"
   --labels "${scratch}/labels.txt" -o "${scratch}/joint_similar.vtp"
   --model "${scratch}/joint_model.json" --commit
   WRITE_FILE "${scratch}/labels.txt" WRITE_CONTENT "# joint\nsimilar: 0 1 2 3\ndissimilar: 200 201\n"
   STDOUT "scale .*interval .*similar vertices [0-9]+ of 221" STDERR "1 committed sets"
   FIXTURES_REQUIRED similar.signature FIXTURES_SETUP similar.model)
-selfsim_app_test(similar.model COMMAND similar "${scratch}/joint_hks.vtp"
+selfsim_app_test(similar.model COMMAND similar "${scratch}/joint_similar_hks.vtp"
   --labels "${scratch}/labels.json" -o "${scratch}/joint_similar2.vtp"
   --model "${scratch}/joint_model.json"
   WRITE_FILE "${scratch}/labels.json" WRITE_CONTENT "{\"similar\": [50, 51]}"
   STDOUT "similar vertices [0-9]+ of 221" FIXTURES_REQUIRED similar.model)
-selfsim_app_test(similar.malformed FAIL COMMAND similar "${scratch}/joint_hks.vtp"
+selfsim_app_test(similar.malformed FAIL COMMAND similar "${scratch}/joint_similar_hks.vtp"
   --labels "${scratch}/bad_labels.txt" -o "${scratch}/bad.vtp"
   WRITE_FILE "${scratch}/bad_labels.txt" WRITE_CONTENT "similar: 5 x\n"
   STDERR "malformed: line 1: 'x' is not a cell id" FIXTURES_REQUIRED similar.signature)
-selfsim_app_test(similar.noarray FAIL COMMAND similar "${scratch}/joint_hks.vtp"
+selfsim_app_test(similar.noarray FAIL COMMAND similar "${scratch}/joint_similar_hks.vtp"
   --labels NoSuchArray -o "${scratch}/bad.vtp"
   STDERR "neither a labels file nor a cell array" FIXTURES_REQUIRED similar.signature)
 selfsim_app_test(similar.nosignature FAIL COMMAND similar "${data}/joint.off"
