@@ -97,6 +97,9 @@ selfsim_app_test(error.repeated FAIL COMMAND info "${scratch}/repeated.off"
 
 # Similarity maps: a query with a labels file committed to a model, then scenario B's second
 # query reading it; malformed labels and unknown arrays are refused.
+# A rerun starts without the previous run's model (its checksum would not match a new signature).
+add_test(NAME selfsim.similar.clean COMMAND "${CMAKE_COMMAND}" -E rm -f "${scratch}/joint_model.json")
+set_tests_properties(selfsim.similar.clean PROPERTIES LABELS "app" FIXTURES_SETUP similar.clean)
 selfsim_app_test(similar.signature COMMAND hks "${data}/joint.off" -o "${scratch}/joint_similar_hks.vtp"
   --eigenpairs 60 --scales 40 -q FIXTURES_SETUP similar.signature)
 selfsim_app_test(similar.commit COMMAND similar "${scratch}/joint_similar_hks.vtp"
@@ -104,7 +107,7 @@ selfsim_app_test(similar.commit COMMAND similar "${scratch}/joint_similar_hks.vt
   --model "${scratch}/joint_model.json" --commit
   WRITE_FILE "${scratch}/labels.txt" WRITE_CONTENT "# joint\nsimilar: 0 1 2 3\ndissimilar: 200 201\n"
   STDOUT "scale .*interval .*similar vertices [0-9]+ of 221" STDERR "1 committed sets"
-  FIXTURES_REQUIRED similar.signature FIXTURES_SETUP similar.model)
+  FIXTURES_REQUIRED "similar.signature;similar.clean" FIXTURES_SETUP similar.model)
 selfsim_app_test(similar.model COMMAND similar "${scratch}/joint_similar_hks.vtp"
   --labels "${scratch}/labels.json" -o "${scratch}/joint_similar2.vtp"
   --model "${scratch}/joint_model.json"
