@@ -633,7 +633,9 @@ TEST_P(RealMesh, PSB)
     else
     {
       // Below the issue's 0.6 (SSDS cow 0.33, HKS hand 0.32, HKS cow 0.21 when written):
-      // reported in the issue; asserted as measured so that a regression is noticed.
+      // reported in the issue; asserted as measured so that a regression is noticed. No scale
+      // reaches 0.6 with these labels: the best interval over all samples gives 0.46, 0.50
+      // and 0.24 before exceptions (Testing/Benchmarks/similarity_ceiling.py).
       EXPECT_GE(iou, 0.18);
     }
   }
