@@ -289,6 +289,15 @@ int vtkSimilarityMap::RequestData(
     similarCells->SetValue(c, all);
   }
   output->GetCellData()->AddArray(similarCells);
+  // The labels as used (array and regions), so that later steps (segmentation) see them.
+  vtkNew<vtkUnsignedCharArray> usedLabels;
+  usedLabels->SetName("SimilarityLabel");
+  usedLabels->SetNumberOfValues(cells);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    usedLabels->SetValue(c, static_cast<unsigned char>(cellLabels[static_cast<size_t>(c)]));
+  }
+  output->GetCellData()->AddArray(usedLabels);
 
   const double unit = internal.Model.Signature().Unit();
   vtkNew<vtkDoubleArray> scale;

@@ -24,6 +24,8 @@
  * - `SimilarityScore` (point, vtkDoubleArray, 1): signed distance of S'(x, t_s) to the nearer
  *   end of the interval in MAD units (positive inside the interval).
  * - `Similar` (cell, vtkUnsignedCharArray, 1): 1 when all the cell's vertices are similar.
+ * - `SimilarityLabel` (cell, vtkUnsignedCharArray, 1): the labels this update used (0 none,
+ *   1 similar, 2 dissimilar): the label array with the regions applied.
  * - `SimilarityScale` (field, vtkDoubleArray, 1): t_s in the signature's scale parameter.
  * - `SimilarityInterval` (field, vtkDoubleArray, 2): [I_min, I_max] in signature units.
  * - `ScaleObjective` (field, vtkDoubleArray, one value per scale sample): E_scale at each

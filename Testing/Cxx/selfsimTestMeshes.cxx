@@ -5,12 +5,19 @@
 #include "selfsimPolyDataConversion.h"
 #include "vtkMeshReader.h"
 
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdio>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -30,9 +37,20 @@ FaceMatrix ToFaceMatrix(const std::vector<Eigen::Vector3i>& faces)
   }
   return matrix;
 }
+struct Capsule
+{
+  Eigen::Vector3d A, B;
+  double Radius;
+  double Distance(const Eigen::Vector3d& p) const
+  {
+    const Eigen::Vector3d d = this->B - this->A;
+    const double t = std::clamp((p - this->A).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    return (p - (this->A + t * d)).norm() - this->Radius;
+  }
+};
 } // namespace
 
-TriangleMesh Icosphere(int levels, double radius)
+TriangleMesh Icosphere(int levels, double radius, bool projectToSphere)
 {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Eigen::Vector3d> vertices = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
@@ -57,7 +75,8 @@ TriangleMesh Icosphere(int levels, double radius)
       {
         return it->second;
       }
-      vertices.push_back((vertices[a] + vertices[b]).normalized());
+      const Eigen::Vector3d middle = 0.5 * (vertices[a] + vertices[b]);
+      vertices.push_back(projectToSphere ? middle.normalized() : middle);
       const int id = static_cast<int>(vertices.size()) - 1;
       midpoints[key] = id;
       return id;
@@ -280,6 +299,120 @@ std::string DataFile(const std::string& name)
 std::string ScratchFile(const std::string& name)
 {
   return std::string(SELFSIM_SCRATCH_DIR) + "/" + name;
+}
+
+Creature MakeCreature()
+{
+  // The body is a solid of revolution about x and the fingers (toes) sit at quarter turns
+  // about x, on a grid symmetric under those turns, so the four fingers are congruent.
+  std::vector<Capsule> parts;
+  for (int i = 0; i < 4; ++i)
+  {
+    const double angle = 0.5 * M_PI * i + 0.25 * M_PI;
+    const Eigen::Vector3d radial(0.0, std::cos(angle), std::sin(angle));
+    parts.push_back({ Eigen::Vector3d(0.75, 0, 0) + 0.2 * radial,
+      Eigen::Vector3d(1.6, 0, 0) + 0.3 * radial, 0.065 });
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    const double angle = 0.5 * M_PI * i + 0.25 * M_PI;
+    const Eigen::Vector3d radial(0.0, std::cos(angle), std::sin(angle));
+    parts.push_back({ Eigen::Vector3d(-0.75, 0, 0) + 0.22 * radial,
+      Eigen::Vector3d(-1.25, 0, 0) + 0.32 * radial, 0.095 });
+  }
+  auto body = [](const Eigen::Vector3d& p)
+  {
+    const Eigen::Vector3d radii(1.0, 0.55, 0.55);
+    return (p.cwiseQuotient(radii).norm() - 1.0) * 0.55;
+  };
+  auto distances = [&](const Eigen::Vector3d& p, int& nearest)
+  {
+    double best = body(p);
+    nearest = 0;
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      const double d = parts[i].Distance(p);
+      if (d < best)
+      {
+        best = d;
+        nearest = static_cast<int>(i) + 1;
+      }
+    }
+    return best;
+  };
+  const double h = 0.025;
+  const Eigen::Vector3d origin(-1.45, -0.7, -0.7);
+  const int nx = 134, ny = 57, nz = 57;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(nx, ny, nz);
+  image->SetOrigin(origin.x(), origin.y(), origin.z());
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("Distance");
+  field->SetNumberOfValues(static_cast<vtkIdType>(nx) * ny * nz);
+  int ignored = 0;
+  for (int k = 0; k < nz; ++k)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        const Eigen::Vector3d p = origin + h * Eigen::Vector3d(i, j, k);
+        field->SetValue((static_cast<vtkIdType>(k) * ny + j) * nx + i, distances(p, ignored));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(field);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  Creature creature;
+  creature.Mesh = vtkSmartPointer<vtkPolyData>::New();
+  creature.Mesh->SetPoints(contour->GetOutput()->GetPoints());
+  creature.Mesh->SetPolys(contour->GetOutput()->GetPolys());
+  for (vtkIdType v = 0; v < creature.Mesh->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    creature.Mesh->GetPoint(v, x);
+    int part = 0;
+    distances(Eigen::Vector3d(x[0], x[1], x[2]), part);
+    creature.Part.push_back(part);
+  }
+  return creature;
+}
+
+std::vector<vtkIdType> CellsOf(vtkPolyData* mesh, const std::vector<int>& part, int which)
+{
+  std::vector<vtkIdType> cells;
+  vtkNew<vtkIdList> points;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, points);
+    bool inside = true;
+    for (vtkIdType i = 0; i < points->GetNumberOfIds(); ++i)
+    {
+      inside = inside && part[static_cast<size_t>(points->GetId(i))] == which;
+    }
+    if (inside)
+    {
+      cells.push_back(c);
+    }
+  }
+  return cells;
+}
+
+vtkSmartPointer<vtkIdList> IdList(const std::vector<vtkIdType>& ids)
+{
+  vtkNew<vtkIdList> list;
+  for (vtkIdType id : ids)
+  {
+    list->InsertNextId(id);
+  }
+  return list;
 }
 } // namespace test
 } // namespace selfsim
