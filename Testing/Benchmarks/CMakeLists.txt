@@ -1,15 +1,13 @@
 # Benchmarks (Google Benchmark). Each compares SelfSim with a named peer in the same run.
+# They share the test meshes (selfsimTestSupport: SELFSIM_DATA_DIR, SELFSIM_SHARED_DATA_DIR and
+# SELFSIM_SCRATCH_DIR come with it).
 find_package(benchmark REQUIRED)
 find_package(CGAL REQUIRED)
 
-add_executable(BenchMesh BenchMesh.cxx "${PROJECT_SOURCE_DIR}/Testing/Cxx/selfsimTestMeshes.cxx")
-target_link_libraries(BenchMesh PRIVATE SelfSim::Mesh Eigen3::Eigen OpenMP::OpenMP_CXX
+add_executable(BenchMesh BenchMesh.cxx)
+target_link_libraries(BenchMesh PRIVATE selfsimTestSupport SelfSim::Mesh Eigen3::Eigen OpenMP::OpenMP_CXX
   benchmark::benchmark CGAL::CGAL VTK::CommonCore VTK::CommonDataModel)
-target_include_directories(BenchMesh PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
-target_compile_definitions(BenchMesh PRIVATE CGAL_EIGEN3_ENABLED
-  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
-  SELFSIM_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(BenchMesh PRIVATE CGAL_EIGEN3_ENABLED)
 
 # A smoke run on a small synthetic mesh, so that the benchmark itself stays working.
 add_test(NAME bench.mesh.smoke
@@ -17,14 +15,10 @@ add_test(NAME bench.mesh.smoke
 set_tests_properties(bench.mesh.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim")
 
-add_executable(BenchSignatures BenchSignatures.cxx "${PROJECT_SOURCE_DIR}/Testing/Cxx/selfsimTestMeshes.cxx")
-target_link_libraries(BenchSignatures PRIVATE SelfSim::Mesh SelfSim::Signatures Eigen3::Eigen
+add_executable(BenchSignatures BenchSignatures.cxx)
+target_link_libraries(BenchSignatures PRIVATE selfsimTestSupport SelfSim::Mesh SelfSim::Signatures Eigen3::Eigen
   OpenMP::OpenMP_CXX CGAL::CGAL VTK::CommonCore VTK::CommonDataModel)
-target_include_directories(BenchSignatures PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
-target_compile_definitions(BenchSignatures PRIVATE CGAL_EIGEN3_ENABLED
-  SELFSIM_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
-  SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(BenchSignatures PRIVATE CGAL_EIGEN3_ENABLED)
 add_test(NAME bench.signatures.smoke COMMAND BenchSignatures --quick)
 set_tests_properties(bench.signatures.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio CGAL/SelfSim.*ssds")
@@ -38,13 +32,9 @@ if (SELFSIM_WRAP_PYTHON)
     PASS_REGULAR_EXPRESSION "ratio SciPy/SelfSim")
 endif ()
 
-add_executable(BenchSimilarity BenchSimilarity.cxx "${PROJECT_SOURCE_DIR}/Testing/Cxx/selfsimTestMeshes.cxx")
-target_link_libraries(BenchSimilarity PRIVATE SelfSim::Mesh SelfSim::Similarity Eigen3::Eigen
+add_executable(BenchSimilarity BenchSimilarity.cxx)
+target_link_libraries(BenchSimilarity PRIVATE selfsimTestSupport SelfSim::Mesh SelfSim::Similarity Eigen3::Eigen
   OpenMP::OpenMP_CXX VTK::CommonCore VTK::CommonDataModel)
-target_include_directories(BenchSimilarity PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
-target_compile_definitions(BenchSimilarity PRIVATE
-  SELFSIM_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 add_test(NAME bench.similarity.smoke COMMAND BenchSimilarity --quick)
 set_tests_properties(bench.similarity.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "pair loops")

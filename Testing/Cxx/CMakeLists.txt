@@ -6,7 +6,8 @@ file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
 target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures
-  SelfSim::Similarity Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+  SelfSim::Similarity SelfSim::Segmentation Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral)
 target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   SELFSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -21,6 +22,7 @@ set(selfsim_tests
   TestMeshOperators
   TestMeshTopology
   TestMeshValidator
+  TestMinCutSegmentation
   TestRayCaster
   TestShapeDiameter
   TestSimilarityModel

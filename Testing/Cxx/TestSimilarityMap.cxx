@@ -37,6 +37,8 @@ namespace
 using selfsim::test::CellsOf;
 using selfsim::test::Creature;
 using selfsim::test::IdList;
+using selfsim::test::LoadPSB;
+using selfsim::test::OnePiece;
 using selfsim::test::MakeCreature;
 
 /// Intersection over union of the similar points with the points whose part is in `truth`.
@@ -365,37 +367,6 @@ TEST(SimilarityMap, ErrorPaths)
 
 namespace
 {
-/// PSB mesh with Kalogerakis labels (name → 0-based faces), from ../shared/data.
-bool LoadPSB(const std::string& id, const std::string& category, vtkSmartPointer<vtkPolyData>& mesh,
-  std::map<std::string, std::vector<vtkIdType>>& labels)
-{
-  const std::string root = std::string(SELFSIM_SHARED_DATA_DIR) + "/psb/";
-  const std::string off = root + "off/" + id + ".off";
-  const std::string file = root + "labels_kalogerakis2010/" + category + "/" + id + "_labels.txt";
-  if (!vtksys::SystemTools::FileExists(off) || !vtksys::SystemTools::FileExists(file))
-  {
-    return false;
-  }
-  selfsim::TriangleMesh triangles;
-  if (!selfsim::test::LoadCleanMesh(off, triangles))
-  {
-    return false;
-  }
-  mesh = selfsim::test::ToPolyData(triangles);
-  std::ifstream in(file);
-  std::string name, line;
-  while (std::getline(in, name) && std::getline(in, line))
-  {
-    std::istringstream ids(line);
-    vtkIdType f;
-    while (ids >> f)
-    {
-      labels[name].push_back(f - 1);
-    }
-  }
-  return true;
-}
-
 /// Points of the given cells.
 std::vector<char> PointsOf(vtkPolyData* mesh, const std::vector<vtkIdType>& cells)
 {
@@ -425,40 +396,6 @@ double IoUWith(vtkPolyData* output, const std::vector<char>& truth)
   return static_cast<double>(both) / std::max(1, either);
 }
 
-/// One connected piece (through shared points) of the given cells: the one holding the first.
-std::vector<vtkIdType> OnePiece(vtkPolyData* mesh, const std::vector<vtkIdType>& cells)
-{
-  std::vector<char> in(static_cast<size_t>(mesh->GetNumberOfCells()), 0);
-  for (vtkIdType c : cells)
-  {
-    in[static_cast<size_t>(c)] = 1;
-  }
-  mesh->BuildLinks();
-  std::vector<vtkIdType> piece, stack = { cells.front() };
-  in[static_cast<size_t>(cells.front())] = 2;
-  vtkNew<vtkIdList> points, neighbours;
-  while (!stack.empty())
-  {
-    const vtkIdType c = stack.back();
-    stack.pop_back();
-    piece.push_back(c);
-    mesh->GetCellPoints(c, points);
-    for (vtkIdType i = 0; i < points->GetNumberOfIds(); ++i)
-    {
-      mesh->GetPointCells(points->GetId(i), neighbours);
-      for (vtkIdType k = 0; k < neighbours->GetNumberOfIds(); ++k)
-      {
-        const vtkIdType d = neighbours->GetId(k);
-        if (in[static_cast<size_t>(d)] == 1)
-        {
-          in[static_cast<size_t>(d)] = 2;
-          stack.push_back(d);
-        }
-      }
-    }
-  }
-  return piece;
-}
 } // namespace
 
 class RealMesh : public ::testing::TestWithParam<const char*>

@@ -16,8 +16,11 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -301,48 +304,13 @@ std::string ScratchFile(const std::string& name)
   return std::string(SELFSIM_SCRATCH_DIR) + "/" + name;
 }
 
-Creature MakeCreature()
+namespace
 {
-  // The body is a solid of revolution about x and the fingers (toes) sit at quarter turns
-  // about x, on a grid symmetric under those turns, so the four fingers are congruent.
-  std::vector<Capsule> parts;
-  for (int i = 0; i < 4; ++i)
-  {
-    const double angle = 0.5 * M_PI * i + 0.25 * M_PI;
-    const Eigen::Vector3d radial(0.0, std::cos(angle), std::sin(angle));
-    parts.push_back({ Eigen::Vector3d(0.75, 0, 0) + 0.2 * radial,
-      Eigen::Vector3d(1.6, 0, 0) + 0.3 * radial, 0.065 });
-  }
-  for (int i = 0; i < 4; ++i)
-  {
-    const double angle = 0.5 * M_PI * i + 0.25 * M_PI;
-    const Eigen::Vector3d radial(0.0, std::cos(angle), std::sin(angle));
-    parts.push_back({ Eigen::Vector3d(-0.75, 0, 0) + 0.22 * radial,
-      Eigen::Vector3d(-1.25, 0, 0) + 0.32 * radial, 0.095 });
-  }
-  auto body = [](const Eigen::Vector3d& p)
-  {
-    const Eigen::Vector3d radii(1.0, 0.55, 0.55);
-    return (p.cwiseQuotient(radii).norm() - 1.0) * 0.55;
-  };
-  auto distances = [&](const Eigen::Vector3d& p, int& nearest)
-  {
-    double best = body(p);
-    nearest = 0;
-    for (size_t i = 0; i < parts.size(); ++i)
-    {
-      const double d = parts[i].Distance(p);
-      if (d < best)
-      {
-        best = d;
-        nearest = static_cast<int>(i) + 1;
-      }
-    }
-    return best;
-  };
-  const double h = 0.025;
-  const Eigen::Vector3d origin(-1.45, -0.7, -0.7);
-  const int nx = 134, ny = 57, nz = 57;
+/// The zero level set of distance (which also names the nearest part) on a grid, as a mesh
+/// with every vertex's part.
+Creature MarchParts(const std::function<double(const Eigen::Vector3d&, int&)>& distances,
+  const Eigen::Vector3d& origin, double h, int nx, int ny, int nz)
+{
   vtkNew<vtkImageData> image;
   image->SetDimensions(nx, ny, nz);
   image->SetOrigin(origin.x(), origin.y(), origin.z());
@@ -384,6 +352,83 @@ Creature MakeCreature()
   }
   return creature;
 }
+} // namespace
+
+Creature MakeCreature()
+{
+  // The body is a solid of revolution about x and the fingers (toes) sit at quarter turns
+  // about x, on a grid symmetric under those turns, so the four fingers are congruent.
+  std::vector<Capsule> parts;
+  for (int i = 0; i < 4; ++i)
+  {
+    const double angle = 0.5 * M_PI * i + 0.25 * M_PI;
+    const Eigen::Vector3d radial(0.0, std::cos(angle), std::sin(angle));
+    parts.push_back({ Eigen::Vector3d(0.75, 0, 0) + 0.2 * radial,
+      Eigen::Vector3d(1.6, 0, 0) + 0.3 * radial, 0.065 });
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    const double angle = 0.5 * M_PI * i + 0.25 * M_PI;
+    const Eigen::Vector3d radial(0.0, std::cos(angle), std::sin(angle));
+    parts.push_back({ Eigen::Vector3d(-0.75, 0, 0) + 0.22 * radial,
+      Eigen::Vector3d(-1.25, 0, 0) + 0.32 * radial, 0.095 });
+  }
+  auto body = [](const Eigen::Vector3d& p)
+  {
+    const Eigen::Vector3d radii(1.0, 0.55, 0.55);
+    return (p.cwiseQuotient(radii).norm() - 1.0) * 0.55;
+  };
+  auto distances = [&](const Eigen::Vector3d& p, int& nearest)
+  {
+    double best = body(p);
+    nearest = 0;
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      const double d = parts[i].Distance(p);
+      if (d < best)
+      {
+        best = d;
+        nearest = static_cast<int>(i) + 1;
+      }
+    }
+    return best;
+  };
+  return MarchParts(distances, Eigen::Vector3d(-1.45, -0.7, -0.7), 0.025, 134, 57, 57);
+}
+
+Creature MakeJack()
+{
+  // Six equal protrusions along ±x, ±y, ±z from a sphere; the grid is symmetric under the
+  // permutations and reflections of the axes, so the protrusions are congruent.
+  std::vector<Capsule> parts;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double sign : { 1.0, -1.0 })
+    {
+      Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+      tip[axis] = 1.3 * sign;
+      parts.push_back({ Eigen::Vector3d::Zero(), tip, 0.13 });
+    }
+  }
+  auto distances = [&](const Eigen::Vector3d& p, int& nearest)
+  {
+    double best = p.norm() - 0.6;
+    nearest = 0;
+    for (size_t i = 0; i < parts.size(); ++i)
+    {
+      const double d = parts[i].Distance(p);
+      if (d < best)
+      {
+        best = d;
+        nearest = static_cast<int>(i) + 1;
+      }
+    }
+    return best;
+  };
+  const double h = 0.03;
+  const int n = 2 * 48 + 1; // odd, centred on the origin
+  return MarchParts(distances, Eigen::Vector3d::Constant(-48 * h), h, n, n, n);
+}
 
 std::vector<vtkIdType> CellsOf(vtkPolyData* mesh, const std::vector<int>& part, int which)
 {
@@ -414,5 +459,85 @@ vtkSmartPointer<vtkIdList> IdList(const std::vector<vtkIdType>& ids)
   }
   return list;
 }
+bool LoadPSB(const std::string& id, const std::string& category, vtkSmartPointer<vtkPolyData>& mesh,
+  std::map<std::string, std::vector<vtkIdType>>& labels)
+{
+  const std::string root = std::string(SELFSIM_SHARED_DATA_DIR) + "/psb/";
+  const std::string off = root + "off/" + id + ".off";
+  const std::string file = root + "labels_kalogerakis2010/" + category + "/" + id + "_labels.txt";
+  if (!vtksys::SystemTools::FileExists(off) || !vtksys::SystemTools::FileExists(file))
+  {
+    return false;
+  }
+  TriangleMesh triangles;
+  if (!LoadCleanMesh(off, triangles))
+  {
+    return false;
+  }
+  mesh = ToPolyData(triangles);
+  std::ifstream in(file);
+  std::string name, line;
+  while (std::getline(in, name) && std::getline(in, line))
+  {
+    std::istringstream ids(line);
+    vtkIdType f;
+    while (ids >> f)
+    {
+      labels[name].push_back(f - 1);
+    }
+  }
+  return true;
+}
+
+std::vector<std::vector<vtkIdType>> ConnectedPieces(
+  vtkPolyData* mesh, const std::vector<vtkIdType>& cells)
+{
+  std::vector<char> in(static_cast<size_t>(mesh->GetNumberOfCells()), 0);
+  for (vtkIdType c : cells)
+  {
+    in[static_cast<size_t>(c)] = 1;
+  }
+  mesh->BuildLinks();
+  std::vector<std::vector<vtkIdType>> pieces;
+  vtkNew<vtkIdList> points, neighbours;
+  for (vtkIdType seed : cells)
+  {
+    if (in[static_cast<size_t>(seed)] != 1)
+    {
+      continue;
+    }
+    std::vector<vtkIdType> piece, stack = { seed };
+    in[static_cast<size_t>(seed)] = 2;
+    while (!stack.empty())
+    {
+      const vtkIdType c = stack.back();
+      stack.pop_back();
+      piece.push_back(c);
+      mesh->GetCellPoints(c, points);
+      for (vtkIdType i = 0; i < points->GetNumberOfIds(); ++i)
+      {
+        mesh->GetPointCells(points->GetId(i), neighbours);
+        for (vtkIdType k = 0; k < neighbours->GetNumberOfIds(); ++k)
+        {
+          const vtkIdType d = neighbours->GetId(k);
+          if (in[static_cast<size_t>(d)] == 1)
+          {
+            in[static_cast<size_t>(d)] = 2;
+            stack.push_back(d);
+          }
+        }
+      }
+    }
+    std::sort(piece.begin(), piece.end());
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+std::vector<vtkIdType> OnePiece(vtkPolyData* mesh, const std::vector<vtkIdType>& cells)
+{
+  return ConnectedPieces(mesh, cells).front();
+}
+
 } // namespace test
 } // namespace selfsim

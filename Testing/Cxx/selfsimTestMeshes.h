@@ -8,6 +8,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -61,11 +62,28 @@ struct Creature
 
 Creature MakeCreature();
 
+/// A sphere (part 0, radius 0.6) with six equal protrusions (parts 1–6: capsules of radius 0.13
+/// reaching 1.3 along +x, −x, +y, −y, +z, −z), as MakeCreature builds it.
+Creature MakeJack();
+
 /// Cells whose points all have the given part.
 std::vector<vtkIdType> CellsOf(vtkPolyData* mesh, const std::vector<int>& part, int which);
 
 /// A vtkIdList holding ids.
 vtkSmartPointer<vtkIdList> IdList(const std::vector<vtkIdType>& ids);
+
+/// A PSB mesh (../shared/data/psb/off/<id>.off, cleaned) with its Kalogerakis labels (label
+/// name → 0-based cell ids); false when the shared data is absent.
+bool LoadPSB(const std::string& id, const std::string& category, vtkSmartPointer<vtkPolyData>& mesh,
+  std::map<std::string, std::vector<vtkIdType>>& labels);
+
+/// The connected pieces (through shared points) of the given cells, in the order of their
+/// first cell in the list; each piece's cells sorted.
+std::vector<std::vector<vtkIdType>> ConnectedPieces(
+  vtkPolyData* mesh, const std::vector<vtkIdType>& cells);
+
+/// The piece holding the first of the cells.
+std::vector<vtkIdType> OnePiece(vtkPolyData* mesh, const std::vector<vtkIdType>& cells);
 
 /// Path of a file in the project's Data/ folder.
 std::string DataFile(const std::string& name);

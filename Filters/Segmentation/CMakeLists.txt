@@ -1,0 +1,14 @@
+set(classes
+  vtkMinCutSegmentation)
+
+set(private_sources
+  selfsimMinCut.cxx)
+set(private_headers
+  selfsimMinCut.h)
+
+vtk_module_add_module(SelfSim::Segmentation
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+# BK maxflow (Debian libmaxflow-dev, GPL-3), found with pkg-config at the top level.
+vtk_module_link(SelfSim::Segmentation PRIVATE Eigen3::Eigen PkgConfig::MAXFLOW OpenMP::OpenMP_CXX)

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimMinCut.h
+ * @brief Min-cut segmentation kernel: the dual graph of a triangle mesh, its capacities
+ * (Zelinka & Garland's "Surfacing by Numbers", paper 000 eq. 13), the BK maxflow, and the
+ * connected segments of the source side (ALGORITHMS.md §6).
+ *
+ * No VTK inside. Nodes are groups of faces (one per input cell: a polygon's triangles stay
+ * together); an edge joins two nodes across every interior mesh edge between them.
+ */
+#ifndef selfsimMinCut_h
+#define selfsimMinCut_h
+
+#include "selfsimTriangleMesh.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace selfsim
+{
+
+/**
+ * Interior dihedral angle at the edge (a, b) shared by the triangle (a, b, c) and a triangle
+ * (b, a, d) of the same orientation: π where they are coplanar, below π at a convex (outward)
+ * crease, above π at a concave one, in [0, 2π].
+ */
+double InteriorDihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+  const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+
+/// e = η(2π − θ)/(2π) + γ·d/d̄ (paper 000 eq. 13).
+inline double CutCapacity(double dihedralWeight, double lengthWeight, double interiorAngle,
+  double edgeLength, double meanEdgeLength)
+{
+  constexpr double twoPi = 6.283185307179586;
+  return dihedralWeight * (twoPi - interiorAngle) / twoPi +
+    lengthWeight * edgeLength / meanEdgeLength;
+}
+
+struct DualGraphOptions
+{
+  /// η, the weight of the dihedral term.
+  double DihedralWeight = 1.0;
+  /// γ, the weight of the edge-length term.
+  double LengthWeight = 1.0;
+};
+
+struct DualGraph
+{
+  int NumberOfNodes = 0;
+  /// #E×2 node pairs (first < second), one row per interior mesh edge between two nodes.
+  Eigen::MatrixXi Edges;
+  /// #E capacities e_ij (both directions).
+  Eigen::VectorXd Capacities;
+  /// d̄: the mean length of all mesh edges (boundary ones included).
+  double MeanEdgeLength = 0.0;
+  /// Mesh edges shared by more than two faces (every pair joined, dihedral taken as flat).
+  int NumberOfNonManifoldEdges = 0;
+  /// CSR adjacency: the neighbours of node i are Neighbours[Offsets[i] .. Offsets[i+1]).
+  std::vector<int> Offsets, Neighbours;
+};
+
+/**
+ * Builds the dual graph of (V #V×3, F #F×3, consistently oriented) with faceNode (#F, values in
+ * [0, numberOfNodes)) grouping faces into nodes; edges between faces of one node are left out.
+ * O(#F) (a counting sort of the half-edges by their smaller vertex); deterministic.
+ */
+DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F,
+  const Eigen::VectorXi& faceNode, int numberOfNodes, const DualGraphOptions& options);
+
+enum class TerminalLink : unsigned char
+{
+  None = 0,
+  Source = 1, ///< tied to the source ("infinite" capacity)
+  Sink = 2    ///< tied to the sink
+};
+
+/**
+ * Minimum s-t cut of graph with the hard links terminal (#nodes) and soft sink links
+ * sinkWeights (#nodes, ≥ 0, used for nodes without a hard link). "Infinite" is the finite
+ * 1 + Σ capacities + Σ sink weights. sourceSide (#nodes) gets 1 for the nodes left on the
+ * source side, which is the smallest minimum cut's source set (nodes not reachable from the
+ * source in the residual graph go to the sink). Returns the cut's capacity.
+ * Throws std::runtime_error when the maxflow library reports an error (its error callback
+ * throws, so that the library never reaches its exit(1)) or the graph is too large for it.
+ */
+double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& terminal,
+  const Eigen::VectorXd& sinkWeights, std::vector<unsigned char>& sourceSide);
+
+/**
+ * Connected components (breadth-first) of the nodes with inside[i] != 0, numbered from 0 in
+ * the order of their smallest node; segment (#nodes) gets −1 outside. Returns their count.
+ */
+int ConnectedSegments(
+  const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& segment);
+
+/// Reserves a maxflow graph of the given size and frees it: for tests of the error path.
+/// Throws like MinimumCut.
+void ReserveMaxflowGraph(long long numberOfNodes, long long numberOfEdges);
+
+} // namespace selfsim
+
+#endif

@@ -1,0 +1,617 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// vtkMinCutSegmentation and its kernel: capacities on hand-built hinges, Figure 9 (a flat
+// subdivided icosahedron), a body with equal protrusions, the PSB hand and octopus (when the
+// shared data is present), several families, pieces, and the error paths.
+#include "selfsimMinCut.h"
+#include "selfsimPolyDataConversion.h"
+#include "selfsimTestMeshes.h"
+#include "vtkHeatKernelSignature.h"
+#include "vtkMinCutSegmentation.h"
+#include "vtkShapeDiameterFunction.h"
+#include "vtkSimilarityMap.h"
+#include "vtkSmoothShapeDiameterSignature.h"
+
+#include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace
+{
+using selfsim::test::CellsOf;
+using selfsim::test::IdList;
+
+constexpr double Pi = 3.141592653589793;
+
+vtkSmartPointer<vtkPolyData> WithHKS(vtkPolyData* mesh)
+{
+  vtkNew<vtkHeatKernelSignature> hks;
+  hks->SetInputData(mesh);
+  hks->Update();
+  vtkSmartPointer<vtkPolyData> out = hks->GetOutput();
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh)
+{
+  vtkNew<vtkSmoothShapeDiameterSignature> ssds;
+  ssds->SetInputData(mesh);
+  ssds->GetShapeDiameterFunction()->SetNumberOfRays(64);
+  ssds->SetNumberOfScales(30);
+  ssds->Update();
+  vtkSmartPointer<vtkPolyData> out = ssds->GetOutput();
+  return out;
+}
+
+/// The similarity map of a signed mesh with the given similar and dissimilar cells.
+vtkSmartPointer<vtkPolyData> Similarity(vtkPolyData* input, const std::vector<vtkIdType>& similar,
+  const std::vector<vtkIdType>& dissimilar = {})
+{
+  vtkNew<vtkSimilarityMap> map;
+  map->SetInputData(input);
+  map->AddRegion(IdList(similar), 1);
+  if (!dissimilar.empty())
+  {
+    map->AddRegion(IdList(dissimilar), 2);
+  }
+  map->Update();
+  EXPECT_EQ(map->GetErrorCode(), 0u);
+  vtkSmartPointer<vtkPolyData> out = map->GetOutput();
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> Segment(vtkPolyData* similarity, vtkMinCutSegmentation* filter)
+{
+  filter->SetInputData(similarity);
+  filter->Update();
+  EXPECT_EQ(filter->GetErrorCode(), 0u);
+  vtkSmartPointer<vtkPolyData> out = filter->GetOutput();
+  return out;
+}
+
+int SegmentCount(vtkPolyData* segmented)
+{
+  return static_cast<int>(
+    segmented->GetFieldData()->GetArray("SegmentCount")->GetComponent(0, 0));
+}
+
+/// Cells of every segment.
+std::vector<std::vector<vtkIdType>> SegmentCells(vtkPolyData* segmented)
+{
+  vtkDataArray* ids = segmented->GetCellData()->GetArray("SegmentId");
+  std::vector<std::vector<vtkIdType>> cells(static_cast<size_t>(SegmentCount(segmented)));
+  for (vtkIdType c = 0; c < segmented->GetNumberOfCells(); ++c)
+  {
+    const int s = static_cast<int>(ids->GetComponent(c, 0));
+    if (s >= 0)
+    {
+      cells[static_cast<size_t>(s)].push_back(c);
+    }
+  }
+  return cells;
+}
+
+/// The best face IoU of any segment with the truth cells.
+double BestIoU(const std::vector<std::vector<vtkIdType>>& segments,
+  const std::vector<vtkIdType>& truth, int* which = nullptr)
+{
+  const std::set<vtkIdType> truthSet(truth.begin(), truth.end());
+  double best = 0.0;
+  for (size_t s = 0; s < segments.size(); ++s)
+  {
+    size_t both = 0;
+    for (vtkIdType c : segments[s])
+    {
+      both += truthSet.count(c);
+    }
+    const double iou =
+      static_cast<double>(both) / static_cast<double>(segments[s].size() + truth.size() - both);
+    if (iou > best)
+    {
+      best = iou;
+      if (which)
+      {
+        *which = static_cast<int>(s);
+      }
+    }
+  }
+  return best;
+}
+
+/// Two triangles (a, b, c) and (b, a, d) about the edge a = (0,0,0), b = (1,0,0), with d
+/// rotated by the given bend out of the plane (positive: folds down, a convex crease).
+vtkSmartPointer<vtkPolyData> Hinge(double bend)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(0.5, 1, 0);
+  points->InsertNextPoint(0.5, -std::cos(bend), -std::sin(bend));
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 1, 0, 3 };
+  polys->InsertNextCell(3, t0);
+  polys->InsertNextCell(3, t1);
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+selfsim::DualGraph GraphOf(const selfsim::TriangleMesh& mesh, double eta = 1.0, double gamma = 1.0)
+{
+  Eigen::VectorXi faceNode(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    faceNode[f] = f;
+  }
+  selfsim::DualGraphOptions options;
+  options.DihedralWeight = eta;
+  options.LengthWeight = gamma;
+  return selfsim::BuildDualGraph(mesh.Vertices, mesh.Faces, faceNode, mesh.NumberOfFaces(), options);
+}
+} // namespace
+
+// The interior dihedral convention: π flat, below π convex, above π concave.
+TEST(MinCut, DihedralConvention)
+{
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0.5, 1, 0);
+  for (double bend : { 0.0, 0.3, 1.0, 2.0, -0.3, -1.0, -2.0 })
+  {
+    const Eigen::Vector3d d(0.5, -std::cos(bend), -std::sin(bend));
+    EXPECT_NEAR(selfsim::InteriorDihedralAngle(a, b, c, d), Pi - bend, 1e-12) << bend;
+  }
+  // A cube's edges are convex right angles, whichever face comes first.
+  const Eigen::Vector3d top(0.5, 0.5, 0), side(0.5, 0, -0.5);
+  EXPECT_NEAR(selfsim::InteriorDihedralAngle(a, b, top, side), 0.5 * Pi, 1e-12);
+  EXPECT_NEAR(selfsim::InteriorDihedralAngle(b, a, side, top), 0.5 * Pi, 1e-12);
+  // Degenerate triangles count as flat.
+  EXPECT_NEAR(selfsim::InteriorDihedralAngle(a, b, Eigen::Vector3d(2, 0, 0), side), Pi, 0.0);
+}
+
+// e = η(2π − θ)/(2π) + γ d/d̄ on two triangles: one interior edge of length 1, d̄ the mean of
+// all five edges.
+TEST(MinCut, TwoTriangleCapacities)
+{
+  for (double bend : { 0.0, 0.5 * Pi, -0.5 * Pi })
+  {
+    selfsim::TriangleMesh mesh;
+    ASSERT_EQ(selfsim::PolyDataToTriangleMesh(Hinge(bend), false, mesh).Status,
+      selfsim::ConversionStatus::Ok);
+    const selfsim::DualGraph graph = GraphOf(mesh, 2.0, 0.5);
+    ASSERT_EQ(graph.Edges.rows(), 1);
+    EXPECT_EQ(graph.Edges(0, 0), 0);
+    EXPECT_EQ(graph.Edges(0, 1), 1);
+    const double side = std::sqrt(1.25);
+    const double mean = (1.0 + 4.0 * side) / 5.0;
+    EXPECT_NEAR(graph.MeanEdgeLength, mean, 1e-12);
+    const double theta = Pi - bend;
+    EXPECT_NEAR(graph.Capacities[0], 2.0 * (2 * Pi - theta) / (2 * Pi) + 0.5 * 1.0 / mean, 1e-12)
+      << bend;
+  }
+  // Flat: 1/2 + d/d̄; a convex right angle costs more than flat, a concave one less.
+  selfsim::TriangleMesh flat, convex, concave;
+  selfsim::PolyDataToTriangleMesh(Hinge(0.0), false, flat);
+  selfsim::PolyDataToTriangleMesh(Hinge(0.5 * Pi), false, convex);
+  selfsim::PolyDataToTriangleMesh(Hinge(-0.5 * Pi), false, concave);
+  const double e0 = GraphOf(flat).Capacities[0], e1 = GraphOf(convex).Capacities[0],
+               e2 = GraphOf(concave).Capacities[0];
+  EXPECT_NEAR(e1 - e0, 0.25, 1e-12);
+  EXPECT_NEAR(e0 - e2, 0.25, 1e-12);
+}
+
+// Four triangles around an apex over a unit square: four interior edges, each convex when
+// the apex is raised and concave when it is lowered, by the same angle.
+TEST(MinCut, FourTriangleCapacities)
+{
+  for (double height : { 0.5, -0.5, 0.0 })
+  {
+    selfsim::TriangleMesh mesh;
+    mesh.Vertices.resize(5, 3);
+    mesh.Vertices << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 0.5, height;
+    mesh.Faces.resize(4, 3);
+    mesh.Faces << 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4;
+    const selfsim::DualGraph graph = GraphOf(mesh);
+    ASSERT_EQ(graph.Edges.rows(), 4);
+    // The dihedral at an apex edge, from the two face normals.
+    const Eigen::Vector3d apex(0.5, 0.5, height);
+    const Eigen::Vector3d n0 =
+      (Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(0, 0, 0)).cross(apex).normalized();
+    const Eigen::Vector3d n1 =
+      (Eigen::Vector3d(1, 1, 0) - Eigen::Vector3d(1, 0, 0)).cross(apex - Eigen::Vector3d(1, 0, 0))
+        .normalized();
+    const double bend = std::acos(std::clamp(n0.dot(n1), -1.0, 1.0));
+    const double theta = height > 0 ? Pi - bend : Pi + bend;
+    const double slant = std::sqrt(0.5 + height * height);
+    const double mean = (4.0 + 4.0 * slant) / 8.0;
+    for (int e = 0; e < 4; ++e)
+    {
+      EXPECT_NEAR(graph.Capacities[e], (2 * Pi - theta) / (2 * Pi) + slant / mean, 1e-12)
+        << height;
+    }
+    // Every face has two neighbours.
+    for (int f = 0; f < 4; ++f)
+    {
+      EXPECT_EQ(graph.Offsets[static_cast<size_t>(f) + 1] - graph.Offsets[static_cast<size_t>(f)], 2);
+    }
+  }
+}
+
+// The cut and the components on a path of four nodes: source at one end, sink at the other,
+// the cheapest edge is cut; the soft sink links move the cut; components are numbered in
+// node order.
+TEST(MinCut, CutAndComponents)
+{
+  selfsim::DualGraph graph;
+  graph.NumberOfNodes = 5;
+  graph.Edges.resize(3, 2);
+  graph.Edges << 0, 1, 1, 2, 2, 3; // node 4 is isolated
+  graph.Capacities.resize(3);
+  graph.Capacities << 3.0, 1.0, 2.0;
+  graph.Offsets = { 0, 1, 3, 5, 6, 6 };
+  graph.Neighbours = { 1, 0, 2, 1, 3, 2 };
+  using selfsim::TerminalLink;
+  std::vector<TerminalLink> terminal = { TerminalLink::Source, TerminalLink::None,
+    TerminalLink::None, TerminalLink::Sink, TerminalLink::None };
+  std::vector<unsigned char> side;
+  EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), side), 1.0);
+  EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 1, 0, 0, 0 })); // the free node 4: sink side
+  // Without the sink at node 3, a soft link of 0.5 on node 1 leaves 1 and 2 to the source...
+  terminal[3] = TerminalLink::None;
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(5);
+  weights[1] = 0.5;
+  EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, weights, side), 0.5);
+  EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 1, 1, 1, 0 }));
+  // ... and one of 4 on node 1 cuts it off (at the cheaper of the edges around it).
+  weights[1] = 4.0;
+  EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, weights, side), 3.0);
+  EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 0, 0, 0, 0 }));
+  Eigen::VectorXi segment;
+  EXPECT_EQ(selfsim::ConnectedSegments(graph, { 1, 0, 1, 1, 1 }, segment), 3);
+  EXPECT_EQ(segment, (Eigen::VectorXi(5) << 0, -1, 1, 1, 2).finished());
+}
+
+// The library's error callback throws instead of letting it call exit(1); sizes beyond its
+// int counters are refused before it is called.
+TEST(MinCut, MaxflowErrorsThrow)
+{
+  EXPECT_THROW(selfsim::ReserveMaxflowGraph(10, 2'000'000'000LL), std::runtime_error);
+  EXPECT_THROW(selfsim::ReserveMaxflowGraph(-1, 1), std::runtime_error);
+#if !defined(__SANITIZE_ADDRESS__)
+  // About 100 GB of nodes: malloc fails, the callback throws.
+  EXPECT_THROW(selfsim::ReserveMaxflowGraph(2'000'000'000LL, 1'000'000'000LL), std::runtime_error);
+#endif
+  EXPECT_NO_THROW(selfsim::ReserveMaxflowGraph(100, 100));
+}
+
+namespace
+{
+/// The flat subdivided icosahedron of Figure 9 and the cells around its first corner.
+vtkSmartPointer<vtkPolyData> Icosahedron(int levels, std::vector<vtkIdType>& aroundCorner)
+{
+  vtkSmartPointer<vtkPolyData> mesh =
+    selfsim::test::ToPolyData(selfsim::test::Icosphere(levels, 1.0, false));
+  aroundCorner.clear();
+  vtkNew<vtkIdList> points;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, points);
+    if (points->IsId(0) >= 0)
+    {
+      aroundCorner.push_back(c);
+    }
+  }
+  return mesh;
+}
+} // namespace
+
+// Figure 9: the five faces around one corner of a flat subdivided icosahedron, similar →
+// exactly twelve segments, one around each corner, of equal size.
+TEST(MinCutSegmentation, Figure9Icosahedron)
+{
+  std::vector<vtkIdType> patch;
+  vtkSmartPointer<vtkPolyData> mesh = Icosahedron(3, patch);
+  ASSERT_EQ(patch.size(), 5u);
+  vtkSmartPointer<vtkPolyData> similarity = Similarity(WithHKS(mesh), patch);
+  vtkNew<vtkMinCutSegmentation> segmentation;
+  vtkSmartPointer<vtkPolyData> out = Segment(similarity, segmentation);
+  ASSERT_EQ(SegmentCount(out), 12);
+  const std::vector<std::vector<vtkIdType>> segments = SegmentCells(out);
+  std::set<int> cornersSeen;
+  vtkDataArray* pointSegment = out->GetPointData()->GetArray("SegmentId");
+  for (vtkIdType corner = 0; corner < 12; ++corner)
+  {
+    cornersSeen.insert(static_cast<int>(pointSegment->GetComponent(corner, 0)));
+  }
+  EXPECT_EQ(cornersSeen.size(), 12u); // each corner in its own segment
+  EXPECT_EQ(cornersSeen.count(-1), 0u);
+  size_t smallest = out->GetNumberOfCells(), largest = 0;
+  for (const auto& s : segments)
+  {
+    smallest = std::min(smallest, s.size());
+    largest = std::max(largest, s.size());
+  }
+  std::printf("icosahedron: 12 segments of %zu to %zu faces (of %lld)\n", smallest, largest,
+    static_cast<long long>(out->GetNumberOfCells()));
+  EXPECT_LE(largest - smallest, 3u);
+  EXPECT_GE(smallest, patch.size());
+
+  // Scaled and moved, the same segmentation.
+  vtkNew<vtkTransform> motion;
+  motion->Translate(3, -1, 2);
+  motion->RotateWXYZ(40, 1, 2, 3);
+  motion->Scale(250, 250, 250);
+  vtkNew<vtkTransformPolyDataFilter> moved;
+  moved->SetTransform(motion);
+  moved->SetInputData(mesh);
+  moved->Update();
+  vtkNew<vtkMinCutSegmentation> again;
+  vtkSmartPointer<vtkPolyData> movedOut =
+    Segment(Similarity(WithHKS(moved->GetOutput()), patch), again);
+  ASSERT_EQ(SegmentCount(movedOut), 12);
+  EXPECT_EQ(SegmentCells(movedOut), segments);
+}
+
+namespace
+{
+/// Mesh-edge rings: the number of edges from each vertex to the nearest vertex of `from`.
+std::vector<int> EdgeDistance(vtkPolyData* mesh, const std::vector<char>& from)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<std::vector<vtkIdType>> neighbours(static_cast<size_t>(n));
+  vtkNew<vtkIdList> points;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, points);
+    for (vtkIdType i = 0; i < points->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType a = points->GetId(i), b = points->GetId((i + 1) % points->GetNumberOfIds());
+      neighbours[static_cast<size_t>(a)].push_back(b);
+      neighbours[static_cast<size_t>(b)].push_back(a);
+    }
+  }
+  std::vector<int> distance(static_cast<size_t>(n), -1);
+  std::vector<vtkIdType> queue;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    if (from[static_cast<size_t>(v)])
+    {
+      distance[static_cast<size_t>(v)] = 0;
+      queue.push_back(v);
+    }
+  }
+  for (size_t head = 0; head < queue.size(); ++head)
+  {
+    const vtkIdType v = queue[head];
+    for (vtkIdType w : neighbours[static_cast<size_t>(v)])
+    {
+      if (distance[static_cast<size_t>(w)] < 0)
+      {
+        distance[static_cast<size_t>(w)] = distance[static_cast<size_t>(v)] + 1;
+        queue.push_back(w);
+      }
+    }
+  }
+  return distance;
+}
+} // namespace
+
+// A sphere with six equal protrusions: one protrusion similar → one segment per protrusion,
+// its boundary within two edge rings of the protrusion's base crease.
+TEST(MinCutSegmentation, Protrusions)
+{
+  static const selfsim::test::Creature creature = selfsim::test::MakeJack();
+  vtkPolyData* mesh = creature.Mesh;
+  vtkSmartPointer<vtkPolyData> similarity =
+    Similarity(WithSSDS(mesh), CellsOf(mesh, creature.Part, 1));
+  vtkNew<vtkMinCutSegmentation> segmentation;
+  vtkSmartPointer<vtkPolyData> out = Segment(similarity, segmentation);
+  const std::vector<std::vector<vtkIdType>> segments = SegmentCells(out);
+  std::printf("protrusions: %zu segments\n", segments.size());
+  // The crease of finger i: its vertices next to a body vertex.
+  vtkNew<vtkIdList> points;
+  for (int finger = 1; finger <= 6; ++finger)
+  {
+    std::vector<vtkIdType> truth;
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      mesh->GetCellPoints(c, points);
+      int inFinger = 0;
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        inFinger += creature.Part[static_cast<size_t>(points->GetId(i))] == finger;
+      }
+      if (inFinger >= 2)
+      {
+        truth.push_back(c);
+      }
+    }
+    int which = -1;
+    const double iou = BestIoU(segments, truth, &which);
+    ASSERT_GE(which, 0) << finger;
+    std::vector<char> crease(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      mesh->GetCellPoints(c, points);
+      bool body = false, here = false;
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        body = body || creature.Part[static_cast<size_t>(points->GetId(i))] == 0;
+        here = here || creature.Part[static_cast<size_t>(points->GetId(i))] == finger;
+      }
+      if (body && here)
+      {
+        for (vtkIdType i = 0; i < 3; ++i)
+        {
+          crease[static_cast<size_t>(points->GetId(i))] = 1;
+        }
+      }
+    }
+    const std::vector<int> rings = EdgeDistance(mesh, crease);
+    // The segment's boundary: points of its cells that also belong to cells outside it.
+    std::vector<char> inSegment(static_cast<size_t>(mesh->GetNumberOfCells()), 0);
+    for (vtkIdType c : segments[static_cast<size_t>(which)])
+    {
+      inSegment[static_cast<size_t>(c)] = 1;
+    }
+    std::vector<char> inside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0),
+      outside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      mesh->GetCellPoints(c, points);
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        (inSegment[static_cast<size_t>(c)] ? inside : outside)[static_cast<size_t>(points->GetId(i))] = 1;
+      }
+    }
+    int farthest = 0;
+    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+    {
+      if (inside[static_cast<size_t>(v)] && outside[static_cast<size_t>(v)])
+      {
+        farthest = std::max(farthest, rings[static_cast<size_t>(v)]);
+      }
+    }
+    std::printf("  finger %d: segment %d, IoU %.3f, boundary up to %d rings from the crease\n",
+      finger, which, iou, farthest);
+    EXPECT_GE(iou, 0.8) << finger;
+    EXPECT_LE(farthest, 2) << finger;
+  }
+}
+
+namespace
+{
+/// A mesh with hand-made classification arrays (no signature needed with OutsideWeight 0).
+vtkSmartPointer<vtkPolyData> WithClassification(vtkPolyData* mesh,
+  const std::vector<vtkIdType>& similar, const std::vector<vtkIdType>& dissimilar)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(mesh);
+  vtkNew<vtkUnsignedCharArray> similarArray, labels;
+  similarArray->SetName("Similar");
+  labels->SetName("SimilarityLabel");
+  similarArray->SetNumberOfValues(mesh->GetNumberOfCells());
+  labels->SetNumberOfValues(mesh->GetNumberOfCells());
+  similarArray->FillValue(0);
+  labels->FillValue(0);
+  for (vtkIdType c : similar)
+  {
+    similarArray->SetValue(c, 1);
+  }
+  for (vtkIdType c : dissimilar)
+  {
+    labels->SetValue(c, 2);
+  }
+  out->GetCellData()->AddArray(similarArray);
+  out->GetCellData()->AddArray(labels);
+  return out;
+}
+
+std::vector<vtkIdType> CellsWhere(vtkPolyData* mesh, const std::function<bool(const double*)>& keep)
+{
+  std::vector<vtkIdType> cells;
+  vtkNew<vtkIdList> points;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, points);
+    bool all = true;
+    for (vtkIdType i = 0; i < points->GetNumberOfIds() && all; ++i)
+    {
+      all = keep(mesh->GetPoint(points->GetId(i)));
+    }
+    if (all)
+    {
+      cells.push_back(c);
+    }
+  }
+  return cells;
+}
+} // namespace
+
+// Left free between the source (a protrusion's tip) and the sink (the far side of the body),
+// the cut runs along the protrusion's concave base crease, the cheapest ring (η term); without
+// the dihedral term it may lie anywhere along the protrusion.
+TEST(MinCutSegmentation, CutFollowsCreases)
+{
+  static const selfsim::test::Creature jack = selfsim::test::MakeJack();
+  vtkPolyData* mesh = jack.Mesh;
+  const std::vector<vtkIdType> tip = CellsWhere(mesh, [](const double* x) { return x[0] > 1.1; });
+  const std::vector<vtkIdType> far = CellsWhere(mesh, [](const double* x) { return x[0] < 0.0; });
+  std::vector<char> crease(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+  vtkNew<vtkIdList> points;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, points);
+    bool body = false, here = false;
+    for (vtkIdType i = 0; i < 3; ++i)
+    {
+      body = body || jack.Part[static_cast<size_t>(points->GetId(i))] == 0;
+      here = here || jack.Part[static_cast<size_t>(points->GetId(i))] == 1;
+    }
+    if (body && here)
+    {
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        crease[static_cast<size_t>(points->GetId(i))] = 1;
+      }
+    }
+  }
+  const std::vector<int> rings = EdgeDistance(mesh, crease);
+  vtkSmartPointer<vtkPolyData> input = WithClassification(mesh, tip, far);
+  auto boundaryRings = [&](double eta, vtkIdType& size)
+  {
+  vtkNew<vtkMinCutSegmentation> segmentation;
+  segmentation->SetOutsideWeight(0.0);
+  segmentation->SetDihedralWeight(eta);
+  vtkSmartPointer<vtkPolyData> out = Segment(input, segmentation);
+  EXPECT_EQ(SegmentCount(out), 1);
+  vtkDataArray* segment = out->GetCellData()->GetArray("SegmentId");
+  size = static_cast<vtkIdType>(out->GetFieldData()->GetArray("SegmentCellCount")->GetComponent(0, 0));
+  std::vector<char> inside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0),
+    outside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, points);
+    for (vtkIdType i = 0; i < 3; ++i)
+    {
+      (segment->GetComponent(c, 0) >= 0 ? inside : outside)[static_cast<size_t>(points->GetId(i))] = 1;
+    }
+  }
+  int farthest = 0;
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    if (inside[static_cast<size_t>(v)] && outside[static_cast<size_t>(v)])
+    {
+      farthest = std::max(farthest, rings[static_cast<size_t>(v)]);
+    }
+  }
+  return farthest;
+  };
+  vtkIdType size = 0, flatSize = 0;
+  const int withCrease = boundaryRings(1.0, size), lengthOnly = boundaryRings(0.0, flatSize);
+  std::printf("free cut: %lld cells, boundary up to %d rings from the crease (%lld cells, %d "
+              "rings without the dihedral term)\n",
+    static_cast<long long>(size), withCrease, static_cast<long long>(flatSize), lengthOnly);
+  EXPECT_LE(withCrease, 2);
+  EXPECT_LE(withCrease, lengthOnly); // the dihedral term draws the cut to the crease
+}
