@@ -194,7 +194,8 @@ DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F,
 }
 
 double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& terminal,
-  const Eigen::VectorXd& sinkWeights, std::vector<unsigned char>& sourceSide)
+  const Eigen::VectorXd& sourceWeights, const Eigen::VectorXd& sinkWeights,
+  std::vector<unsigned char>& sourceSide)
 {
   const int n = graph.NumberOfNodes;
   const Eigen::Index numberOfEdges = graph.Edges.rows();
@@ -204,7 +205,7 @@ double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& termi
   {
     if (terminal[static_cast<size_t>(i)] == TerminalLink::None)
     {
-      infinite += sinkWeights[i];
+      infinite += sourceWeights[i] + sinkWeights[i];
     }
   }
   MaxflowGraph cut(std::max(n, 1), static_cast<int>(std::max<Eigen::Index>(numberOfEdges, 1)),
@@ -225,9 +226,9 @@ double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& termi
         cut.add_tweights(i, 0.0, infinite);
         break;
       case TerminalLink::None:
-        if (sinkWeights[i] > 0.0)
+        if (sourceWeights[i] > 0.0 || sinkWeights[i] > 0.0)
         {
-          cut.add_tweights(i, 0.0, sinkWeights[i]);
+          cut.add_tweights(i, sourceWeights[i], sinkWeights[i]);
         }
         break;
     }

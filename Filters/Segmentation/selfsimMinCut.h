@@ -77,16 +77,17 @@ enum class TerminalLink : unsigned char
 };
 
 /**
- * Minimum s-t cut of graph with the hard links terminal (#nodes) and soft sink links
- * sinkWeights (#nodes, ≥ 0, used for nodes without a hard link). "Infinite" is the finite
- * 1 + Σ capacities + Σ sink weights. sourceSide (#nodes) gets 1 for the nodes left on the
+ * Minimum s-t cut of graph with the hard links terminal (#nodes) and soft links sourceWeights
+ * and sinkWeights (#nodes each, ≥ 0, used for nodes without a hard link). "Infinite" is the
+ * finite 1 + Σ capacities + Σ soft links. sourceSide (#nodes) gets 1 for the nodes left on the
  * source side, which is the smallest minimum cut's source set (nodes not reachable from the
  * source in the residual graph go to the sink). Returns the cut's capacity.
  * Throws std::runtime_error when the maxflow library reports an error (its error callback
  * throws, so that the library never reaches its exit(1)) or the graph is too large for it.
  */
 double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& terminal,
-  const Eigen::VectorXd& sinkWeights, std::vector<unsigned char>& sourceSide);
+  const Eigen::VectorXd& sourceWeights, const Eigen::VectorXd& sinkWeights,
+  std::vector<unsigned char>& sourceSide);
 
 /**
  * Connected components (breadth-first) of the nodes with inside[i] != 0, numbered from 0 in

@@ -285,6 +285,7 @@ int vtkMinCutSegmentation::RequestData(
     }
     std::vector<selfsim::TerminalLink> terminal(static_cast<size_t>(nodes),
       selfsim::TerminalLink::None);
+    Eigen::VectorXd sourceWeights = Eigen::VectorXd::Zero(nodes);
     Eigen::VectorXd sinkWeights = Eigen::VectorXd::Zero(nodes);
     int sources = 0;
     for (int i = 0; i < nodes; ++i)
@@ -295,9 +296,14 @@ int vtkMinCutSegmentation::RequestData(
       {
         terminal[static_cast<size_t>(i)] = selfsim::TerminalLink::Sink;
       }
-      else if (label == 1 || similar->GetComponent(c, 0) != 0.0)
+      else if (label == 1 || (similar->GetComponent(c, 0) != 0.0 && this->SimilarWeight <= 0.0))
       {
         terminal[static_cast<size_t>(i)] = selfsim::TerminalLink::Source;
+        ++sources;
+      }
+      else if (similar->GetComponent(c, 0) != 0.0)
+      {
+        sourceWeights[i] = this->SimilarWeight;
         ++sources;
       }
       else if (this->OutsideWeight > 0.0)
@@ -346,7 +352,7 @@ int vtkMinCutSegmentation::RequestData(
     std::vector<unsigned char> sourceSide;
     try
     {
-      cutCosts.push_back(selfsim::MinimumCut(graph, terminal, sinkWeights, sourceSide));
+      cutCosts.push_back(selfsim::MinimumCut(graph, terminal, sourceWeights, sinkWeights, sourceSide));
     }
     catch (const std::exception& error)
     {
@@ -463,6 +469,7 @@ void vtkMinCutSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DihedralWeight: " << this->DihedralWeight << "\n";
   os << indent << "LengthWeight: " << this->LengthWeight << "\n";
   os << indent << "OutsideWeight: " << this->OutsideWeight << "\n";
+  os << indent << "SimilarWeight: " << this->SimilarWeight << "\n";
   os << indent << "SimilarArrayName: " << (this->SimilarArrayName ? this->SimilarArrayName : "(none)")
      << "\n";
   os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")

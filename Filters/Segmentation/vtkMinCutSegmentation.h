@@ -87,6 +87,15 @@ public:
   ///@}
 
   ///@{
+  /// The source link of a cell classified similar but not labeled: 0 ties it to the source
+  /// (the paper's rule); a positive value is a soft link, so that small or thin similar
+  /// patches bridging the parts can be cut off. Labeled similar cells are always tied.
+  /// Default 0, range [0, 1e6].
+  vtkSetClampMacro(SimilarWeight, double, 0.0, 1e6);
+  vtkGetMacro(SimilarWeight, double);
+  ///@}
+
+  ///@{
   /// The cell array of the similarity classification (non-zero similar). Default `Similar`.
   vtkSetStringMacro(SimilarArrayName);
   vtkGetStringMacro(SimilarArrayName);
@@ -127,6 +136,7 @@ protected:
   double DihedralWeight = 1.0;
   double LengthWeight = 1.0;
   double OutsideWeight = 1.0;
+  double SimilarWeight = 0.0;
   char* SimilarArrayName = nullptr;
   char* LabelArrayName = nullptr;
   char* ScoreArrayName = nullptr;
