@@ -19,6 +19,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner hks = selfsim::app::AddHeatKernelCommand(app);
   selfsim::app::Runner wks = selfsim::app::AddWaveKernelCommand(app);
   selfsim::app::Runner similar = selfsim::app::AddSimilarCommand(app);
+  selfsim::app::Runner segment = selfsim::app::AddSegmentCommand(app);
 
   try
   {
@@ -44,6 +45,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("similar"))
   {
     return similar();
+  }
+  if (app.got_subcommand("segment"))
+  {
+    return segment();
   }
   if (app.got_subcommand("ssds"))
   {

@@ -9,6 +9,8 @@
 #include <string>
 
 class vtkAlgorithm;
+class vtkMeshReader;
+class vtkSimilarityMap;
 
 namespace selfsim
 {
@@ -26,6 +28,20 @@ Runner AddEigenpairsCommand(CLI::App& parent);
 Runner AddHeatKernelCommand(CLI::App& parent);
 Runner AddWaveKernelCommand(CLI::App& parent);
 Runner AddSimilarCommand(CLI::App& parent);
+Runner AddSegmentCommand(CLI::App& parent);
+
+/// What a similarity map is made from on the command line (shared by similar and segment).
+struct SimilarityInput
+{
+  std::string Mesh, Labels, Signature, Model, Rule;
+};
+
+/// Registers MESH, --labels, --signature and --rule (each command adds its own --model help).
+void AddSimilarityOptions(CLI::App* command, SimilarityInput& input);
+
+/// Sets up reader (MESH) and map (signature, rule, the model if its file exists, the labels
+/// from a file or a cell array). Returns 0, or the exit code after printing why.
+int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtkSimilarityMap* map);
 
 /// Shows the algorithm's progress as a bar on stderr while it updates, when stderr is a
 /// terminal and quiet is false; prints nothing otherwise.

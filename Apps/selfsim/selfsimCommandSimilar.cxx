@@ -30,7 +30,8 @@ namespace
 {
 struct SimilarOptions
 {
-  std::string Mesh, Output, Labels, Signature, Model, Rule;
+  SimilarityInput Input;
+  std::string Output;
   bool Commit = false;
   bool Quiet = false;
 };
@@ -125,33 +126,85 @@ vtkSmartPointer<vtkIdList> ToIdList(const std::vector<vtkIdType>& ids)
 }
 } // namespace
 
+void AddSimilarityOptions(CLI::App* command, SimilarityInput& input)
+{
+  command->add_option("MESH", input.Mesh, "Mesh with a multi-scale signature (e.g. from ssds)")
+    ->required();
+  command
+    ->add_option("--labels", input.Labels,
+      "A cell array of the mesh (0 none, 1 similar, 2 dissimilar), or a file: JSON "
+      "{\"similar\": [ids], \"dissimilar\": [ids]} or lines \"similar: ids\" / \"dissimilar: "
+      "ids\" (0-based cell ids)")
+    ->required();
+  command->add_option(
+    "--signature", input.Signature, "Signature array (default: the first multi-scale one)");
+  command->add_option("--rule", input.Rule, "Objective without dissimilar labels")
+    ->check(CLI::IsMember({ "paper", "discriminative" }));
+}
+
+int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtkSimilarityMap* map)
+{
+  reader->SetFileName(input.Mesh.c_str());
+  map->SetInputConnection(reader->GetOutputPort());
+  if (!input.Signature.empty())
+  {
+    map->SetSignatureArrayName(input.Signature.c_str());
+  }
+  if (input.Rule == "discriminative")
+  {
+    map->SetNoDissimilarRule(vtkSimilarityMap::DiscriminativeRule);
+  }
+  if (!input.Model.empty() && vtksys::SystemTools::FileExists(input.Model, true))
+  {
+    if (!map->LoadModel(input.Model.c_str()))
+    {
+      return 1;
+    }
+    map->ClearRegions(); // this query's labels replace the saved ones
+  }
+  if (vtksys::SystemTools::FileExists(input.Labels, true))
+  {
+    std::vector<vtkIdType> similar, dissimilar;
+    const std::string error = ReadLabels(input.Labels, similar, dissimilar);
+    if (!error.empty())
+    {
+      PrintError("the labels file '" + input.Labels + "' is malformed: " + error);
+      return 2;
+    }
+    map->SetLabelArrayName(nullptr);
+    map->AddRegion(ToIdList(similar), 1);
+    map->AddRegion(ToIdList(dissimilar), 2);
+    return 0;
+  }
+  if (!Run(reader))
+  {
+    return 1;
+  }
+  if (!reader->GetOutput()->GetCellData()->GetArray(input.Labels.c_str()))
+  {
+    PrintError("'" + input.Labels + "' is neither a labels file nor a cell array of the mesh");
+    return 2;
+  }
+  map->SetLabelArrayName(input.Labels.c_str());
+  return 0;
+}
+
 Runner AddSimilarCommand(CLI::App& parent)
 {
   auto options = std::make_shared<SimilarOptions>();
   CLI::App* command = parent.add_subcommand(
     "similar", "Self-similarity map: classify every vertex as similar or not to labeled faces");
-  command->add_option("MESH", options->Mesh, "Mesh with a multi-scale signature (e.g. from ssds)")
-    ->required();
-  command
-    ->add_option("--labels", options->Labels,
-      "A cell array of the mesh (0 none, 1 similar, 2 dissimilar), or a file: JSON "
-      "{\"similar\": [ids], \"dissimilar\": [ids]} or lines \"similar: ids\" / \"dissimilar: "
-      "ids\" (0-based cell ids)")
-    ->required();
+  AddSimilarityOptions(command, options->Input);
   command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)")
     ->required();
-  command->add_option(
-    "--signature", options->Signature, "Signature array (default: the first multi-scale one)");
-  command->add_option("--model", options->Model,
+  command->add_option("--model", options->Input.Model,
     "Similarity model (JSON): read if it exists; with --commit, written back");
   command->add_flag(
     "--commit", options->Commit, "Remember this relation set in the model file (needs --model)");
-  command->add_option("--rule", options->Rule, "Objective without dissimilar labels")
-    ->check(CLI::IsMember({ "paper", "discriminative" }));
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
   {
-    if (options->Commit && options->Model.empty())
+    if (options->Commit && options->Input.Model.empty())
     {
       PrintError("--commit needs --model FILE");
       return 2;
@@ -163,52 +216,10 @@ Runner AddSimilarCommand(CLI::App& parent)
       return 2;
     }
     vtkNew<vtkMeshReader> reader;
-    reader->SetFileName(options->Mesh.c_str());
     vtkNew<vtkSimilarityMap> map;
-    map->SetInputConnection(reader->GetOutputPort());
-    if (!options->Signature.empty())
+    if (const int code = ConfigureSimilarity(options->Input, reader, map))
     {
-      map->SetSignatureArrayName(options->Signature.c_str());
-    }
-    if (options->Rule == "discriminative")
-    {
-      map->SetNoDissimilarRule(vtkSimilarityMap::DiscriminativeRule);
-    }
-    if (!options->Model.empty() && vtksys::SystemTools::FileExists(options->Model, true))
-    {
-      if (!map->LoadModel(options->Model.c_str()))
-      {
-        return 1;
-      }
-      map->ClearRegions(); // this query's labels replace the saved ones
-    }
-    const bool labelFile = vtksys::SystemTools::FileExists(options->Labels, true);
-    if (labelFile)
-    {
-      std::vector<vtkIdType> similar, dissimilar;
-      const std::string error = ReadLabels(options->Labels, similar, dissimilar);
-      if (!error.empty())
-      {
-        PrintError("the labels file '" + options->Labels + "' is malformed: " + error);
-        return 2;
-      }
-      map->SetLabelArrayName(nullptr);
-      map->AddRegion(ToIdList(similar), 1);
-      map->AddRegion(ToIdList(dissimilar), 2);
-    }
-    else
-    {
-      if (!Run(reader))
-      {
-        return 1;
-      }
-      if (!reader->GetOutput()->GetCellData()->GetArray(options->Labels.c_str()))
-      {
-        PrintError(
-          "'" + options->Labels + "' is neither a labels file nor a cell array of the mesh");
-        return 2;
-      }
-      map->SetLabelArrayName(options->Labels.c_str());
+      return code;
     }
     ShowProgress(map, "similar", options->Quiet);
     if (!Run(map))
@@ -227,7 +238,7 @@ Runner AddSimilarCommand(CLI::App& parent)
     }
     if (options->Commit)
     {
-      if (!map->Commit() || !map->SaveModel(options->Model.c_str()))
+      if (!map->Commit() || !map->SaveModel(options->Input.Model.c_str()))
       {
         return 1;
       }
@@ -249,7 +260,7 @@ Runner AddSimilarCommand(CLI::App& parent)
       std::cerr << "selfsim: wrote " << options->Output;
       if (options->Commit)
       {
-        std::cerr << " and " << options->Model << " (" << map->GetNumberOfCommittedSets()
+        std::cerr << " and " << options->Input.Model << " (" << map->GetNumberOfCommittedSets()
                   << " committed sets)";
       }
       std::cerr << "\n";

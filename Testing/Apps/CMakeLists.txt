@@ -123,3 +123,25 @@ selfsim_app_test(similar.noarray FAIL COMMAND similar "${scratch}/joint_similar_
 selfsim_app_test(similar.nosignature FAIL COMMAND similar "${data}/joint.off"
   --labels "${scratch}/labels.txt" -o "${scratch}/bad.vtp"
   STDERR "no multi-scale signature" FIXTURES_REQUIRED similar.model)
+
+
+# Segmentation: the similarity query of similar.commit, segmented, with pieces and with the
+# saved model; weights pass through; a query without similar labels is refused.
+selfsim_app_test(segment.pieces COMMAND segment "${scratch}/joint_similar_hks.vtp"
+  --labels "${scratch}/segment_labels.txt" -o "${scratch}/joint_segments.vtp" --pieces
+  WRITE_FILE "${scratch}/segment_labels.txt" WRITE_CONTENT "similar: 0 1 2 3\ndissimilar: 200 201\n"
+  STDOUT "segments [1-9][0-9]*\ncells per segment [0-9]" STDERR "joint_segments_segment0.vtp"
+  FIXTURES_REQUIRED similar.signature)
+selfsim_app_test(segment.model COMMAND segment "${scratch}/joint_similar_hks.vtp"
+  --labels "${scratch}/segment_labels.json" -o "${scratch}/joint_segments_model.vtp"
+  --model "${scratch}/joint_model.json" --outside-weight 2 --dihedral-weight 0.5
+  --similar-weight 0 --length-weight 1
+  WRITE_FILE "${scratch}/segment_labels.json" WRITE_CONTENT "{\"similar\": [50, 51]}"
+  STDOUT "segments [1-9]" FIXTURES_REQUIRED similar.model)
+selfsim_app_test(segment.nosimilar FAIL COMMAND segment "${scratch}/joint_similar_hks.vtp"
+  --labels "${scratch}/segment_dissimilar.txt" -o "${scratch}/bad_segments.vtp"
+  WRITE_FILE "${scratch}/segment_dissimilar.txt" WRITE_CONTENT "dissimilar: 200\n"
+  STDERR "no similar label" FIXTURES_REQUIRED similar.signature)
+selfsim_app_test(segment.badweight FAIL COMMAND segment "${scratch}/joint_similar_hks.vtp"
+  --labels "${scratch}/segment_labels.txt" -o "${scratch}/bad_segments.vtp" --outside-weight x
+  STDERR "outside-weight" FIXTURES_REQUIRED similar.signature)
