@@ -51,53 +51,78 @@ inline int CornerVertex(const FaceMatrix& faces, int f, int c)
 EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces)
 {
   const int numberOfFaces = static_cast<int>(faces.rows());
+  const int numberOfVertices = numberOfFaces > 0 ? faces.maxCoeff() + 1 : 0;
+  // Half-edges bucketed by their smaller vertex (a counting sort, O(#F)), then each small
+  // bucket sorted by the larger vertex and the corner: the lexicographic order of the keys.
   struct HalfEdge
   {
-    std::uint64_t Key;
-    int Corner;
+    int Other;  // the larger vertex
+    int Corner; // f*3 + c
   };
-  std::vector<HalfEdge> halfEdges(static_cast<size_t>(numberOfFaces) * 3);
+  std::vector<int> start(static_cast<size_t>(numberOfVertices) + 1, 0);
   for (int f = 0; f < numberOfFaces; ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const int a = CornerVertex(faces, f, c + 1);
-      const int b = CornerVertex(faces, f, c + 2);
-      const std::uint64_t lo = static_cast<std::uint32_t>(std::min(a, b));
-      const std::uint64_t hi = static_cast<std::uint32_t>(std::max(a, b));
-      halfEdges[3 * f + c] = { (lo << 32) | hi, 3 * f + c };
+      const int a = CornerVertex(faces, f, c + 1), b = CornerVertex(faces, f, c + 2);
+      ++start[static_cast<size_t>(std::min(a, b)) + 1];
     }
   }
-  std::sort(halfEdges.begin(), halfEdges.end(),
-    [](const HalfEdge& x, const HalfEdge& y)
-    { return x.Key < y.Key || (x.Key == y.Key && x.Corner < y.Corner); });
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<HalfEdge> halfEdges(static_cast<size_t>(numberOfFaces) * 3);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < numberOfFaces; ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int a = CornerVertex(faces, f, c + 1), b = CornerVertex(faces, f, c + 2);
+        halfEdges[static_cast<size_t>(fill[static_cast<size_t>(std::min(a, b))]++)] = {
+          std::max(a, b), 3 * f + c
+        };
+      }
+    }
+  }
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    std::sort(halfEdges.begin() + start[static_cast<size_t>(v)],
+      halfEdges.begin() + start[static_cast<size_t>(v) + 1],
+      [](const HalfEdge& x, const HalfEdge& y)
+      { return x.Other < y.Other || (x.Other == y.Other && x.Corner < y.Corner); });
+  }
 
   EdgeTopology topology;
   topology.FaceEdges.resize(numberOfFaces, 3);
   topology.EdgeFaceCorners.resize(static_cast<Eigen::Index>(halfEdges.size()));
-  std::vector<int> offsets;
-  std::vector<std::uint64_t> keys;
-  for (size_t i = 0; i < halfEdges.size(); ++i)
+  std::vector<int> offsets, lows, highs;
+  offsets.reserve(halfEdges.size() / 2 + 1);
+  lows.reserve(halfEdges.size() / 2 + 1);
+  highs.reserve(halfEdges.size() / 2 + 1);
+  for (int v = 0; v < numberOfVertices; ++v)
   {
-    if (i == 0 || halfEdges[i].Key != halfEdges[i - 1].Key)
+    for (int i = start[static_cast<size_t>(v)]; i < start[static_cast<size_t>(v) + 1]; ++i)
     {
-      offsets.push_back(static_cast<int>(i));
-      keys.push_back(halfEdges[i].Key);
+      const HalfEdge& h = halfEdges[static_cast<size_t>(i)];
+      if (i == start[static_cast<size_t>(v)] || h.Other != halfEdges[static_cast<size_t>(i) - 1].Other)
+      {
+        offsets.push_back(i);
+        lows.push_back(v);
+        highs.push_back(h.Other);
+      }
+      topology.EdgeFaceCorners[i] = h.Corner;
+      topology.FaceEdges(h.Corner / 3, h.Corner % 3) = static_cast<int>(lows.size()) - 1;
     }
-    const int corner = halfEdges[i].Corner;
-    topology.EdgeFaceCorners[static_cast<Eigen::Index>(i)] = corner;
-    topology.FaceEdges(corner / 3, corner % 3) = static_cast<int>(keys.size()) - 1;
   }
   offsets.push_back(static_cast<int>(halfEdges.size()));
 
-  const int numberOfEdges = static_cast<int>(keys.size());
+  const int numberOfEdges = static_cast<int>(lows.size());
   topology.Edges.resize(numberOfEdges, 2);
   topology.EdgeFaceOffsets.resize(numberOfEdges + 1);
   for (int e = 0; e < numberOfEdges; ++e)
   {
-    topology.Edges(e, 0) = static_cast<int>(keys[e] >> 32);
-    topology.Edges(e, 1) = static_cast<int>(keys[e] & 0xffffffffu);
-    topology.EdgeFaceOffsets[e] = offsets[e];
+    topology.Edges(e, 0) = lows[static_cast<size_t>(e)];
+    topology.Edges(e, 1) = highs[static_cast<size_t>(e)];
+    topology.EdgeFaceOffsets[e] = offsets[static_cast<size_t>(e)];
   }
   topology.EdgeFaceOffsets[numberOfEdges] = offsets.back();
 

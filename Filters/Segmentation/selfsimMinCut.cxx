@@ -34,16 +34,6 @@ void CheckMaxflowSize(long long numberOfNodes, long long numberOfEdges)
   }
 }
 
-int Corner(const FaceMatrix& F, int f, int c)
-{
-  return F(f, c % 3);
-}
-
-struct HalfEdge
-{
-  int Other;  // the larger vertex of the edge
-  int Corner; // f*3 + c, c the corner opposite the edge
-};
 } // namespace
 
 double InteriorDihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -63,120 +53,115 @@ double InteriorDihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return convex ? pi - bend : pi + bend;
 }
 
-DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F,
+DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
   const Eigen::VectorXi& faceNode, int numberOfNodes, const DualGraphOptions& options)
 {
-  const int numberOfFaces = static_cast<int>(F.rows());
-  const int numberOfVertices = static_cast<int>(V.rows());
-  // Counting sort of the half-edges by their smaller vertex: O(#F), no global sort.
-  std::vector<int> start(static_cast<size_t>(numberOfVertices) + 1, 0);
-  for (int f = 0; f < numberOfFaces; ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      ++start[static_cast<size_t>(std::min(Corner(F, f, c + 1), Corner(F, f, c + 2))) + 1];
-    }
-  }
-  for (int v = 0; v < numberOfVertices; ++v)
-  {
-    start[static_cast<size_t>(v) + 1] += start[static_cast<size_t>(v)];
-  }
-  std::vector<HalfEdge> halfEdges(static_cast<size_t>(numberOfFaces) * 3);
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int f = 0; f < numberOfFaces; ++f)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const int a = Corner(F, f, c + 1), b = Corner(F, f, c + 2);
-        halfEdges[static_cast<size_t>(fill[static_cast<size_t>(std::min(a, b))]++)] = {
-          std::max(a, b), 3 * f + c
-        };
-      }
-    }
-  }
-
-  struct Pair
-  {
-    int Node0, Node1;
-    double Angle, Length;
-  };
-  std::vector<Pair> pairs;
-  pairs.reserve(static_cast<size_t>(numberOfFaces) * 3 / 2);
-  double lengthSum = 0.0;
-  long long edgeCount = 0;
+  const int numberOfEdges = topology.NumberOfEdges();
+  const Eigen::VectorXi& offsets = topology.EdgeFaceOffsets;
+  const Eigen::VectorXi& corners = topology.EdgeFaceCorners;
+  auto nodeOf = [&](int k) { return faceNode[corners[k] / 3]; };
+  // Pass 1: pairs per edge, and edge lengths summed over fixed chunks (so that the mean, and
+  // everything after it, does not depend on the thread count).
+  constexpr int chunk = 1 << 16;
+  const int chunks = (numberOfEdges + chunk - 1) / chunk;
+  std::vector<int> pairCount(static_cast<size_t>(numberOfEdges) + 1, 0);
+  std::vector<double> lengthSums(static_cast<size_t>(chunks), 0.0);
   int nonManifold = 0;
-  constexpr double pi = 3.141592653589793;
-  for (int v = 0; v < numberOfVertices; ++v)
+#pragma omp parallel for schedule(static) reduction(+ : nonManifold)
+  for (int k = 0; k < chunks; ++k)
   {
-    auto first = halfEdges.begin() + start[static_cast<size_t>(v)];
-    auto last = halfEdges.begin() + start[static_cast<size_t>(v) + 1];
-    std::sort(first, last,
-      [](const HalfEdge& x, const HalfEdge& y)
-      { return x.Other < y.Other || (x.Other == y.Other && x.Corner < y.Corner); });
-    for (auto group = first; group != last;)
+    double sum = 0.0;
+    for (int e = k * chunk; e < std::min(numberOfEdges, (k + 1) * chunk); ++e)
     {
-      auto end = group;
-      while (end != last && end->Other == group->Other)
+      sum += (V.row(topology.Edges(e, 0)) - V.row(topology.Edges(e, 1))).norm();
+      int pairs = 0;
+      for (int i = offsets[e]; i < offsets[e + 1]; ++i)
       {
-        ++end;
-      }
-      const long count = end - group;
-      const double length = (V.row(v) - V.row(group->Other)).norm();
-      lengthSum += length;
-      ++edgeCount;
-      if (count == 2)
-      {
-        const int f0 = group[0].Corner / 3, c0 = group[0].Corner % 3;
-        const int f1 = group[1].Corner / 3, c1 = group[1].Corner % 3;
-        const int n0 = faceNode[f0], n1 = faceNode[f1];
-        if (n0 != n1)
+        for (int j = i + 1; j < offsets[e + 1]; ++j)
         {
-          const Eigen::Vector3d a = V.row(Corner(F, f0, c0 + 1)).transpose();
-          const Eigen::Vector3d b = V.row(Corner(F, f0, c0 + 2)).transpose();
-          const Eigen::Vector3d c = V.row(Corner(F, f0, c0)).transpose();
-          const Eigen::Vector3d d = V.row(Corner(F, f1, c1)).transpose();
-          pairs.push_back({ std::min(n0, n1), std::max(n0, n1),
-            InteriorDihedralAngle(a, b, c, d), length });
+          pairs += nodeOf(i) != nodeOf(j);
         }
       }
-      else if (count > 2)
-      {
-        ++nonManifold;
-        for (auto i = group; i != end; ++i)
-        {
-          for (auto j = i + 1; j != end; ++j)
-          {
-            const int n0 = faceNode[i->Corner / 3], n1 = faceNode[j->Corner / 3];
-            if (n0 != n1)
-            {
-              pairs.push_back({ std::min(n0, n1), std::max(n0, n1), pi, length });
-            }
-          }
-        }
-      }
-      group = end;
+      pairCount[static_cast<size_t>(e) + 1] = pairs;
+      nonManifold += offsets[e + 1] - offsets[e] > 2;
     }
+    lengthSums[static_cast<size_t>(k)] = sum;
+  }
+  double lengthSum = 0.0;
+  for (double sum : lengthSums)
+  {
+    lengthSum += sum;
+  }
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    pairCount[static_cast<size_t>(e) + 1] += pairCount[static_cast<size_t>(e)];
   }
 
   DualGraph graph;
   graph.NumberOfNodes = numberOfNodes;
   graph.NumberOfNonManifoldEdges = nonManifold;
-  graph.MeanEdgeLength = edgeCount ? lengthSum / static_cast<double>(edgeCount) : 0.0;
+  graph.MeanEdgeLength = numberOfEdges ? lengthSum / numberOfEdges : 0.0;
   const double meanLength = graph.MeanEdgeLength > 0.0 ? graph.MeanEdgeLength : 1.0;
-  const Eigen::Index numberOfEdges = static_cast<Eigen::Index>(pairs.size());
-  graph.Edges.resize(numberOfEdges, 2);
-  graph.Capacities.resize(numberOfEdges);
-  graph.Offsets.assign(static_cast<size_t>(numberOfNodes) + 1, 0);
-  for (Eigen::Index e = 0; e < numberOfEdges; ++e)
+  const Eigen::Index numberOfPairs = pairCount.back();
+  graph.Edges.resize(numberOfPairs, 2);
+  graph.Capacities.resize(numberOfPairs);
+  constexpr double pi = 3.141592653589793;
+  // Pass 2: each edge writes its own rows.
+#pragma omp parallel for schedule(static, 4096)
+  for (int e = 0; e < numberOfEdges; ++e)
   {
-    const Pair& p = pairs[static_cast<size_t>(e)];
-    graph.Edges(e, 0) = p.Node0;
-    graph.Edges(e, 1) = p.Node1;
-    graph.Capacities[e] =
-      CutCapacity(options.DihedralWeight, options.LengthWeight, p.Angle, p.Length, meanLength);
-    ++graph.Offsets[static_cast<size_t>(p.Node0) + 1];
-    ++graph.Offsets[static_cast<size_t>(p.Node1) + 1];
+    Eigen::Index row = pairCount[static_cast<size_t>(e)];
+    if (row == pairCount[static_cast<size_t>(e) + 1])
+    {
+      continue;
+    }
+    const int a = topology.Edges(e, 0), b = topology.Edges(e, 1);
+    const double length = (V.row(a) - V.row(b)).norm();
+    const bool manifold = offsets[e + 1] - offsets[e] == 2;
+    for (int i = offsets[e]; i < offsets[e + 1]; ++i)
+    {
+      for (int j = i + 1; j < offsets[e + 1]; ++j)
+      {
+        const int n0 = nodeOf(i), n1 = nodeOf(j);
+        if (n0 == n1)
+        {
+          continue;
+        }
+        double angle = pi;
+        if (manifold)
+        {
+          // The edge as the first face traverses it (F may be a reoriented copy of the faces
+          // the topology was built from: only the opposite vertices are taken from it).
+          const int f0 = corners[i] / 3, f1 = corners[j] / 3;
+          int k0 = 0;
+          while (F(f0, k0) == a || F(f0, k0) == b)
+          {
+            ++k0;
+          }
+          int k1 = 0;
+          while (F(f1, k1) == a || F(f1, k1) == b)
+          {
+            ++k1;
+          }
+          const Eigen::Vector3d p = V.row(F(f0, (k0 + 1) % 3)).transpose();
+          const Eigen::Vector3d q = V.row(F(f0, (k0 + 2) % 3)).transpose();
+          angle = InteriorDihedralAngle(
+            p, q, V.row(F(f0, k0)).transpose(), V.row(F(f1, k1)).transpose());
+        }
+        graph.Edges(row, 0) = std::min(n0, n1);
+        graph.Edges(row, 1) = std::max(n0, n1);
+        graph.Capacities[row] =
+          CutCapacity(options.DihedralWeight, options.LengthWeight, angle, length, meanLength);
+        ++row;
+      }
+    }
+  }
+
+  graph.Offsets.assign(static_cast<size_t>(numberOfNodes) + 1, 0);
+  for (Eigen::Index e = 0; e < numberOfPairs; ++e)
+  {
+    ++graph.Offsets[static_cast<size_t>(graph.Edges(e, 0)) + 1];
+    ++graph.Offsets[static_cast<size_t>(graph.Edges(e, 1)) + 1];
   }
   for (int i = 0; i < numberOfNodes; ++i)
   {
@@ -184,7 +169,7 @@ DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F,
   }
   graph.Neighbours.resize(static_cast<size_t>(graph.Offsets.back()));
   std::vector<int> fill(graph.Offsets.begin(), graph.Offsets.end() - 1);
-  for (Eigen::Index e = 0; e < numberOfEdges; ++e)
+  for (Eigen::Index e = 0; e < numberOfPairs; ++e)
   {
     const int i = graph.Edges(e, 0), j = graph.Edges(e, 1);
     graph.Neighbours[static_cast<size_t>(fill[static_cast<size_t>(i)]++)] = j;
@@ -208,12 +193,28 @@ double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& termi
       infinite += sourceWeights[i] + sinkWeights[i];
     }
   }
-  MaxflowGraph cut(std::max(n, 1), static_cast<int>(std::max<Eigen::Index>(numberOfEdges, 1)),
+  // An edge between two nodes tied to the same terminal is never cut: left out, so that
+  // large similar regions cost the solver nothing.
+  auto needed = [&](Eigen::Index e)
+  {
+    const TerminalLink a = terminal[static_cast<size_t>(graph.Edges(e, 0))];
+    return a == TerminalLink::None || a != terminal[static_cast<size_t>(graph.Edges(e, 1))];
+  };
+  Eigen::Index used = 0;
+  for (Eigen::Index e = 0; e < numberOfEdges; ++e)
+  {
+    used += needed(e);
+  }
+  MaxflowGraph cut(std::max(n, 1), static_cast<int>(std::max<Eigen::Index>(used, 1)),
     &ThrowMaxflowError);
   cut.add_node(n);
   for (Eigen::Index e = 0; e < numberOfEdges; ++e)
   {
-    cut.add_edge(graph.Edges(e, 0), graph.Edges(e, 1), graph.Capacities[e], graph.Capacities[e]);
+    if (needed(e))
+    {
+      cut.add_edge(
+        graph.Edges(e, 0), graph.Edges(e, 1), graph.Capacities[e], graph.Capacities[e]);
+    }
   }
   for (int i = 0; i < n; ++i)
   {

@@ -11,6 +11,7 @@
 #ifndef selfsimMinCut_h
 #define selfsimMinCut_h
 
+#include "selfsimMeshTopology.h"
 #include "selfsimTriangleMesh.h"
 
 #include <Eigen/Core>
@@ -62,11 +63,12 @@ struct DualGraph
 };
 
 /**
- * Builds the dual graph of (V #V×3, F #F×3, consistently oriented) with faceNode (#F, values in
- * [0, numberOfNodes)) grouping faces into nodes; edges between faces of one node are left out.
- * O(#F) (a counting sort of the half-edges by their smaller vertex); deterministic.
+ * Builds the dual graph of (V #V×3, F #F×3, consistently oriented) from the edge topology of F
+ * (or of the same faces before some were flipped: only which faces share an edge is used)
+ * with faceNode (#F, values in [0, numberOfNodes)) grouping faces into nodes; edges between
+ * faces of one node are left out. O(#E), parallel, independent of the thread count.
  */
-DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F,
+DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
   const Eigen::VectorXi& faceNode, int numberOfNodes, const DualGraphOptions& options);
 
 enum class TerminalLink : unsigned char

@@ -223,11 +223,11 @@ int vtkMinCutSegmentation::RequestData(
     options.LengthWeight = this->LengthWeight;
     // Convex and concave need outward normals: orient like the shape diameter does (closed
     // patches outward exactly, open ones by their swept volume).
+    const selfsim::EdgeTopology topology = selfsim::ComputeEdgeTopology(mesh.Faces);
     selfsim::FaceMatrix oriented;
-    selfsim::OrientFaces(
-      mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, true);
+    selfsim::OrientFaces(mesh.Vertices, mesh.Faces, topology, oriented, true);
     this->UpdateProgress(0.2);
-    internal.Graph = selfsim::BuildDualGraph(mesh.Vertices, oriented, faceNode,
+    internal.Graph = selfsim::BuildDualGraph(mesh.Vertices, oriented, topology, faceNode,
       static_cast<int>(internal.NodeCell.size()), options);
     internal.Source = input;
     internal.PointsTime = pointsTime;

@@ -38,3 +38,10 @@ target_link_libraries(BenchSimilarity PRIVATE selfsimTestSupport SelfSim::Mesh S
 add_test(NAME bench.similarity.smoke COMMAND BenchSimilarity --quick)
 set_tests_properties(bench.similarity.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "pair loops")
+
+add_executable(BenchSegmentation BenchSegmentation.cxx)
+target_link_libraries(BenchSegmentation PRIVATE selfsimTestSupport SelfSim::Mesh
+  SelfSim::Segmentation Eigen3::Eigen OpenMP::OpenMP_CXX VTK::CommonCore VTK::CommonDataModel)
+add_test(NAME bench.segmentation.smoke COMMAND BenchSegmentation --quick)
+set_tests_properties(bench.segmentation.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "ratio VTK/SelfSim")

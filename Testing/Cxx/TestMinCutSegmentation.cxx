@@ -172,7 +172,8 @@ selfsim::DualGraph GraphOf(const selfsim::TriangleMesh& mesh, double eta = 1.0, 
   selfsim::DualGraphOptions options;
   options.DihedralWeight = eta;
   options.LengthWeight = gamma;
-  return selfsim::BuildDualGraph(mesh.Vertices, mesh.Faces, faceNode, mesh.NumberOfFaces(), options);
+  return selfsim::BuildDualGraph(mesh.Vertices, mesh.Faces,
+    selfsim::ComputeEdgeTopology(mesh.Faces), faceNode, mesh.NumberOfFaces(), options);
 }
 } // namespace
 
