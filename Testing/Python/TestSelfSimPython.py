@@ -19,7 +19,8 @@ class SelfSimPythonTest(unittest.TestCase):
         for name in ("vtkMeshValidator", "vtkMeshReader", "vtkMeshWriter", "vtkOFFReader",
                      "vtkOFFWriter", "vtkHeatGeodesicDistance", "vtkShapeDiameterFunction",
                      "vtkSmoothShapeDiameterSignature", "vtkLaplaceBeltramiEigenpairs",
-                     "vtkHeatKernelSignature", "vtkWaveKernelSignature"):
+                     "vtkHeatKernelSignature", "vtkWaveKernelSignature", "vtkSimilarityMap",
+                     "vtkMinCutSegmentation"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
@@ -85,6 +86,29 @@ class SelfSimPythonTest(unittest.TestCase):
         out = hks.GetOutput()
         self.assertEqual(out.GetPointData().GetArray("HKS").GetNumberOfComponents(), 5)
         self.assertEqual(out.GetFieldData().GetArray("Eigenvalues").GetNumberOfTuples(), 20)
+
+    def test_similarity_and_segmentation(self):
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "joint.off"))
+        hks = selfsim.vtkHeatKernelSignature()
+        hks.SetInputConnection(reader.GetOutputPort())
+        similarity = selfsim.vtkSimilarityMap()
+        similarity.SetInputConnection(hks.GetOutputPort())
+        cells = vtkIdList()
+        for c in (0, 1, 2, 3):
+            cells.InsertNextId(c)
+        similarity.AddRegion(cells, 1)
+        segmentation = selfsim.vtkMinCutSegmentation()
+        segmentation.SetInputConnection(similarity.GetOutputPort())
+        segmentation.GenerateSegmentPiecesOn()
+        segmentation.Update()
+        out = segmentation.GetOutput()
+        count = field(out, "SegmentCount")
+        self.assertGreaterEqual(count, 1)
+        ids = out.GetCellData().GetArray("SegmentId")
+        self.assertEqual(ids.GetNumberOfTuples(), out.GetNumberOfCells())
+        self.assertEqual(ids.GetValue(0), 0)  # a labeled similar cell is in the first segment
+        self.assertEqual(segmentation.GetSegmentPieces().GetNumberOfBlocks(), count)
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
