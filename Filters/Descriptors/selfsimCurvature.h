@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimCurvature.h
+ * @brief Per-vertex curvatures by a local quadric fit, and Koenderink's shape index and
+ * curvedness (paper 003 §3.1).
+ *
+ * No VTK inside. At every vertex the neighbours within a few edge rings are written in the
+ * frame of the vertex normal and h(u, v) = a u² + b uv + c v² + d u + e v is fitted by least
+ * squares (the linear terms absorb an imprecise normal); the curvatures are those of the fitted
+ * height field at the vertex (Monge patch formulas). Convex is positive: a sphere of radius R
+ * with outward normals has mean curvature 1/R and Gaussian curvature 1/R². Boundary vertices
+ * fit their one-sided neighbourhood (no angle defect is involved, unlike vtkCurvatures).
+ */
+#ifndef selfsimCurvature_h
+#define selfsimCurvature_h
+
+#include "selfsimTriangleMesh.h"
+
+#include <Eigen/Core>
+
+namespace selfsim
+{
+
+struct Curvatures
+{
+  /// #V mean curvature H = (k1 + k2)/2 (1/length), positive where convex.
+  Eigen::VectorXd Mean;
+  /// #V Gaussian curvature K = k1·k2 (1/length²).
+  Eigen::VectorXd Gaussian;
+  /// #V principal curvatures, k1 ≥ k2.
+  Eigen::VectorXd Maximum, Minimum;
+};
+
+/**
+ * Curvatures of (V #V×3, F #F×3) with N (#V×3, unit, outward) the vertex normals, fitting the
+ * neighbours within `rings` edge rings (more where fewer than 6 neighbours are found, up to
+ * rings + 2). Vertices without enough neighbours get 0. Parallel; independent of the thread
+ * count.
+ */
+Curvatures EstimateCurvatures(
+  const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N, int rings = 2);
+
+/// Koenderink & van Doorn's shape index (2/π)·atan((k1 + k2)/(k1 − k2)), in [−1, 1]: 1 a cap,
+/// 0 a saddle, −1 a cup (±1 at umbilics by the sign of k1 + k2; 0 at flat points).
+double ShapeIndex(double k1, double k2);
+
+/// Koenderink & van Doorn's curvedness on a log scale, (2/π)·ln max(√((k1² + k2²)/2), floor),
+/// as the survey uses it ("arctan and log"); floor (1/length, > 0) keeps flat points finite.
+double Curvedness(double k1, double k2, double floor);
+
+} // namespace selfsim
+
+#endif

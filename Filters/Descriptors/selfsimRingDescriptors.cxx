@@ -1,0 +1,378 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimRingDescriptors.h"
+
+#include "selfsimRings.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace selfsim
+{
+namespace
+{
+const std::vector<std::string> RingMetrics = { "DP", "ND" };
+const std::vector<std::string> FieldMetrics = { "Mean", "Gauss", "SI", "CI", "SDF" };
+const std::vector<std::string> Samplings = { "VERT", "MIN", "MAX", "AVG", "MMA", "DIST", "HIST",
+  "AS" };
+
+/// The statistics a sampling keeps, as (label, quantile or −1 mean / −2 std / −3 min / −4 max).
+std::vector<std::pair<std::string, double>> Statistics(const std::string& sampling)
+{
+  if (sampling == "MIN")
+    return { { "Min", 0.0 } };
+  if (sampling == "MAX")
+    return { { "Max", 1.0 } };
+  if (sampling == "AVG")
+    return { { "Avg", -1.0 } };
+  if (sampling == "MMA")
+    return { { "Min", 0.0 }, { "Max", 1.0 }, { "Avg", -1.0 } };
+  if (sampling == "DIST")
+    return { { "P0", 0.0 }, { "P10", 0.1 }, { "P50", 0.5 }, { "P90", 0.9 }, { "P100", 1.0 } };
+  if (sampling == "HIST")
+    return { { "P0", 0.0 }, { "P10", 0.1 }, { "P30", 0.3 }, { "P50", 0.5 }, { "P70", 0.7 },
+      { "P90", 0.9 }, { "P100", 1.0 } };
+  if (sampling == "AS")
+    return { { "Mean", -1.0 }, { "StdDev", -2.0 } };
+  return { { "Value", -1.0 } };
+}
+
+/// Writes the statistics of values (sorted in place) to out.
+void Summarise(std::vector<double>& values, const std::vector<std::pair<std::string, double>>& stats,
+  double* out)
+{
+  std::sort(values.begin(), values.end());
+  double mean = 0.0;
+  for (double x : values)
+  {
+    mean += x;
+  }
+  mean /= static_cast<double>(values.size());
+  for (size_t i = 0; i < stats.size(); ++i)
+  {
+    const double q = stats[i].second;
+    if (q >= 0.0)
+    {
+      out[i] = values[static_cast<size_t>(std::lround(q * static_cast<double>(values.size() - 1)))];
+    }
+    else if (q == -1.0)
+    {
+      out[i] = mean;
+    }
+    else
+    {
+      double variance = 0.0;
+      for (double x : values)
+      {
+        variance += (x - mean) * (x - mean);
+      }
+      out[i] = std::sqrt(variance / static_cast<double>(values.size()));
+    }
+  }
+}
+
+Eigen::Vector3d SampleNormal(const FaceMatrix& F, const Eigen::MatrixXd& N, const RingSample& s)
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 3; ++c)
+  {
+    n += s.Barycentric[c] * N.row(F(s.Face, c)).transpose();
+  }
+  const double length = n.norm();
+  return length > 0.0 ? Eigen::Vector3d(n / length) : n;
+}
+
+/// Signed angle of b from a, in the plane of a and the direction `towards`.
+double SignedAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Eigen::Vector3d towards)
+{
+  towards -= towards.dot(a) * a;
+  const double length = towards.norm();
+  if (!(length > 0.0))
+  {
+    return 0.0;
+  }
+  towards /= length;
+  return std::atan2(b.dot(towards), b.dot(a));
+}
+} // namespace
+
+double PrincipalBoxDiagonal(const VertexMatrix& V)
+{
+  if (V.rows() == 0)
+  {
+    return 0.0;
+  }
+  const Eigen::RowVector3d centroid = V.colwise().mean();
+  const Eigen::MatrixXd centred = V.rowwise() - centroid;
+  const Eigen::Matrix3d covariance = centred.transpose() * centred;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::MatrixXd rotated = centred * eigen.eigenvectors();
+  return (rotated.colwise().maxCoeff() - rotated.colwise().minCoeff()).norm();
+}
+
+std::string RingDescriptorSpec::ArrayName() const
+{
+  return this->Metric.empty() ? this->Sampling : this->Metric + "_" + this->Sampling;
+}
+
+int RingDescriptorSpec::ComponentsPerRing() const
+{
+  if (this->Metric.empty())
+  {
+    return 1;
+  }
+  return static_cast<int>(Statistics(this->Sampling).size()) * (this->Metric == "ND" ? 2 : 1);
+}
+
+std::vector<std::string> RingDescriptorCatalogue()
+{
+  std::vector<std::string> names;
+  for (const auto* metrics : { &RingMetrics, &FieldMetrics })
+  {
+    for (const std::string& metric : *metrics)
+    {
+      for (const std::string& sampling : Samplings)
+      {
+        if (sampling == "VERT" && metrics == &RingMetrics)
+        {
+          continue; // DP and ND live on rings only
+        }
+        names.push_back(metric + "-" + sampling);
+      }
+    }
+  }
+  names.push_back("LEN");
+  names.push_back("AREA");
+  return names;
+}
+
+std::string ParseRingDescriptor(const std::string& name, RingDescriptorSpec& spec)
+{
+  const std::vector<std::string> catalogue = RingDescriptorCatalogue();
+  if (std::find(catalogue.begin(), catalogue.end(), name) == catalogue.end())
+  {
+    return "unknown descriptor '" + name + "' (see the catalogue: `selfsim rings --list`)";
+  }
+  const size_t dash = name.find('-');
+  spec.Metric = dash == std::string::npos ? std::string() : name.substr(0, dash);
+  spec.Sampling = dash == std::string::npos ? name : name.substr(dash + 1);
+  return {};
+}
+
+std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& spec, int rings)
+{
+  std::vector<std::string> names;
+  if (!spec.PerRing())
+  {
+    return { "Value" };
+  }
+  for (int k = 1; k <= rings; ++k)
+  {
+    const std::string ring = "R" + std::to_string(k);
+    if (spec.Metric.empty())
+    {
+      names.push_back(ring);
+      continue;
+    }
+    for (int angle = 1; angle <= (spec.Metric == "ND" ? 2 : 1); ++angle)
+    {
+      const std::string prefix = spec.Metric == "ND" ? "ND" + std::to_string(angle) + "_" : "";
+      for (const auto& stat : Statistics(spec.Sampling))
+      {
+        names.push_back(prefix + ring + "_" + stat.first);
+      }
+    }
+  }
+  return names;
+}
+
+bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N,
+  const std::map<std::string, Eigen::VectorXd>& fields, const std::vector<RingDescriptorSpec>& specs,
+  const RingDescriptorOptions& options, std::vector<Eigen::MatrixXd>& values,
+  RingDescriptorStatistics& statistics, const ProgressCallback& progress)
+{
+  const int n = static_cast<int>(V.rows());
+  const int R = options.NumberOfRings;
+  for (const RingDescriptorSpec& spec : specs)
+  {
+    if (std::find(FieldMetrics.begin(), FieldMetrics.end(), spec.Metric) != FieldMetrics.end() &&
+      fields.find(spec.Metric) == fields.end())
+    {
+      throw std::invalid_argument("no vertex field for the metric " + spec.Metric);
+    }
+  }
+  values.clear();
+  std::vector<std::vector<std::pair<std::string, double>>> stats;
+  for (const RingDescriptorSpec& spec : specs)
+  {
+    values.emplace_back(n, spec.PerRing() ? R * spec.ComponentsPerRing() : 1);
+    stats.push_back(Statistics(spec.Sampling));
+  }
+  const SphereRings sampler(V, F);
+  const int threads = std::max(1, omp_get_max_threads());
+  std::vector<std::unique_ptr<SphereRings::Scratch>> scratches(static_cast<size_t>(threads));
+  std::vector<int> partial(static_cast<size_t>(n), 0), empty(static_cast<size_t>(n), 0);
+  const int block = std::max(256, n / 100);
+  for (int start = 0; start < n; start += block)
+  {
+    const int stop = std::min(n, start + block);
+#pragma omp parallel
+    {
+      const int thread = omp_get_thread_num();
+      if (!scratches[static_cast<size_t>(thread)])
+      {
+        scratches[static_cast<size_t>(thread)] =
+          std::make_unique<SphereRings::Scratch>(sampler.MakeScratch());
+      }
+      SphereRings::Scratch& scratch = *scratches[static_cast<size_t>(thread)];
+      std::vector<Ring> rings;
+      std::vector<double> samples, second;
+      std::vector<Eigen::Vector3d> normals;
+#pragma omp for schedule(dynamic, 16)
+      for (int v = start; v < stop; ++v)
+      {
+        sampler.Compute(v, R, options.Spacing, options.SampleSpacing, scratch, rings);
+        const Eigen::Vector3d p = V.row(v).transpose(), normal = N.row(v).transpose();
+        for (const Ring& ring : rings)
+        {
+          partial[static_cast<size_t>(v)] += ring.Partial;
+          empty[static_cast<size_t>(v)] += ring.Empty();
+        }
+        for (size_t d = 0; d < specs.size(); ++d)
+        {
+          const RingDescriptorSpec& spec = specs[d];
+          double* row = nullptr;
+          Eigen::MatrixXd& out = values[d];
+          const auto field = fields.find(spec.Metric);
+          const double own = field != fields.end() ? field->second[v] : 0.0;
+          if (!spec.PerRing())
+          {
+            out(v, 0) = own;
+            continue;
+          }
+          const int per = spec.ComponentsPerRing();
+          std::vector<double> ringValues(static_cast<size_t>(per));
+          for (int k = 0; k < R; ++k)
+          {
+            const Ring& ring = rings[static_cast<size_t>(k)];
+            const double radius = (k + 1) * options.Spacing;
+            row = ringValues.data();
+            if (spec.Sampling == "LEN")
+            {
+              row[0] = ring.Length / radius;
+            }
+            else if (spec.Sampling == "AREA")
+            {
+              row[0] = ring.Area / (radius * radius);
+            }
+            else if (ring.Empty())
+            {
+              std::fill(row, row + per, spec.Metric == "DP" || spec.Metric == "ND" ? 0.0 : own);
+            }
+            else if (spec.Metric == "ND")
+            {
+              normals.clear();
+              samples.clear();
+              second.clear();
+              for (const RingSample& s : ring.Samples)
+              {
+                normals.push_back(SampleNormal(F, N, s));
+                samples.push_back(SignedAngle(normal, normals.back(), s.Point - p));
+              }
+              for (size_t loop = 0; loop + 1 < ring.LoopStart.size(); ++loop)
+              {
+                const int a = ring.LoopStart[loop], b = ring.LoopStart[loop + 1];
+                for (int i = a; i < b; ++i)
+                {
+                  int j = i + 1;
+                  if (j == b)
+                  {
+                    if (!ring.LoopClosed[loop] || b - a < 2)
+                    {
+                      break;
+                    }
+                    j = a;
+                  }
+                  second.push_back(SignedAngle(normals[static_cast<size_t>(i)],
+                    normals[static_cast<size_t>(j)],
+                    ring.Samples[static_cast<size_t>(j)].Point - ring.Samples[static_cast<size_t>(i)].Point));
+                }
+              }
+              if (second.empty())
+              {
+                second.push_back(0.0);
+              }
+              const size_t half = stats[d].size();
+              Summarise(samples, stats[d], row);
+              Summarise(second, stats[d], row + half);
+            }
+            else
+            {
+              samples.clear();
+              if (spec.Metric == "DP")
+              {
+                Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+                for (const RingSample& s : ring.Samples)
+                {
+                  centroid += s.Point;
+                }
+                centroid /= static_cast<double>(ring.Samples.size());
+                Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+                for (const RingSample& s : ring.Samples)
+                {
+                  covariance += (s.Point - centroid) * (s.Point - centroid).transpose();
+                }
+                Eigen::Vector3d plane = normal;
+                if (ring.Samples.size() >= 3)
+                {
+                  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+                  plane = eigen.eigenvectors().col(0);
+                  if (plane.dot(normal) < 0.0)
+                  {
+                    plane = -plane;
+                  }
+                }
+                for (const RingSample& s : ring.Samples)
+                {
+                  samples.push_back((s.Point - centroid).dot(plane));
+                }
+              }
+              else
+              {
+                const Eigen::VectorXd& f = field->second;
+                for (const RingSample& s : ring.Samples)
+                {
+                  samples.push_back(s.Barycentric[0] * f[F(s.Face, 0)] +
+                    s.Barycentric[1] * f[F(s.Face, 1)] + s.Barycentric[2] * f[F(s.Face, 2)]);
+                }
+              }
+              Summarise(samples, stats[d], row);
+            }
+            for (int c = 0; c < per; ++c)
+            {
+              out(v, k * per + c) = ringValues[static_cast<size_t>(c)];
+            }
+          }
+        }
+      }
+    }
+    if (progress && !progress(static_cast<double>(stop) / n))
+    {
+      return false;
+    }
+  }
+  statistics = RingDescriptorStatistics();
+  for (int v = 0; v < n; ++v)
+  {
+    statistics.PartialRings += partial[static_cast<size_t>(v)];
+    statistics.EmptyRings += empty[static_cast<size_t>(v)];
+  }
+  return true;
+}
+
+} // namespace selfsim

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimRingDescriptors.h
+ * @brief The survey's ring-based and expanding local descriptors (paper 003 §3.1) on
+ * intersecting-sphere rings: a catalogue of `<Metric>-<Sampling>` names and one pass over the
+ * rings computing any subset of it.
+ *
+ * No VTK inside. Metrics: DP (signed distance of the ring samples to the plane fitted to the
+ * ring, oriented by the vertex normal), ND (two angles per sample, §3.1: the sample's normal
+ * against the vertex normal in the plane of the normal and the sample; the next sample's normal
+ * against this sample's in the plane of its normal and the step along the ring; both signed,
+ * positive where the normals open up as on a convex surface), and vertex fields interpolated
+ * barycentrically at the samples: Mean, Gauss, SI, CI, SDF. Samplings per ring: MIN, MAX, AVG,
+ * MMA (min, max, average), DIST (0/10/50/90/100 %), HIST (0/10/30/50/70/90/100 %), AS (mean,
+ * standard deviation); VERT is the vertex's own value (vertex fields only). Expanding: LEN
+ * (ring length over its radius, 2π on a plane) and AREA (surface area inside the sphere over
+ * the radius squared, π on a plane). Not yet in the catalogue: SAL, FIT, ANCE, MOV and the
+ * geodesic and exponential-map samplers.
+ */
+#ifndef selfsimRingDescriptors_h
+#define selfsimRingDescriptors_h
+
+#include "selfsimTriangleMesh.h"
+
+#include <Eigen/Core>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace selfsim
+{
+
+struct RingDescriptorSpec
+{
+  std::string Metric;   ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for LEN and AREA
+  std::string Sampling; ///< VERT, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA
+  /// The array name: `<Metric>_<Sampling>` or `LEN` / `AREA`.
+  std::string ArrayName() const;
+  /// Values per ring (per vertex for VERT), times 2 for ND.
+  int ComponentsPerRing() const;
+  bool PerRing() const { return this->Sampling != "VERT"; }
+};
+
+/**
+ * The diagonal of the mesh's bounding box in its principal axes (V #V×3): the survey's B, made
+ * invariant under rotation (the axis-aligned box is not).
+ */
+double PrincipalBoxDiagonal(const VertexMatrix& V);
+
+/// Every descriptor name the catalogue holds (`ND-HIST`, `Mean-VERT`, `LEN`, …), in order.
+std::vector<std::string> RingDescriptorCatalogue();
+
+/// Parses one name (case as in the catalogue); "" on success, else a message.
+std::string ParseRingDescriptor(const std::string& name, RingDescriptorSpec& spec);
+
+/// Component names of a descriptor with `rings` rings, e.g. R1_P0 … R5_P100, ND1_R1_Min …
+std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& spec, int rings);
+
+struct RingDescriptorOptions
+{
+  int NumberOfRings = 5;
+  /// Ring spacing r (radii r, 2r, …); the survey's 0.0375·B/R.
+  double Spacing = 0.0;
+  /// Resampling step along the rings; the survey's 2πr/20.
+  double SampleSpacing = 0.0;
+};
+
+struct RingDescriptorStatistics
+{
+  long long PartialRings = 0; ///< (vertex, ring) pairs cut open by the mesh boundary
+  long long EmptyRings = 0;   ///< (vertex, ring) pairs whose sphere holds the whole component
+};
+
+/**
+ * Computes the descriptors specs for every vertex of (V, F) with unit outward normals N (#V×3)
+ * and the vertex fields the specs need (by metric name: Mean, Gauss, SI, CI, SDF → #V).
+ * values[i] gets #V × (components of specs[i]). An empty ring gives every sampling the
+ * vertex's own value (0 for DP and ND), LEN 0 and AREA the whole component's area over ρ².
+ * Throws std::invalid_argument when a field a spec needs is missing.
+ * Vertices are processed in parallel blocks; progress (if set) is called between blocks from
+ * the calling thread and may stop the computation (returns false then).
+ */
+bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N,
+  const std::map<std::string, Eigen::VectorXd>& fields, const std::vector<RingDescriptorSpec>& specs,
+  const RingDescriptorOptions& options, std::vector<Eigen::MatrixXd>& values,
+  RingDescriptorStatistics& statistics, const ProgressCallback& progress = nullptr);
+
+} // namespace selfsim
+
+#endif

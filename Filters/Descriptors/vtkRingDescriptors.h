@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkRingDescriptors
+ * @brief   The survey's ring-based and expanding local shape descriptors, any subset in one pass.
+ *
+ * Heider, Pierre-Pierre, Li, Grimm, "Local shape descriptors, a survey and evaluation", 3DOR
+ * 2011 (paper 003, §2–3): around every vertex p, R concentric
+ * rings (default 5) at radii r, 2r, …, Rr (r = 0.0375·B/R by default, B the diagonal of the
+ * bounding box in the mesh's principal axes, so that r does not change when the mesh turns) are
+ * cut by intersecting spheres on the part of the surface connected to p inside
+ * each sphere (far-away pieces ignored), resampled evenly every 2πr/20, and a metric sampled on
+ * them is summarised per ring. Descriptors are named `<Metric>-<Sampling>`:
+ * - metrics: `DP` (signed distance of the samples to the ring's fitted plane), `ND` (two
+ *   normal angles per sample, rotation independent, §3.1), and the vertex fields `Mean`,
+ *   `Gauss` (quadric-fit curvatures, convex positive), `SI`, `CI` (Koenderink's shape index
+ *   and log curvedness), `SDF` (the point array ShapeDiameterArrayName, e.g. from
+ *   vtkShapeDiameterFunction);
+ * - samplings: `VERT` (the vertex's value; fields only), `MIN`, `MAX`, `AVG`, `MMA`, `DIST`
+ *   (0/10/50/90/100 %), `HIST` (0/10/30/50/70/90/100 %), `AS` (mean, standard deviation);
+ * - and the expanding descriptors `LEN` (ring length over radius) and `AREA` (surface area
+ *   inside the sphere over radius²).
+ * GetCatalogueEntry() lists them. Not yet available: SAL, FIT, ANCE, MOV, geodesic and
+ * exponential-map rings.
+ *
+ * Open meshes: a ring the boundary cuts is *partial*: its samples cover the part on the
+ * surface (LEN and AREA count only that part); counted in `PartialRings`. A ring whose sphere
+ * holds the whole connected component is *empty*: its samplings repeat the vertex's value (0
+ * for DP and ND), LEN is 0; counted in `EmptyRings`.
+ *
+ * Output arrays (the input's arrays passed through):
+ * - `<Metric>_<Sampling>` or `LEN`, `AREA` (point, vtkDoubleArray): one per requested
+ *   descriptor (array names keep the survey's names, an exception to PascalCase), R × S
+ *   components named `R<k>_<statistic>` (`R1_P0` … `R5_P100`, `R2_Min`, `R3_StdDev`; ND:
+ *   `ND1_R1_P10`, `ND2_…`; LEN/AREA: `R<k>`), VERT one component `Value`. Units: DP in the
+ *   mesh's length unit, ND radians, Mean 1/length, Gauss 1/length², SI and CI dimensionless,
+ *   SDF as its array, LEN and AREA dimensionless.
+ * - `RingSpacing` (field, vtkDoubleArray, 1): r used.
+ * - `PartialRings`, `EmptyRings` (field, vtkIdTypeArray, 1): (vertex, ring) pairs.
+ *
+ * @warning Faces are oriented consistently first (closed components outward); the largest ring
+ * (R·r) must not exceed B. SDF descriptors need the ShapeDiameter point array.
+ *
+ * @sa vtkShapeDiameterFunction
+ */
+#ifndef vtkRingDescriptors_h
+#define vtkRingDescriptors_h
+
+#include "SelfSimDescriptorsModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class SELFSIMDESCRIPTORS_EXPORT vtkRingDescriptors : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRingDescriptors* New();
+  vtkTypeMacro(vtkRingDescriptors, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Comma-separated descriptor names from the catalogue, e.g. "ND-HIST,Mean-DIST,LEN".
+  /// Default "ND-HIST".
+  vtkSetStringMacro(Descriptors);
+  vtkGetStringMacro(Descriptors);
+  ///@}
+
+  ///@{
+  /// R, the number of rings. Default 5, range [1, 50].
+  vtkSetClampMacro(NumberOfRings, int, 1, 50);
+  vtkGetMacro(NumberOfRings, int);
+  ///@}
+
+  ///@{
+  /// r, the ring spacing in the mesh's length unit; 0 uses the survey's 0.0375·B/R (B in the
+  /// principal axes). Default 0, range [0, 1e300].
+  vtkSetClampMacro(RingSpacing, double, 0.0, 1e300);
+  vtkGetMacro(RingSpacing, double);
+  ///@}
+
+  ///@{
+  /// Samples per ring length 2πr: samples are taken every 2πr/SamplesPerRing along the rings
+  /// (ring k gets about k·SamplesPerRing). Default 20 (the survey), range [3, 1000].
+  vtkSetClampMacro(SamplesPerRing, int, 3, 1000);
+  vtkGetMacro(SamplesPerRing, int);
+  ///@}
+
+  ///@{
+  /// Edge rings of neighbours in each vertex's curvature fit. Default 2, range [1, 5].
+  vtkSetClampMacro(CurvatureRings, int, 1, 5);
+  vtkGetMacro(CurvatureRings, int);
+  ///@}
+
+  ///@{
+  /// The point array used as the SDF metric. Default `ShapeDiameter`.
+  vtkSetStringMacro(ShapeDiameterArrayName);
+  vtkGetStringMacro(ShapeDiameterArrayName);
+  ///@}
+
+  /// The catalogue: every descriptor name, in a fixed order.
+  static int GetNumberOfCatalogueEntries();
+  static const char* GetCatalogueEntry(int i);
+
+protected:
+  vtkRingDescriptors();
+  ~vtkRingDescriptors() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* Descriptors = nullptr;
+  int NumberOfRings = 5;
+  double RingSpacing = 0.0;
+  int SamplesPerRing = 20;
+  int CurvatureRings = 2;
+  char* ShapeDiameterArrayName = nullptr;
+
+private:
+  vtkRingDescriptors(const vtkRingDescriptors&) = delete;
+  void operator=(const vtkRingDescriptors&) = delete;
+};
+
+#endif
