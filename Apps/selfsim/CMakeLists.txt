@@ -5,10 +5,12 @@ add_executable(selfsim
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
   selfsimCommandInfo.cxx
+  selfsimCommandRings.cxx
   selfsimCommandSegment.cxx
   selfsimCommandSignatures.cxx
   selfsimCommandSimilar.cxx)
 target_link_libraries(selfsim PRIVATE
-  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation VTK::CommonCore
+  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
+  VTK::CommonCore
   VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

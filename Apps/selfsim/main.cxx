@@ -20,6 +20,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner wks = selfsim::app::AddWaveKernelCommand(app);
   selfsim::app::Runner similar = selfsim::app::AddSimilarCommand(app);
   selfsim::app::Runner segment = selfsim::app::AddSegmentCommand(app);
+  selfsim::app::Runner rings = selfsim::app::AddRingsCommand(app);
 
   try
   {
@@ -45,6 +46,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("similar"))
   {
     return similar();
+  }
+  if (app.got_subcommand("rings"))
+  {
+    return rings();
   }
   if (app.got_subcommand("segment"))
   {

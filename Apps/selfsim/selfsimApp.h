@@ -29,6 +29,7 @@ Runner AddHeatKernelCommand(CLI::App& parent);
 Runner AddWaveKernelCommand(CLI::App& parent);
 Runner AddSimilarCommand(CLI::App& parent);
 Runner AddSegmentCommand(CLI::App& parent);
+Runner AddRingsCommand(CLI::App& parent);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput

@@ -214,6 +214,8 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
     stats.push_back(Statistics(spec.Sampling));
   }
   const SphereRings sampler(V, F);
+  const bool needArea = std::any_of(specs.begin(), specs.end(),
+    [](const RingDescriptorSpec& spec) { return spec.Sampling == "AREA"; });
   const int threads = std::max(1, omp_get_max_threads());
   std::vector<std::unique_ptr<SphereRings::Scratch>> scratches(static_cast<size_t>(threads));
   std::vector<int> partial(static_cast<size_t>(n), 0), empty(static_cast<size_t>(n), 0);
@@ -236,7 +238,7 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
 #pragma omp for schedule(dynamic, 16)
       for (int v = start; v < stop; ++v)
       {
-        sampler.Compute(v, R, options.Spacing, options.SampleSpacing, scratch, rings);
+        sampler.Compute(v, R, options.Spacing, options.SampleSpacing, scratch, rings, needArea);
         const Eigen::Vector3d p = V.row(v).transpose(), normal = N.row(v).transpose();
         for (const Ring& ring : rings)
         {

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 namespace selfsim
@@ -51,15 +52,16 @@ struct Ring
 class SphereRings
 {
 public:
-  /// V #V×3, F #F×3 (kept by reference: they must outlive this object).
+  /// V #V×3, F #F×3 (copied).
   SphereRings(const VertexMatrix& V, const FaceMatrix& F);
 
   /// Per-thread work space (marks sized to the mesh).
   struct Scratch
   {
-    std::vector<int> VertexStamp, FaceStamp, ComponentStamp;
+    std::vector<int> VertexStamp, FaceStamp, BlockedStamp, EdgeStamp, EdgeEnd;
     std::vector<double> Distance;
-    std::vector<int> Region, Queue;
+    std::vector<unsigned char> Level;
+    std::vector<int> Region, Blocked;
     int Run = 0;
   };
   Scratch MakeScratch() const;
@@ -67,18 +69,30 @@ public:
   /**
    * The rings of vertex center at radii (k + 1)·spacing, k < count, each resampled every
    * sampleSpacing along its loops (a loop of length L gets max(1, round(L / sampleSpacing))
-   * samples at the middles of equal parts).
+   * samples at the middles of equal parts). Without computeArea, Ring::Area stays 0 and only
+   * the faces at the edge of each inside component are visited (faster).
    */
   void Compute(int center, int count, double spacing, double sampleSpacing, Scratch& scratch,
-    std::vector<Ring>& rings) const;
+    std::vector<Ring>& rings, bool computeArea = true) const;
 
 private:
-  const VertexMatrix& V;
-  const FaceMatrix& F;
-  EdgeTopology Topology;
+  struct Segment
+  {
+    int Face;
+    int Edge[2];
+    Eigen::Vector3d End[2];
+  };
+  /// Chains the cut segments of one ring into loops and resamples them.
+  void Chain(const std::vector<Segment>& segments, double sampleSpacing, Scratch& scratch,
+    Ring& ring) const;
+
+  // Compact row-major copies: each vertex or face is one cache line, not three.
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 3>> Corners, Edges; // per face: vertices, edge opposite each corner
   std::vector<int> NeighbourOffsets, Neighbours;
   std::vector<int> FaceOffsets, Faces;
-  Eigen::VectorXd FaceArea;
+  std::vector<double> FaceArea;
+  int NumberOfEdges = 0;
 };
 
 } // namespace selfsim

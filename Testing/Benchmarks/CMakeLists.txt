@@ -45,3 +45,10 @@ target_link_libraries(BenchSegmentation PRIVATE selfsimTestSupport SelfSim::Mesh
 add_test(NAME bench.segmentation.smoke COMMAND BenchSegmentation --quick)
 set_tests_properties(bench.segmentation.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio VTK/SelfSim")
+
+add_executable(BenchDescriptors BenchDescriptors.cxx)
+target_link_libraries(BenchDescriptors PRIVATE selfsimTestSupport SelfSim::Descriptors
+  OpenMP::OpenMP_CXX VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
+add_test(NAME bench.descriptors.smoke COMMAND BenchDescriptors --quick)
+set_tests_properties(bench.descriptors.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "whole catalogue")

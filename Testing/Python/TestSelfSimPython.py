@@ -20,7 +20,7 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkOFFWriter", "vtkHeatGeodesicDistance", "vtkShapeDiameterFunction",
                      "vtkSmoothShapeDiameterSignature", "vtkLaplaceBeltramiEigenpairs",
                      "vtkHeatKernelSignature", "vtkWaveKernelSignature", "vtkSimilarityMap",
-                     "vtkMinCutSegmentation"):
+                     "vtkMinCutSegmentation", "vtkRingDescriptors"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
