@@ -148,6 +148,7 @@ std::vector<std::string> RingDescriptorCatalogue()
   }
   names.push_back("LEN");
   names.push_back("AREA");
+  names.push_back("MOV");
   return names;
 }
 
@@ -216,6 +217,55 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
   const SphereRings sampler(V, F);
   const bool needArea = std::any_of(specs.begin(), specs.end(),
     [](const RingDescriptorSpec& spec) { return spec.Sampling == "AREA"; });
+  // MOV: umbrella smoothing, 3 iterations per ring, step 1/3; the distance each vertex moved
+  // after ring k's iterations, over the ring spacing.
+  Eigen::MatrixXd movement;
+  if (std::any_of(specs.begin(), specs.end(),
+        [](const RingDescriptorSpec& spec) { return spec.Sampling == "MOV"; }))
+  {
+    std::vector<std::vector<int>> neighbours(static_cast<size_t>(n));
+    for (int f = 0; f < F.rows(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        neighbours[static_cast<size_t>(F(f, c))].push_back(F(f, (c + 1) % 3));
+        neighbours[static_cast<size_t>(F(f, c))].push_back(F(f, (c + 2) % 3));
+      }
+    }
+    for (auto& list : neighbours)
+    {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    movement.resize(n, R);
+    Eigen::MatrixXd X = V, next(n, 3);
+    for (int k = 0; k < R; ++k)
+    {
+      for (int iteration = 0; iteration < 3; ++iteration)
+      {
+#pragma omp parallel for schedule(static)
+        for (int v = 0; v < n; ++v)
+        {
+          const std::vector<int>& list = neighbours[static_cast<size_t>(v)];
+          Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+          for (int w : list)
+          {
+            mean += X.row(w);
+          }
+          if (list.empty())
+          {
+            next.row(v) = X.row(v);
+          }
+          else
+          {
+            next.row(v) = X.row(v) + (mean / static_cast<double>(list.size()) - X.row(v)) / 3.0;
+          }
+        }
+        X.swap(next);
+      }
+      movement.col(k) = (X - V).rowwise().norm() / options.Spacing;
+    }
+  }
   const int threads = std::max(1, omp_get_max_threads());
   std::vector<std::unique_ptr<SphereRings::Scratch>> scratches(static_cast<size_t>(threads));
   std::vector<int> partial(static_cast<size_t>(n), 0), empty(static_cast<size_t>(n), 0);
@@ -264,7 +314,11 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
             const Ring& ring = rings[static_cast<size_t>(k)];
             const double radius = (k + 1) * options.Spacing;
             row = ringValues.data();
-            if (spec.Sampling == "LEN")
+            if (spec.Sampling == "MOV")
+            {
+              row[0] = movement(v, k);
+            }
+            else if (spec.Sampling == "LEN")
             {
               row[0] = ring.Length / radius;
             }

@@ -14,8 +14,9 @@
  * MMA (min, max, average), DIST (0/10/50/90/100 %), HIST (0/10/30/50/70/90/100 %), AS (mean,
  * standard deviation); VERT is the vertex's own value (vertex fields only). Expanding: LEN
  * (ring length over its radius, 2π on a plane) and AREA (surface area inside the sphere over
- * the radius squared, π on a plane). Not yet in the catalogue: SAL, FIT, ANCE, MOV and the
- * geodesic and exponential-map samplers.
+ * the radius squared, π on a plane); iterative: MOV (the distance a vertex has moved after 3k
+ * iterations of umbrella smoothing with step 1/3, over the ring spacing r, for ring k). Not yet
+ * in the catalogue: SAL, FIT, ANCE and the geodesic and exponential-map samplers.
  */
 #ifndef selfsimRingDescriptors_h
 #define selfsimRingDescriptors_h
@@ -34,7 +35,7 @@ namespace selfsim
 struct RingDescriptorSpec
 {
   std::string Metric;   ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for LEN and AREA
-  std::string Sampling; ///< VERT, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA
+  std::string Sampling; ///< VERT, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA / MOV
   /// The array name: `<Metric>_<Sampling>` or `LEN` / `AREA`.
   std::string ArrayName() const;
   /// Values per ring (per vertex for VERT), times 2 for ND.

@@ -17,9 +17,10 @@
  *   vtkShapeDiameterFunction);
  * - samplings: `VERT` (the vertex's value; fields only), `MIN`, `MAX`, `AVG`, `MMA`, `DIST`
  *   (0/10/50/90/100 %), `HIST` (0/10/30/50/70/90/100 %), `AS` (mean, standard deviation);
- * - and the expanding descriptors `LEN` (ring length over radius) and `AREA` (surface area
- *   inside the sphere over radius²).
- * GetCatalogueEntry() lists them. Not yet available: SAL, FIT, ANCE, MOV, geodesic and
+ * - the expanding descriptors `LEN` (ring length over radius) and `AREA` (surface area
+ *   inside the sphere over radius²), and the iterative `MOV` (distance moved after 3 umbrella
+ *   smoothing steps of 1/3 per ring, over r).
+ * GetCatalogueEntry() lists them. Not yet available: SAL, FIT, ANCE, geodesic and
  * exponential-map rings.
  *
  * Open meshes: a ring the boundary cuts is *partial*: its samples cover the part on the
@@ -31,9 +32,9 @@
  * - `<Metric>_<Sampling>` or `LEN`, `AREA` (point, vtkDoubleArray): one per requested
  *   descriptor (array names keep the survey's names, an exception to PascalCase), R × S
  *   components named `R<k>_<statistic>` (`R1_P0` … `R5_P100`, `R2_Min`, `R3_StdDev`; ND:
- *   `ND1_R1_P10`, `ND2_…`; LEN/AREA: `R<k>`), VERT one component `Value`. Units: DP in the
+ *   `ND1_R1_P10`, `ND2_…`; LEN/AREA/MOV: `R<k>`), VERT one component `Value`. Units: DP in the
  *   mesh's length unit, ND radians, Mean 1/length, Gauss 1/length², SI and CI dimensionless,
- *   SDF as its array, LEN and AREA dimensionless.
+ *   SDF as its array, LEN, AREA and MOV dimensionless.
  * - `RingSpacing` (field, vtkDoubleArray, 1): r used.
  * - `PartialRings`, `EmptyRings` (field, vtkIdTypeArray, 1): (vertex, ring) pairs.
  *

@@ -146,7 +146,7 @@ selfsim_app_test(segment.badweight FAIL COMMAND segment "${scratch}/joint_simila
   --labels "${scratch}/segment_labels.txt" -o "${scratch}/bad_segments.vtp" --outside-weight x
   STDERR "outside-weight" FIXTURES_REQUIRED similar.signature)
 # Ring descriptors: the catalogue, a run (SDF computed on the way), bad names.
-selfsim_app_test(rings.list COMMAND rings --list STDOUT "DP-MIN\n.*ND-HIST\n.*SDF-AS\nLEN\nAREA")
+selfsim_app_test(rings.list COMMAND rings --list STDOUT "DP-MIN\n.*ND-HIST\n.*SDF-AS\nLEN\nAREA\nMOV")
 selfsim_app_test(rings.run COMMAND rings "${data}/joint.off" --descriptors "ND-HIST,Mean-DIST,SDF-VERT,LEN"
   -o "${scratch}/joint_rings.vtp" --rings 3 -q)
 selfsim_app_test(rings.unknown FAIL COMMAND rings "${data}/joint.off" --descriptors ND-FOO

@@ -240,7 +240,16 @@ TEST(RingDescriptors, SphereValues)
 {
   vtkSmartPointer<vtkPolyData> sphere =
     selfsim::test::ToPolyData(selfsim::test::Icosphere(5, 2.0));
-  vtkSmartPointer<vtkPolyData> out = Describe(sphere, "ND-AVG,DP-MAX,LEN,Mean-AVG,SI-VERT", 0.2);
+  vtkSmartPointer<vtkPolyData> out = Describe(sphere, "ND-AVG,DP-MAX,LEN,Mean-AVG,SI-VERT,MOV", 0.2);
+  // Smoothing shrinks the sphere: every vertex moves, more after five rings' iterations than
+  // after one.
+  vtkDataArray* mov = out->GetPointData()->GetArray("MOV");
+  ASSERT_NE(mov, nullptr);
+  for (vtkIdType v = 0; v < mov->GetNumberOfTuples(); ++v)
+  {
+    EXPECT_GT(mov->GetComponent(v, 0), 0.0);
+    EXPECT_GT(mov->GetComponent(v, 4), mov->GetComponent(v, 0)) << v;
+  }
   vtkDataArray* nd = out->GetPointData()->GetArray("ND_AVG");
   vtkDataArray* dp = out->GetPointData()->GetArray("DP_MAX");
   vtkDataArray* len = out->GetPointData()->GetArray("LEN");
@@ -274,7 +283,7 @@ TEST(RingDescriptors, SphereValues)
 TEST(RingDescriptors, RigidMotionInvariance)
 {
   vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(selfsim::test::Torus(80, 32, 2.0, 0.7));
-  const char* names = "ND-HIST,Mean-DIST,Gauss-MMA,SI-AS,CI-MIN,DP-HIST,LEN,AREA";
+  const char* names = "ND-HIST,Mean-DIST,Gauss-MMA,SI-AS,CI-MIN,DP-HIST,LEN,AREA,MOV";
   vtkNew<vtkTransform> motion;
   motion->Translate(1, -2, 3);
   motion->RotateWXYZ(33, 1, 2, 2);
@@ -290,7 +299,7 @@ TEST(RingDescriptors, RigidMotionInvariance)
   vtkSmartPointer<vtkPolyData> reference = Describe(mesh, names, 0.12);
   vtkSmartPointer<vtkPolyData> out = Describe(moved(mesh), names, 0.12);
   for (const char* array : { "ND_HIST", "Mean_DIST", "Gauss_MMA", "SI_AS", "CI_MIN", "DP_HIST",
-         "LEN", "AREA" })
+         "LEN", "AREA", "MOV" })
   {
     vtkDataArray* a = reference->GetPointData()->GetArray(array);
     vtkDataArray* b = out->GetPointData()->GetArray(array);
@@ -320,9 +329,9 @@ TEST(RingDescriptors, RigidMotionInvariance)
 TEST(RingDescriptors, CatalogueAndErrors)
 {
   const int count = vtkRingDescriptors::GetNumberOfCatalogueEntries();
-  EXPECT_EQ(count, 2 * 7 + 5 * 8 + 2);
+  EXPECT_EQ(count, 2 * 7 + 5 * 8 + 3);
   EXPECT_STREQ(vtkRingDescriptors::GetCatalogueEntry(0), "DP-MIN");
-  EXPECT_STREQ(vtkRingDescriptors::GetCatalogueEntry(count - 1), "AREA");
+  EXPECT_STREQ(vtkRingDescriptors::GetCatalogueEntry(count - 1), "MOV");
   EXPECT_EQ(vtkRingDescriptors::GetCatalogueEntry(count), nullptr);
   vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(selfsim::test::Icosphere(2));
   auto fails = [&](const char* descriptors, double spacing, int rings = 5)
