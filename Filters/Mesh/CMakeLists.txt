@@ -9,6 +9,7 @@ set(classes
 
 # Numerical kernels (namespace selfsim, Eigen types, no VTK) and the VTK bridge: private.
 set(private_sources
+  selfsimFiles.cxx
   selfsimHeatGeodesics.cxx
   selfsimMeshOperators.cxx
   selfsimMeshTopology.cxx
@@ -16,6 +17,7 @@ set(private_sources
   selfsimPolyDataConversion.cxx
   selfsimRayCaster.cxx)
 set(private_headers
+  selfsimFiles.h
   selfsimHeatGeodesics.h
   selfsimMeshOperators.h
   selfsimMeshTopology.h

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Saving and loading similarity models: versioned JSON, atomic writes, full validation.
+#include "selfsimFiles.h"
 #include "selfsimSimilarityModel.h"
 
 #include <nlohmann/json.hpp>
@@ -8,7 +9,6 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace selfsim
 {
@@ -128,28 +128,7 @@ std::string SimilarityModel::Save(const std::string& path, const std::vector<int
   }
   model["relationSets"] = sets;
 
-  // Atomic: write a temporary file next to the target, then rename over it.
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-    {
-      return "cannot write '" + temporary + "' (check the directory exists and is writable)";
-    }
-    out << model.dump(1) << '\n';
-    out.flush();
-    if (!out)
-    {
-      std::remove(temporary.c_str());
-      return "writing '" + temporary + "' failed (disk full?)";
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    return "cannot replace '" + path + "'";
-  }
-  return {};
+  return WriteTextAtomically(path, model.dump(1) + "\n");
 }
 
 std::string SimilarityModel::Load(

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimFiles.h
+ * @brief Small file helpers shared by the modules that save models and transforms.
+ */
+#ifndef selfsimFiles_h
+#define selfsimFiles_h
+
+#include "SelfSimMeshModule.h"
+
+#include <string>
+
+namespace selfsim
+{
+
+/// Writes text to path atomically: a temporary file next to it (PATH.tmp.<pid>), then a
+/// rename over it, so a reader never sees half a file. Returns "" or a message for the user.
+SELFSIMMESH_EXPORT std::string WriteTextAtomically(const std::string& path, const std::string& text);
+
+} // namespace selfsim
+
+#endif
