@@ -5,6 +5,7 @@ add_executable(selfsim
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
   selfsimCommandInfo.cxx
+  selfsimCommandReduce.cxx
   selfsimCommandRings.cxx
   selfsimCommandSegment.cxx
   selfsimCommandSignatures.cxx

@@ -21,6 +21,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner similar = selfsim::app::AddSimilarCommand(app);
   selfsim::app::Runner segment = selfsim::app::AddSegmentCommand(app);
   selfsim::app::Runner rings = selfsim::app::AddRingsCommand(app);
+  selfsim::app::Runner reduce = selfsim::app::AddReduceCommand(app);
 
   try
   {
@@ -46,6 +47,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("similar"))
   {
     return similar();
+  }
+  if (app.got_subcommand("reduce"))
+  {
+    return reduce();
   }
   if (app.got_subcommand("rings"))
   {

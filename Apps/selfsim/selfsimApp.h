@@ -30,6 +30,7 @@ Runner AddWaveKernelCommand(CLI::App& parent);
 Runner AddSimilarCommand(CLI::App& parent);
 Runner AddSegmentCommand(CLI::App& parent);
 Runner AddRingsCommand(CLI::App& parent);
+Runner AddReduceCommand(CLI::App& parent);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput

@@ -1,12 +1,15 @@
 set(classes
+  vtkDescriptorReduction
   vtkRingDescriptors)
 
 set(private_sources
   selfsimCurvature.cxx
+  selfsimDescriptorReduction.cxx
   selfsimRingDescriptors.cxx
   selfsimRings.cxx)
 set(private_headers
   selfsimCurvature.h
+  selfsimDescriptorReduction.h
   selfsimRingDescriptors.h
   selfsimRings.h)
 
@@ -14,4 +17,5 @@ vtk_module_add_module(SelfSim::Descriptors
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SelfSim::Descriptors PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+vtk_module_link(SelfSim::Descriptors PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
+  OpenMP::OpenMP_CXX)

@@ -148,8 +148,20 @@ selfsim_app_test(segment.badweight FAIL COMMAND segment "${scratch}/joint_simila
 # Ring descriptors: the catalogue, a run (SDF computed on the way), bad names.
 selfsim_app_test(rings.list COMMAND rings --list STDOUT "DP-MIN\n.*ND-HIST\n.*SDF-AS\nLEN\nAREA\nMOV")
 selfsim_app_test(rings.run COMMAND rings "${data}/joint.off" --descriptors "ND-HIST,Mean-DIST,SDF-VERT,LEN"
-  -o "${scratch}/joint_rings.vtp" --rings 3 -q)
+  -o "${scratch}/joint_rings.vtp" --rings 3 -q FIXTURES_SETUP rings.run)
 selfsim_app_test(rings.unknown FAIL COMMAND rings "${data}/joint.off" --descriptors ND-FOO
   -o "${scratch}/bad_rings.vtp" STDERR "unknown descriptor 'ND-FOO'")
 selfsim_app_test(rings.toolarge FAIL COMMAND rings "${data}/joint.off" --spacing 1000
   -o "${scratch}/bad_rings.vtp" STDERR "exceeds the mesh's bounding-box diagonal")
+
+# Reduction: fit and save a transform, apply it from the file; a transform for another
+# descriptor is refused.
+selfsim_app_test(reduce.fit COMMAND reduce "${scratch}/joint_rings.vtp" --descriptor ND_HIST
+  --fit "${scratch}/joint_nd_hist.json" -o "${scratch}/joint_reduced.vtp" --components 2 -q
+  FIXTURES_REQUIRED rings.run FIXTURES_SETUP reduce.fit)
+selfsim_app_test(reduce.apply COMMAND reduce "${scratch}/joint_rings.vtp" --descriptor ND_HIST
+  --apply "${scratch}/joint_nd_hist.json" -o "${scratch}/joint_reduced2.vtp" -q
+  FIXTURES_REQUIRED reduce.fit)
+selfsim_app_test(reduce.mismatch FAIL COMMAND reduce "${scratch}/joint_rings.vtp"
+  --descriptor Mean_DIST --apply "${scratch}/joint_nd_hist.json" -o "${scratch}/bad_reduced.vtp"
+  STDERR "is for 'ND_HIST'" FIXTURES_REQUIRED reduce.fit)

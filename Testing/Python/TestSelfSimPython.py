@@ -20,7 +20,8 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkOFFWriter", "vtkHeatGeodesicDistance", "vtkShapeDiameterFunction",
                      "vtkSmoothShapeDiameterSignature", "vtkLaplaceBeltramiEigenpairs",
                      "vtkHeatKernelSignature", "vtkWaveKernelSignature", "vtkSimilarityMap",
-                     "vtkMinCutSegmentation", "vtkRingDescriptors"):
+                     "vtkMinCutSegmentation", "vtkRingDescriptors",
+                     "vtkDescriptorReduction"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The percentile normalisation, PCA with its sign rule and keep rule, vtkDescriptorReduction's
+// fit / save / apply round trip, and the error paths.
+#include "selfsimCurvature.h"
+#include "selfsimDescriptorReduction.h"
+#include "selfsimTestMeshes.h"
+#include "vtkDescriptorReduction.h"
+#include "vtkRingDescriptors.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+// Skewed (exponential) values come out in [0, 1], monotone and about uniform.
+TEST(PercentileMap, SkewedValuesBecomeUniform)
+{
+  std::mt19937 random(7);
+  std::exponential_distribution<double> exponential(1.0);
+  std::vector<double> values(20000);
+  for (double& x : values)
+  {
+    x = std::exp(2.0 * exponential(random));
+  }
+  const selfsim::PercentileMap map = selfsim::FitPercentileMap(values);
+  std::vector<double> mapped;
+  for (double x : values)
+  {
+    mapped.push_back(map.Apply(x));
+  }
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  double previous = -1.0;
+  for (double x : sorted)
+  {
+    const double y = map.Apply(x);
+    EXPECT_GE(y, previous - 1e-12);
+    EXPECT_GE(y, 0.0);
+    EXPECT_LE(y, 1.0);
+    previous = y;
+  }
+  for (int decile = 1; decile < 10; ++decile)
+  {
+    const double fraction = static_cast<double>(std::count_if(mapped.begin(), mapped.end(),
+                              [&](double y) { return y < 0.1 * decile; })) /
+      static_cast<double>(mapped.size());
+    EXPECT_NEAR(fraction, 0.1 * decile, 0.03) << decile;
+  }
+  // The bin bounds land on the percentile bounds.
+  for (size_t i = 1; i < 5; ++i)
+  {
+    EXPECT_NEAR(map.Apply(map.Edges[i]), selfsim::PercentileBounds[i], 1e-12);
+  }
+  EXPECT_EQ(map.Apply(-1e300), 0.0);
+  EXPECT_EQ(map.Apply(1e300), 1.0);
+}
+
+// Anisotropic data along rotated axes: the first component is the long axis, signed to follow
+// the orientation field; 10% of the first eigenvalue keeps two of three components.
+TEST(DescriptorTransform, PrincipalAxesSignAndKeepRule)
+{
+  std::mt19937 random(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Eigen::Matrix3d axes = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const int n = 5000;
+  Eigen::MatrixXd X(n, 3);
+  Eigen::VectorXd orientation(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = normal(random), b = normal(random), c = normal(random);
+    X.row(i) = (axes * Eigen::Vector3d(3.0 * a, 1.0 * b, 0.1 * c)).transpose() +
+      Eigen::RowVector3d(5, -1, 2);
+    orientation[i] = -a; // the first component must point along −axis 0
+  }
+  const selfsim::DescriptorTransform transform =
+    selfsim::FitDescriptorTransform("X", X, orientation, selfsim::ReductionOptions());
+  ASSERT_EQ(transform.Components.cols(), 2);
+  EXPECT_GT(-transform.Components.col(0).dot(axes.col(0)), 0.99);
+  EXPECT_GT(std::abs(transform.Components.col(1).dot(axes.col(1))), 0.99);
+  EXPECT_NEAR(transform.Eigenvalues[0] / transform.Eigenvalues[1], 9.0, 1.0);
+  selfsim::ReductionOptions three;
+  three.NumberOfComponents = 3;
+  EXPECT_EQ(selfsim::FitDescriptorTransform("X", X, orientation, three).Components.cols(), 3);
+  const Eigen::MatrixXd reduced = transform.Apply(X);
+  EXPECT_GE(reduced.minCoeff(), 0.0);
+  EXPECT_LE(reduced.maxCoeff(), 1.0);
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> TorusDescriptors(const char* names)
+{
+  vtkNew<vtkRingDescriptors> rings;
+  rings->SetInputData(selfsim::test::ToPolyData(selfsim::test::Torus(80, 32, 2.0, 0.7)));
+  rings->SetDescriptors(names);
+  rings->Update();
+  vtkSmartPointer<vtkPolyData> out = rings->GetOutput();
+  return out;
+}
+} // namespace
+
+// Fit, save, apply from the file: the same values bit for bit; in [0, 1]; the first
+// coordinate follows mean curvature on the torus (outer side convex, inner side saddle).
+TEST(DescriptorReduction, FitSaveApply)
+{
+  vtkSmartPointer<vtkPolyData> mesh = TorusDescriptors("Mean-DIST,ND-HIST,SI-AS");
+  const std::string file = selfsim::test::ScratchFile("torus_mean_dist.json");
+  std::remove(file.c_str());
+  vtkNew<vtkDescriptorReduction> fit;
+  fit->SetInputData(mesh);
+  fit->SetDescriptorArrayName("Mean_DIST");
+  fit->SetTransformFileName(file.c_str());
+  fit->Update();
+  ASSERT_EQ(fit->GetErrorCode(), 0u);
+  vtkDataArray* reduced = fit->GetOutput()->GetPointData()->GetArray("Mean_DIST_Reduced");
+  ASSERT_NE(reduced, nullptr);
+  EXPECT_GE(reduced->GetNumberOfComponents(), 1);
+  EXPECT_STREQ(reduced->GetComponentName(0), "C1");
+  EXPECT_EQ(fit->GetOutput()->GetFieldData()->GetArray("Mean_DIST_Eigenvalues")->GetNumberOfTuples(), 25);
+  const Eigen::MatrixXd reference = [&]
+  {
+    Eigen::MatrixXd values(reduced->GetNumberOfTuples(), reduced->GetNumberOfComponents());
+    for (vtkIdType v = 0; v < reduced->GetNumberOfTuples(); ++v)
+    {
+      for (int c = 0; c < reduced->GetNumberOfComponents(); ++c)
+      {
+        values(v, c) = reduced->GetComponent(v, c);
+      }
+    }
+    return values;
+  }();
+  EXPECT_GE(reference.minCoeff(), 0.0);
+  EXPECT_LE(reference.maxCoeff(), 1.0);
+  // Positive correlation of C1 with the mean curvature (outer equator 1/(2.7)+…, inner saddle).
+  vtkDataArray* mean = mesh->GetPointData()->GetArray("Mean_DIST");
+  double correlation = 0.0, meanC = reference.col(0).mean(), meanH = 0.0;
+  for (vtkIdType v = 0; v < mean->GetNumberOfTuples(); ++v)
+  {
+    meanH += mean->GetComponent(v, 2) / mean->GetNumberOfTuples(); // ring 1, median
+  }
+  for (vtkIdType v = 0; v < mean->GetNumberOfTuples(); ++v)
+  {
+    correlation += (reference(v, 0) - meanC) * (mean->GetComponent(v, 2) - meanH);
+  }
+  EXPECT_GT(correlation, 0.0);
+
+  vtkNew<vtkDescriptorReduction> apply;
+  apply->SetInputData(mesh);
+  apply->SetDescriptorArrayName("Mean_DIST");
+  apply->SetMode(vtkDescriptorReduction::Apply);
+  apply->SetTransformFileName(file.c_str());
+  apply->Update();
+  ASSERT_EQ(apply->GetErrorCode(), 0u);
+  vtkDataArray* again = apply->GetOutput()->GetPointData()->GetArray("Mean_DIST_Reduced");
+  ASSERT_EQ(again->GetNumberOfComponents(), reduced->GetNumberOfComponents());
+  for (vtkIdType v = 0; v < again->GetNumberOfTuples(); ++v)
+  {
+    for (int c = 0; c < again->GetNumberOfComponents(); ++c)
+    {
+      ASSERT_EQ(again->GetComponent(v, c), reference(v, c)) << v << " " << c;
+    }
+  }
+
+  // Errors: the wrong descriptor for the file, no file, a corrupt file, AS, no array.
+  auto fails = [&](const char* array, int mode, const std::string& path)
+  {
+    vtkNew<vtkDescriptorReduction> filter;
+    filter->SetInputData(mesh);
+    filter->SetDescriptorArrayName(array);
+    filter->SetMode(mode);
+    filter->SetTransformFileName(path.empty() ? nullptr : path.c_str());
+    filter->Update();
+    return filter->GetErrorCode() != 0 && filter->GetOutput()->GetNumberOfPoints() == 0;
+  };
+  EXPECT_TRUE(fails("ND_HIST", vtkDescriptorReduction::Apply, file));
+  EXPECT_TRUE(fails("Mean_DIST", vtkDescriptorReduction::Apply, ""));
+  const std::string corrupt = selfsim::test::ScratchFile("corrupt_transform.json");
+  {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::ofstream out(corrupt);
+    out << text.str().substr(0, text.str().size() / 2);
+  }
+  EXPECT_TRUE(fails("Mean_DIST", vtkDescriptorReduction::Apply, corrupt));
+  EXPECT_TRUE(fails("SI_AS", vtkDescriptorReduction::Fit, ""));
+  EXPECT_TRUE(fails("NoSuchArray", vtkDescriptorReduction::Fit, ""));
+  EXPECT_FALSE(fails("ND_HIST", vtkDescriptorReduction::Fit, ""));
+  std::ostringstream printed;
+  vtkNew<vtkDescriptorReduction> filter;
+  filter->Print(printed);
+  for (const char* name :
+    { "DescriptorArrayName", "Mode", "TransformFileName", "KeepFraction", "NumberOfComponents" })
+  {
+    EXPECT_NE(printed.str().find(name), std::string::npos) << name;
+  }
+}
