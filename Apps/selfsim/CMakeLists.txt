@@ -9,9 +9,10 @@ add_executable(selfsim
   selfsimCommandRings.cxx
   selfsimCommandSegment.cxx
   selfsimCommandSignatures.cxx
-  selfsimCommandSimilar.cxx)
+  selfsimCommandSimilar.cxx
+  selfsimCommandStudy.cxx)
 target_link_libraries(selfsim PRIVATE
   SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
   VTK::CommonCore
-  VTK::CommonDataModel CLI11::CLI11 nlohmann_json::nlohmann_json)
+  VTK::CommonDataModel VTK::CommonMisc CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -22,6 +22,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner segment = selfsim::app::AddSegmentCommand(app);
   selfsim::app::Runner rings = selfsim::app::AddRingsCommand(app);
   selfsim::app::Runner reduce = selfsim::app::AddReduceCommand(app);
+  selfsim::app::Runner study = selfsim::app::AddStudyCommand(app);
 
   try
   {
@@ -47,6 +48,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("similar"))
   {
     return similar();
+  }
+  if (app.got_subcommand("study"))
+  {
+    return study();
   }
   if (app.got_subcommand("reduce"))
   {

@@ -1,5 +1,6 @@
 set(classes
   vtkDescriptorReduction
+  vtkDescriptorStability
   vtkRingDescriptors)
 
 set(private_sources

@@ -8,24 +8,6 @@
 
 namespace selfsim
 {
-namespace
-{
-Eigen::Vector3d Barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-  const Eigen::Vector3d& c, const Eigen::Vector3d& x)
-{
-  const Eigen::Vector3d v0 = b - a, v1 = c - a, v2 = x - a;
-  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1);
-  const double d20 = v2.dot(v0), d21 = v2.dot(v1);
-  const double denominator = d00 * d11 - d01 * d01;
-  if (!(denominator > 0.0))
-  {
-    return Eigen::Vector3d::Constant(1.0 / 3.0);
-  }
-  const double s = (d11 * d20 - d01 * d21) / denominator;
-  const double t = (d00 * d21 - d01 * d20) / denominator;
-  return Eigen::Vector3d(1.0 - s - t, s, t);
-}
-} // namespace
 
 SphereRings::SphereRings(const VertexMatrix& vertices, const FaceMatrix& faces)
 {
@@ -362,7 +344,7 @@ void SphereRings::Chain(
       sample.Point = points[piece - 1] + t * (points[piece] - points[piece - 1]);
       sample.Face = pointFaces[piece - 1];
       const std::array<int, 3>& corner = this->Corners[static_cast<size_t>(sample.Face)];
-      sample.Barycentric = Barycentric(this->Points[static_cast<size_t>(corner[0])],
+      sample.Barycentric = BarycentricCoordinates(this->Points[static_cast<size_t>(corner[0])],
         this->Points[static_cast<size_t>(corner[1])], this->Points[static_cast<size_t>(corner[2])],
         sample.Point);
       ring.Samples.push_back(sample);

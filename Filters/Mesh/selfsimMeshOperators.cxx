@@ -46,6 +46,22 @@ bool FaceCotangents(const VertexMatrix& V, const FaceMatrix& F, int f, double co
 }
 } // namespace
 
+Eigen::Vector3d BarycentricCoordinates(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+  const Eigen::Vector3d& c, const Eigen::Vector3d& x)
+{
+  const Eigen::Vector3d v0 = b - a, v1 = c - a, v2 = x - a;
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1);
+  const double d20 = v2.dot(v0), d21 = v2.dot(v1);
+  const double denominator = d00 * d11 - d01 * d01;
+  if (!(denominator > 0.0))
+  {
+    return Eigen::Vector3d::Constant(1.0 / 3.0);
+  }
+  const double s = (d11 * d20 - d01 * d21) / denominator;
+  const double t = (d00 * d21 - d01 * d20) / denominator;
+  return Eigen::Vector3d(1.0 - s - t, s, t);
+}
+
 Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F)
 {
   Eigen::VectorXd areas(F.rows());

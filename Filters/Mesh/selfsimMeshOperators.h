@@ -38,6 +38,11 @@ enum class VertexNormalWeighting
   Uniform
 };
 
+/// Barycentric coordinates of x (projected onto the plane of a, b, c) in that triangle;
+/// (1/3, 1/3, 1/3) for a degenerate triangle.
+SELFSIMMESH_EXPORT Eigen::Vector3d BarycentricCoordinates(const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& x);
+
 /// #F face areas.
 SELFSIMMESH_EXPORT Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F);
 

@@ -165,3 +165,9 @@ selfsim_app_test(reduce.apply COMMAND reduce "${scratch}/joint_rings.vtp" --desc
 selfsim_app_test(reduce.mismatch FAIL COMMAND reduce "${scratch}/joint_rings.vtp"
   --descriptor Mean_DIST --apply "${scratch}/joint_nd_hist.json" -o "${scratch}/bad_reduced.vtp"
   STDERR "is for 'ND_HIST'" FIXTURES_REQUIRED reduce.fit)
+
+# The stability study: a CSV row per mesh, descriptor and variant; unknown variants refused.
+selfsim_app_test(study.stability COMMAND study stability "${data}/joint.off" -o "${scratch}/joint_stability.csv"
+  --descriptors ND-HIST,Mean-VERT --variants decimate30,noise0.001 -q)
+selfsim_app_test(study.badvariant FAIL COMMAND study stability "${data}/joint.off"
+  -o "${scratch}/bad_stability.csv" --variants blur3 STDERR "Unknown variant 'blur3'")

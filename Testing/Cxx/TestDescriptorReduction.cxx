@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The percentile normalisation, PCA with its sign rule and keep rule, vtkDescriptorReduction's
-// fit / save / apply round trip, and the error paths.
+// fit / save / apply round trip, the stability study, and the error paths.
 #include "selfsimCurvature.h"
 #include "selfsimDescriptorReduction.h"
 #include "selfsimTestMeshes.h"
 #include "vtkDescriptorReduction.h"
+#include "vtkDescriptorStability.h"
 #include "vtkRingDescriptors.h"
 
 #include <vtkDataArray.h>
@@ -13,10 +14,14 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -202,5 +207,78 @@ TEST(DescriptorReduction, FitSaveApply)
     { "DescriptorArrayName", "Mode", "TransformFileName", "KeepFraction", "NumberOfComponents" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
+  }
+}
+
+namespace
+{
+/// Mean difference per (descriptor, variant) from a stability run.
+std::map<std::string, double> Stability(
+  vtkPolyData* mesh, const char* descriptors, const char* variants, bool expectSuccess = true)
+{
+  vtkNew<vtkDescriptorStability> study;
+  study->SetInputData(mesh);
+  study->SetDescriptors(descriptors);
+  study->SetVariants(variants);
+  study->Update();
+  std::map<std::string, double> result;
+  EXPECT_EQ(study->GetErrorCode() == 0, expectSuccess);
+  vtkTable* table = study->GetOutput();
+  for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
+  {
+    const std::string key = table->GetValue(row, 0).ToString() + " " + table->GetValue(row, 1).ToString();
+    result[key] = table->GetValue(row, 2).ToDouble();
+    std::printf("  %-24s mean %.5f max %.4f\n", key.c_str(), result[key],
+      table->GetValue(row, 3).ToDouble());
+  }
+  return result;
+}
+} // namespace
+
+// The study's plumbing: a negligible change gives a negligible difference, more noise a larger
+// one; bad variants and AS descriptors are refused.
+TEST(DescriptorStability, NoiseLevelsAndErrors)
+{
+  vtkSmartPointer<vtkPolyData> torus =
+    selfsim::test::ToPolyData(selfsim::test::Torus(80, 32, 2.0, 0.7));
+  std::map<std::string, double> r =
+    Stability(torus, "ND-HIST,Mean-HIST", "noise0.0000001,noise0.0005,noise0.005");
+  EXPECT_LT(r["ND-HIST noise0.0000001"], 1e-3);
+  EXPECT_LT(r["Mean-HIST noise0.0000001"], 1e-3);
+  EXPECT_LT(r["ND-HIST noise0.0005"], r["ND-HIST noise0.005"]);
+  EXPECT_LT(r["Mean-HIST noise0.0005"], r["Mean-HIST noise0.005"]);
+  EXPECT_TRUE(Stability(torus, "ND-HIST", "blur3", false).empty());
+  EXPECT_TRUE(Stability(torus, "ND-HIST", "decimate100", false).empty());
+  EXPECT_TRUE(Stability(torus, "SI-AS", "noise0.001", false).empty());
+}
+
+// The survey's findings on the Cyberware horse (when the shared data is present), 80%
+// decimation, 0.001·B noise and 3 smoothing steps: DP and ND are the two most stable, and
+// Gaussian curvature is the least stable curvature, sampled on rings or at the vertex. (Ring
+// sampling being 10× more stable than VERT is not reproduced: see Documentation/Performance.md.)
+TEST(DescriptorStability, SurveyFindingsOnTheHorse)
+{
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "20 s in release, minutes under AddressSanitizer: run by the release suite";
+#endif
+  selfsim::TriangleMesh mesh;
+  const std::string path = std::string(SELFSIM_SHARED_DATA_DIR) + "/vtk-data/horse.ply";
+  if (!selfsim::test::LoadCleanMesh(path, mesh))
+  {
+    GTEST_SKIP() << path << " is not present";
+  }
+  std::map<std::string, double> r = Stability(selfsim::test::ToPolyData(mesh),
+    "ND-HIST,DP-HIST,Mean-HIST,Gauss-HIST,SI-HIST,CI-HIST,Mean-VERT,Gauss-VERT",
+    "decimate80,noise0.001,smooth3");
+  for (const char* variant : { "decimate80", "noise0.001", "smooth3" })
+  {
+    const std::string v = std::string(" ") + variant;
+    for (const char* other : { "Mean-HIST", "Gauss-HIST", "SI-HIST", "CI-HIST" })
+    {
+      EXPECT_LT(r["DP-HIST" + v], r[other + v]) << variant << " " << other;
+      EXPECT_LT(r["ND-HIST" + v], r[other + v]) << variant << " " << other;
+    }
+    EXPECT_GT(r["Gauss-HIST" + v], r["Mean-HIST" + v]) << variant;
+    EXPECT_GT(r["Gauss-VERT" + v], r["Mean-VERT" + v]) << variant;
   }
 }

@@ -21,7 +21,7 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkSmoothShapeDiameterSignature", "vtkLaplaceBeltramiEigenpairs",
                      "vtkHeatKernelSignature", "vtkWaveKernelSignature", "vtkSimilarityMap",
                      "vtkMinCutSegmentation", "vtkRingDescriptors",
-                     "vtkDescriptorReduction"):
+                     "vtkDescriptorReduction", "vtkDescriptorStability"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
