@@ -2,6 +2,7 @@
 #include "selfsimCurvature.h"
 
 #include "selfsimMeshOperators.h"
+#include "selfsimMeshTopology.h"
 
 #include <Eigen/Dense>
 
@@ -11,33 +12,6 @@
 
 namespace selfsim
 {
-namespace
-{
-/// CSR vertex neighbours (sorted, unique).
-void VertexNeighbours(
-  const FaceMatrix& F, int n, std::vector<int>& offsets, std::vector<int>& neighbours)
-{
-  std::vector<std::vector<int>> lists(static_cast<size_t>(n));
-  for (int f = 0; f < F.rows(); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      lists[static_cast<size_t>(F(f, c))].push_back(F(f, (c + 1) % 3));
-      lists[static_cast<size_t>(F(f, c))].push_back(F(f, (c + 2) % 3));
-    }
-  }
-  offsets.assign(static_cast<size_t>(n) + 1, 0);
-  neighbours.clear();
-  for (int v = 0; v < n; ++v)
-  {
-    std::vector<int>& list = lists[static_cast<size_t>(v)];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    neighbours.insert(neighbours.end(), list.begin(), list.end());
-    offsets[static_cast<size_t>(v) + 1] = static_cast<int>(neighbours.size());
-  }
-}
-} // namespace
 
 Curvatures EstimateCurvatures(
   const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N, int rings)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimRingDescriptors.h"
 
+#include "selfsimMeshTopology.h"
 #include "selfsimRings.h"
 
 #include <Eigen/Eigenvalues>
@@ -115,6 +116,27 @@ double PrincipalBoxDiagonal(const VertexMatrix& V)
   return (rotated.colwise().maxCoeff() - rotated.colwise().minCoeff()).norm();
 }
 
+VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V, const std::vector<int>& offsets,
+  const std::vector<int>& neighbours, double step)
+{
+  VertexMatrix next = V;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+  {
+    const int first = offsets[static_cast<size_t>(v)], last = offsets[static_cast<size_t>(v) + 1];
+    if (last > first)
+    {
+      Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+      for (int i = first; i < last; ++i)
+      {
+        mean += V.row(neighbours[static_cast<size_t>(i)]);
+      }
+      next.row(v) += step * (mean / static_cast<double>(last - first) - V.row(v));
+    }
+  }
+  return next;
+}
+
 std::string RingDescriptorSpec::ArrayName() const
 {
   return this->Metric.empty() ? this->Sampling : this->Metric + "_" + this->Sampling;
@@ -223,45 +245,15 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
   if (std::any_of(specs.begin(), specs.end(),
         [](const RingDescriptorSpec& spec) { return spec.Sampling == "MOV"; }))
   {
-    std::vector<std::vector<int>> neighbours(static_cast<size_t>(n));
-    for (int f = 0; f < F.rows(); ++f)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        neighbours[static_cast<size_t>(F(f, c))].push_back(F(f, (c + 1) % 3));
-        neighbours[static_cast<size_t>(F(f, c))].push_back(F(f, (c + 2) % 3));
-      }
-    }
-    for (auto& list : neighbours)
-    {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
+    std::vector<int> offsets, neighbours;
+    VertexNeighbours(F, n, offsets, neighbours);
     movement.resize(n, R);
-    Eigen::MatrixXd X = V, next(n, 3);
+    Eigen::MatrixXd X = V;
     for (int k = 0; k < R; ++k)
     {
       for (int iteration = 0; iteration < 3; ++iteration)
       {
-#pragma omp parallel for schedule(static)
-        for (int v = 0; v < n; ++v)
-        {
-          const std::vector<int>& list = neighbours[static_cast<size_t>(v)];
-          Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
-          for (int w : list)
-          {
-            mean += X.row(w);
-          }
-          if (list.empty())
-          {
-            next.row(v) = X.row(v);
-          }
-          else
-          {
-            next.row(v) = X.row(v) + (mean / static_cast<double>(list.size()) - X.row(v)) / 3.0;
-          }
-        }
-        X.swap(next);
+        X = UmbrellaSmoothingStep(X, offsets, neighbours, 1.0 / 3.0);
       }
       movement.col(k) = (X - V).rowwise().norm() / options.Spacing;
     }

@@ -49,6 +49,13 @@ struct RingDescriptorSpec
  */
 double PrincipalBoxDiagonal(const VertexMatrix& V);
 
+/**
+ * One step of umbrella smoothing: every vertex of V (#V×3) moves `step` of the way to the mean
+ * of its neighbours (CSR from VertexNeighbours); isolated vertices stay. Parallel.
+ */
+VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V, const std::vector<int>& offsets,
+  const std::vector<int>& neighbours, double step);
+
 /// Every descriptor name the catalogue holds (`ND-HIST`, `Mean-VERT`, `LEN`, …), in order.
 std::vector<std::string> RingDescriptorCatalogue();
 

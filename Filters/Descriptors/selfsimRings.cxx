@@ -24,7 +24,7 @@ SphereRings::SphereRings(const VertexMatrix& vertices, const FaceMatrix& faces)
   this->Corners.resize(static_cast<size_t>(m));
   this->Edges.resize(static_cast<size_t>(m));
   this->FaceArea.resize(static_cast<size_t>(m));
-  std::vector<std::vector<int>> lists(static_cast<size_t>(n));
+  VertexNeighbours(faces, n, this->NeighbourOffsets, this->Neighbours);
   this->FaceOffsets.assign(static_cast<size_t>(n) + 1, 0);
   for (int f = 0; f < m; ++f)
   {
@@ -33,19 +33,11 @@ SphereRings::SphereRings(const VertexMatrix& vertices, const FaceMatrix& faces)
     {
       this->Corners[static_cast<size_t>(f)][static_cast<size_t>(c)] = faces(f, c);
       this->Edges[static_cast<size_t>(f)][static_cast<size_t>(c)] = topology.FaceEdges(f, c);
-      lists[static_cast<size_t>(faces(f, c))].push_back(faces(f, (c + 1) % 3));
-      lists[static_cast<size_t>(faces(f, c))].push_back(faces(f, (c + 2) % 3));
       ++this->FaceOffsets[static_cast<size_t>(faces(f, c)) + 1];
     }
   }
-  this->NeighbourOffsets.assign(static_cast<size_t>(n) + 1, 0);
   for (int v = 0; v < n; ++v)
   {
-    std::vector<int>& list = lists[static_cast<size_t>(v)];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    this->Neighbours.insert(this->Neighbours.end(), list.begin(), list.end());
-    this->NeighbourOffsets[static_cast<size_t>(v) + 1] = static_cast<int>(this->Neighbours.size());
     this->FaceOffsets[static_cast<size_t>(v) + 1] += this->FaceOffsets[static_cast<size_t>(v)];
   }
   this->Faces.resize(static_cast<size_t>(this->FaceOffsets.back()));

@@ -6,6 +6,7 @@
 #include "selfsimMeshOperators.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimPolyDataConversion.h"
+#include "selfsimRingDescriptors.h"
 #include "vtkRingDescriptors.h"
 
 #include <vtkCellArray.h>
@@ -234,32 +235,13 @@ int vtkDescriptorStability::RequestData(
       }
       else
       {
-        std::vector<std::vector<int>> neighbours(static_cast<size_t>(V.rows()));
-        for (int f = 0; f < oriented.rows(); ++f)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            neighbours[static_cast<size_t>(oriented(f, c))].push_back(oriented(f, (c + 1) % 3));
-            neighbours[static_cast<size_t>(oriented(f, c))].push_back(oriented(f, (c + 2) % 3));
-          }
-        }
+        std::vector<int> offsets, neighbours;
+        selfsim::VertexNeighbours(oriented, static_cast<int>(V.rows()), offsets, neighbours);
         const double area = TotalArea(mesh.Vertices, oriented);
         for (int iteration = 0; iteration < static_cast<int>(variant.Amount); ++iteration)
         {
-          selfsim::VertexMatrix next = V;
-          for (Eigen::Index v = 0; v < V.rows(); ++v)
-          {
-            const std::vector<int>& list = neighbours[static_cast<size_t>(v)];
-            if (!list.empty())
-            {
-              Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
-              for (int w : list)
-              {
-                mean += V.row(w);
-              }
-              next.row(v) += (mean / static_cast<double>(list.size()) - V.row(v)) / 3.0;
-            }
-          }
+          const selfsim::VertexMatrix next =
+            selfsim::UmbrellaSmoothingStep(V, offsets, neighbours, 1.0 / 3.0);
           // Area-normalised: scaled about the centroid back to the original area.
           const Eigen::RowVector3d centroid = next.colwise().mean();
           const double scale = std::sqrt(area / std::max(TotalArea(next, oriented), 1e-300));

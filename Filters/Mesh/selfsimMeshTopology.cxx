@@ -140,6 +140,30 @@ EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces)
   return topology;
 }
 
+void VertexNeighbours(const FaceMatrix& faces, int numberOfVertices, std::vector<int>& offsets,
+  std::vector<int>& neighbours)
+{
+  std::vector<std::vector<int>> lists(static_cast<size_t>(numberOfVertices));
+  for (int f = 0; f < faces.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lists[static_cast<size_t>(faces(f, c))].push_back(faces(f, (c + 1) % 3));
+      lists[static_cast<size_t>(faces(f, c))].push_back(faces(f, (c + 2) % 3));
+    }
+  }
+  offsets.assign(static_cast<size_t>(numberOfVertices) + 1, 0);
+  neighbours.clear();
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    std::vector<int>& list = lists[static_cast<size_t>(v)];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    neighbours.insert(neighbours.end(), list.begin(), list.end());
+    offsets[static_cast<size_t>(v) + 1] = static_cast<int>(neighbours.size());
+  }
+}
+
 Eigen::VectorXi BoundaryVertexMask(
   const FaceMatrix& faces, const EdgeTopology& topology, int numberOfVertices)
 {

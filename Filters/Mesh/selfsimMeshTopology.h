@@ -80,6 +80,11 @@ SELFSIMMESH_EXPORT OrientationResult OrientFaces(const VertexMatrix& vertices,
   const FaceMatrix& faces, const EdgeTopology& topology, FaceMatrix& orientedFaces,
   bool guessOpenPatches = false);
 
+/// Vertex neighbours through edges (CSR, each list sorted, no repeats): the neighbours of v are
+/// neighbours[offsets[v] .. offsets[v+1]).
+SELFSIMMESH_EXPORT void VertexNeighbours(const FaceMatrix& faces, int numberOfVertices,
+  std::vector<int>& offsets, std::vector<int>& neighbours);
+
 /// Vertex-to-face incidence (CSR): faces of v are FaceCorners[Offsets[v] .. Offsets[v+1]) as f*3+c.
 struct VertexFaceIncidence
 {
