@@ -50,6 +50,9 @@ int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtk
 /// terminal and quiet is false; prints nothing otherwise.
 void ShowProgress(vtkAlgorithm* algorithm, const std::string& label, bool quiet);
 
+/// True if OUT has an extension the mesh writer knows; else prints why and returns false.
+bool CheckOutputExtension(const std::string& out);
+
 /// Reads MESH, runs filter on it, writes OUT; returns the exit code. Shared by the
 /// signature commands.
 int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::string& out,

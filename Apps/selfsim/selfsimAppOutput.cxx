@@ -139,13 +139,22 @@ void ShowProgress(vtkAlgorithm* algorithm, const std::string& label, bool quiet)
   algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
 }
 
+bool CheckOutputExtension(const std::string& out)
+{
+  if (vtkMeshWriter::CanWriteFileExtension(out.c_str()))
+  {
+    return true;
+  }
+  PrintError(
+    "cannot write '" + out + "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
+  return false;
+}
+
 int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::string& out,
   const std::string& label, bool quiet)
 {
-  if (!vtkMeshWriter::CanWriteFileExtension(out.c_str()))
+  if (!CheckOutputExtension(out))
   {
-    PrintError(
-      "cannot write '" + out + "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
     return 2;
   }
   vtkNew<vtkMeshReader> reader;

@@ -61,10 +61,8 @@ Runner AddRingsCommand(CLI::App& parent)
       PrintError("rings needs MESH and -o OUT (or --list)");
       return 2;
     }
-    if (!vtkMeshWriter::CanWriteFileExtension(options->Output.c_str()))
+    if (!CheckOutputExtension(options->Output))
     {
-      PrintError("cannot write '" + options->Output +
-        "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
       return 2;
     }
     vtkNew<vtkMeshReader> reader;

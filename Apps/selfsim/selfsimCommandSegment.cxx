@@ -69,10 +69,8 @@ Runner AddSegmentCommand(CLI::App& parent)
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
   {
-    if (!vtkMeshWriter::CanWriteFileExtension(options->Output.c_str()))
+    if (!CheckOutputExtension(options->Output))
     {
-      PrintError("cannot write '" + options->Output +
-        "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
       return 2;
     }
     vtkNew<vtkMeshReader> reader;

@@ -209,10 +209,8 @@ Runner AddSimilarCommand(CLI::App& parent)
       PrintError("--commit needs --model FILE");
       return 2;
     }
-    if (!vtkMeshWriter::CanWriteFileExtension(options->Output.c_str()))
+    if (!CheckOutputExtension(options->Output))
     {
-      PrintError("cannot write '" + options->Output +
-        "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
       return 2;
     }
     vtkNew<vtkMeshReader> reader;
