@@ -58,6 +58,10 @@ bool CheckOutputExtension(const std::string& out);
 int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::string& out,
   const std::string& label, bool quiet);
 
+/// Writes source's output to OUT (binary unless told otherwise) and says so unless quiet;
+/// returns the exit code.
+int WriteMesh(vtkAlgorithm* source, const std::string& out, bool quiet, bool binary = true);
+
 /// Routes VTK's error and warning messages to stderr as "selfsim: error: ..." lines.
 void InstallOutputWindow(bool quiet);
 

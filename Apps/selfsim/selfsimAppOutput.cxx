@@ -165,9 +165,15 @@ int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::strin
   {
     return 1;
   }
+  return WriteMesh(filter, out, quiet);
+}
+
+int WriteMesh(vtkAlgorithm* source, const std::string& out, bool quiet, bool binary)
+{
   vtkNew<vtkMeshWriter> writer;
   writer->SetFileName(out.c_str());
-  writer->SetInputConnection(filter->GetOutputPort());
+  writer->SetBinary(binary);
+  writer->SetInputConnection(source->GetOutputPort());
   if (writer->Write() == 0 || writer->GetErrorCode() != 0)
   {
     return 1;

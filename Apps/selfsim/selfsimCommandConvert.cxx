@@ -4,7 +4,6 @@
 
 #include <vtkMeshReader.h>
 #include <vtkMeshValidator.h>
-#include <vtkMeshWriter.h>
 #include <vtkNew.h>
 
 #include <iostream>
@@ -74,19 +73,7 @@ Runner AddConvertCommand(CLI::App& parent)
     {
       return 1;
     }
-    vtkNew<vtkMeshWriter> writer;
-    writer->SetFileName(options->Output.c_str());
-    writer->SetBinary(!options->Ascii);
-    writer->SetInputConnection(validator->GetOutputPort());
-    if (writer->Write() == 0 || writer->GetErrorCode() != 0)
-    {
-      return 1;
-    }
-    if (!options->Quiet)
-    {
-      std::cerr << "selfsim: wrote " << options->Output << "\n";
-    }
-    return 0;
+    return WriteMesh(validator, options->Output, options->Quiet, !options->Ascii);
   };
 }
 } // namespace app

@@ -3,7 +3,6 @@
 #include "selfsimApp.h"
 
 #include "vtkMeshReader.h"
-#include "vtkMeshWriter.h"
 #include "vtkRingDescriptors.h"
 #include "vtkShapeDiameterFunction.h"
 
@@ -105,18 +104,7 @@ Runner AddRingsCommand(CLI::App& parent)
     {
       return 1;
     }
-    vtkNew<vtkMeshWriter> writer;
-    writer->SetFileName(options->Output.c_str());
-    writer->SetInputConnection(rings->GetOutputPort());
-    if (writer->Write() == 0 || writer->GetErrorCode() != 0)
-    {
-      return 1;
-    }
-    if (!options->Quiet)
-    {
-      std::cerr << "selfsim: wrote " << options->Output << "\n";
-    }
-    return 0;
+    return WriteMesh(rings, options->Output, options->Quiet);
   };
 }
 } // namespace app

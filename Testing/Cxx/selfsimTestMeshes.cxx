@@ -306,6 +306,25 @@ std::string ScratchFile(const std::string& name)
 
 namespace
 {
+/// The distance to the union of a body (its distance given) and the capsules, and the nearest
+/// part: 0 the body, i + 1 capsule i.
+double NearestPart(
+  const std::vector<Capsule>& parts, double body, const Eigen::Vector3d& p, int& nearest)
+{
+  double best = body;
+  nearest = 0;
+  for (size_t i = 0; i < parts.size(); ++i)
+  {
+    const double d = parts[i].Distance(p);
+    if (d < best)
+    {
+      best = d;
+      nearest = static_cast<int>(i) + 1;
+    }
+  }
+  return best;
+}
+
 /// The zero level set of distance (which also names the nearest part) on a grid, as a mesh
 /// with every vertex's part.
 Creature MarchParts(const std::function<double(const Eigen::Vector3d&, int&)>& distances,
@@ -379,20 +398,7 @@ Creature MakeCreature()
     return (p.cwiseQuotient(radii).norm() - 1.0) * 0.55;
   };
   auto distances = [&](const Eigen::Vector3d& p, int& nearest)
-  {
-    double best = body(p);
-    nearest = 0;
-    for (size_t i = 0; i < parts.size(); ++i)
-    {
-      const double d = parts[i].Distance(p);
-      if (d < best)
-      {
-        best = d;
-        nearest = static_cast<int>(i) + 1;
-      }
-    }
-    return best;
-  };
+  { return NearestPart(parts, body(p), p, nearest); };
   return MarchParts(distances, Eigen::Vector3d(-1.45, -0.7, -0.7), 0.025, 134, 57, 57);
 }
 
@@ -411,20 +417,7 @@ Creature MakeJack()
     }
   }
   auto distances = [&](const Eigen::Vector3d& p, int& nearest)
-  {
-    double best = p.norm() - 0.6;
-    nearest = 0;
-    for (size_t i = 0; i < parts.size(); ++i)
-    {
-      const double d = parts[i].Distance(p);
-      if (d < best)
-      {
-        best = d;
-        nearest = static_cast<int>(i) + 1;
-      }
-    }
-    return best;
-  };
+  { return NearestPart(parts, p.norm() - 0.6, p, nearest); };
   const double h = 0.03;
   const int n = 2 * 48 + 1; // odd, centred on the origin
   return MarchParts(distances, Eigen::Vector3d::Constant(-48 * h), h, n, n, n);
