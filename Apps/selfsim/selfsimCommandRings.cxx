@@ -21,7 +21,7 @@ namespace
 {
 struct RingsOptions
 {
-  std::string Mesh, Output, Descriptors;
+  std::string Mesh, Output, Descriptors, Sampler;
   bool List = false, Quiet = false;
   int Rings = 0, Samples = 0;
   double Spacing = 0.0;
@@ -44,6 +44,9 @@ Runner AddRingsCommand(CLI::App& parent)
     "Ring spacing r in mesh units (filter default 0.0375*B/R)")->check(CLI::PositiveNumber);
   command->add_option("--samples", options->Samples,
     "Samples per 2*pi*r of ring length (filter default 20)")->check(CLI::Range(3, 1000));
+  command->add_option("--sampler", options->Sampler,
+    "How rings are found: sphere (Euclidean), geodesic, expmap (filter default sphere)")
+    ->check(CLI::IsMember({ "sphere", "geodesic", "expmap" }));
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
   {
@@ -70,6 +73,12 @@ Runner AddRingsCommand(CLI::App& parent)
     if (!options->Descriptors.empty())
     {
       rings->SetDescriptors(options->Descriptors.c_str());
+    }
+    if (!options->Sampler.empty())
+    {
+      rings->SetRingSampler(options->Sampler == "sphere" ? vtkRingDescriptors::SPHERE
+          : options->Sampler == "geodesic"               ? vtkRingDescriptors::GEODESIC
+                                                         : vtkRingDescriptors::EXPONENTIAL_MAP);
     }
     if (options->Rings > 0)
     {

@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace selfsim
 {
 
@@ -39,6 +41,26 @@ struct Curvatures
  */
 Curvatures EstimateCurvatures(
   const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N, int rings = 2);
+
+/**
+ * Mean and Gaussian curvature at p (normal unit, outward) of the height field
+ * h = a u² + b uv + c v² + d u + e v fitted to points (at least 5) by least squares, rows
+ * weighted by weights (empty: all 1), in the frame of the normal. Convex positive. False (and
+ * 0) when there are too few points or the fit degenerates.
+ */
+bool FitQuadraticPatch(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
+  const std::vector<Eigen::Vector3d>& points, const std::vector<double>& weights, double& H,
+  double& K);
+
+/**
+ * Goldfeather & Interrante's cubic-order fit (ACM TOG 2004, "ANCE"): the height field
+ * ½a u² + b uv + ½c v² + d u³ + e u²v + f uv² + g v³ fitted to the positions and normals of
+ * points (normals per point, unit), each giving its height and two slopes; curvatures from the
+ * Weingarten matrix [[a, b], [b, c]]. Convex positive. False with fewer than 7 equations.
+ */
+bool FitCubicPatch(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
+  const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
+  double& H, double& K);
 
 /// Koenderink & van Doorn's shape index (2/π)·atan((k1 + k2)/(k1 − k2)), in [−1, 1]: 1 a cap,
 /// 0 a saddle, −1 a cup (±1 at umbilics by the sign of k1 + k2; 0 at flat points).

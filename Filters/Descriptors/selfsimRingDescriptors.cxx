@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimRingDescriptors.h"
 
+#include "selfsimCurvature.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimRings.h"
 
@@ -19,8 +20,12 @@ namespace
 {
 const std::vector<std::string> RingMetrics = { "DP", "ND" };
 const std::vector<std::string> FieldMetrics = { "Mean", "Gauss", "SI", "CI", "SDF" };
-const std::vector<std::string> Samplings = { "VERT", "MIN", "MAX", "AVG", "MMA", "DIST", "HIST",
-  "AS" };
+const std::vector<std::string> Samplings = { "VERT", "SAL", "MIN", "MAX", "AVG", "MMA", "DIST",
+  "HIST", "AS" };
+/// Expanding descriptors without a metric, and their values per ring.
+const std::vector<std::pair<std::string, std::vector<std::string>>> Expanding = { { "LEN", { "" } },
+  { "AREA", { "" } }, { "FIT", { "Mean", "Gauss" } }, { "ANCE", { "Mean", "Gauss" } },
+  { "MOV", { "" } } };
 
 /// The statistics a sampling keeps, as (label, quantile or −1 mean / −2 std / −3 min / −4 max).
 std::vector<std::pair<std::string, double>> Statistics(const std::string& sampling)
@@ -40,6 +45,8 @@ std::vector<std::pair<std::string, double>> Statistics(const std::string& sampli
       { "P90", 0.9 }, { "P100", 1.0 } };
   if (sampling == "AS")
     return { { "Mean", -1.0 }, { "StdDev", -2.0 } };
+  if (sampling == "SAL")
+    return { { "Saliency", -1.0 } };
   return { { "Value", -1.0 } };
 }
 
@@ -146,6 +153,13 @@ int RingDescriptorSpec::ComponentsPerRing() const
 {
   if (this->Metric.empty())
   {
+    for (const auto& entry : Expanding)
+    {
+      if (entry.first == this->Sampling)
+      {
+        return static_cast<int>(entry.second.size());
+      }
+    }
     return 1;
   }
   return static_cast<int>(Statistics(this->Sampling).size()) * (this->Metric == "ND" ? 2 : 1);
@@ -160,17 +174,18 @@ std::vector<std::string> RingDescriptorCatalogue()
     {
       for (const std::string& sampling : Samplings)
       {
-        if (sampling == "VERT" && metrics == &RingMetrics)
+        if ((sampling == "VERT" || sampling == "SAL") && metrics == &RingMetrics)
         {
-          continue; // DP and ND live on rings only
+          continue; // DP and ND live on rings only: no vertex value to sample or smooth
         }
         names.push_back(metric + "-" + sampling);
       }
     }
   }
-  names.push_back("LEN");
-  names.push_back("AREA");
-  names.push_back("MOV");
+  for (const auto& entry : Expanding)
+  {
+    names.push_back(entry.first);
+  }
   return names;
 }
 
@@ -199,7 +214,16 @@ std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& 
     const std::string ring = "R" + std::to_string(k);
     if (spec.Metric.empty())
     {
-      names.push_back(ring);
+      for (const auto& entry : Expanding)
+      {
+        if (entry.first == spec.Sampling)
+        {
+          for (const std::string& value : entry.second)
+          {
+            names.push_back(value.empty() ? ring : ring + "_" + value);
+          }
+        }
+      }
       continue;
     }
     for (int angle = 1; angle <= (spec.Metric == "ND" ? 2 : 1); ++angle)
@@ -236,9 +260,38 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
     values.emplace_back(n, spec.PerRing() ? R * spec.ComponentsPerRing() : 1);
     stats.push_back(Statistics(spec.Sampling));
   }
-  const SphereRings sampler(V, F);
-  const bool needArea = std::any_of(specs.begin(), specs.end(),
-    [](const RingDescriptorSpec& spec) { return spec.Sampling == "AREA"; });
+  const SurfaceRings sampler(V, F, options.Sampler, N);
+  auto uses = [&](const char* sampling)
+  {
+    return std::any_of(specs.begin(), specs.end(),
+      [&](const RingDescriptorSpec& spec) { return spec.Sampling == sampling; });
+  };
+  // SAL: Gaussian-weighted means of the field at σ = ρ_k and 2σ (Lee et al.), each over the
+  // vertices within 2σ; the scales are multiples m·r, m ≤ 2R.
+  const bool saliency = uses("SAL");
+  std::vector<const Eigen::VectorXd*> salientFields;
+  std::vector<int> salientSlot(specs.size(), -1);
+  for (size_t d = 0; d < specs.size(); ++d)
+  {
+    if (specs[d].Sampling == "SAL")
+    {
+      salientSlot[d] = static_cast<int>(salientFields.size());
+      salientFields.push_back(&fields.at(specs[d].Metric));
+    }
+  }
+  std::vector<int> scaleSlot(static_cast<size_t>(2 * R + 1), -1), scaleMultiple;
+  for (int k = 1; k <= R; ++k)
+  {
+    for (int m : { k, 2 * k })
+    {
+      if (scaleSlot[static_cast<size_t>(m)] < 0)
+      {
+        scaleSlot[static_cast<size_t>(m)] = static_cast<int>(scaleMultiple.size());
+        scaleMultiple.push_back(m);
+      }
+    }
+  }
+  const bool needArea = uses("AREA");
   // MOV: umbrella smoothing, 3 iterations per ring, step 1/3; the distance each vertex moved
   // after ring k's iterations, over the ring spacing.
   Eigen::MatrixXd movement;
@@ -259,7 +312,7 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
     }
   }
   const int threads = std::max(1, omp_get_max_threads());
-  std::vector<std::unique_ptr<SphereRings::Scratch>> scratches(static_cast<size_t>(threads));
+  std::vector<std::unique_ptr<SurfaceRings::Scratch>> scratches(static_cast<size_t>(threads));
   std::vector<int> partial(static_cast<size_t>(n), 0), empty(static_cast<size_t>(n), 0);
   const int block = std::max(256, n / 100);
   for (int start = 0; start < n; start += block)
@@ -271,12 +324,16 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
       if (!scratches[static_cast<size_t>(thread)])
       {
         scratches[static_cast<size_t>(thread)] =
-          std::make_unique<SphereRings::Scratch>(sampler.MakeScratch());
+          std::make_unique<SurfaceRings::Scratch>(sampler.MakeScratch());
       }
-      SphereRings::Scratch& scratch = *scratches[static_cast<size_t>(thread)];
+      SurfaceRings::Scratch& scratch = *scratches[static_cast<size_t>(thread)];
       std::vector<Ring> rings;
-      std::vector<double> samples, second;
-      std::vector<Eigen::Vector3d> normals;
+      std::vector<double> samples, second, weights;
+      std::vector<Eigen::Vector3d> normals, points;
+      std::vector<std::pair<int, double>> near;
+      std::vector<int> region;
+      std::vector<unsigned char> regionLevel;
+      std::vector<double> gaussianSum, gaussianWeight;
 #pragma omp for schedule(dynamic, 16)
       for (int v = start; v < stop; ++v)
       {
@@ -286,6 +343,38 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
         {
           partial[static_cast<size_t>(v)] += ring.Partial;
           empty[static_cast<size_t>(v)] += ring.Empty();
+        }
+        // The region inside the rings (with levels), before another search reuses the scratch.
+        region = scratch.Region;
+        regionLevel.resize(region.size());
+        for (size_t i = 0; i < region.size(); ++i)
+        {
+          regionLevel[i] = scratch.Level[static_cast<size_t>(region[i])];
+        }
+        if (saliency)
+        {
+          // Every scale and every SAL field at once: one pass over the largest neighbourhood
+          // (the surround's 2σ cut-off at the last ring, 4R·r).
+          sampler.Neighbourhood(v, 4.0 * R * options.Spacing, scratch, near);
+          const size_t scales = scaleMultiple.size();
+          gaussianSum.assign(salientFields.size() * scales, 0.0);
+          gaussianWeight.assign(scales, 0.0);
+          for (const auto& [x, distance] : near)
+          {
+            for (size_t j = 0; j < scales; ++j)
+            {
+              const double sigma = scaleMultiple[j] * options.Spacing;
+              if (distance < 2.0 * sigma)
+              {
+                const double w = std::exp(-distance * distance / (2.0 * sigma * sigma));
+                gaussianWeight[j] += w;
+                for (size_t i = 0; i < salientFields.size(); ++i)
+                {
+                  gaussianSum[i * scales + j] += w * (*salientFields[i])[x];
+                }
+              }
+            }
+          }
         }
         for (size_t d = 0; d < specs.size(); ++d)
         {
@@ -317,6 +406,59 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
             else if (spec.Sampling == "AREA")
             {
               row[0] = ring.Area / (radius * radius);
+            }
+            else if (spec.Sampling == "SAL")
+            {
+              const size_t slot = static_cast<size_t>(salientSlot[d]) * scaleMultiple.size();
+              auto mean = [&](int m)
+              {
+                const size_t j = static_cast<size_t>(scaleSlot[static_cast<size_t>(m)]);
+                return gaussianWeight[j] > 0.0 ? gaussianSum[slot + j] / gaussianWeight[j] : own;
+              };
+              row[0] = std::abs(mean(k + 1) - mean(2 * (k + 1)));
+            }
+            else if (spec.Sampling == "FIT" || spec.Sampling == "ANCE")
+            {
+              // FIT: the vertices inside ring k and its samples, weighted by
+              // exp(−(d/ρ)²); ANCE: the vertex and ring k's samples with their normals.
+              points.clear();
+              weights.clear();
+              normals.clear();
+              const bool fit = spec.Sampling == "FIT";
+              if (fit)
+              {
+                for (size_t i = 0; i < region.size(); ++i)
+                {
+                  if (regionLevel[i] <= k && region[i] != v)
+                  {
+                    points.push_back(V.row(region[i]).transpose());
+                  }
+                }
+              }
+              for (const RingSample& s : ring.Samples)
+              {
+                points.push_back(s.Point);
+                if (!fit)
+                {
+                  normals.push_back(SampleNormal(F, N, s));
+                }
+              }
+              for (const Eigen::Vector3d& q : points)
+              {
+                const double d = (q - p).norm() / radius;
+                weights.push_back(std::exp(-d * d));
+              }
+              double H = 0.0, K = 0.0;
+              if (fit)
+              {
+                FitQuadraticPatch(p, normal, points, weights, H, K);
+              }
+              else
+              {
+                FitCubicPatch(p, normal, points, normals, H, K);
+              }
+              row[0] = H;
+              row[1] = K;
             }
             else if (ring.Empty())
             {

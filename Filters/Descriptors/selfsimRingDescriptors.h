@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimRingDescriptors.h
- * @brief The survey's ring-based and expanding local descriptors (paper 003 §3.1) on
- * intersecting-sphere rings: a catalogue of `<Metric>-<Sampling>` names and one pass over the
- * rings computing any subset of it.
+ * @brief The survey's ring-based and expanding local descriptors (paper 003 §3.1) on rings from
+ * any of the three samplers (selfsimRings.h): a catalogue of `<Metric>-<Sampling>` names and
+ * one pass over the rings computing any subset of it.
  *
  * No VTK inside. Metrics: DP (signed distance of the ring samples to the plane fitted to the
  * ring, oriented by the vertex normal), ND (two angles per sample, §3.1: the sample's normal
@@ -12,15 +12,22 @@
  * positive where the normals open up as on a convex surface), and vertex fields interpolated
  * barycentrically at the samples: Mean, Gauss, SI, CI, SDF. Samplings per ring: MIN, MAX, AVG,
  * MMA (min, max, average), DIST (0/10/50/90/100 %), HIST (0/10/30/50/70/90/100 %), AS (mean,
- * standard deviation); VERT is the vertex's own value (vertex fields only). Expanding: LEN
- * (ring length over its radius, 2π on a plane) and AREA (surface area inside the sphere over
- * the radius squared, π on a plane); iterative: MOV (the distance a vertex has moved after 3k
- * iterations of umbrella smoothing with step 1/3, over the ring spacing r, for ring k). Not yet
- * in the catalogue: SAL, FIT, ANCE and the geodesic and exponential-map samplers.
+ * standard deviation); VERT is the vertex's own value and SAL Lee, Varshney and Jacobs' mesh
+ * saliency (SIGGRAPH 2005) |G(σ) − G(2σ)| with σ the ring's radius, G(σ) the field's mean over
+ * the vertices within 2σ (the sampler's distance) weighted by exp(−d²/2σ²) (vertex fields
+ * only: DP and ND have no vertex value). Expanding: LEN (ring length over its radius, 2π on a
+ * plane), AREA (surface area inside the ring over the radius squared, π on a plane), FIT (mean
+ * and Gaussian curvature of the quadratic height field over the vertex's tangent plane fitted
+ * to the vertices inside the ring and the ring's samples, weighted by exp(−(d/ρ)²)) and ANCE
+ * (the same two from Goldfeather and Interrante's cubic fit to the vertex and the ring's samples
+ * with their interpolated normals); iterative: MOV (the distance a vertex has moved after 3k
+ * iterations of umbrella smoothing with step 1/3, over the ring spacing r, for ring k). HEAT is
+ * not in the catalogue: the HKS (vtkHeatKernelSignature) is its multi-scale form.
  */
 #ifndef selfsimRingDescriptors_h
 #define selfsimRingDescriptors_h
 
+#include "selfsimRings.h"
 #include "selfsimTriangleMesh.h"
 
 #include <Eigen/Core>
@@ -34,9 +41,9 @@ namespace selfsim
 
 struct RingDescriptorSpec
 {
-  std::string Metric;   ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for LEN and AREA
-  std::string Sampling; ///< VERT, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA / MOV
-  /// The array name: `<Metric>_<Sampling>` or `LEN` / `AREA`.
+  std::string Metric;   ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for the expanding ones
+  std::string Sampling; ///< VERT, SAL, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA / FIT / ANCE / MOV
+  /// The array name: `<Metric>_<Sampling>` or `LEN`, `AREA`, `FIT`, `ANCE`, `MOV`.
   std::string ArrayName() const;
   /// Values per ring (per vertex for VERT), times 2 for ND.
   int ComponentsPerRing() const;
@@ -72,6 +79,7 @@ struct RingDescriptorOptions
   double Spacing = 0.0;
   /// Resampling step along the rings; the survey's 2πr/20.
   double SampleSpacing = 0.0;
+  RingSampler Sampler = RingSampler::Sphere;
 };
 
 struct RingDescriptorStatistics

@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace selfsim
 {
 
-SphereRings::SphereRings(const VertexMatrix& vertices, const FaceMatrix& faces)
+SurfaceRings::SurfaceRings(const VertexMatrix& vertices, const FaceMatrix& faces,
+  RingSampler sampler, const Eigen::MatrixXd& normals)
+  : Kind(sampler)
 {
   const int n = static_cast<int>(vertices.rows());
   const int m = static_cast<int>(faces.rows());
@@ -40,6 +43,16 @@ SphereRings::SphereRings(const VertexMatrix& vertices, const FaceMatrix& faces)
   {
     this->FaceOffsets[static_cast<size_t>(v) + 1] += this->FaceOffsets[static_cast<size_t>(v)];
   }
+  if (sampler == RingSampler::ExponentialMap)
+  {
+    const Eigen::MatrixXd N =
+      normals.rows() == vertices.rows() ? normals : VertexNormals(vertices, faces);
+    this->Normals.resize(static_cast<size_t>(n));
+    for (int v = 0; v < n; ++v)
+    {
+      this->Normals[static_cast<size_t>(v)] = N.row(v).transpose();
+    }
+  }
   this->Faces.resize(static_cast<size_t>(this->FaceOffsets.back()));
   std::vector<int> fill(this->FaceOffsets.begin(), this->FaceOffsets.end() - 1);
   for (int f = 0; f < m; ++f)
@@ -51,7 +64,7 @@ SphereRings::SphereRings(const VertexMatrix& vertices, const FaceMatrix& faces)
   }
 }
 
-SphereRings::Scratch SphereRings::MakeScratch() const
+SurfaceRings::Scratch SurfaceRings::MakeScratch() const
 {
   Scratch scratch;
   scratch.VertexStamp.assign(this->Points.size(), -1);
@@ -61,22 +74,23 @@ SphereRings::Scratch SphereRings::MakeScratch() const
   scratch.Distance.assign(this->Points.size(), 0.0);
   scratch.EdgeStamp.assign(static_cast<size_t>(this->NumberOfEdges), -1);
   scratch.EdgeEnd.assign(static_cast<size_t>(this->NumberOfEdges), -1);
+  if (this->Kind == RingSampler::ExponentialMap)
+  {
+    scratch.Tangent.assign(this->Points.size(), Eigen::Vector2d::Zero());
+    scratch.Weight.assign(this->Points.size(), 0.0);
+  }
   return scratch;
 }
 
-void SphereRings::Compute(int center, int count, double spacing, double sampleSpacing,
-  Scratch& scratch, std::vector<Ring>& rings, bool computeArea) const
+namespace
 {
-  rings.assign(static_cast<size_t>(std::max(count, 0)), Ring());
-  if (count <= 0)
-  {
-    return;
-  }
+constexpr unsigned char Outside = 255;
+}
+
+void SurfaceRings::Grow(int center, int count, double spacing, Scratch& scratch) const
+{
   const Eigen::Vector3d p = this->Points[static_cast<size_t>(center)];
-  const int run = ++scratch.Run;
-  constexpr unsigned char outside = 255;
-  // Level of a vertex: the first ring whose inside component holds it (255: none). Distances
-  // and levels are valid where VertexStamp == run.
+  const int run = scratch.Run;
   auto touch = [&](int x)
   {
     if (scratch.VertexStamp[static_cast<size_t>(x)] != run)
@@ -84,7 +98,7 @@ void SphereRings::Compute(int center, int count, double spacing, double sampleSp
       scratch.VertexStamp[static_cast<size_t>(x)] = run;
       scratch.Distance[static_cast<size_t>(x)] =
         (this->Points[static_cast<size_t>(x)] - p).squaredNorm();
-      scratch.Level[static_cast<size_t>(x)] = outside;
+      scratch.Level[static_cast<size_t>(x)] = Outside;
     }
   };
   // One breadth-first search grown ring by ring: vertices stopped by a smaller sphere wait in
@@ -103,7 +117,7 @@ void SphereRings::Compute(int center, int count, double spacing, double sampleSp
       size_t kept = 0;
       for (int x : scratch.Blocked)
       {
-        if (scratch.Level[static_cast<size_t>(x)] != outside)
+        if (scratch.Level[static_cast<size_t>(x)] != Outside)
         {
           continue;
         }
@@ -127,7 +141,7 @@ void SphereRings::Compute(int center, int count, double spacing, double sampleSp
       {
         const int x = this->Neighbours[static_cast<size_t>(i)];
         touch(x);
-        if (scratch.Level[static_cast<size_t>(x)] != outside)
+        if (scratch.Level[static_cast<size_t>(x)] != Outside)
         {
           continue;
         }
@@ -144,6 +158,237 @@ void SphereRings::Compute(int center, int count, double spacing, double sampleSp
       }
     }
   }
+}
+
+void SurfaceRings::March(int center, int count, double spacing, Scratch& scratch) const
+{
+  const int run = scratch.Run;
+  const bool exponential = this->Kind == RingSampler::ExponentialMap;
+  const double largest = count * spacing;
+  const Eigen::Vector3d p = this->Points[static_cast<size_t>(center)];
+  // The exponential map's tangent frame at p.
+  Eigen::Vector3d normalP = Eigen::Vector3d::UnitZ(), frameU = Eigen::Vector3d::UnitX(),
+                  frameV = Eigen::Vector3d::UnitY();
+  if (exponential)
+  {
+    normalP = this->Normals[static_cast<size_t>(center)];
+    frameU = normalP.unitOrthogonal();
+    frameV = normalP.cross(frameU);
+  }
+  auto touch = [&](int x)
+  {
+    if (scratch.VertexStamp[static_cast<size_t>(x)] != run)
+    {
+      scratch.VertexStamp[static_cast<size_t>(x)] = run;
+      scratch.Distance[static_cast<size_t>(x)] = std::numeric_limits<double>::infinity();
+      scratch.Level[static_cast<size_t>(x)] = Outside;
+      if (exponential)
+      {
+        scratch.Weight[static_cast<size_t>(x)] = 0.0;
+        scratch.Tangent[static_cast<size_t>(x)].setZero();
+      }
+    }
+  };
+  auto accepted = [&](int x)
+  {
+    return scratch.VertexStamp[static_cast<size_t>(x)] == run &&
+      scratch.Level[static_cast<size_t>(x)] != Outside;
+  };
+  auto offer = [&](int x, double d)
+  {
+    if (d < scratch.Distance[static_cast<size_t>(x)])
+    {
+      scratch.Distance[static_cast<size_t>(x)] = d;
+      scratch.Heap.emplace_back(-d, x);
+      std::push_heap(scratch.Heap.begin(), scratch.Heap.end());
+    }
+  };
+  // The edge from an accepted x to y carried into p's tangent plane (exponential map).
+  auto carry = [&](int x, int y) -> Eigen::Vector2d
+  {
+    const Eigen::Vector3d& nx = this->Normals[static_cast<size_t>(x)];
+    const Eigen::Vector3d edge = this->Points[static_cast<size_t>(y)] - this->Points[static_cast<size_t>(x)];
+    Eigen::Vector3d t = edge - edge.dot(nx) * nx;
+    const double length = t.norm();
+    t = length > 0.0 ? Eigen::Vector3d(t * (edge.norm() / length)) : edge;
+    // Rodrigues rotation taking nx onto normalP, applied to t.
+    const double c = nx.dot(normalP);
+    if (c > -0.999)
+    {
+      const Eigen::Vector3d k = nx.cross(normalP);
+      t = t * c + k.cross(t) + k * (k.dot(t) / (1.0 + c));
+    }
+    return Eigen::Vector2d(t.dot(frameU), t.dot(frameV));
+  };
+  scratch.Region.clear();
+  scratch.Heap.clear();
+  touch(center);
+  scratch.Distance[static_cast<size_t>(center)] = 0.0;
+  if (exponential)
+  {
+    scratch.Tangent[static_cast<size_t>(center)].setZero();
+  }
+  scratch.Heap.emplace_back(0.0, center);
+  while (!scratch.Heap.empty())
+  {
+    std::pop_heap(scratch.Heap.begin(), scratch.Heap.end());
+    const double d = -scratch.Heap.back().first;
+    const int x = scratch.Heap.back().second;
+    scratch.Heap.pop_back();
+    if (accepted(x) || d != scratch.Distance[static_cast<size_t>(x)])
+    {
+      continue; // a stale entry
+    }
+    if (exponential && x != center)
+    {
+      scratch.Tangent[static_cast<size_t>(x)] /= scratch.Weight[static_cast<size_t>(x)];
+    }
+    if (d >= largest)
+    {
+      break;
+    }
+    scratch.Level[static_cast<size_t>(x)] =
+      static_cast<unsigned char>(std::min(count - 1, static_cast<int>(d / spacing)));
+    scratch.Region.push_back(x);
+    const Eigen::Vector3d& px = this->Points[static_cast<size_t>(x)];
+    if (exponential)
+    {
+      const Eigen::Vector2d ux = scratch.Tangent[static_cast<size_t>(x)];
+      for (int i = this->NeighbourOffsets[static_cast<size_t>(x)];
+           i < this->NeighbourOffsets[static_cast<size_t>(x) + 1]; ++i)
+      {
+        const int y = this->Neighbours[static_cast<size_t>(i)];
+        touch(y);
+        if (accepted(y))
+        {
+          continue;
+        }
+        // Upwind averaging (Schmidt et al. §3): the mean of the estimates through every
+        // accepted neighbour, weighted by 1/|x − y|², so that no single zig-zag path decides.
+        const Eigen::Vector2d through = x == center ? carry(center, y) : Eigen::Vector2d(ux + carry(x, y));
+        const double w = 1.0 / std::max((this->Points[static_cast<size_t>(y)] - px).squaredNorm(),
+                                  std::numeric_limits<double>::min());
+        scratch.Weight[static_cast<size_t>(y)] += w;
+        scratch.Tangent[static_cast<size_t>(y)] += w * through;
+        const double estimate =
+          (scratch.Tangent[static_cast<size_t>(y)] / scratch.Weight[static_cast<size_t>(y)]).norm();
+        scratch.Distance[static_cast<size_t>(y)] = estimate;
+        scratch.Heap.emplace_back(-estimate, y);
+        std::push_heap(scratch.Heap.begin(), scratch.Heap.end());
+      }
+      continue;
+    }
+    // Geodesic: every face of x offers updates to its other corners.
+    for (int i = this->FaceOffsets[static_cast<size_t>(x)];
+         i < this->FaceOffsets[static_cast<size_t>(x) + 1]; ++i)
+    {
+      const std::array<int, 3>& corner = this->Corners[static_cast<size_t>(this->Faces[static_cast<size_t>(i)])];
+      const int own = corner[0] == x ? 0 : corner[1] == x ? 1 : 2;
+      for (int c = 0; c < 3; ++c)
+      {
+        const int y = corner[static_cast<size_t>(c)];
+        if (y == x)
+        {
+          continue;
+        }
+        touch(y);
+        if (accepted(y))
+        {
+          continue;
+        }
+        const Eigen::Vector3d& py = this->Points[static_cast<size_t>(y)];
+        if (x == center)
+        {
+          offer(y, (py - px).norm()); // the one-ring exactly
+          continue;
+        }
+        double best = d + (py - px).norm();
+        const int z = corner[static_cast<size_t>(3 - c - own)];
+        touch(z);
+        if (accepted(z))
+        {
+          // Unfold the triangle: x at the origin, z on the positive axis, y above it; the
+          // virtual source below it, at distances d and d_z from x and z.
+          const Eigen::Vector3d& pz = this->Points[static_cast<size_t>(z)];
+          const double e = (pz - px).norm(), dz = scratch.Distance[static_cast<size_t>(z)];
+          const double xy = (py - px).norm(), zy = (py - pz).norm();
+          if (e > 0.0)
+          {
+            const double ya = (xy * xy - zy * zy + e * e) / (2.0 * e);
+            const double yb = std::sqrt(std::max(0.0, xy * xy - ya * ya));
+            const double sa = (d * d - dz * dz + e * e) / (2.0 * e);
+            const double sb2 = d * d - sa * sa;
+            if (sb2 >= 0.0)
+            {
+              const double sb = -std::sqrt(sb2);
+              // Where the ray from the source to y crosses the axis.
+              const double t = (0.0 - sb) / (yb - sb);
+              const double crossing = sa + t * (ya - sa);
+              if (crossing >= 0.0 && crossing <= e)
+              {
+                best = std::min(best, std::hypot(ya - sa, yb - sb));
+              }
+            }
+            best = std::min(best, dz + zy);
+          }
+        }
+        offer(y, best);
+      }
+    }
+  }
+}
+
+void SurfaceRings::Neighbourhood(int center, double radius, Scratch& scratch,
+  std::vector<std::pair<int, double>>& vertices) const
+{
+  vertices.clear();
+  ++scratch.Run;
+  const bool sphere = this->Kind == RingSampler::Sphere;
+  if (sphere)
+  {
+    this->Grow(center, 1, radius, scratch);
+  }
+  else
+  {
+    this->March(center, 1, radius, scratch);
+  }
+  for (int x : scratch.Region)
+  {
+    const double d = scratch.Distance[static_cast<size_t>(x)];
+    vertices.emplace_back(x, sphere ? std::sqrt(d) : d);
+  }
+}
+
+void SurfaceRings::Compute(int center, int count, double spacing, double sampleSpacing,
+  Scratch& scratch, std::vector<Ring>& rings, bool computeArea) const
+{
+  rings.assign(static_cast<size_t>(std::max(count, 0)), Ring());
+  if (count <= 0)
+  {
+    return;
+  }
+  const Eigen::Vector3d p = this->Points[static_cast<size_t>(center)];
+  const int run = ++scratch.Run;
+  const bool sphere = this->Kind == RingSampler::Sphere;
+  if (sphere)
+  {
+    this->Grow(center, count, spacing, scratch);
+  }
+  else
+  {
+    this->March(center, count, spacing, scratch);
+  }
+  auto touch = [&](int x)
+  {
+    if (scratch.VertexStamp[static_cast<size_t>(x)] != run)
+    {
+      scratch.VertexStamp[static_cast<size_t>(x)] = run;
+      scratch.Distance[static_cast<size_t>(x)] = sphere
+        ? (this->Points[static_cast<size_t>(x)] - p).squaredNorm()
+        : std::numeric_limits<double>::infinity();
+      scratch.Level[static_cast<size_t>(x)] = Outside;
+    }
+  };
 
   // Every face touching the region once: whole for the rings from its highest corner level
   // on, cut by the rings from its lowest level up to that one.
@@ -209,15 +454,25 @@ void SphereRings::Compute(int center, int count, double spacing, double sampleSp
           const int a = corner[static_cast<size_t>((c + 1) % 3)];
           const int b = corner[static_cast<size_t>((c + 2) % 3)];
           const int in = inside[(c + 1) % 3] ? a : b, out = inside[(c + 1) % 3] ? b : a;
-          // Exact sphere–edge intersection from the inside end.
-          const Eigen::Vector3d q = this->Points[static_cast<size_t>(in)] - p;
           const Eigen::Vector3d e =
             this->Points[static_cast<size_t>(out)] - this->Points[static_cast<size_t>(in)];
-          const double ee = e.squaredNorm(), qe = q.dot(e);
-          const double discriminant =
-            std::max(0.0, qe * qe - ee * (q.squaredNorm() - radius * radius));
-          const double t =
-            ee > 0.0 ? std::clamp((-qe + std::sqrt(discriminant)) / ee, 0.0, 1.0) : 0.0;
+          double t = 0.0;
+          if (sphere)
+          {
+            // Exact sphere–edge intersection from the inside end.
+            const Eigen::Vector3d q = this->Points[static_cast<size_t>(in)] - p;
+            const double ee = e.squaredNorm(), qe = q.dot(e);
+            const double discriminant =
+              std::max(0.0, qe * qe - ee * (q.squaredNorm() - radius * radius));
+            t = ee > 0.0 ? std::clamp((-qe + std::sqrt(discriminant)) / ee, 0.0, 1.0) : 0.0;
+          }
+          else
+          {
+            const double din = scratch.Distance[static_cast<size_t>(in)];
+            const double dout = scratch.Distance[static_cast<size_t>(out)];
+            t = std::isfinite(dout) && dout > din ? std::clamp((radius - din) / (dout - din), 0.0, 1.0)
+                                                 : 1.0;
+          }
           segment.Edge[found] = this->Edges[static_cast<size_t>(f)][static_cast<size_t>(c)];
           segment.End[found] = this->Points[static_cast<size_t>(in)] + t * e;
           ++found;
@@ -246,7 +501,7 @@ void SphereRings::Compute(int center, int count, double spacing, double sampleSp
   }
 }
 
-void SphereRings::Chain(
+void SurfaceRings::Chain(
   const std::vector<Segment>& segments, double sampleSpacing, Scratch& scratch, Ring& ring) const
 {
   if (segments.empty())

@@ -1,17 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimRings.h
- * @brief Concentric rings around a vertex by intersecting spheres (paper 003 §3, "Sampling the
- * surface" 1): the contour |x − p| = ρ on the part of the surface connected to p inside the
- * sphere, resampled evenly by arc length.
+ * @brief Concentric rings around a vertex (paper 003 §2, "determining a local neighborhood"):
+ * by intersecting spheres, by geodesic disks, or by discrete exponential maps, resampled evenly
+ * by arc length.
  *
- * No VTK inside. The region inside a sphere is the connected component of {x : |x − p| < ρ}
- * holding p (through mesh edges), so far-away pieces the sphere also cuts are ignored. Its
- * boundary crosses mesh edges at the exact sphere–edge intersections; the crossing segments,
- * one per cut face, are chained into loops through the shared edges. A chain that reaches the
- * mesh boundary stays open and the ring is *partial*: its samples cover only the part on the
- * surface and its length is the length of that part. A ring with no crossing (the whole
- * component inside the sphere) is *empty*.
+ * No VTK inside. Three samplers, one distance d(x) from the centre p each; ring k is the contour
+ * d = (k + 1)·r of the region {d < (k + 1)·r} connected to p:
+ * - Sphere: d = |x − p|. The region is the connected component of the ball holding p (through
+ *   mesh edges), so far-away pieces the sphere also cuts are ignored; the contour crosses mesh
+ *   edges at the exact sphere–edge intersections.
+ * - Geodesic: d = geodesic distance, by fast marching on the triangles from p (the one-ring
+ *   exactly; each triangle update unfolds the triangle and uses the virtual source of its two
+ *   known corners, falling back to edge paths when the source's ray misses the opposite
+ *   edge; exact on a flat mesh), stopped past the largest radius; contour by linear
+ *   interpolation of d along edges.
+ * - ExponentialMap: d = |u(x)|, u the discrete exponential map of Schmidt, Grimm and Wyvill
+ *   (SIGGRAPH 2006): p's tangent coordinates carried outwards in Dijkstra order of |u|, each
+ *   edge's vector projected into the tangent plane at its inner end and turned into p's plane
+ *   by the rotation aligning the normals; exact on a flat mesh. Contour by linear interpolation.
+ * The crossing segments, one per cut face, are chained into loops through the shared edges. A
+ * chain that reaches the mesh boundary stays open and the ring is *partial*: its samples cover
+ * only the part on the surface and its length is the length of that part. A ring with no
+ * crossing (the whole component inside) is *empty*.
  */
 #ifndef selfsimRings_h
 #define selfsimRings_h
@@ -49,11 +60,20 @@ struct Ring
   bool Empty() const { return this->Samples.empty(); }
 };
 
-class SphereRings
+enum class RingSampler
+{
+  Sphere,
+  Geodesic,
+  ExponentialMap
+};
+
+class SurfaceRings
 {
 public:
-  /// V #V×3, F #F×3 (copied).
-  SphereRings(const VertexMatrix& V, const FaceMatrix& F);
+  /// V #V×3, F #F×3 (copied); N #V×3 unit vertex normals, used by ExponentialMap (computed
+  /// from the faces when empty).
+  SurfaceRings(const VertexMatrix& V, const FaceMatrix& F, RingSampler sampler = RingSampler::Sphere,
+    const Eigen::MatrixXd& N = Eigen::MatrixXd());
 
   /// Per-thread work space (marks sized to the mesh).
   struct Scratch
@@ -62,6 +82,9 @@ public:
     std::vector<double> Distance;
     std::vector<unsigned char> Level;
     std::vector<int> Region, Blocked;
+    std::vector<std::pair<double, int>> Heap;
+    std::vector<Eigen::Vector2d> Tangent; ///< exponential map: u, or its weighted sum until accepted
+    std::vector<double> Weight;
     int Run = 0;
   };
   Scratch MakeScratch() const;
@@ -75,7 +98,21 @@ public:
   void Compute(int center, int count, double spacing, double sampleSpacing, Scratch& scratch,
     std::vector<Ring>& rings, bool computeArea = true) const;
 
+  /**
+   * The vertices of the region {d < radius} connected to center, with their distances d (the
+   * sampler's distance). Valid until the next call with the same scratch.
+   */
+  void Neighbourhood(int center, double radius, Scratch& scratch,
+    std::vector<std::pair<int, double>>& vertices) const;
+
+  RingSampler Sampler() const { return this->Kind; }
+
 private:
+  /// Fills scratch.Region (in order of discovery) and the levels: the first ring whose region
+  /// holds each vertex (255: none); Distance holds d² (Sphere) or d (the others).
+  void Grow(int center, int count, double spacing, Scratch& scratch) const;
+  void March(int center, int count, double spacing, Scratch& scratch) const;
+
   struct Segment
   {
     int Face;
@@ -86,6 +123,8 @@ private:
   void Chain(const std::vector<Segment>& segments, double sampleSpacing, Scratch& scratch,
     Ring& ring) const;
 
+  RingSampler Kind = RingSampler::Sphere;
+  std::vector<Eigen::Vector3d> Normals;
   // Compact row-major copies: each vertex or face is one cache line, not three.
   std::vector<Eigen::Vector3d> Points;
   std::vector<std::array<int, 3>> Corners, Edges; // per face: vertices, edge opposite each corner

@@ -182,6 +182,7 @@ int vtkRingDescriptors::RequestData(
   options.NumberOfRings = R;
   options.Spacing = spacing;
   options.SampleSpacing = 2.0 * M_PI * spacing / this->SamplesPerRing;
+  options.Sampler = static_cast<selfsim::RingSampler>(this->RingSampler);
   std::vector<Eigen::MatrixXd> values;
   selfsim::RingDescriptorStatistics statistics;
   const bool finished = selfsim::ComputeRingDescriptors(mesh.Vertices, oriented, normals, fields,
@@ -243,6 +244,10 @@ void vtkRingDescriptors::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RingSpacing: " << this->RingSpacing << "\n";
   os << indent << "SamplesPerRing: " << this->SamplesPerRing << "\n";
   os << indent << "CurvatureRings: " << this->CurvatureRings << "\n";
+  os << indent << "RingSampler: "
+     << (this->RingSampler == SPHERE ? "Sphere"
+           : this->RingSampler == GEODESIC ? "Geodesic" : "ExponentialMap")
+     << "\n";
   os << indent << "ShapeDiameterArrayName: "
      << (this->ShapeDiameterArrayName ? this->ShapeDiameterArrayName : "(none)") << "\n";
 }

@@ -4,37 +4,47 @@
  * @brief   The survey's ring-based and expanding local shape descriptors, any subset in one pass.
  *
  * Heider, Pierre-Pierre, Li, Grimm, "Local shape descriptors, a survey and evaluation", 3DOR
- * 2011 (paper 003, §2–3): around every vertex p, R concentric
- * rings (default 5) at radii r, 2r, …, Rr (r = 0.0375·B/R by default, B the diagonal of the
- * bounding box in the mesh's principal axes, so that r does not change when the mesh turns) are
- * cut by intersecting spheres on the part of the surface connected to p inside
- * each sphere (far-away pieces ignored), resampled evenly every 2πr/20, and a metric sampled on
- * them is summarised per ring. Descriptors are named `<Metric>-<Sampling>`:
+ * 2011 (paper 003, §2–3): around every vertex p, R concentric rings (default 5) at radii r, 2r,
+ * …, Rr (r = 0.0375·B/R by default, B the diagonal of the bounding box in the mesh's principal
+ * axes, so that r does not change when the mesh turns), resampled evenly every 2πr/20, and a
+ * metric sampled on them is summarised per ring. Rings come from one of three samplers
+ * (RingSampler): intersecting spheres on the part of the surface connected to p inside each
+ * sphere (far-away pieces ignored; exact sphere–edge crossings), isolines of the geodesic
+ * distance (fast marching from p), or isolines of the radius of the discrete exponential map
+ * (Schmidt, Grimm, Wyvill 2006, with upwind averaging). Descriptors are named
+ * `<Metric>-<Sampling>`:
  * - metrics: `DP` (signed distance of the samples to the ring's fitted plane), `ND` (two
  *   normal angles per sample, rotation independent, §3.1), and the vertex fields `Mean`,
  *   `Gauss` (quadric-fit curvatures, convex positive), `SI`, `CI` (Koenderink's shape index
  *   and log curvedness), `SDF` (the point array ShapeDiameterArrayName, e.g. from
  *   vtkShapeDiameterFunction);
- * - samplings: `VERT` (the vertex's value; fields only), `MIN`, `MAX`, `AVG`, `MMA`, `DIST`
- *   (0/10/50/90/100 %), `HIST` (0/10/30/50/70/90/100 %), `AS` (mean, standard deviation);
- * - the expanding descriptors `LEN` (ring length over radius) and `AREA` (surface area
- *   inside the sphere over radius²), and the iterative `MOV` (distance moved after 3 umbrella
- *   smoothing steps of 1/3 per ring, over r).
- * GetCatalogueEntry() lists them. Not yet available: SAL, FIT, ANCE, geodesic and
- * exponential-map rings.
+ * - samplings: `VERT` (the vertex's value; fields only), `SAL` (mesh saliency of the field,
+ *   Lee et al. 2005, with σ the ring's radius; fields only), `MIN`, `MAX`, `AVG`, `MMA`,
+ *   `DIST` (0/10/50/90/100 %), `HIST` (0/10/30/50/70/90/100 %), `AS` (mean, standard
+ *   deviation);
+ * - the expanding descriptors `LEN` (ring length over radius), `AREA` (surface area inside
+ *   the ring over radius²), `FIT` (mean and Gaussian curvature of a distance-weighted quadratic
+ *   fit to the vertices inside the ring and its samples) and `ANCE` (the same from
+ *   Goldfeather and Interrante's cubic fit to the vertex and the ring's samples with their
+ *   normals), and the iterative `MOV` (distance moved after 3 umbrella smoothing steps of 1/3
+ *   per ring, over r).
+ * GetCatalogueEntry() lists them. HEAT is left to vtkHeatKernelSignature (its multi-scale
+ * form). SAL looks 4·R·r far (the surround's 2σ cut-off): the slowest sampling, as in the survey.
  *
- * Open meshes: a ring the boundary cuts is *partial*: its samples cover the part on the
- * surface (LEN and AREA count only that part); counted in `PartialRings`. A ring whose sphere
- * holds the whole connected component is *empty*: its samplings repeat the vertex's value (0
- * for DP and ND), LEN is 0; counted in `EmptyRings`.
+ * Open meshes: a ring the boundary cuts is *partial* (any sampler): its samples cover the part
+ * on the surface (LEN and AREA count only that part; FIT and ANCE fit what there is); counted
+ * in `PartialRings`. A ring whose region holds the whole connected component is *empty*: its
+ * samplings repeat the vertex's value (0 for DP and ND), LEN is 0; counted in `EmptyRings`.
  *
  * Output arrays (the input's arrays passed through):
  * - `<Metric>_<Sampling>` or `LEN`, `AREA` (point, vtkDoubleArray): one per requested
  *   descriptor (array names keep the survey's names, an exception to PascalCase), R × S
  *   components named `R<k>_<statistic>` (`R1_P0` … `R5_P100`, `R2_Min`, `R3_StdDev`; ND:
- *   `ND1_R1_P10`, `ND2_…`; LEN/AREA/MOV: `R<k>`), VERT one component `Value`. Units: DP in the
+ *   `ND1_R1_P10`, `ND2_…`; LEN/AREA/MOV: `R<k>`; FIT/ANCE: `R<k>_Mean`, `R<k>_Gauss`; SAL:
+ *   `R<k>_Saliency`), VERT one component `Value`. Units: DP in the
  *   mesh's length unit, ND radians, Mean 1/length, Gauss 1/length², SI and CI dimensionless,
- *   SDF as its array, LEN, AREA and MOV dimensionless.
+ *   SDF as its array, FIT and ANCE 1/length and 1/length², SAL as its field, LEN, AREA and MOV
+ *   dimensionless.
  * - `RingSpacing` (field, vtkDoubleArray, 1): r used.
  * - `PartialRings`, `EmptyRings` (field, vtkIdTypeArray, 1): (vertex, ring) pairs.
  *
@@ -84,6 +94,25 @@ public:
   vtkGetMacro(SamplesPerRing, int);
   ///@}
 
+  enum RingSamplers
+  {
+    SPHERE = 0,
+    GEODESIC = 1,
+    EXPONENTIAL_MAP = 2
+  };
+
+  ///@{
+  /// How rings are found (paper 003 §2): SPHERE intersects spheres |x − p| = ρ (Euclidean);
+  /// GEODESIC takes isolines of the geodesic distance from p (fast marching); EXPONENTIAL_MAP
+  /// isolines of |u| for the discrete exponential map u (Schmidt et al. 2006). Default SPHERE,
+  /// range [0, 2]. The same distance bounds the SAL neighbourhoods.
+  vtkSetClampMacro(RingSampler, int, SPHERE, EXPONENTIAL_MAP);
+  vtkGetMacro(RingSampler, int);
+  void SetRingSamplerToSphere() { this->SetRingSampler(SPHERE); }
+  void SetRingSamplerToGeodesic() { this->SetRingSampler(GEODESIC); }
+  void SetRingSamplerToExponentialMap() { this->SetRingSampler(EXPONENTIAL_MAP); }
+  ///@}
+
   ///@{
   /// Edge rings of neighbours in each vertex's curvature fit. Default 2, range [1, 5].
   vtkSetClampMacro(CurvatureRings, int, 1, 5);
@@ -111,6 +140,7 @@ protected:
   double RingSpacing = 0.0;
   int SamplesPerRing = 20;
   int CurvatureRings = 2;
+  int RingSampler = SPHERE;
   char* ShapeDiameterArrayName = nullptr;
 
 private:

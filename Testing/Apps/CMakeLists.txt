@@ -146,9 +146,16 @@ selfsim_app_test(segment.badweight FAIL COMMAND segment "${scratch}/joint_simila
   --labels "${scratch}/segment_labels.txt" -o "${scratch}/bad_segments.vtp" --outside-weight x
   STDERR "outside-weight" FIXTURES_REQUIRED similar.signature)
 # Ring descriptors: the catalogue, a run (SDF computed on the way), bad names.
-selfsim_app_test(rings.list COMMAND rings --list STDOUT "DP-MIN\n.*ND-HIST\n.*SDF-AS\nLEN\nAREA\nMOV")
+selfsim_app_test(rings.list COMMAND rings --list
+  STDOUT "DP-MIN\n.*ND-HIST\n.*Mean-SAL\n.*SDF-AS\nLEN\nAREA\nFIT\nANCE\nMOV")
 selfsim_app_test(rings.run COMMAND rings "${data}/joint.off" --descriptors "ND-HIST,Mean-DIST,SDF-VERT,LEN"
   -o "${scratch}/joint_rings.vtp" --rings 3 -q FIXTURES_SETUP rings.run)
+selfsim_app_test(rings.geodesic COMMAND rings "${data}/joint.off" --descriptors "ND-HIST,FIT,ANCE"
+  --sampler geodesic -o "${scratch}/joint_rings_geodesic.vtp" --rings 3 -q)
+selfsim_app_test(rings.expmap COMMAND rings "${data}/joint.off" --descriptors "DP-MMA,Mean-SAL"
+  --sampler expmap -o "${scratch}/joint_rings_expmap.vtp" --rings 2)
+selfsim_app_test(rings.badsampler FAIL COMMAND rings "${data}/joint.off" --sampler spiral
+  -o "${scratch}/bad_rings.vtp" STDERR "sampler")
 selfsim_app_test(rings.unknown FAIL COMMAND rings "${data}/joint.off" --descriptors ND-FOO
   -o "${scratch}/bad_rings.vtp" STDERR "unknown descriptor 'ND-FOO'")
 selfsim_app_test(rings.toolarge FAIL COMMAND rings "${data}/joint.off" --spacing 1000

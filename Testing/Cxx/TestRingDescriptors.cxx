@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <cstdio>
 #include <sstream>
 
@@ -136,8 +137,8 @@ TEST(Curvature, ShapeIndexAndCurvedness)
 TEST(Rings, PlaneCircles)
 {
   const selfsim::TriangleMesh mesh = selfsim::test::TriangularGrid(2.0, 0.01);
-  const selfsim::SphereRings sampler(mesh.Vertices, mesh.Faces);
-  selfsim::SphereRings::Scratch scratch = sampler.MakeScratch();
+  const selfsim::SurfaceRings sampler(mesh.Vertices, mesh.Faces);
+  selfsim::SurfaceRings::Scratch scratch = sampler.MakeScratch();
   // The vertex nearest the centre.
   int center = 0;
   (mesh.Vertices.rowwise().squaredNorm()).minCoeff(&center);
@@ -186,8 +187,8 @@ TEST(Rings, PlaneCircles)
 TEST(Rings, SphereAndTwoLoops)
 {
   const selfsim::TriangleMesh sphere = selfsim::test::Icosphere(5);
-  const selfsim::SphereRings sampler(sphere.Vertices, sphere.Faces);
-  selfsim::SphereRings::Scratch scratch = sampler.MakeScratch();
+  const selfsim::SurfaceRings sampler(sphere.Vertices, sphere.Faces);
+  selfsim::SurfaceRings::Scratch scratch = sampler.MakeScratch();
   std::vector<selfsim::Ring> rings;
   sampler.Compute(7, 3, 0.2, 0.01, scratch, rings);
   for (int k = 0; k < 3; ++k)
@@ -198,8 +199,8 @@ TEST(Rings, SphereAndTwoLoops)
     EXPECT_NEAR(rings[static_cast<size_t>(k)].Area / (M_PI * rho * rho), 1.0, 0.01) << k; // cap area
   }
   const selfsim::TriangleMesh tube = selfsim::test::Cylinder(60, 200, 0.2, 10.0);
-  const selfsim::SphereRings tubeSampler(tube.Vertices, tube.Faces);
-  selfsim::SphereRings::Scratch tubeScratch = tubeSampler.MakeScratch();
+  const selfsim::SurfaceRings tubeSampler(tube.Vertices, tube.Faces);
+  selfsim::SurfaceRings::Scratch tubeScratch = tubeSampler.MakeScratch();
   const int middle = 100 * 60;
   tubeSampler.Compute(middle, 2, 0.5, 0.05, tubeScratch, rings);
   for (const selfsim::Ring& ring : rings)
@@ -211,18 +212,87 @@ TEST(Rings, SphereAndTwoLoops)
   }
   // A sphere bigger than a small closed mesh holds it: empty rings.
   const selfsim::TriangleMesh small = selfsim::test::Icosphere(2, 0.1);
-  const selfsim::SphereRings smallSampler(small.Vertices, small.Faces);
-  selfsim::SphereRings::Scratch smallScratch = smallSampler.MakeScratch();
+  const selfsim::SurfaceRings smallSampler(small.Vertices, small.Faces);
+  selfsim::SurfaceRings::Scratch smallScratch = smallSampler.MakeScratch();
   smallSampler.Compute(0, 2, 0.3, 0.05, smallScratch, rings);
   EXPECT_TRUE(rings[0].Empty());
   EXPECT_NEAR(rings[0].Area, selfsim::FaceAreas(small.Vertices, small.Faces).sum(), 1e-12);
 }
 
+// Geodesic disks and exponential maps: exact on a flat mesh (circles of length 2πρ, area πρ²,
+// samples at distance ρ), and on the unit sphere the geodesic circle of radius ρ: length
+// 2π·sin ρ, cap area 2π(1 − cos ρ). Near the plane's border the rings are partial.
+TEST(Rings, GeodesicAndExponentialMap)
+{
+  const selfsim::TriangleMesh plane = selfsim::test::TriangularGrid(2.0, 0.01);
+  int center = 0;
+  (plane.Vertices.rowwise().squaredNorm()).minCoeff(&center);
+  const selfsim::TriangleMesh sphere = selfsim::test::Icosphere(5);
+  for (selfsim::RingSampler kind :
+    { selfsim::RingSampler::Geodesic, selfsim::RingSampler::ExponentialMap })
+  {
+    const char* name = kind == selfsim::RingSampler::Geodesic ? "geodesic" : "exponential map";
+    const selfsim::SurfaceRings sampler(plane.Vertices, plane.Faces, kind);
+    EXPECT_EQ(sampler.Sampler(), kind);
+    selfsim::SurfaceRings::Scratch scratch = sampler.MakeScratch();
+    const double spacing = 0.05, step = 2 * M_PI * spacing / 20;
+    std::vector<selfsim::Ring> rings;
+    sampler.Compute(center, 5, spacing, step, scratch, rings);
+    for (int k = 0; k < 5; ++k)
+    {
+      const selfsim::Ring& ring = rings[static_cast<size_t>(k)];
+      const double rho = (k + 1) * spacing;
+      EXPECT_NEAR(ring.Length / (2 * M_PI * rho), 1.0, 0.01) << name << k;
+      EXPECT_NEAR(ring.Area / (M_PI * rho * rho), 1.0, 0.01) << name << k;
+      ASSERT_EQ(ring.LoopStart.size(), 2u) << name;
+      EXPECT_TRUE(ring.LoopClosed[0]);
+      EXPECT_FALSE(ring.Partial);
+      for (const selfsim::RingSample& s : ring.Samples)
+      {
+        EXPECT_NEAR((s.Point - plane.Vertices.row(center).transpose()).norm(), rho, 0.005 * rho)
+          << name;
+      }
+    }
+    std::vector<std::pair<int, double>> near;
+    sampler.Neighbourhood(center, 0.1, scratch, near);
+    ASSERT_GT(near.size(), 50u);
+    for (const auto& [vertex, distance] : near)
+    {
+      EXPECT_LT(distance, 0.1);
+      EXPECT_NEAR(distance, (plane.Vertices.row(vertex) - plane.Vertices.row(center)).norm(), 1e-9)
+        << name;
+    }
+    int border = 0;
+    (plane.Vertices.rowwise() - Eigen::RowVector3d(plane.Vertices.col(0).minCoeff() + 0.12, 0, 0))
+      .rowwise()
+      .squaredNorm()
+      .minCoeff(&border);
+    sampler.Compute(border, 5, spacing, step, scratch, rings);
+    EXPECT_FALSE(rings[1].Partial) << name;
+    EXPECT_TRUE(rings[2].Partial) << name;
+
+    const selfsim::SurfaceRings round(sphere.Vertices, sphere.Faces, kind);
+    selfsim::SurfaceRings::Scratch roundScratch = round.MakeScratch();
+    round.Compute(7, 3, 0.3, 0.01, roundScratch, rings);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double rho = 0.3 * (k + 1);
+      const selfsim::Ring& ring = rings[static_cast<size_t>(k)];
+      EXPECT_NEAR(ring.Length / (2 * M_PI * std::sin(rho)), 1.0,
+        0.01) << name << k;
+      EXPECT_NEAR(ring.Area / (2 * M_PI * (1 - std::cos(rho))), 1.0,
+        0.01) << name << k;
+    }
+  }
+}
+
 namespace
 {
-vtkSmartPointer<vtkPolyData> Describe(vtkPolyData* mesh, const char* descriptors, double spacing = 0.0)
+vtkSmartPointer<vtkPolyData> Describe(vtkPolyData* mesh, const char* descriptors, double spacing = 0.0,
+  int sampler = vtkRingDescriptors::SPHERE)
 {
   vtkNew<vtkRingDescriptors> filter;
+  filter->SetRingSampler(sampler);
   filter->SetInputData(mesh);
   filter->SetDescriptors(descriptors);
   filter->SetRingSpacing(spacing);
@@ -278,12 +348,122 @@ TEST(RingDescriptors, SphereValues)
   EXPECT_NEAR(out->GetFieldData()->GetArray("RingSpacing")->GetComponent(0, 0), 0.2, 0.0);
 }
 
+// FIT and ANCE: at the apex of the paraboloid z = −(x² + y²)/4 a quadratic (and a cubic) fits
+// exactly, so every ring gives H = 1/2, K = 1/4. On a sphere of radius 2 (spacing 0.2) the
+// quartic term biases a quadratic fit over a wide ring (ρ = 1: +13% in H), and samples on the
+// flat faces lie inside the sphere (ρ = 0.2: +3.5%): the two small rings are within 5%, all within 15%. SAL of a
+// constant field is 0. Geodesic and exponential-map rings on the sphere: LEN = 2π·sin(ρ/2)·2/ρ
+// (geodesic radius ρ) and ND's first angle ρ/2.
+TEST(RingDescriptors, FitsSaliencyAndSamplers)
+{
+  selfsim::TriangleMesh bowl = selfsim::test::TriangularGrid(0.8, 0.01);
+  for (Eigen::Index v = 0; v < bowl.Vertices.rows(); ++v)
+  {
+    bowl.Vertices(v, 2) = -bowl.Vertices.row(v).head<2>().squaredNorm() / 4;
+  }
+  int apex = 0;
+  bowl.Vertices.rowwise().squaredNorm().minCoeff(&apex);
+  vtkSmartPointer<vtkPolyData> bowlOut =
+    Describe(selfsim::test::ToPolyData(bowl), "FIT,ANCE", 0.06);
+  for (const char* name : { "FIT", "ANCE" })
+  {
+    vtkDataArray* a = bowlOut->GetPointData()->GetArray(name);
+    ASSERT_NE(a, nullptr);
+    for (int k = 0; k < 5; ++k)
+    {
+      EXPECT_NEAR(a->GetComponent(apex, 2 * k), 0.5, 0.005) << name << k;
+      EXPECT_NEAR(a->GetComponent(apex, 2 * k + 1), 0.25, 0.005) << name << k;
+    }
+  }
+  vtkSmartPointer<vtkPolyData> sphere = selfsim::test::ToPolyData(selfsim::test::Icosphere(5, 2.0));
+  vtkSmartPointer<vtkPolyData> out = Describe(sphere, "FIT,ANCE", 0.2);
+  vtkSmartPointer<vtkPolyData> salOut = Describe(sphere, "Mean-SAL", 0.05);
+  vtkDataArray* fit = out->GetPointData()->GetArray("FIT");
+  vtkDataArray* ance = out->GetPointData()->GetArray("ANCE");
+  vtkDataArray* sal = salOut->GetPointData()->GetArray("Mean_SAL");
+  ASSERT_TRUE(fit && ance && sal);
+  ASSERT_EQ(fit->GetNumberOfComponents(), 10);
+  EXPECT_STREQ(fit->GetComponentName(0), "R1_Mean");
+  EXPECT_STREQ(ance->GetComponentName(9), "R5_Gauss");
+  EXPECT_STREQ(sal->GetComponentName(2), "R3_Saliency");
+  for (vtkIdType v = 0; v < out->GetNumberOfPoints(); v += 101)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      const double tolerance = k < 2 ? 0.05 : 0.15;
+      for (vtkDataArray* a : { fit, ance })
+      {
+        EXPECT_NEAR(a->GetComponent(v, 2 * k), 0.5, tolerance * 0.5) << v << " " << k;
+        EXPECT_NEAR(a->GetComponent(v, 2 * k + 1), 0.25, 2 * tolerance * 0.25) << v << " " << k;
+      }
+      EXPECT_NEAR(sal->GetComponent(v, k), 0.0, 0.005);
+    }
+  }
+  for (int sampler : { vtkRingDescriptors::GEODESIC, vtkRingDescriptors::EXPONENTIAL_MAP })
+  {
+    vtkSmartPointer<vtkPolyData> rings = Describe(sphere, "LEN,ND-AVG", 0.12, sampler);
+    vtkDataArray* len = rings->GetPointData()->GetArray("LEN");
+    vtkDataArray* nd = rings->GetPointData()->GetArray("ND_AVG");
+    for (vtkIdType v = 0; v < rings->GetNumberOfPoints(); v += 97)
+    {
+      for (int k = 1; k < 5; ++k) // ρ ≥ 0.24, three edge lengths (ρ = 0.12: 1.5% short)
+      {
+        const double rho = 0.12 * (k + 1);
+        const double length = 2 * M_PI * std::sin(rho / 2) * 2 / rho;
+        EXPECT_NEAR(len->GetComponent(v, k), length, 0.01 * length) << sampler << " " << k;
+        EXPECT_NEAR(nd->GetComponent(v, 2 * k), rho / 2, 0.02 * rho / 2); // normals turn by ρ/2
+      }
+    }
+  }
+}
+
+// Saliency marks where the curvature changes: on a plane with a smooth bump it is largest
+// around the bump and 0 far away.
+TEST(RingDescriptors, SaliencyOfABump)
+{
+  selfsim::TriangleMesh plane = selfsim::test::TriangularGrid(2.0, 0.02);
+  for (Eigen::Index v = 0; v < plane.Vertices.rows(); ++v)
+  {
+    const double r2 = plane.Vertices.row(v).head<2>().squaredNorm();
+    plane.Vertices(v, 2) = 0.1 * std::exp(-r2 / (2 * 0.1 * 0.1));
+  }
+  vtkSmartPointer<vtkPolyData> out = Describe(selfsim::test::ToPolyData(plane), "Mean-SAL", 0.03);
+  vtkDataArray* sal = out->GetPointData()->GetArray("Mean_SAL");
+  double nearMax = 0.0, farMax = 0.0;
+  for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
+  {
+    const double r = Eigen::Vector2d(plane.Vertices(v, 0), plane.Vertices(v, 1)).norm();
+    if (r < 0.3)
+    {
+      nearMax = std::max(nearMax, sal->GetComponent(v, 0));
+    }
+    else if (r > 0.7 && r < 0.8)
+    {
+      farMax = std::max(farMax, sal->GetComponent(v, 0));
+    }
+  }
+  EXPECT_GT(nearMax, 1.0);
+  EXPECT_LT(farMax, 0.01 * nearMax);
+}
+
 // The same mesh rotated and moved: the same descriptors (for a given spacing), and the same
 // default spacing (B in the principal axes; checked on a mesh whose axes are distinct).
 TEST(RingDescriptors, RigidMotionInvariance)
 {
-  vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(selfsim::test::Torus(80, 32, 2.0, 0.7));
-  const char* names = "ND-HIST,Mean-DIST,Gauss-MMA,SI-AS,CI-MIN,DP-HIST,LEN,AREA,MOV";
+  // Jittered: on the regular torus distances tie exactly, and rounding decides the order in which
+  // fast marching and the exponential map accept vertices (a discretisation-sized change).
+  selfsim::TriangleMesh torus = selfsim::test::Torus(80, 32, 2.0, 0.7);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.005, 0.005);
+  for (Eigen::Index v = 0; v < torus.Vertices.rows(); ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      torus.Vertices(v, c) += jitter(random);
+    }
+  }
+  vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(torus);
+  const char* names = "ND-HIST,Mean-DIST,Gauss-MMA,SI-AS,CI-MIN,DP-HIST,LEN,AREA,MOV,FIT,ANCE,Mean-SAL";
   vtkNew<vtkTransform> motion;
   motion->Translate(1, -2, 3);
   motion->RotateWXYZ(33, 1, 2, 2);
@@ -296,10 +476,13 @@ TEST(RingDescriptors, RigidMotionInvariance)
     vtkSmartPointer<vtkPolyData> out = filter->GetOutput();
     return out;
   };
-  vtkSmartPointer<vtkPolyData> reference = Describe(mesh, names, 0.12);
-  vtkSmartPointer<vtkPolyData> out = Describe(moved(mesh), names, 0.12);
+  for (int sampler : { vtkRingDescriptors::SPHERE, vtkRingDescriptors::GEODESIC,
+         vtkRingDescriptors::EXPONENTIAL_MAP })
+  {
+  vtkSmartPointer<vtkPolyData> reference = Describe(mesh, names, 0.12, sampler);
+  vtkSmartPointer<vtkPolyData> out = Describe(moved(mesh), names, 0.12, sampler);
   for (const char* array : { "ND_HIST", "Mean_DIST", "Gauss_MMA", "SI_AS", "CI_MIN", "DP_HIST",
-         "LEN", "AREA", "MOV" })
+         "LEN", "AREA", "MOV", "FIT", "ANCE", "Mean_SAL" })
   {
     vtkDataArray* a = reference->GetPointData()->GetArray(array);
     vtkDataArray* b = out->GetPointData()->GetArray(array);
@@ -314,7 +497,8 @@ TEST(RingDescriptors, RigidMotionInvariance)
         scale = std::max(scale, std::abs(a->GetComponent(v, c)));
       }
     }
-    EXPECT_LE(worst, 1e-6 * std::max(scale, 1.0)) << array;
+    EXPECT_LE(worst, 1e-6 * std::max(scale, 1.0)) << array << " sampler " << sampler;
+  }
   }
   selfsim::TriangleMesh man;
   ASSERT_TRUE(selfsim::test::LoadCleanMesh(selfsim::test::DataFile("human_man.obj"), man));
@@ -329,7 +513,7 @@ TEST(RingDescriptors, RigidMotionInvariance)
 TEST(RingDescriptors, CatalogueAndErrors)
 {
   const int count = vtkRingDescriptors::GetNumberOfCatalogueEntries();
-  EXPECT_EQ(count, 2 * 7 + 5 * 8 + 3);
+  EXPECT_EQ(count, 2 * 7 + 5 * 9 + 5);
   EXPECT_STREQ(vtkRingDescriptors::GetCatalogueEntry(0), "DP-MIN");
   EXPECT_STREQ(vtkRingDescriptors::GetCatalogueEntry(count - 1), "MOV");
   EXPECT_EQ(vtkRingDescriptors::GetCatalogueEntry(count), nullptr);
