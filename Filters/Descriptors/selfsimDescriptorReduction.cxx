@@ -94,9 +94,44 @@ PercentileMap FitPercentileMap(std::vector<double> values)
   return map;
 }
 
+double SymmetricDivergence(const double* x, const double* y, const Eigen::VectorXd& floors)
+{
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < floors.size(); ++i)
+  {
+    const double mx = x[2 * i], my = y[2 * i];
+    const double vx = x[2 * i + 1] * x[2 * i + 1] + floors[i];
+    const double vy = y[2 * i + 1] * y[2 * i + 1] + floors[i];
+    const double dm = mx - my, dv = vx - vy;
+    sum += (dv * dv + dm * dm * (vx + vy)) / (2.0 * vx * vy);
+  }
+  return sum;
+}
+
+Eigen::MatrixXd DescriptorTransform::Divergences(const Eigen::MatrixXd& X) const
+{
+  const Eigen::Index n = X.rows(), L = this->Landmarks.rows();
+  // Row-major copies: each row's pairs contiguous.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = X;
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> marks = this->Landmarks;
+  Eigen::MatrixXd delta(n, L);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    for (Eigen::Index l = 0; l < L; ++l)
+    {
+      delta(v, l) = SymmetricDivergence(rows.row(v).data(), marks.row(l).data(), this->VarianceFloors);
+    }
+  }
+  return delta;
+}
+
 Eigen::MatrixXd DescriptorTransform::Apply(const Eigen::MatrixXd& X) const
 {
-  const Eigen::MatrixXd scores = (X.rowwise() - this->Mean.transpose()) * this->Components;
+  const Eigen::MatrixXd scores = this->Method == "kl-mds"
+    ? Eigen::MatrixXd((this->Divergences(X).rowwise() - this->LandmarkMean.transpose()) *
+        this->Projection.transpose())
+    : Eigen::MatrixXd((X.rowwise() - this->Mean.transpose()) * this->Components);
   Eigen::MatrixXd out(scores.rows(), scores.cols());
   for (Eigen::Index c = 0; c < scores.cols(); ++c)
   {
@@ -107,6 +142,31 @@ Eigen::MatrixXd DescriptorTransform::Apply(const Eigen::MatrixXd& X) const
   }
   return out;
 }
+
+namespace
+{
+/// The number of leading eigenvalues kept: a fixed count, or while ≥ fraction of the first.
+int KeptCount(const Eigen::VectorXd& eigenvalues, const ReductionOptions& options)
+{
+  const int available = static_cast<int>(eigenvalues.size());
+  if (options.NumberOfComponents > 0)
+  {
+    int keep = std::min(options.NumberOfComponents, available);
+    while (keep > 1 && !(eigenvalues[keep - 1] > 0.0))
+    {
+      --keep;
+    }
+    return keep;
+  }
+  int keep = 1;
+  while (keep < available && eigenvalues[keep] >= options.KeepFraction * eigenvalues[0] &&
+    eigenvalues[keep] > 0.0)
+  {
+    ++keep;
+  }
+  return keep;
+}
+} // namespace
 
 DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
   const Eigen::VectorXd& orientation, const ReductionOptions& options)
@@ -121,16 +181,9 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
   transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);
   const Eigen::MatrixXd vectors = eigen.eigenvectors().rowwise().reverse();
-  int keep = options.NumberOfComponents > 0 ? std::min<int>(options.NumberOfComponents, static_cast<int>(d)) : 0;
-  if (keep == 0)
-  {
-    keep = 1;
-    while (keep < d && transform.Eigenvalues[keep] >= options.KeepFraction * transform.Eigenvalues[0] &&
-      transform.Eigenvalues[keep] > 0.0)
-    {
-      ++keep;
-    }
-  }
+  const int keep = options.NumberOfComponents > 0
+    ? std::min<int>(options.NumberOfComponents, static_cast<int>(d))
+    : KeptCount(transform.Eigenvalues, options);
   transform.Components = vectors.leftCols(keep);
   for (int c = 0; c < keep; ++c)
   {
@@ -160,27 +213,207 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
   return transform;
 }
 
+
+DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
+  const Eigen::VectorXd& orientation, int landmarks, const ReductionOptions& options)
+{
+  DescriptorTransform transform;
+  transform.Method = "kl-mds";
+  transform.Descriptor = descriptor;
+  const Eigen::Index n = X.rows(), d = X.cols(), pairs = d / 2;
+  transform.InputDimension = static_cast<int>(d);
+  transform.Mean = X.colwise().mean().transpose();
+  // Variance floors: 1% of each pair's median positive variance (1e-12 if none).
+  transform.VarianceFloors.resize(pairs);
+  for (Eigen::Index i = 0; i < pairs; ++i)
+  {
+    std::vector<double> variances;
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      const double s2 = X(v, 2 * i + 1) * X(v, 2 * i + 1);
+      if (s2 > 0.0)
+      {
+        variances.push_back(s2);
+      }
+    }
+    double floor = 1e-12;
+    if (!variances.empty())
+    {
+      std::nth_element(variances.begin(), variances.begin() + static_cast<long>(variances.size() / 2),
+        variances.end());
+      floor = std::max(floor, 0.01 * variances[variances.size() / 2]);
+    }
+    transform.VarianceFloors[i] = floor;
+  }
+  // Farthest-point landmarks in KL.
+  const int L = static_cast<int>(std::clamp<Eigen::Index>(landmarks, 2, n));
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = X;
+  std::vector<Eigen::Index> chosen;
+  Eigen::VectorXd nearest(n);
+  auto farthestFrom = [&](Eigen::Index from, bool first)
+  {
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      const double divergence =
+        SymmetricDivergence(rows.row(v).data(), rows.row(from).data(), transform.VarianceFloors);
+      nearest[v] = first ? divergence : std::min(nearest[v], divergence);
+    }
+    Eigen::Index far = 0;
+    nearest.maxCoeff(&far); // the lowest index among ties
+    return far;
+  };
+  Eigen::Index next = farthestFrom(0, true);
+  while (static_cast<int>(chosen.size()) < L)
+  {
+    chosen.push_back(next);
+    next = farthestFrom(next, chosen.size() == 1);
+  }
+  transform.Landmarks.resize(L, d);
+  for (int l = 0; l < L; ++l)
+  {
+    transform.Landmarks.row(l) = X.row(chosen[static_cast<size_t>(l)]);
+  }
+  // Classical MDS on the landmarks.
+  const Eigen::MatrixXd D = transform.Divergences(transform.Landmarks);
+  const Eigen::MatrixXd symmetric = 0.5 * (D + D.transpose());
+  transform.LandmarkMean = symmetric.colwise().mean().transpose();
+  const Eigen::MatrixXd J =
+    Eigen::MatrixXd::Identity(L, L) - Eigen::MatrixXd::Constant(L, L, 1.0 / L);
+  const Eigen::MatrixXd B = -0.5 * J * symmetric * J;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(B);
+  transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);
+  const Eigen::MatrixXd vectors = eigen.eigenvectors().rowwise().reverse();
+  const int keep = KeptCount(transform.Eigenvalues, options);
+  transform.Projection.resize(keep, L);
+  for (int c = 0; c < keep; ++c)
+  {
+    const double lambda = std::max(transform.Eigenvalues[c], 1e-300);
+    transform.Projection.row(c) = -0.5 * vectors.col(c).transpose() / std::sqrt(lambda);
+  }
+  // Orientation: as PCA's first component; the others by their largest landmark coordinate.
+  const Eigen::MatrixXd landmarkScores =
+    (D.rowwise() - transform.LandmarkMean.transpose()) * transform.Projection.transpose();
+  Eigen::MatrixXd scores =
+    (transform.Divergences(X).rowwise() - transform.LandmarkMean.transpose()) *
+    transform.Projection.transpose();
+  for (int c = 0; c < keep; ++c)
+  {
+    double sign = 0.0;
+    if (c == 0 && orientation.size() == n)
+    {
+      sign = (scores.col(0).array() - scores.col(0).mean()).matrix().dot(
+        (orientation.array() - orientation.mean()).matrix());
+    }
+    if (sign == 0.0)
+    {
+      Eigen::Index largest = 0;
+      landmarkScores.col(c).cwiseAbs().maxCoeff(&largest);
+      sign = landmarkScores(largest, c);
+    }
+    if (sign < 0.0)
+    {
+      transform.Projection.row(c) *= -1.0;
+      scores.col(c) *= -1.0;
+    }
+  }
+  for (int c = 0; c < keep; ++c)
+  {
+    transform.Maps.push_back(FitPercentileMap(
+      std::vector<double>(scores.col(c).data(), scores.col(c).data() + scores.rows())));
+  }
+  return transform;
+}
+
+bool IsDivergenceDescriptor(const std::string& arrayName)
+{
+  return arrayName.size() >= 3 && arrayName.compare(arrayName.size() - 3, 3, "_AS") == 0;
+}
+
+DescriptorTransform FitSurveyTransform(const std::string& arrayName, const Eigen::MatrixXd& X,
+  const Eigen::VectorXd& orientation, const ReductionOptions& options)
+{
+  if (!IsDivergenceDescriptor(arrayName))
+  {
+    return FitDescriptorTransform(arrayName, X, orientation, options);
+  }
+  const int d = static_cast<int>(X.cols());
+  const int rings = arrayName == "ND_AS" ? d / 4 : d / 2;
+  return FitDivergenceTransform(arrayName, X, orientation, 5 * std::max(rings, 1), options);
+}
+
+namespace
+{
+using Json = nlohmann::json;
+
+Json MatrixRows(const Eigen::MatrixXd& M)
+{
+  Json rows = Json::array();
+  for (Eigen::Index r = 0; r < M.rows(); ++r)
+  {
+    std::vector<double> row(static_cast<size_t>(M.cols()));
+    for (Eigen::Index c = 0; c < M.cols(); ++c)
+    {
+      row[static_cast<size_t>(c)] = M(r, c);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<double> Values(const Eigen::VectorXd& v)
+{
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+/// Rows × columns from a JSON array of equal-length arrays; false if ragged or not that size.
+bool ReadRows(const Json& json, Eigen::Index columns, Eigen::MatrixXd& M)
+{
+  const auto rows = json.get<std::vector<std::vector<double>>>();
+  M.resize(static_cast<Eigen::Index>(rows.size()), columns);
+  for (size_t r = 0; r < rows.size(); ++r)
+  {
+    if (static_cast<Eigen::Index>(rows[r].size()) != columns)
+    {
+      return false;
+    }
+    for (Eigen::Index c = 0; c < columns; ++c)
+    {
+      M(static_cast<Eigen::Index>(r), c) = rows[r][static_cast<size_t>(c)];
+    }
+  }
+  return true;
+}
+
+Eigen::VectorXd ReadVector(const Json& json)
+{
+  const auto values = json.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+} // namespace
+
 std::string SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform)
 {
-  using Json = nlohmann::json;
   Json maps = Json::array();
   for (const PercentileMap& map : transform.Maps)
   {
     maps.push_back({ { "edges", map.Edges }, { "functions", map.Function }, { "counts", map.Count } });
   }
-  Json components = Json::array();
-  for (Eigen::Index c = 0; c < transform.Components.cols(); ++c)
+  Json file = { { "format", "selfsim-descriptor-transform" }, { "version", 2 },
+    { "method", transform.Method }, { "descriptor", transform.Descriptor },
+    { "inputDimension", transform.InputDimension }, { "mean", Values(transform.Mean) },
+    { "eigenvalues", Values(transform.Eigenvalues) }, { "maps", maps } };
+  if (transform.Method == "kl-mds")
   {
-    components.push_back(std::vector<double>(transform.Components.col(c).data(),
-      transform.Components.col(c).data() + transform.Components.rows()));
+    file["landmarks"] = MatrixRows(transform.Landmarks);
+    file["varianceFloors"] = Values(transform.VarianceFloors);
+    file["landmarkMean"] = Values(transform.LandmarkMean);
+    file["projection"] = MatrixRows(transform.Projection);
   }
-  const Json file = { { "format", "selfsim-descriptor-transform" }, { "version", 1 },
-    { "descriptor", transform.Descriptor }, { "inputDimension", transform.InputDimension },
-    { "mean", std::vector<double>(transform.Mean.data(), transform.Mean.data() + transform.Mean.size()) },
-    { "eigenvalues",
-      std::vector<double>(transform.Eigenvalues.data(),
-        transform.Eigenvalues.data() + transform.Eigenvalues.size()) },
-    { "components", components }, { "maps", maps } };
+  else
+  {
+    file["components"] = MatrixRows(transform.Components.transpose());
+  }
   return WriteTextAtomically(path, file.dump(1) + "\n");
 }
 
@@ -201,36 +434,58 @@ std::string LoadDescriptorTransform(const std::string& path, DescriptorTransform
     {
       return "'" + path + "' is not a selfsim descriptor transform";
     }
-    if (file.value("version", 0) != 1)
+    const int version = file.value("version", 0);
+    if (version != 1 && version != 2)
     {
-      return "'" + path + "' has version " + file.at("version").dump() + " (this SelfSim reads 1)";
+      return "'" + path + "' has version " + file.at("version").dump() +
+        " (this SelfSim reads 1 and 2)";
+    }
+    loaded.Method = version == 1 ? "pca" : file.at("method").get<std::string>();
+    if (loaded.Method != "pca" && loaded.Method != "kl-mds")
+    {
+      return "'" + path + "' uses the unknown method '" + loaded.Method + "'";
     }
     loaded.Descriptor = file.at("descriptor").get<std::string>();
     loaded.InputDimension = file.at("inputDimension").get<int>();
     const auto mean = file.at("mean").get<std::vector<double>>();
     const auto eigenvalues = file.at("eigenvalues").get<std::vector<double>>();
-    const auto components = file.at("components").get<std::vector<std::vector<double>>>();
     const size_t d = static_cast<size_t>(loaded.InputDimension);
-    if (loaded.InputDimension < 1 || mean.size() != d || eigenvalues.size() != d ||
-      components.empty() || components.size() > d || file.at("maps").size() != components.size())
+    const auto D = static_cast<Eigen::Index>(d);
+    size_t kept = 0;
+    if (loaded.Method == "pca")
     {
-      return "'" + path + "' is inconsistent (dimensions of mean, eigenvalues, components, maps)";
+      Eigen::MatrixXd rows;
+      if (loaded.InputDimension < 1 || mean.size() != d || eigenvalues.size() != d ||
+        !ReadRows(file.at("components"), D, rows) || rows.rows() == 0 || rows.rows() > D)
+      {
+        return "'" + path + "' is inconsistent (dimensions of mean, eigenvalues, components)";
+      }
+      loaded.Components = rows.transpose();
+      kept = static_cast<size_t>(rows.rows());
     }
-    loaded.Mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), static_cast<Eigen::Index>(d));
-    loaded.Eigenvalues =
-      Eigen::Map<const Eigen::VectorXd>(eigenvalues.data(), static_cast<Eigen::Index>(d));
-    loaded.Components.resize(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(components.size()));
-    for (size_t c = 0; c < components.size(); ++c)
+    else
     {
-      if (components[c].size() != d)
+      loaded.VarianceFloors = ReadVector(file.at("varianceFloors"));
+      loaded.LandmarkMean = ReadVector(file.at("landmarkMean"));
+      const Eigen::Index L = loaded.LandmarkMean.size();
+      if (loaded.InputDimension < 2 || d % 2 != 0 || mean.size() != d ||
+        loaded.VarianceFloors.size() != D / 2 || !(loaded.VarianceFloors.array() > 0.0).all() ||
+        !ReadRows(file.at("landmarks"), D, loaded.Landmarks) || loaded.Landmarks.rows() != L ||
+        L < 2 || static_cast<Eigen::Index>(eigenvalues.size()) != L ||
+        !ReadRows(file.at("projection"), L, loaded.Projection) || loaded.Projection.rows() == 0)
       {
-        return "'" + path + "': component " + std::to_string(c) + " has the wrong length";
+        return "'" + path +
+          "' is inconsistent (dimensions of landmarks, floors, landmark mean, projection)";
       }
-      for (size_t i = 0; i < d; ++i)
-      {
-        loaded.Components(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) = components[c][i];
-      }
+      kept = static_cast<size_t>(loaded.Projection.rows());
     }
+    if (file.at("maps").size() != kept)
+    {
+      return "'" + path + "' is inconsistent (one normalisation map per kept coordinate)";
+    }
+    loaded.Mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), D);
+    loaded.Eigenvalues = Eigen::Map<const Eigen::VectorXd>(
+      eigenvalues.data(), static_cast<Eigen::Index>(eigenvalues.size()));
     for (const auto& entry : file.at("maps"))
     {
       PercentileMap map;

@@ -14,6 +14,18 @@
  * the survey's eq. 1, f₁(x) = (e^{x²} − 1)/(e − 1) or f₂(x) = 1 − (e^{(1−x)²} − 1)/(e − 1),
  * choosing the map closest to a line (least Σ|map(x) − rank|). Values outside the fitted range
  * (another mesh) are clamped to [0, 1].
+ *
+ * AS descriptors (mean μ and standard deviation s per ring, in consecutive pairs) are compared,
+ * as the survey prescribes, by the symmetrised Kullback–Leibler divergence of the normal
+ * distributions they describe, summed over the pairs:
+ * KL(x, y) = Σ [(s_x² − s_y²)² + (μ_x − μ_y)²(s_x² + s_y²)] / (2 s_x² s_y²), with s² the
+ * variance plus a floor (1% of the pair's median positive variance) so that a flat ring does not
+ * divide by zero. KL grows like a squared distance (for equal s it is (μ_x − μ_y)²/s²), so it
+ * is the squared dissimilarity of classical MDS: on L landmarks chosen by farthest-point
+ * sampling in KL (the survey's 5R), B = −½ J D J is decomposed and coordinates kept by the same
+ * rule as PCA's; every vertex (landmarks included) is then placed by landmark MDS (de Silva &
+ * Tenenbaum 2004), y = −½ Λ^{−½} Vᵀ (δ − δ̄), δ its divergences to the landmarks and δ̄ the
+ * landmarks' mean column, and normalised by the percentile maps.
  */
 #ifndef selfsimDescriptorReduction_h
 #define selfsimDescriptorReduction_h
@@ -45,6 +57,8 @@ PercentileMap FitPercentileMap(std::vector<double> values);
 
 struct DescriptorTransform
 {
+  /// "pca", or "kl-mds" for AS descriptors.
+  std::string Method = "pca";
   std::string Descriptor;
   /// d: the descriptor's dimension.
   int InputDimension = 0;
@@ -56,6 +70,18 @@ struct DescriptorTransform
   Eigen::VectorXd Eigenvalues;
   /// k: the normalisation of each kept coordinate.
   std::vector<PercentileMap> Maps;
+
+  /// kl-mds only. L×d: the landmarks' descriptors.
+  Eigen::MatrixXd Landmarks;
+  /// kl-mds only. d/2: the variance floor of each (mean, standard deviation) pair.
+  Eigen::VectorXd VarianceFloors;
+  /// kl-mds only. L: the mean of each column of the landmarks' divergence matrix.
+  Eigen::VectorXd LandmarkMean;
+  /// kl-mds only. k×L: −½ Λ^{−½} Vᵀ (the landmark MDS map; Eigenvalues holds B's, length L).
+  Eigen::MatrixXd Projection;
+
+  /// The divergences of the rows of X (n×d) to the landmarks (n×L). kl-mds only.
+  Eigen::MatrixXd Divergences(const Eigen::MatrixXd& X) const;
 
   /// Projects and normalises X (n×d) → n×k in [0, 1].
   Eigen::MatrixXd Apply(const Eigen::MatrixXd& X) const;
@@ -76,7 +102,30 @@ struct ReductionOptions
 DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
   const Eigen::VectorXd& orientation, const ReductionOptions& options);
 
-/// Saves as versioned JSON (format "selfsim-descriptor-transform", version 1), atomically.
+/**
+ * Fits the KL + MDS transform of an AS descriptor X (n×d, d even: (mean, standard deviation)
+ * pairs, n ≥ 2) with `landmarks` landmarks (clamped to [2, n]); the first coordinate is
+ * oriented by orientation as PCA's is, the others so that their largest landmark coordinate is
+ * positive. Deterministic: the first landmark is the vertex farthest from vertex 0.
+ */
+DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
+  const Eigen::VectorXd& orientation, int landmarks, const ReductionOptions& options);
+
+/**
+ * The survey's reduction for a descriptor array by its name: KL + MDS with 5R landmarks for
+ * `*_AS` (R rings: d/2 pairs, d/4 for ND_AS; d must be even), PCA otherwise.
+ */
+DescriptorTransform FitSurveyTransform(const std::string& arrayName, const Eigen::MatrixXd& X,
+  const Eigen::VectorXd& orientation, const ReductionOptions& options);
+
+/// Whether the array name is an AS descriptor (`*_AS`).
+bool IsDivergenceDescriptor(const std::string& arrayName);
+
+/// Symmetrised KL divergence between two AS rows (length d, pairs), with the variance floors.
+double SymmetricDivergence(const double* x, const double* y, const Eigen::VectorXd& floors);
+
+/// Saves as versioned JSON (format "selfsim-descriptor-transform", version 2; version 1 files,
+/// PCA only, are still read), atomically.
 /// Returns "" or a message.
 std::string SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform);
 

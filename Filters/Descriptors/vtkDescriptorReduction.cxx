@@ -50,13 +50,14 @@ int vtkDescriptorReduction::RequestData(
                              : "The input has no point array '" + name +
           "': compute it first with vtkRingDescriptors.");
   }
-  if (name.size() >= 3 && name.compare(name.size() - 3, 3, "_AS") == 0)
-  {
-    return fail("'" + name + "' is an AS descriptor: the survey compares those by the KL "
-                              "divergence and MDS, which is not available yet.");
-  }
+  const bool divergence = selfsim::IsDivergenceDescriptor(name);
   const vtkIdType n = input->GetNumberOfPoints();
   const int d = array->GetNumberOfComponents();
+  if (divergence && d % 2 != 0)
+  {
+    return fail("'" + name + "' has " + std::to_string(d) +
+      " components: an AS descriptor holds (mean, standard deviation) pairs.");
+  }
   Eigen::MatrixXd X(n, d);
   for (vtkIdType v = 0; v < n; ++v)
   {
@@ -117,7 +118,7 @@ int vtkDescriptorReduction::RequestData(
     selfsim::ReductionOptions options;
     options.KeepFraction = this->KeepFraction;
     options.NumberOfComponents = this->NumberOfComponents;
-    transform = selfsim::FitDescriptorTransform(name, X, orientation, options);
+    transform = selfsim::FitSurveyTransform(name, X, orientation, options);
     if (this->TransformFileName && *this->TransformFileName)
     {
       const std::string error =

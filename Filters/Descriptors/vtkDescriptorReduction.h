@@ -9,6 +9,10 @@
  * signed to correlate positively with the mean curvature (Gaussian curvature for `Gauss_*`
  * descriptors); then each coordinate mapped onto [0, 1] by the percentile bins 0, 10, 30, 70,
  * 90, 100 % with the bend (0–3 applications of the normalised eq. 1) closest to a line.
+ * AS descriptors (`*_AS`: mean and standard deviation per ring) are embedded instead as the
+ * survey prescribes: symmetrised Kullback–Leibler divergences of the per-ring normal
+ * distributions, classical MDS on 5R landmarks chosen by farthest-point sampling, landmark MDS
+ * (de Silva & Tenenbaum) for every vertex, the same keep rule, orientation and normalisation.
  * In Fit mode the transform is computed from this mesh and, if TransformFileName is set,
  * written there (JSON, atomically); in Apply mode it is read from TransformFileName and applied,
  * so that a cohort of meshes is compared in one coordinate system (values beyond the fitted
@@ -16,10 +20,10 @@
  *
  * Output arrays (the input's arrays passed through):
  * - `<Descriptor>_Reduced` (point, vtkDoubleArray, k components `C1` … `Ck`, in [0, 1]).
- * - `<Descriptor>_Eigenvalues` (field, vtkDoubleArray, d values, largest first).
+ * - `<Descriptor>_Eigenvalues` (field, vtkDoubleArray, largest first): PCA's d eigenvalues,
+ *   or for AS the 5R eigenvalues of the landmarks' doubly centred divergence matrix.
  *
- * @warning AS descriptors (mean and standard deviation per ring) are compared by the KL
- * divergence and MDS in the survey; that reduction is not available yet and they are refused.
+ * @warning An AS array must have an even number of components ((mean, deviation) pairs).
  *
  * @sa vtkRingDescriptors
  */

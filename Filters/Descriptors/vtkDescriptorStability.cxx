@@ -114,9 +114,9 @@ int vtkDescriptorStability::RequestData(
   }
   for (const std::string& name : descriptors)
   {
-    if (name.size() >= 3 && (name.compare(name.size() - 3, 3, "-AS") == 0 || name.rfind("SDF", 0) == 0))
+    if (name.rfind("SDF", 0) == 0)
     {
-      return fail("The stability study does not take AS or SDF descriptors ('" + name + "').");
+      return fail("The stability study does not take SDF descriptors ('" + name + "').");
     }
   }
   // Variants: kind and amount, validated before any work.
@@ -194,7 +194,7 @@ int vtkDescriptorStability::RequestData(
     std::replace(array.begin(), array.end(), '-', '_');
     const Eigen::MatrixXd X = ArrayToMatrix(rings->GetOutput()->GetPointData()->GetArray(array.c_str()));
     selfsim::ReductionOptions options; // the survey's keep rule: λ ≥ 0.1 λ₁
-    transforms.push_back(selfsim::FitDescriptorTransform(array, X,
+    transforms.push_back(selfsim::FitSurveyTransform(array, X,
       name.rfind("Gauss", 0) == 0 ? curvatures.Gaussian : curvatures.Mean, options));
     reference.push_back(transforms.back().Apply(X));
     arrays.push_back(array);

@@ -19,8 +19,10 @@
  * Output: a vtkTable with columns `Descriptor`, `Variant` (vtkStringArray), `MeanDifference`,
  * `MaxDifference` (vtkDoubleArray), one row per descriptor and variant.
  *
- * @warning AS and SDF descriptors are not supported here (AS needs the KL reduction; SDF would
- * be recomputed for every variant).
+ * AS descriptors are reduced by KL + MDS (vtkDescriptorReduction), the others by PCA.
+ *
+ * @warning SDF descriptors are not supported here (the SDF would be recomputed by ray casting
+ * for every variant).
  *
  * @sa vtkRingDescriptors vtkDescriptorReduction
  */

@@ -197,7 +197,6 @@ TEST(DescriptorReduction, FitSaveApply)
     out << text.str().substr(0, text.str().size() / 2);
   }
   EXPECT_TRUE(fails("Mean_DIST", vtkDescriptorReduction::Apply, corrupt));
-  EXPECT_TRUE(fails("SI_AS", vtkDescriptorReduction::Fit, ""));
   EXPECT_TRUE(fails("NoSuchArray", vtkDescriptorReduction::Fit, ""));
   EXPECT_FALSE(fails("ND_HIST", vtkDescriptorReduction::Fit, ""));
   std::ostringstream printed;
@@ -208,6 +207,119 @@ TEST(DescriptorReduction, FitSaveApply)
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }
+}
+
+// KL + MDS: with equal deviations the divergence is a squared Euclidean distance of the means
+// over the variance, so MDS recovers a one-dimensional configuration exactly (up to sign and
+// shift), with one non-zero eigenvalue; the variance floor keeps zero deviations finite.
+TEST(DescriptorReduction, DivergenceMDSRecoversALine)
+{
+  const int n = 400;
+  Eigen::MatrixXd X(n, 4);
+  Eigen::VectorXd orientation(n);
+  for (int v = 0; v < n; ++v)
+  {
+    const double t = std::pow(static_cast<double>(v) / n, 2.0);
+    X.row(v) << t, 0.5, 3.0 * t, 1.5; // two pairs, both moving with t
+    orientation[v] = -t;
+  }
+  selfsim::ReductionOptions options;
+  const selfsim::DescriptorTransform transform =
+    selfsim::FitDivergenceTransform("X_AS", X, orientation, 10, options);
+  EXPECT_EQ(transform.Method, "kl-mds");
+  ASSERT_EQ(transform.Landmarks.rows(), 10);
+  ASSERT_EQ(transform.Projection.rows(), 1); // the second eigenvalue is ≈ 0
+  EXPECT_LT(transform.Eigenvalues[1], 1e-9 * transform.Eigenvalues[0]);
+  // Raw coordinates: exactly affine in t, and decreasing (oriented by −t).
+  const Eigen::MatrixXd raw = (transform.Divergences(X).rowwise() - transform.LandmarkMean.transpose()) *
+    transform.Projection.transpose();
+  const Eigen::VectorXd t = X.col(0);
+  const double ct = (t.array() - t.mean()).matrix().dot((raw.col(0).array() - raw.col(0).mean()).matrix());
+  const double r = ct / ((t.array() - t.mean()).matrix().norm() *
+                          (raw.col(0).array() - raw.col(0).mean()).matrix().norm());
+  EXPECT_LT(r, -1.0 + 1e-9);
+  // Landmark MDS reproduces the landmarks' classical MDS distances: |y_a − y_b|² = KL(a, b).
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = X;
+  for (int a = 0; a < n; a += 37)
+  {
+    for (int b = a + 1; b < n; b += 53)
+    {
+      const double kl =
+        selfsim::SymmetricDivergence(rows.row(a).data(), rows.row(b).data(), transform.VarianceFloors);
+      EXPECT_NEAR(std::pow(raw(a, 0) - raw(b, 0), 2), kl, 1e-9 * std::max(1.0, kl));
+    }
+  }
+  // Normalised output in [0, 1]; save, load, apply: identical.
+  const Eigen::MatrixXd reduced = transform.Apply(X);
+  EXPECT_GE(reduced.minCoeff(), 0.0);
+  EXPECT_LE(reduced.maxCoeff(), 1.0);
+  const std::string file = selfsim::test::ScratchFile("line_as.json");
+  ASSERT_EQ(selfsim::SaveDescriptorTransform(file, transform), "");
+  selfsim::DescriptorTransform loaded;
+  ASSERT_EQ(selfsim::LoadDescriptorTransform(file, loaded), "");
+  EXPECT_EQ(loaded.Method, "kl-mds");
+  EXPECT_EQ(loaded.Apply(X), reduced);
+  // Zero deviations: finite thanks to the floor.
+  Eigen::MatrixXd flat = X;
+  flat.col(1).setZero();
+  flat.col(3).setZero();
+  EXPECT_TRUE(selfsim::FitDivergenceTransform("X_AS", flat, orientation, 10, options).Apply(flat).allFinite());
+}
+
+// AS through the filter: 5R landmarks, eigenvalues of the landmark matrix, fit/save/apply equal,
+// C1 following mean curvature; an odd component count is refused.
+TEST(DescriptorReduction, ASThroughTheFilter)
+{
+  vtkSmartPointer<vtkPolyData> mesh = TorusDescriptors("Mean-AS");
+  const std::string file = selfsim::test::ScratchFile("torus_mean_as.json");
+  vtkNew<vtkDescriptorReduction> fit;
+  fit->SetInputData(mesh);
+  fit->SetDescriptorArrayName("Mean_AS");
+  fit->SetTransformFileName(file.c_str());
+  fit->Update();
+  ASSERT_EQ(fit->GetErrorCode(), 0u);
+  vtkDataArray* reduced = fit->GetOutput()->GetPointData()->GetArray("Mean_AS_Reduced");
+  ASSERT_NE(reduced, nullptr);
+  EXPECT_EQ(fit->GetOutput()->GetFieldData()->GetArray("Mean_AS_Eigenvalues")->GetNumberOfTuples(), 25);
+  vtkDataArray* mean = mesh->GetPointData()->GetArray("Mean_AS");
+  double sx = 0, sy = 0, sxy = 0;
+  const vtkIdType n = mean->GetNumberOfTuples();
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    sx += reduced->GetComponent(v, 0);
+    sy += mean->GetComponent(v, 0);
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    sxy += (reduced->GetComponent(v, 0) - sx / n) * (mean->GetComponent(v, 0) - sy / n);
+  }
+  EXPECT_GT(sxy, 0.0);
+  vtkNew<vtkDescriptorReduction> apply;
+  apply->SetInputData(mesh);
+  apply->SetDescriptorArrayName("Mean_AS");
+  apply->SetMode(vtkDescriptorReduction::Apply);
+  apply->SetTransformFileName(file.c_str());
+  apply->Update();
+  ASSERT_EQ(apply->GetErrorCode(), 0u);
+  vtkDataArray* again = apply->GetOutput()->GetPointData()->GetArray("Mean_AS_Reduced");
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    ASSERT_EQ(again->GetComponent(v, 0), reduced->GetComponent(v, 0));
+  }
+  vtkNew<vtkDoubleArray> odd;
+  odd->SetName("Odd_AS");
+  odd->SetNumberOfComponents(3);
+  odd->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  odd->Fill(1.0);
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(mesh);
+  copy->GetPointData()->AddArray(odd);
+  vtkNew<vtkDescriptorReduction> bad;
+  bad->SetInputData(copy);
+  bad->SetDescriptorArrayName("Odd_AS");
+  bad->Update();
+  EXPECT_NE(bad->GetErrorCode(), 0u);
+  EXPECT_EQ(bad->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 namespace
@@ -236,7 +348,7 @@ std::map<std::string, double> Stability(
 } // namespace
 
 // The study's plumbing: a negligible change gives a negligible difference, more noise a larger
-// one; bad variants and AS descriptors are refused.
+// one; bad variants and SDF descriptors are refused; AS descriptors work.
 TEST(DescriptorStability, NoiseLevelsAndErrors)
 {
   vtkSmartPointer<vtkPolyData> torus =
@@ -249,7 +361,11 @@ TEST(DescriptorStability, NoiseLevelsAndErrors)
   EXPECT_LT(r["Mean-HIST noise0.0005"], r["Mean-HIST noise0.005"]);
   EXPECT_TRUE(Stability(torus, "ND-HIST", "blur3", false).empty());
   EXPECT_TRUE(Stability(torus, "ND-HIST", "decimate100", false).empty());
-  EXPECT_TRUE(Stability(torus, "SI-AS", "noise0.001", false).empty());
+  EXPECT_TRUE(Stability(torus, "SDF-HIST", "noise0.001", false).empty());
+  // AS goes through KL + MDS.
+  const std::map<std::string, double> as = Stability(torus, "SI-AS", "noise0.0000001,noise0.005");
+  EXPECT_LT(as.at("SI-AS noise0.0000001"), 1e-3);
+  EXPECT_LT(as.at("SI-AS noise0.0000001"), as.at("SI-AS noise0.005"));
 }
 
 // The survey's findings on the Cyberware horse (when the shared data is present), 80%
