@@ -28,7 +28,10 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
   FiltersCore FiltersGeneral FiltersSources
-  IOCore IOGeometry IOLegacy IOPLY IOXML
+  IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
+  ChartsCore CommonColor InteractionStyle ViewsContext2D RenderingCore RenderingContext2D
+  RenderingContextOpenGL2
+  RenderingOpenGL2 RenderingFreeType
   WrappingPythonCore)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)

@@ -2,6 +2,7 @@ find_package(CLI11 REQUIRED)
 
 add_executable(selfsim
   main.cxx
+  selfsimAppChart.cxx
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
   selfsimCommandInfo.cxx
@@ -14,5 +15,9 @@ add_executable(selfsim
 target_link_libraries(selfsim PRIVATE
   SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
   VTK::CommonCore
-  VTK::CommonDataModel VTK::CommonMisc CLI11::CLI11 nlohmann_json::nlohmann_json)
+  VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
+  VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::IOImage VTK::CommonColor VTK::InteractionStyle CLI11::CLI11 nlohmann_json::nlohmann_json)
+vtk_module_autoinit(TARGETS selfsim MODULES VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
+  VTK::RenderingFreeType)
 install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

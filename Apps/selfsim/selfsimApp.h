@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkMeshReader;
@@ -64,6 +65,18 @@ int WriteMesh(vtkAlgorithm* source, const std::string& out, bool quiet, bool bin
 
 /// Routes VTK's error and warning messages to stderr as "selfsim: error: ..." lines.
 void InstallOutputWindow(bool quiet);
+
+/// A grouped bar chart: one bar per category in each series (Values[series][category]).
+struct BarChart
+{
+  std::string Title, ValueTitle;
+  std::vector<std::string> Categories, Series;
+  std::vector<std::vector<double>> Values;
+  int Width = 1200, Height = 700;
+};
+
+/// Renders chart off screen (needs an X display, e.g. xvfb-run) into a PNG; "" or why not.
+std::string WriteBarChart(const std::string& path, const BarChart& chart);
 
 /// Prints an error to stderr.
 void PrintError(const std::string& message);

@@ -1,16 +1,19 @@
 set(classes
   vtkDescriptorReduction
+  vtkDescriptorSensitivity
   vtkDescriptorStability
   vtkRingDescriptors)
 
 set(private_sources
   selfsimCurvature.cxx
   selfsimDescriptorReduction.cxx
+  selfsimDescriptorStudy.cxx
   selfsimRingDescriptors.cxx
   selfsimRings.cxx)
 set(private_headers
   selfsimCurvature.h
   selfsimDescriptorReduction.h
+  selfsimDescriptorStudy.h
   selfsimRingDescriptors.h
   selfsimRings.h)
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace selfsim
@@ -187,6 +188,23 @@ std::vector<std::string> RingDescriptorCatalogue()
     names.push_back(entry.first);
   }
   return names;
+}
+
+std::vector<std::string> SplitList(const std::string& text)
+{
+  std::vector<std::string> items;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ','))
+  {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty())
+    {
+      items.push_back(item);
+    }
+  }
+  return items;
 }
 
 std::string ParseRingDescriptor(const std::string& name, RingDescriptorSpec& spec)

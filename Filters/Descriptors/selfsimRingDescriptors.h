@@ -66,6 +66,9 @@ VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V, const std::vector<int>
 /// Every descriptor name the catalogue holds (`ND-HIST`, `Mean-VERT`, `LEN`, …), in order.
 std::vector<std::string> RingDescriptorCatalogue();
 
+/// The items of a comma-separated list, trimmed of blanks, empty ones left out.
+std::vector<std::string> SplitList(const std::string& text);
+
 /// Parses one name (case as in the catalogue); "" on success, else a message.
 std::string ParseRingDescriptor(const std::string& name, RingDescriptorSpec& spec);
 

@@ -58,14 +58,7 @@ int vtkDescriptorReduction::RequestData(
     return fail("'" + name + "' has " + std::to_string(d) +
       " components: an AS descriptor holds (mean, standard deviation) pairs.");
   }
-  Eigen::MatrixXd X(n, d);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    for (int c = 0; c < d; ++c)
-    {
-      X(v, c) = array->GetComponent(v, c);
-    }
-  }
+  const Eigen::MatrixXd X = selfsim::DataArrayToMatrix(array);
   if (!X.allFinite())
   {
     return fail("'" + name + "' holds values that are not finite.");

@@ -40,36 +40,6 @@ vtkStandardNewMacro(vtkDescriptorStability);
 
 namespace
 {
-std::vector<std::string> SplitList(const char* text)
-{
-  std::vector<std::string> items;
-  std::stringstream list(text ? text : "");
-  std::string item;
-  while (std::getline(list, item, ','))
-  {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty())
-    {
-      items.push_back(item);
-    }
-  }
-  return items;
-}
-
-Eigen::MatrixXd ArrayToMatrix(vtkDataArray* array)
-{
-  Eigen::MatrixXd X(array->GetNumberOfTuples(), array->GetNumberOfComponents());
-  for (vtkIdType v = 0; v < X.rows(); ++v)
-  {
-    for (int c = 0; c < X.cols(); ++c)
-    {
-      X(v, c) = array->GetComponent(v, c);
-    }
-  }
-  return X;
-}
-
 double TotalArea(const selfsim::VertexMatrix& V, const selfsim::FaceMatrix& F)
 {
   return selfsim::FaceAreas(V, F).sum();
@@ -106,8 +76,8 @@ int vtkDescriptorStability::RequestData(
     this->SetErrorCode(vtkErrorCode::UserError);
     return 0;
   };
-  const std::vector<std::string> descriptors = SplitList(this->Descriptors);
-  const std::vector<std::string> variants = SplitList(this->Variants);
+  const std::vector<std::string> descriptors = selfsim::SplitList(this->Descriptors ? this->Descriptors : "");
+  const std::vector<std::string> variants = selfsim::SplitList(this->Variants ? this->Variants : "");
   if (descriptors.empty() || variants.empty())
   {
     return fail("Set Descriptors and Variants (e.g. \"ND-HIST\" and \"decimate30,noise0.001\").");
@@ -192,7 +162,7 @@ int vtkDescriptorStability::RequestData(
   {
     std::string array = name;
     std::replace(array.begin(), array.end(), '-', '_');
-    const Eigen::MatrixXd X = ArrayToMatrix(rings->GetOutput()->GetPointData()->GetArray(array.c_str()));
+    const Eigen::MatrixXd X = selfsim::DataArrayToMatrix(rings->GetOutput()->GetPointData()->GetArray(array.c_str()));
     selfsim::ReductionOptions options; // the survey's keep rule: λ ≥ 0.1 λ₁
     transforms.push_back(selfsim::FitSurveyTransform(array, X,
       name.rfind("Gauss", 0) == 0 ? curvatures.Gaussian : curvatures.Mean, options));
@@ -292,7 +262,7 @@ int vtkDescriptorStability::RequestData(
     for (size_t d = 0; d < descriptors.size(); ++d)
     {
       const Eigen::MatrixXd reduced = transforms[d].Apply(
-        ArrayToMatrix(described->GetPointData()->GetArray(arrays[d].c_str())));
+        selfsim::DataArrayToMatrix(described->GetPointData()->GetArray(arrays[d].c_str())));
       const double dimensions = static_cast<double>(reduced.cols());
       double sum = 0.0, worst = 0.0;
       for (Eigen::Index v = 0; v < n; ++v)

@@ -75,16 +75,8 @@ int vtkRingDescriptors::RequestData(
 
   // The requested descriptors, validated before any work.
   std::vector<selfsim::RingDescriptorSpec> specs;
-  std::stringstream list(this->Descriptors ? this->Descriptors : "");
-  std::string name;
-  while (std::getline(list, name, ','))
+  for (const std::string& name : selfsim::SplitList(this->Descriptors ? this->Descriptors : ""))
   {
-    name.erase(0, name.find_first_not_of(" \t"));
-    name.erase(name.find_last_not_of(" \t") + 1);
-    if (name.empty())
-    {
-      continue;
-    }
     selfsim::RingDescriptorSpec spec;
     const std::string error = selfsim::ParseRingDescriptor(name, spec);
     if (!error.empty())

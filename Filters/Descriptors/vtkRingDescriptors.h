@@ -82,7 +82,9 @@ public:
 
   ///@{
   /// r, the ring spacing in the mesh's length unit; 0 uses the survey's 0.0375·B/R (B in the
-  /// principal axes). Default 0, range [0, 1e300].
+  /// principal axes). A shape whose principal moments are equal but which is not round (a
+  /// cube, a jack) has no preferred axes, so its B changes as it turns: set r there (as
+  /// vtkDescriptorSensitivity does for a cohort). Default 0, range [0, 1e300].
   vtkSetClampMacro(RingSpacing, double, 0.0, 1e300);
   vtkGetMacro(RingSpacing, double);
   ///@}

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimPolyDataConversion.h"
 
+#include <vtkDataArray.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -218,6 +219,19 @@ unsigned long ConvertFilterInput(
     vtkWarningWithObjectMacro(reporter, << warning);
   }
   return 0;
+}
+
+Eigen::MatrixXd DataArrayToMatrix(vtkDataArray* array)
+{
+  Eigen::MatrixXd X(array->GetNumberOfTuples(), array->GetNumberOfComponents());
+  for (vtkIdType v = 0; v < X.rows(); ++v)
+  {
+    for (int c = 0; c < X.cols(); ++c)
+    {
+      X(v, c) = array->GetComponent(v, c);
+    }
+  }
+  return X;
 }
 
 void PassInputToOutput(vtkPolyData* input, vtkPolyData* output)

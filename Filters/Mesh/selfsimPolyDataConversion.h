@@ -13,6 +13,8 @@
 #include "SelfSimMeshModule.h"
 #include "selfsimTriangleMesh.h"
 
+#include <Eigen/Core>
+
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
@@ -21,6 +23,8 @@
 
 class vtkObject;
 class vtkPolyData;
+
+class vtkDataArray;
 
 namespace selfsim
 {
@@ -73,6 +77,9 @@ SELFSIMMESH_EXPORT void CopyAttributes(vtkPolyData* input, vtkPolyData* output,
  */
 SELFSIMMESH_EXPORT unsigned long ConvertFilterInput(
   vtkObject* reporter, vtkPolyData* input, bool allowRepeatedIds, TriangleMesh& mesh);
+
+/// The tuples of array as rows (#tuples × #components).
+SELFSIMMESH_EXPORT Eigen::MatrixXd DataArrayToMatrix(vtkDataArray* array);
 
 /// Output = input's structure and point, cell and field data (the filters then add arrays).
 SELFSIMMESH_EXPORT void PassInputToOutput(vtkPolyData* input, vtkPolyData* output);

@@ -6,7 +6,8 @@ file(MAKE_DIRECTORY "${scratch}")
 set(run "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
 
 function (selfsim_app_test name)
-  cmake_parse_arguments(arg "FAIL" "STDOUT;STDERR;WRITE_FILE;WRITE_CONTENT" "COMMAND;FIXTURES_SETUP;FIXTURES_REQUIRED" ${ARGN})
+  cmake_parse_arguments(arg "FAIL" "STDOUT;STDERR;WRITE_FILE;WRITE_CONTENT;CHECK_FILE;CHECK_REGEX"
+    "COMMAND;FIXTURES_SETUP;FIXTURES_REQUIRED" ${ARGN})
   # Arguments travel as one |-separated string: a ;-list would be split by add_test.
   string(REPLACE ";" "|" command "$<TARGET_FILE:selfsim>;${arg_COMMAND}")
   set(defines "-DCOMMAND=${command}")
@@ -20,6 +21,9 @@ function (selfsim_app_test name)
   endforeach ()
   if (DEFINED arg_WRITE_FILE)
     list(APPEND defines "-DWRITE_FILE=${arg_WRITE_FILE}" "-DWRITE_CONTENT=${arg_WRITE_CONTENT}")
+  endif ()
+  if (DEFINED arg_CHECK_FILE)
+    list(APPEND defines "-DCHECK_FILE=${arg_CHECK_FILE}" "-DCHECK_REGEX=${arg_CHECK_REGEX}")
   endif ()
   add_test(NAME "selfsim.${name}" COMMAND "${CMAKE_COMMAND}" ${defines} -P "${run}")
   set_tests_properties("selfsim.${name}" PROPERTIES LABELS "app")
@@ -178,3 +182,58 @@ selfsim_app_test(study.stability COMMAND study stability "${data}/joint.off" -o 
   --descriptors ND-HIST,Mean-VERT --variants decimate30,noise0.001 -q)
 selfsim_app_test(study.badvariant FAIL COMMAND study stability "${data}/joint.off"
   -o "${scratch}/bad_stability.csv" --variants blur3 STDERR "Unknown variant 'blur3'")
+
+# The study charts (the survey's Figures 2 and 3) against baselines in Testing/Data/Baseline;
+# they need a display (the test script runs ctest under xvfb-run), and say so without one.
+set(baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+selfsim_app_test(study.stability.chart COMMAND study stability "${data}/joint.off"
+  -o "${scratch}/chart_stability.csv" --chart "${scratch}/stability_chart.png"
+  --descriptors ND-HIST,DP-HIST,Mean-HIST,Gauss-HIST,Mean-VERT,Gauss-VERT
+  --variants decimate60,noise0.001,smooth3 -q FIXTURES_SETUP stability.chart)
+add_test(NAME selfsim.study.stability.chart.image COMMAND selfsimImageCompare
+  "${baselines}/stability_chart.png" "${scratch}/stability_chart.png")
+set_tests_properties(selfsim.study.stability.chart.image PROPERTIES LABELS "app;image"
+  FIXTURES_REQUIRED stability.chart)
+add_test(NAME selfsim.study.chart.nodisplay COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
+  "$<TARGET_FILE:selfsim>" study stability "${data}/joint.off" -o "${scratch}/nodisplay.csv"
+  --chart "${scratch}/nodisplay.png" --descriptors ND-HIST --variants noise0.001 -q)
+set_tests_properties(selfsim.study.chart.nodisplay PROPERTIES LABELS "app" WILL_FAIL ON)
+
+# The sensitivity study: the same mesh twice (once converted), three sets of one vertex on
+# each: congruent, so rank 0 and spread 0; neighbouring vertices on one mesh, with the chart;
+# bad points files.
+selfsim_app_test(study.sensitivity COMMAND study sensitivity "${data}/hand_lowres.obj"
+  "${scratch}/hand.vtp" --points "${scratch}/hand_points.csv" --descriptors ND-HIST,Mean-AS
+  -o "${scratch}/hand_sensitivity.csv" -q
+  WRITE_FILE "${scratch}/hand_points.csv"
+  WRITE_CONTENT "mesh,vertex,set\nhand_lowres.obj,10,tip\nhand.vtp,10,tip\n0,400,palm\n1,400,palm\n0,700,wrist\n1,700,wrist\n"
+  CHECK_FILE "${scratch}/hand_sensitivity.csv"
+  CHECK_REGEX "descriptor,spread,rank,spread_relative,rank_relative\nND-HIST,[0-9.e-]+,0,[0-9.e-]+,0\nMean-AS,[0-9.e-]+,0,"
+  FIXTURES_REQUIRED converted.vtp)
+selfsim_app_test(study.sensitivity.chart COMMAND study sensitivity "${data}/hand_lowres.obj"
+  --points "${scratch}/hand_neighbours.csv" --descriptors ND-HIST,DP-HIST,Mean-HIST,Gauss-VERT
+  -o "${scratch}/hand_neighbours.csv.out" --chart "${scratch}/sensitivity_chart.png" -q
+  WRITE_FILE "${scratch}/hand_neighbours.csv"
+  WRITE_CONTENT "0,10,a
+0,20,a
+0,400,b
+0,410,b
+0,700,c
+0,710,c
+0,100,d
+0,120,d
+"
+  CHECK_FILE "${scratch}/hand_neighbours.csv.out" CHECK_REGEX "ND-HIST,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+\nDP-HIST"
+  FIXTURES_SETUP sensitivity.chart)
+add_test(NAME selfsim.study.sensitivity.chart.image COMMAND selfsimImageCompare
+  "${baselines}/sensitivity_chart.png" "${scratch}/sensitivity_chart.png")
+set_tests_properties(selfsim.study.sensitivity.chart.image PROPERTIES LABELS "app;image"
+  FIXTURES_REQUIRED sensitivity.chart)
+selfsim_app_test(study.sensitivity.badmesh FAIL COMMAND study sensitivity "${data}/hand_lowres.obj"
+  --points "${scratch}/bad_points.csv" -o "${scratch}/bad_sensitivity.csv"
+  WRITE_FILE "${scratch}/bad_points.csv" WRITE_CONTENT "foot.obj,1,a\nfoot.obj,2,a\n"
+  STDERR "'foot.obj' is none of the meshes")
+selfsim_app_test(study.sensitivity.badvertex FAIL COMMAND study sensitivity "${data}/hand_lowres.obj"
+  --points "${scratch}/bad_vertex.csv" -o "${scratch}/bad_sensitivity.csv"
+  WRITE_FILE "${scratch}/bad_vertex.csv" WRITE_CONTENT "0,1,a\n0,99999,a\n"
+  STDERR "vertex 99999 is not a point of mesh 0")

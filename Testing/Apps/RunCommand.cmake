@@ -4,6 +4,7 @@
 #   -DSTDOUT_REGEX=...       stdout must match
 #   -DSTDERR_REGEX=...       stderr must match
 #   -DWRITE_FILE=path -DWRITE_CONTENT=text   written before running (malformed inputs)
+#   -DCHECK_FILE=path -DCHECK_REGEX=...      a file the command wrote must match
 if (DEFINED WRITE_FILE)
   file(WRITE "${WRITE_FILE}" "${WRITE_CONTENT}")
 endif ()
@@ -23,4 +24,11 @@ if (DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
 endif ()
 if (DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
   message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}'")
+endif ()
+if (DEFINED CHECK_FILE)
+  file(READ "${CHECK_FILE}" written)
+  message(STATUS "${CHECK_FILE}:\n${written}")
+  if (NOT written MATCHES "${CHECK_REGEX}")
+    message(FATAL_ERROR "${CHECK_FILE} does not match '${CHECK_REGEX}'")
+  endif ()
 endif ()

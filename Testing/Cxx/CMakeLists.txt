@@ -16,6 +16,7 @@ target_include_directories(selfsimTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 
 set(selfsim_tests
   TestDescriptorReduction
+  TestDescriptorSensitivity
   TestHeatGeodesicDistance
   TestHeatGeodesics
   TestLaplaceBeltrami
@@ -42,3 +43,7 @@ find_package(CGAL REQUIRED)
 add_executable(TestShapeDiameterCGAL TestShapeDiameterCGAL.cxx)
 target_link_libraries(TestShapeDiameterCGAL PRIVATE selfsimTestSupport GTest::gtest_main CGAL::CGAL)
 gtest_discover_tests(TestShapeDiameterCGAL DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+
+# The image regression check used by the rendering tests (Testing/Apps).
+add_executable(selfsimImageCompare selfsimImageCompare.cxx)
+target_link_libraries(selfsimImageCompare PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
