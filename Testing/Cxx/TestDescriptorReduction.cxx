@@ -398,3 +398,48 @@ TEST(DescriptorStability, SurveyFindingsOnTheHorse)
     EXPECT_GT(r["Gauss-VERT" + v], r["Mean-VERT" + v]) << variant;
   }
 }
+
+// The same study on fandisk (CGAL's copy of Hoppe's 6475-vertex CAD part, when the shared data
+// is present). What holds there: ND is the most stable of the HIST metrics (averaged over the
+// three changes), DP is more stable than Gauss, SI and CI, and Gaussian curvature is less
+// stable than mean curvature for every change. What does not: SI and CI are less stable than
+// Gauss on fandisk's flat faces (the shape index of a flat point is 0/0), and DP is not ahead
+// of Mean under noise; see Documentation/Performance.md.
+TEST(DescriptorStability, SurveyFindingsOnFandisk)
+{
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "seconds in release, minutes under AddressSanitizer: run by the release suite";
+#endif
+  selfsim::TriangleMesh mesh;
+  const std::string path = std::string(SELFSIM_SHARED_DATA_DIR) + "/cgal-5.5.1-data/fandisk.off";
+  if (!selfsim::test::LoadCleanMesh(path, mesh))
+  {
+    GTEST_SKIP() << path << " is not present";
+  }
+  const std::vector<std::string> variants = { "decimate80", "noise0.001", "smooth3" };
+  std::map<std::string, double> r = Stability(selfsim::test::ToPolyData(mesh),
+    "ND-HIST,DP-HIST,Mean-HIST,Gauss-HIST,SI-HIST,CI-HIST,Mean-VERT,Gauss-VERT",
+    "decimate80,noise0.001,smooth3");
+  auto average = [&](const std::string& descriptor)
+  {
+    double sum = 0.0;
+    for (const std::string& variant : variants)
+    {
+      sum += r[descriptor + " " + variant] / static_cast<double>(variants.size());
+    }
+    return sum;
+  };
+  for (const char* other : { "DP-HIST", "Mean-HIST", "Gauss-HIST", "SI-HIST", "CI-HIST" })
+  {
+    EXPECT_LT(average("ND-HIST"), average(other)) << other;
+  }
+  for (const char* other : { "Gauss-HIST", "SI-HIST", "CI-HIST" })
+  {
+    EXPECT_LT(average("DP-HIST"), average(other)) << other;
+  }
+  for (const std::string& variant : variants)
+  {
+    EXPECT_GT(r["Gauss-HIST " + variant], r["Mean-HIST " + variant]) << variant;
+    EXPECT_GT(r["Gauss-VERT " + variant], r["Mean-VERT " + variant]) << variant;
+  }
+}
