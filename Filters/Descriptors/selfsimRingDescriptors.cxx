@@ -85,6 +85,111 @@ void Summarise(std::vector<double>& values, const std::vector<std::pair<std::str
   }
 }
 
+/// exp(−t) for t in [0, 2] by linear interpolation in a table of 4097 values (relative error
+/// below 3e-8): SAL evaluates it for every vertex of a large neighbourhood at every scale.
+double GaussianWeight(double t)
+{
+  static const std::vector<double> table = []
+  {
+    std::vector<double> values(4097);
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      values[i] = std::exp(-2.0 * static_cast<double>(i) / 4096.0);
+    }
+    return values;
+  }();
+  const double at = t * 2048.0;
+  const size_t i = std::min<size_t>(static_cast<size_t>(at), 4095);
+  const double f = at - static_cast<double>(i);
+  return table[i] + f * (table[i + 1] - table[i]);
+}
+
+/**
+ * Vertices bucketed in a uniform grid (cells of a given size, CSR, positions copied in cell
+ * order): the vertices within a Euclidean radius of a point, streaming through a few cells
+ * instead of searching the mesh.
+ */
+class PointGrid
+{
+public:
+  PointGrid(const VertexMatrix& V, double cell)
+    : Cell(cell)
+  {
+    const Eigen::Index n = V.rows();
+    this->Low = V.colwise().minCoeff().transpose();
+    const Eigen::Vector3d extent = V.colwise().maxCoeff().transpose() - this->Low;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Size[a] = std::max(1, static_cast<int>(extent[a] / cell) + 1);
+    }
+    std::vector<int> cellOf(static_cast<size_t>(n));
+    this->Offsets.assign(static_cast<size_t>(this->Size[0]) * this->Size[1] * this->Size[2] + 1, 0);
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      cellOf[static_cast<size_t>(v)] = this->CellIndex(V.row(v).transpose());
+      ++this->Offsets[static_cast<size_t>(cellOf[static_cast<size_t>(v)]) + 1];
+    }
+    for (size_t c = 1; c < this->Offsets.size(); ++c)
+    {
+      this->Offsets[c] += this->Offsets[c - 1];
+    }
+    std::vector<int> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    this->Ids.resize(static_cast<size_t>(n));
+    this->Points.resize(static_cast<size_t>(n));
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      const int at = fill[static_cast<size_t>(cellOf[static_cast<size_t>(v)])]++;
+      this->Ids[static_cast<size_t>(at)] = static_cast<int>(v);
+      this->Points[static_cast<size_t>(at)] = V.row(v).transpose();
+    }
+  }
+
+  /// (vertex, distance) of every vertex with |x − p| < radius, in a fixed order.
+  void Near(const Eigen::Vector3d& p, double radius, std::vector<std::pair<int, double>>& out) const
+  {
+    out.clear();
+    int low[3], high[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::clamp(static_cast<int>(std::floor((p[a] - radius - this->Low[a]) / this->Cell)), 0, this->Size[a] - 1);
+      high[a] = std::clamp(static_cast<int>(std::floor((p[a] + radius - this->Low[a]) / this->Cell)), 0, this->Size[a] - 1);
+    }
+    const double limit = radius * radius;
+    for (int z = low[2]; z <= high[2]; ++z)
+    {
+      for (int y = low[1]; y <= high[1]; ++y)
+      {
+        const size_t row = (static_cast<size_t>(z) * this->Size[1] + y) * this->Size[0];
+        for (int i = this->Offsets[row + low[0]]; i < this->Offsets[row + high[0] + 1]; ++i)
+        {
+          const double d2 = (this->Points[static_cast<size_t>(i)] - p).squaredNorm();
+          if (d2 < limit)
+          {
+            out.emplace_back(this->Ids[static_cast<size_t>(i)], std::sqrt(d2));
+          }
+        }
+      }
+    }
+  }
+
+private:
+  int CellIndex(const Eigen::Vector3d& x) const
+  {
+    int index[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      index[a] = std::clamp(static_cast<int>((x[a] - this->Low[a]) / this->Cell), 0, this->Size[a] - 1);
+    }
+    return (index[2] * this->Size[1] + index[1]) * this->Size[0] + index[0];
+  }
+
+  double Cell;
+  Eigen::Vector3d Low;
+  int Size[3] = { 1, 1, 1 };
+  std::vector<int> Offsets, Ids;
+  std::vector<Eigen::Vector3d> Points;
+};
+
 Eigen::Vector3d SampleNormal(const FaceMatrix& F, const Eigen::MatrixXd& N, const RingSample& s)
 {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -287,6 +392,16 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
   // SAL: Gaussian-weighted means of the field at σ = ρ_k and 2σ (Lee et al.), each over the
   // vertices within 2σ; the scales are multiples m·r, m ≤ 2R.
   const bool saliency = uses("SAL");
+  std::vector<double> inverseSquare;
+  // Euclidean rings: SAL sums over the vertices within the distance, as Lee et al. do (a grid
+  // is several times faster than searching the mesh for so large a neighbourhood); geodesic
+  // rings keep the sampler's own neighbourhood.
+  std::unique_ptr<PointGrid> grid;
+  if (saliency && options.Sampler == RingSampler::Sphere)
+  {
+    // Cells of an eighth of the query radius (4R·r): about 17×17 rows of cells per query.
+    grid = std::make_unique<PointGrid>(V, std::max(0.5 * R * options.Spacing, 1e-300));
+  }
   std::vector<const Eigen::VectorXd*> salientFields;
   std::vector<int> salientSlot(specs.size(), -1);
   for (size_t d = 0; d < specs.size(); ++d)
@@ -306,10 +421,12 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
       {
         scaleSlot[static_cast<size_t>(m)] = static_cast<int>(scaleMultiple.size());
         scaleMultiple.push_back(m);
+        inverseSquare.push_back(1.0 / (static_cast<double>(m) * m));
       }
     }
   }
   const bool needArea = uses("AREA");
+  const bool fitting = uses("FIT");
   // MOV: umbrella smoothing, 3 iterations per ring, step 1/3; the distance each vertex moved
   // after ring k's iterations, over the ring spacing.
   Eigen::MatrixXd movement;
@@ -363,28 +480,35 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
           empty[static_cast<size_t>(v)] += ring.Empty();
         }
         // The region inside the rings (with levels), before another search reuses the scratch.
-        region = scratch.Region;
-        regionLevel.resize(region.size());
-        for (size_t i = 0; i < region.size(); ++i)
+        if (fitting)
         {
-          regionLevel[i] = scratch.Level[static_cast<size_t>(region[i])];
+          sampler.RegionOf(scratch, region, regionLevel);
         }
         if (saliency)
         {
           // Every scale and every SAL field at once: one pass over the largest neighbourhood
           // (the surround's 2σ cut-off at the last ring, 4R·r).
-          sampler.Neighbourhood(v, 4.0 * R * options.Spacing, scratch, near);
+          if (grid)
+          {
+            grid->Near(V.row(v).transpose(), 4.0 * R * options.Spacing, near);
+          }
+          else
+          {
+            sampler.Neighbourhood(v, 4.0 * R * options.Spacing, scratch, near);
+          }
           const size_t scales = scaleMultiple.size();
           gaussianSum.assign(salientFields.size() * scales, 0.0);
           gaussianWeight.assign(scales, 0.0);
           for (const auto& [x, distance] : near)
           {
+            const double q = distance * distance / (2.0 * options.Spacing * options.Spacing);
             for (size_t j = 0; j < scales; ++j)
             {
-              const double sigma = scaleMultiple[j] * options.Spacing;
-              if (distance < 2.0 * sigma)
+              // exp(−d²/2σ²) for σ = m·r, cut off at d = 2σ (t < 2), from a table.
+              const double t = q * inverseSquare[j];
+              if (t < 2.0)
               {
-                const double w = std::exp(-distance * distance / (2.0 * sigma * sigma));
+                const double w = GaussianWeight(t);
                 gaussianWeight[j] += w;
                 for (size_t i = 0; i < salientFields.size(); ++i)
                 {

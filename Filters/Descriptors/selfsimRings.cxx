@@ -4,18 +4,89 @@
 #include "selfsimMeshOperators.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <numeric>
 #include <cmath>
 #include <limits>
 
 namespace selfsim
 {
 
-SurfaceRings::SurfaceRings(const VertexMatrix& vertices, const FaceMatrix& faces,
-  RingSampler sampler, const Eigen::MatrixXd& normals)
+namespace
+{
+/// Spreads the low 10 bits of x to every third bit (for a 30-bit Morton code).
+std::uint32_t Spread(std::uint32_t x)
+{
+  x &= 0x3ffu;
+  x = (x | (x << 16)) & 0x030000ffu;
+  x = (x | (x << 8)) & 0x0300f00fu;
+  x = (x | (x << 4)) & 0x030c30c3u;
+  x = (x | (x << 2)) & 0x09249249u;
+  return x;
+}
+} // namespace
+
+SurfaceRings::SurfaceRings(const VertexMatrix& inputVertices, const FaceMatrix& inputFaces,
+  RingSampler sampler, const Eigen::MatrixXd& inputNormals)
   : Kind(sampler)
 {
-  const int n = static_cast<int>(vertices.rows());
-  const int m = static_cast<int>(faces.rows());
+  const int n = static_cast<int>(inputVertices.rows());
+  const int m = static_cast<int>(inputFaces.rows());
+  // Internally vertices are numbered along a Morton curve and faces by their first vertex, so
+  // that a region's vertices and faces are near each other in memory (the searches are memory
+  // bound: 1.5–2× on scanned meshes). Ids are mapped back in every result.
+  this->VertexOrder.resize(static_cast<size_t>(n));
+  std::iota(this->VertexOrder.begin(), this->VertexOrder.end(), 0);
+  if (n > 0)
+  {
+    const Eigen::RowVector3d low = inputVertices.colwise().minCoeff();
+    const Eigen::RowVector3d extent =
+      (inputVertices.colwise().maxCoeff() - low).cwiseMax(std::numeric_limits<double>::min());
+    std::vector<std::uint32_t> code(static_cast<size_t>(n));
+    for (int v = 0; v < n; ++v)
+    {
+      const Eigen::RowVector3d t = (inputVertices.row(v) - low).cwiseQuotient(extent) * 1023.0;
+      code[static_cast<size_t>(v)] = Spread(static_cast<std::uint32_t>(t[0])) |
+        (Spread(static_cast<std::uint32_t>(t[1])) << 1) |
+        (Spread(static_cast<std::uint32_t>(t[2])) << 2);
+    }
+    std::stable_sort(this->VertexOrder.begin(), this->VertexOrder.end(),
+      [&](int a, int b) { return code[static_cast<size_t>(a)] < code[static_cast<size_t>(b)]; });
+  }
+  this->VertexRank.resize(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v)
+  {
+    this->VertexRank[static_cast<size_t>(this->VertexOrder[static_cast<size_t>(v)])] = v;
+  }
+  std::vector<int> firstCorner(static_cast<size_t>(m));
+  for (int f = 0; f < m; ++f)
+  {
+    firstCorner[static_cast<size_t>(f)] = std::min({ this->VertexRank[static_cast<size_t>(inputFaces(f, 0))],
+      this->VertexRank[static_cast<size_t>(inputFaces(f, 1))],
+      this->VertexRank[static_cast<size_t>(inputFaces(f, 2))] });
+  }
+  this->FaceOrder.resize(static_cast<size_t>(m));
+  std::iota(this->FaceOrder.begin(), this->FaceOrder.end(), 0);
+  std::stable_sort(this->FaceOrder.begin(), this->FaceOrder.end(), [&](int a, int b)
+    { return firstCorner[static_cast<size_t>(a)] < firstCorner[static_cast<size_t>(b)]; });
+  VertexMatrix vertices(n, 3);
+  Eigen::MatrixXd normals(inputNormals.rows() == n ? n : 0, 3);
+  for (int v = 0; v < n; ++v)
+  {
+    vertices.row(v) = inputVertices.row(this->VertexOrder[static_cast<size_t>(v)]);
+    if (normals.rows() == n)
+    {
+      normals.row(v) = inputNormals.row(this->VertexOrder[static_cast<size_t>(v)]);
+    }
+  }
+  FaceMatrix faces(m, 3);
+  for (int f = 0; f < m; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      faces(f, c) = this->VertexRank[static_cast<size_t>(inputFaces(this->FaceOrder[static_cast<size_t>(f)], c))];
+    }
+  }
   const EdgeTopology topology = ComputeEdgeTopology(faces);
   this->NumberOfEdges = topology.NumberOfEdges();
   const Eigen::VectorXd areas = FaceAreas(vertices, faces);
@@ -105,6 +176,7 @@ void SurfaceRings::Grow(int center, int count, double spacing, Scratch& scratch)
   // Blocked and seed the next one, so every vertex is visited once.
   scratch.Region.clear();
   scratch.Blocked.clear();
+  scratch.Frontier.clear();
   touch(center);
   scratch.Level[static_cast<size_t>(center)] = 0;
   scratch.Region.push_back(center);
@@ -136,6 +208,7 @@ void SurfaceRings::Grow(int center, int count, double spacing, Scratch& scratch)
     for (; head < scratch.Region.size(); ++head)
     {
       const int w = scratch.Region[head];
+      bool frontier = false;
       for (int i = this->NeighbourOffsets[static_cast<size_t>(w)];
            i < this->NeighbourOffsets[static_cast<size_t>(w) + 1]; ++i)
       {
@@ -150,11 +223,21 @@ void SurfaceRings::Grow(int center, int count, double spacing, Scratch& scratch)
           scratch.Level[static_cast<size_t>(x)] = static_cast<unsigned char>(k);
           scratch.Region.push_back(x);
         }
-        else if (scratch.BlockedStamp[static_cast<size_t>(x)] != run)
+        else
         {
-          scratch.BlockedStamp[static_cast<size_t>(x)] = run;
-          scratch.Blocked.push_back(x);
+          frontier = true;
+          if (scratch.BlockedStamp[static_cast<size_t>(x)] != run)
+          {
+            scratch.BlockedStamp[static_cast<size_t>(x)] = run;
+            scratch.Blocked.push_back(x);
+          }
         }
+      }
+      // A neighbour of a higher level was outside when w was reached: only such vertices
+      // touch faces that some ring cuts.
+      if (frontier)
+      {
+        scratch.Frontier.push_back(w);
       }
     }
   }
@@ -344,6 +427,7 @@ void SurfaceRings::Neighbourhood(int center, double radius, Scratch& scratch,
   vertices.clear();
   ++scratch.Run;
   const bool sphere = this->Kind == RingSampler::Sphere;
+  center = this->VertexRank[static_cast<size_t>(center)];
   if (sphere)
   {
     this->Grow(center, 1, radius, scratch);
@@ -355,7 +439,20 @@ void SurfaceRings::Neighbourhood(int center, double radius, Scratch& scratch,
   for (int x : scratch.Region)
   {
     const double d = scratch.Distance[static_cast<size_t>(x)];
-    vertices.emplace_back(x, sphere ? std::sqrt(d) : d);
+    vertices.emplace_back(this->VertexOrder[static_cast<size_t>(x)], sphere ? std::sqrt(d) : d);
+  }
+}
+
+void SurfaceRings::RegionOf(const Scratch& scratch, std::vector<int>& vertices,
+  std::vector<unsigned char>& levels) const
+{
+  vertices.resize(scratch.Region.size());
+  levels.resize(scratch.Region.size());
+  for (size_t i = 0; i < scratch.Region.size(); ++i)
+  {
+    const int x = scratch.Region[i];
+    vertices[i] = this->VertexOrder[static_cast<size_t>(x)];
+    levels[i] = scratch.Level[static_cast<size_t>(x)];
   }
 }
 
@@ -367,6 +464,7 @@ void SurfaceRings::Compute(int center, int count, double spacing, double sampleS
   {
     return;
   }
+  center = this->VertexRank[static_cast<size_t>(center)];
   const Eigen::Vector3d p = this->Points[static_cast<size_t>(center)];
   const int run = ++scratch.Run;
   const bool sphere = this->Kind == RingSampler::Sphere;
@@ -394,9 +492,10 @@ void SurfaceRings::Compute(int center, int count, double spacing, double sampleS
   // on, cut by the rings from its lowest level up to that one.
   std::vector<std::vector<Segment>> segments(static_cast<size_t>(count));
   std::vector<double> wholeArea(static_cast<size_t>(count) + 1, 0.0);
-  for (int w : scratch.Region)
+  const bool frontierOnly = sphere && !computeArea;
+  for (int w : frontierOnly ? scratch.Frontier : scratch.Region)
   {
-    if (!computeArea)
+    if (!computeArea && !frontierOnly)
     {
       // Only faces with a corner of a higher level can be cut: skip the interior.
       bool edge = false;
@@ -594,26 +693,57 @@ void SurfaceRings::Chain(
       sample.Barycentric = BarycentricCoordinates(this->Points[static_cast<size_t>(corner[0])],
         this->Points[static_cast<size_t>(corner[1])], this->Points[static_cast<size_t>(corner[2])],
         sample.Point);
+      sample.Face = this->FaceOrder[static_cast<size_t>(sample.Face)];
       ring.Samples.push_back(sample);
     }
   };
-  // Open chains first (from an end on the mesh boundary), then the closed loops.
+  // Open chains first (from an end on the mesh boundary), then the closed loops; each started
+  // at its segment of the lowest input face id, so that where the resampling begins depends on
+  // the mesh, not on the internal order or on how the mesh is placed.
+  auto key = [&](int segment)
+  { return this->FaceOrder[static_cast<size_t>(segments[static_cast<size_t>(segment)].Face)]; };
+  std::vector<std::pair<int, int>> openEnds; // (input face id, 2·segment + end)
   for (size_t s = 0; s < segments.size(); ++s)
   {
     for (int end = 0; end < 2; ++end)
     {
-      if (!used[s] && endPartner[2 * s + static_cast<size_t>(end)] < 0)
+      if (endPartner[2 * s + static_cast<size_t>(end)] < 0)
       {
-        walk(static_cast<int>(s), end, true);
+        openEnds.emplace_back(key(static_cast<int>(s)), static_cast<int>(2 * s) + end);
       }
+    }
+  }
+  std::sort(openEnds.begin(), openEnds.end());
+  for (const auto& [face, id] : openEnds)
+  {
+    if (!used[static_cast<size_t>(id / 2)])
+    {
+      walk(id / 2, id % 2, true);
     }
   }
   for (size_t s = 0; s < segments.size(); ++s)
   {
-    if (!used[s])
+    if (used[s])
     {
-      walk(static_cast<int>(s), 0, false);
+      continue;
     }
+    // Go round the loop once for its segment of the lowest key; start there, End[0] first.
+    int best = static_cast<int>(s), t = static_cast<int>(s), in = 0;
+    while (true)
+    {
+      const int next = endPartner[static_cast<size_t>(2 * t + 1 - in)];
+      if (next < 0 || next / 2 == static_cast<int>(s))
+      {
+        break;
+      }
+      t = next / 2;
+      in = next % 2;
+      if (key(t) < key(best))
+      {
+        best = t;
+      }
+    }
+    walk(best, 0, false);
   }
   ring.LoopStart.push_back(static_cast<int>(ring.Samples.size()));
 }

@@ -81,7 +81,7 @@ public:
     std::vector<int> VertexStamp, FaceStamp, BlockedStamp, EdgeStamp, EdgeEnd;
     std::vector<double> Distance;
     std::vector<unsigned char> Level;
-    std::vector<int> Region, Blocked;
+    std::vector<int> Region, Blocked, Frontier;
     std::vector<std::pair<double, int>> Heap;
     std::vector<Eigen::Vector2d> Tangent; ///< exponential map: u, or its weighted sum until accepted
     std::vector<double> Weight;
@@ -107,6 +107,11 @@ public:
 
   RingSampler Sampler() const { return this->Kind; }
 
+  /// After Compute: the vertices inside the largest ring (input ids) and the first ring whose
+  /// region holds each (0-based).
+  void RegionOf(const Scratch& scratch, std::vector<int>& vertices,
+    std::vector<unsigned char>& levels) const;
+
 private:
   /// Fills scratch.Region (in order of discovery) and the levels: the first ring whose region
   /// holds each vertex (255: none); Distance holds d² (Sphere) or d (the others).
@@ -124,6 +129,9 @@ private:
     Ring& ring) const;
 
   RingSampler Kind = RingSampler::Sphere;
+  /// Internal vertex v is input vertex VertexOrder[v]; input vertex u is internal VertexRank[u];
+  /// internal face f is input face FaceOrder[f].
+  std::vector<int> VertexOrder, VertexRank, FaceOrder;
   std::vector<Eigen::Vector3d> Normals;
   // Compact row-major copies: each vertex or face is one cache line, not three.
   std::vector<Eigen::Vector3d> Points;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Ring descriptors (vtkRingDescriptors, intersecting spheres, R = 5): one descriptor (ND-HIST)
+// Ring descriptors (vtkRingDescriptors, R = 5): one descriptor (ND-HIST) with each ring sampler,
 // on the turbine blade (99,519 vertices), the goal being under 3 s on 2 cores, and the whole
 // catalogue on the horse (48,485) and the blade (the goal: under 60 s at 70k vertices); how the
 // time grows with the ring radius (0.5, 1, 2 × the survey's spacing) and the vertex count.
@@ -35,12 +35,14 @@ double Median(std::vector<double> values)
   return values[values.size() / 2];
 }
 
-double Time(vtkPolyData* mesh, const std::string& descriptors, double spacingFactor, int repetitions)
+double Time(vtkPolyData* mesh, const std::string& descriptors, double spacingFactor, int repetitions,
+  int sampler = vtkRingDescriptors::SPHERE)
 {
   std::vector<double> times;
   for (int r = 0; r < repetitions; ++r)
   {
     vtkNew<vtkRingDescriptors> filter;
+    filter->SetRingSampler(sampler);
     filter->SetInputData(mesh);
     filter->SetDescriptors(descriptors.c_str());
     if (spacingFactor != 1.0)
@@ -87,7 +89,15 @@ void Report(const char* name, vtkPolyData* mesh, bool catalogue)
   {
     std::printf("  ND-HIST, spacing %.1f x survey: %.3f s\n", factor, Time(mesh, "ND-HIST", factor, 3));
   }
+  std::printf("  ND-HIST, geodesic rings: %.3f s\n",
+    Time(mesh, "ND-HIST", 1.0, 1, vtkRingDescriptors::GEODESIC));
+  std::printf("  ND-HIST, exponential-map rings: %.3f s\n",
+    Time(mesh, "ND-HIST", 1.0, 1, vtkRingDescriptors::EXPONENTIAL_MAP));
   std::printf("  Mean-HIST: %.3f s\n", Time(mesh, "Mean-HIST", 1.0, 3));
+  for (const char* one : { "Mean-SAL", "FIT", "ANCE" })
+  {
+    std::printf("  %s: %.3f s\n", one, Time(mesh, one, 1.0, 1));
+  }
   vtkNew<vtkCurvatures> curvatures;
   curvatures->SetInputData(mesh);
   curvatures->SetCurvatureTypeToMean();
@@ -97,8 +107,9 @@ void Report(const char* name, vtkPolyData* mesh, bool catalogue)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (catalogue)
   {
+    const std::string all = Catalogue();
     std::printf("  whole catalogue without SDF (%d descriptors): %.3f s\n",
-      vtkRingDescriptors::GetNumberOfCatalogueEntries() - 8, Time(mesh, Catalogue(), 1.0, 1));
+      static_cast<int>(std::count(all.begin(), all.end(), ',')) + 1, Time(mesh, all, 1.0, 1));
   }
 }
 } // namespace
