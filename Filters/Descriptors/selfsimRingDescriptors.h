@@ -14,8 +14,9 @@
  * MMA (min, max, average), DIST (0/10/50/90/100 %), HIST (0/10/30/50/70/90/100 %), AS (mean,
  * standard deviation); VERT is the vertex's own value and SAL Lee, Varshney and Jacobs' mesh
  * saliency (SIGGRAPH 2005) |G(σ) − G(2σ)| with σ the ring's radius, G(σ) the field's mean over
- * the vertices within 2σ (the sampler's distance) weighted by exp(−d²/2σ²) (vertex fields
- * only: DP and ND have no vertex value). Expanding: LEN (ring length over its radius, 2π on a
+ * the vertices within 2σ weighted by exp(−d²/2σ²) — with spheres every vertex within the
+ * Euclidean distance, as Lee et al. (connected or not), with geodesic disks and exponential
+ * maps the sampler's neighbourhood (vertex fields only: DP and ND have no vertex value). Expanding: LEN (ring length over its radius, 2π on a
  * plane), AREA (surface area inside the ring over the radius squared, π on a plane), FIT (mean
  * and Gaussian curvature of the quadratic height field over the vertex's tangent plane fitted
  * to the vertices inside the ring and the ring's samples, weighted by exp(−(d/ρ)²)) and ANCE

@@ -29,7 +29,9 @@
  *   normals), and the iterative `MOV` (distance moved after 3 umbrella smoothing steps of 1/3
  *   per ring, over r).
  * GetCatalogueEntry() lists them. HEAT is left to vtkHeatKernelSignature (its multi-scale
- * form). SAL looks 4·R·r far (the surround's 2σ cut-off): the slowest sampling, as in the survey.
+ * form). SAL looks 4·R·r far (the surround's 2σ cut-off; with spheres at every vertex within
+ * that Euclidean distance, as Lee et al., connected or not): the slowest sampling, as in the
+ * survey.
  *
  * Open meshes: a ring the boundary cuts is *partial* (any sampler): its samples cover the part
  * on the surface (LEN and AREA count only that part; FIT and ANCE fit what there is); counted
