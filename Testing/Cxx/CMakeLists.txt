@@ -6,7 +6,7 @@ file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
 target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures
-  SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+  SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
   VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral)
 target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
@@ -31,6 +31,7 @@ set(selfsim_tests
   TestSimilarityModel
   TestSimilarityMap
   TestSmoothShapeDiameter
+  TestSurfaceCurve
   TestSpectralSignatures)
 foreach (test IN LISTS selfsim_tests)
   add_executable(${test} ${test}.cxx)

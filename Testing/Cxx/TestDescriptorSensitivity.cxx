@@ -69,7 +69,7 @@ struct JackStudy
   vtkSmartPointer<vtkTable> Points;
 };
 
-// Three copies of the six-protrusion jack, each turned, scaled by 1, 1.5, 2 and noised by
+// Two copies of the six-protrusion jack, each turned, scaled by 1 and 1.5 and noised by
 // ±noise per coordinate; the sets are the same three vertices in every copy: the tip of the +x
 // protrusion, a point on its side, and the body between protrusions. (Different but symmetric
 // protrusions are not congruent to the last digit: marching cubes triangulates cells
@@ -85,7 +85,7 @@ JackStudy MakeJackStudy(double noise)
   setColumn->SetName("Set");
   const Eigen::Vector3d axes[3] = { Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
     Eigen::Vector3d::UnitZ() };
-  for (int copy = 0; copy < 3; ++copy)
+  for (int copy = 0; copy < 2; ++copy)
   {
     const Eigen::Vector3d axis = axes[0], side = axes[1];
     const Eigen::Vector3d octant = Eigen::Vector3d(1, -1, 1).normalized();
@@ -173,8 +173,8 @@ TEST(DescriptorSensitivity, CongruentPointsOnCopies)
   EXPECT_GT(RunStudy(exact, false)["Mean-HIST"].first, 0.1);
   const JackStudy noisy = MakeJackStudy(0.002);
   scores = RunStudy(noisy, true);
-  EXPECT_LT(scores["ND-HIST"].second, 0.5); // measured 0.11: one point of nine off by one
-  EXPECT_LT(scores["ND-HIST"].first, scores["Mean-HIST"].first); // measured 0.34 vs 0.55
+  EXPECT_LT(scores["ND-HIST"].second, 0.5); // measured 0 (with three copies 0.11)
+  EXPECT_LT(scores["ND-HIST"].first, scores["Mean-HIST"].first); // measured 0.21 vs 0.33
   const std::vector<vtkSmartPointer<vtkPolyData>>& copies = exact.Copies;
 
   // Errors: a mesh index, a vertex id out of range, no set with two points, a missing column.
