@@ -308,13 +308,20 @@ std::vector<Eigen::Vector2d> MovedPoints(const std::vector<Eigen::Vector2d>& poi
 bool CurveSurface::Move(const SurfaceCurve& curve, const CurveCover& cover, const PlaneMotion& motion,
   SurfaceCurve& moved, CurveCover& movedCover, std::string* why) const
 {
-  const std::vector<Eigen::Vector2d> targets = MovedPoints(cover.Point2D, motion);
+  return this->Walk(cover.Faces[static_cast<size_t>(cover.PointFace.front())], cover.Point2D.front(),
+    MovedPoints(cover.Point2D, motion), curve.Closed, moved, movedCover, why);
+}
+
+bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& start,
+  const std::vector<Eigen::Vector2d>& targets, bool closed, SurfaceCurve& moved,
+  CurveCover& movedCover, std::string* why) const
+{
   moved = SurfaceCurve();
-  moved.Closed = curve.Closed;
+  moved.Closed = closed;
   movedCover = CurveCover();
-  UnrolledFace current = cover.Faces[static_cast<size_t>(cover.PointFace.front())];
+  UnrolledFace current = startFace;
   movedCover.Faces.push_back(current);
-  Eigen::Vector2d at = cover.Point2D.front();
+  Eigen::Vector2d at = start;
   int entered = -1; // the corner opposite the edge the walk came in through
   const long long limit = 4 * static_cast<long long>(this->Faces.rows()) + 16;
   for (size_t i = 0; i < targets.size(); ++i)

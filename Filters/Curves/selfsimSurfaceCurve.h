@@ -95,12 +95,25 @@ public:
   bool Move(const SurfaceCurve& curve, const CurveCover& cover, const PlaneMotion& motion,
     SurfaceCurve& moved, CurveCover& movedCover, std::string* why = nullptr) const;
 
+  /**
+   * Walks from start (a 2-D point inside the unrolled face startFace) through targets in turn
+   * and records where each lands: the general form of Move, used to lay a curve's shape down
+   * anywhere (startFace from FirstFace). False, with why, at a boundary.
+   */
+  bool Walk(const UnrolledFace& startFace, const Eigen::Vector2d& start,
+    const std::vector<Eigen::Vector2d>& targets, bool closed, SurfaceCurve& out,
+    CurveCover& outCover, std::string* why = nullptr) const;
+
   /// Lays face `face` across the edge it shares with `from` (unrolled); the shared corners
   /// keep their positions.
   UnrolledFace UnrollAcross(const UnrolledFace& from, int face) const;
 
-private:
+  /// Lays face `face` into the plane on its own: corner 0 at the origin, corner 1 on +x.
   UnrolledFace FirstFace(int face) const;
+
+  const FaceMatrix& GetFaces() const { return this->Faces; }
+
+private:
   std::vector<int> FacePath(int from, int to) const;
 
   VertexMatrix Vertices;

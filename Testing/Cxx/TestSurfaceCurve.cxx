@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The surface curve model (SelfSim::Curves kernel): unrolling, rigid motions on the surface, the
 // curve energy and its gradient.
+#include "selfsimPolyDataConversion.h"
 #include "selfsimSurfaceCurve.h"
 #include "selfsimTestMeshes.h"
 
@@ -301,4 +302,62 @@ TEST(SurfaceCurve, BadCurves)
   across.Points.push_back({ 0, Eigen::Vector3d::Constant(1.0 / 3) });
   across.Points.push_back({ static_cast<int>(plane.Faces.rows()), Eigen::Vector3d::Constant(1.0 / 3) });
   EXPECT_THROW(apart.Unroll(across), std::runtime_error);
+}
+
+#include "selfsimCurvePropagation.h"
+
+#include <vtkIdList.h>
+#include <vtkPolyData.h>
+
+#include <map>
+#include <set>
+
+// Propagation on the six-protrusion jack with φ = distance from the centre (the same on every
+// protrusion at a given height): a closed ring around the +x protrusion gives k = 5
+// suggestions, one on each other protrusion (≥ 80% of the points on it), none on the source.
+TEST(CurvePropagation, RingOnTheJack)
+{
+  const selfsim::test::Creature jack = selfsim::test::MakeJack();
+  selfsim::TriangleMesh mesh;
+  ASSERT_TRUE(selfsim::PolyDataToTriangleMesh(jack.Mesh, false, mesh).Status ==
+    selfsim::ConversionStatus::Ok);
+  const selfsim::CurveSurface surface(mesh.Vertices, mesh.Faces);
+  Eigen::VectorXd phi = mesh.Vertices.rowwise().norm();
+  std::vector<Eigen::Vector3d> ring;
+  for (int i = 0; i < 24; ++i)
+  {
+    const double t = 2 * M_PI * i / 24;
+    ring.emplace_back(1.0, 0.14 * std::cos(t), 0.14 * std::sin(t));
+  }
+  selfsim::SurfaceCurve source = ProjectPolyline(surface, ring);
+  source.Closed = true;
+  selfsim::PropagationOptions options;
+  options.Suggestions = 5;
+  selfsim::PropagationStatistics statistics;
+  const std::vector<selfsim::CurveSuggestion> suggestions =
+    selfsim::PropagateCurve(surface, phi, source, options, &statistics);
+  std::printf("  valid seeds %d, optimised %d, line-search failures %d, seeding %.3f s, optimising %.3f s\n",
+    statistics.ValidSeeds, statistics.Optimised, statistics.LineSearchFailures, statistics.SeedSeconds,
+    statistics.OptimiseSeconds);
+  ASSERT_EQ(suggestions.size(), 5u);
+  std::set<int> parts;
+  for (const selfsim::CurveSuggestion& s : suggestions)
+  {
+    std::map<int, int> count;
+    for (const selfsim::SurfacePoint& p : s.Curve.Points)
+    {
+      Eigen::Index corner = 0;
+      p.Barycentric.maxCoeff(&corner);
+      ++count[jack.Part[static_cast<size_t>(mesh.InputPointIds[mesh.Faces(p.Face, corner)])]];
+    }
+    const auto best = std::max_element(count.begin(), count.end(),
+      [](const auto& a, const auto& b) { return a.second < b.second; });
+    std::printf("  energy %.3g: part %d (%d of %zu points)\n", s.Energy, best->first, best->second,
+      s.Curve.Points.size());
+    EXPECT_GE(best->second, 0.8 * s.Curve.Points.size());
+    EXPECT_NE(best->first, 0); // not the body
+    EXPECT_NE(best->first, 1); // not the source's protrusion (+x)
+    parts.insert(best->first);
+  }
+  EXPECT_EQ(parts.size(), 5u);
 }

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimCurvePropagation.h"
+
+#include <LBFGS.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+namespace selfsim
+{
+namespace
+{
+struct Placement
+{
+  int Face = -1;
+  Eigen::Vector3d Motion = Eigen::Vector3d::Zero(); // x, y, θ in the seed face's frame
+  double Energy = std::numeric_limits<double>::infinity();
+};
+
+/// The source's shape laid down from a seed face's centroid, moved by (x, y, θ).
+class PlacedShape
+{
+public:
+  PlacedShape(const CurveSurface& surface, const Eigen::VectorXd& phi, const std::vector<double>& source,
+    const std::vector<Eigen::Vector2d>& shape, bool closed, int face)
+    : Surface(surface)
+    , Phi(phi)
+    , Source(source)
+    , Closed(closed)
+    , Start(surface.FirstFace(face))
+  {
+    const Eigen::Vector2d centre = (this->Start.Corner[0] + this->Start.Corner[1] + this->Start.Corner[2]) / 3.0;
+    for (const Eigen::Vector2d& d : shape)
+    {
+      this->Unmoved.push_back(centre + d);
+    }
+  }
+
+  /// Energy (and gradient) at motion; +∞ when the placement leaves the surface.
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
+  {
+    PlaneMotion motion;
+    motion.Translation = x.head<2>();
+    motion.Angle = x[2];
+    Eigen::Vector3d g;
+    const double energy = this->Evaluate(motion, &g);
+    gradient = std::isfinite(energy) ? Eigen::VectorXd(g) : Eigen::VectorXd::Zero(3);
+    return energy;
+  }
+
+  double Evaluate(const PlaneMotion& motion, Eigen::Vector3d* gradient)
+  {
+    if (!this->Surface.Walk(this->Start, this->Unmoved.front(), MovedPoints(this->Unmoved, motion),
+          this->Closed, this->Curve, this->Cover))
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    return CurveEnergy(this->Surface.GetFaces(), this->Phi, this->Source, this->Curve, this->Cover,
+      this->Unmoved, motion, gradient);
+  }
+
+  SurfaceCurve Curve;
+  CurveCover Cover;
+
+private:
+  const CurveSurface& Surface;
+  const Eigen::VectorXd& Phi;
+  const std::vector<double>& Source;
+  bool Closed;
+  UnrolledFace Start;
+  std::vector<Eigen::Vector2d> Unmoved;
+};
+} // namespace
+
+std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface, const Eigen::VectorXd& phi,
+  const SurfaceCurve& source, const PropagationOptions& options, PropagationStatistics* statistics)
+{
+  PropagationStatistics stats;
+  const auto clock = std::chrono::steady_clock::now;
+  const auto seedStart = clock();
+  const CurveCover sourceCover = surface.Unroll(source);
+  std::vector<Eigen::Vector2d> shape;
+  for (const Eigen::Vector2d& p : sourceCover.Point2D)
+  {
+    shape.push_back(p - sourceCover.Point2D.front());
+  }
+  const std::vector<double> values = CurveValues(surface.GetFaces(), phi, source);
+  // Seeds: distinct random faces, deterministic.
+  std::mt19937 random(options.RandomSeed);
+  std::uniform_int_distribution<int> pick(0, surface.NumberOfFaces() - 1);
+  std::vector<int> seeds;
+  {
+    std::set<int> chosen;
+    const int wanted = std::min(options.Seeds, surface.NumberOfFaces());
+    while (static_cast<int>(seeds.size()) < wanted)
+    {
+      const int f = pick(random);
+      if (chosen.insert(f).second)
+      {
+        seeds.push_back(f);
+      }
+    }
+  }
+  const int orientations = std::max(1, options.Orientations);
+  std::vector<Placement> placements(seeds.size() * static_cast<size_t>(orientations));
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int i = 0; i < static_cast<int>(seeds.size()); ++i)
+  {
+    PlacedShape placed(surface, phi, values, shape, source.Closed, seeds[static_cast<size_t>(i)]);
+    for (int o = 0; o < orientations; ++o)
+    {
+      PlaneMotion motion;
+      motion.Angle = 2.0 * M_PI * o / orientations;
+      Placement& p = placements[static_cast<size_t>(i) * orientations + o];
+      p.Face = seeds[static_cast<size_t>(i)];
+      p.Motion = Eigen::Vector3d(0.0, 0.0, motion.Angle);
+      p.Energy = placed.Evaluate(motion, nullptr);
+    }
+  }
+  std::stable_sort(placements.begin(), placements.end(),
+    [](const Placement& a, const Placement& b) { return a.Energy < b.Energy; });
+  for (const Placement& p : placements)
+  {
+    stats.ValidSeeds += std::isfinite(p.Energy);
+  }
+  stats.SeedSeconds = std::chrono::duration<double>(clock() - seedStart).count();
+
+  // Local step.
+  const auto optimiseStart = clock();
+  const int refine = std::min<int>(options.Refine, static_cast<int>(placements.size()));
+  std::vector<Placement> refined(static_cast<size_t>(refine));
+  int failures = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failures)
+  for (int r = 0; r < refine; ++r)
+  {
+    Placement p = placements[static_cast<size_t>(r)];
+    if (!std::isfinite(p.Energy))
+    {
+      refined[static_cast<size_t>(r)] = p;
+      continue;
+    }
+    PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
+    LBFGSpp::LBFGSParam<double> parameters;
+    parameters.max_iterations = options.MaximumIterations;
+    parameters.epsilon = 1e-8;
+    parameters.epsilon_rel = 1e-8;
+    parameters.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(parameters);
+    Eigen::VectorXd x = p.Motion;
+    double energy = p.Energy;
+    try
+    {
+      solver.minimize(placed, x, energy);
+    }
+    catch (const std::exception&)
+    {
+      ++failures; // x holds the solver's last point: kept below if it is better
+    }
+    PlaneMotion motion;
+    motion.Translation = x.head<2>();
+    motion.Angle = x[2];
+    const double reached = placed.Evaluate(motion, nullptr);
+    if (std::isfinite(reached) && reached <= p.Energy)
+    {
+      p.Motion = x;
+      p.Energy = reached;
+    }
+    refined[static_cast<size_t>(r)] = p;
+  }
+  stats.LineSearchFailures = failures;
+  stats.Optimised = refine;
+  std::stable_sort(refined.begin(), refined.end(),
+    [](const Placement& a, const Placement& b) { return a.Energy < b.Energy; });
+
+  // Non-maximum suppression by shared cover faces.
+  std::set<int> taken;
+  for (const UnrolledFace& f : sourceCover.Faces)
+  {
+    taken.insert(f.Face);
+  }
+  std::vector<CurveSuggestion> suggestions;
+  for (const Placement& p : refined)
+  {
+    if (static_cast<int>(suggestions.size()) >= options.Suggestions || !std::isfinite(p.Energy))
+    {
+      break;
+    }
+    PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
+    PlaneMotion motion;
+    motion.Translation = p.Motion.head<2>();
+    motion.Angle = p.Motion[2];
+    CurveSuggestion suggestion;
+    suggestion.Energy = placed.Evaluate(motion, nullptr);
+    bool overlaps = false;
+    for (const UnrolledFace& f : placed.Cover.Faces)
+    {
+      overlaps = overlaps || taken.count(f.Face) > 0;
+    }
+    if (overlaps)
+    {
+      continue;
+    }
+    for (const UnrolledFace& f : placed.Cover.Faces)
+    {
+      taken.insert(f.Face);
+    }
+    suggestion.Curve = placed.Curve;
+    suggestion.Cover = placed.Cover;
+    suggestions.push_back(std::move(suggestion));
+  }
+  stats.OptimiseSeconds = std::chrono::duration<double>(clock() - optimiseStart).count();
+  if (statistics)
+  {
+    *statistics = stats;
+  }
+  return suggestions;
+}
+
+} // namespace selfsim
