@@ -1,6 +1,6 @@
-# Surface curves (paper 000 §5). vtkCurvePropagation and vtkCurveGeometryTransfer come with the
-# rest of issue 8; the kernel is built and tested first.
-set(classes)
+# Surface curves (paper 000 §5).
+set(classes
+  vtkCurvePropagation)
 
 set(private_sources
   selfsimCurvePropagation.cxx
@@ -10,6 +10,7 @@ set(private_headers
   selfsimSurfaceCurve.h)
 
 vtk_module_add_module(SelfSim::Curves
+  CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 # LBFGSpp (Debian liblbfgspp-dev) is header-only, in /usr/include.

@@ -52,3 +52,10 @@ target_link_libraries(BenchDescriptors PRIVATE selfsimTestSupport SelfSim::Descr
 add_test(NAME bench.descriptors.smoke COMMAND BenchDescriptors --quick)
 set_tests_properties(bench.descriptors.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "whole catalogue")
+
+add_executable(BenchCurves BenchCurves.cxx)
+target_link_libraries(BenchCurves PRIVATE selfsimTestSupport SelfSim::Mesh SelfSim::Curves Eigen3::Eigen
+  OpenMP::OpenMP_CXX VTK::CommonCore VTK::CommonDataModel)
+add_test(NAME bench.curves.smoke COMMAND BenchCurves --quick)
+set_tests_properties(bench.curves.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "suggestions: [0-9.]+ ms")

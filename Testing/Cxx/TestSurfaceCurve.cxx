@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace
 {
@@ -360,4 +361,148 @@ TEST(CurvePropagation, RingOnTheJack)
     parts.insert(best->first);
   }
   EXPECT_EQ(parts.size(), 5u);
+}
+
+#include "vtkCurvePropagation.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> RingPolyline(bool repeatFirst)
+{
+  vtkNew<vtkPolyData> curve;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkIdList> line;
+  for (int i = 0; i < 24; ++i)
+  {
+    const double t = 2 * M_PI * i / 24;
+    line->InsertNextId(points->InsertNextPoint(1.0, 0.14 * std::cos(t), 0.14 * std::sin(t)));
+  }
+  if (repeatFirst)
+  {
+    line->InsertNextId(0);
+  }
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(line);
+  curve->SetPoints(points);
+  curve->SetLines(lines);
+  return curve;
+}
+} // namespace
+
+// The filter on the jack (φ = |x| as a point array): 5 closed polylines on the surface, one per
+// other protrusion, best first, with unit tangents along the curve and unit normals, and the
+// source on output 1; the same from the source's own FaceId/Barycentric arrays; errors.
+TEST(CurvePropagation, Filter)
+{
+  const selfsim::test::Creature jack = selfsim::test::MakeJack();
+  vtkNew<vtkPolyData> mesh;
+  mesh->ShallowCopy(jack.Mesh);
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("Radius");
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    mesh->GetPoint(v, x);
+    radius->InsertNextValue(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
+  }
+  mesh->GetPointData()->AddArray(radius);
+  vtkNew<vtkCurvePropagation> propagation;
+  propagation->SetInputData(mesh);
+  propagation->SetCurveData(RingPolyline(true));
+  propagation->SetSignatureArrayName("Radius");
+  propagation->Update();
+  ASSERT_EQ(propagation->GetErrorCode(), 0u);
+  vtkPolyData* out = propagation->GetOutput(0);
+  ASSERT_EQ(out->GetNumberOfLines(), 5);
+  vtkDataArray* energy = out->GetCellData()->GetArray("Energy");
+  ASSERT_NE(energy, nullptr);
+  for (vtkIdType c = 1; c < 5; ++c)
+  {
+    EXPECT_LE(energy->GetComponent(c - 1, 0), energy->GetComponent(c, 0));
+  }
+  EXPECT_EQ(out->GetFieldData()->GetArray("Energies")->GetNumberOfTuples(), 5);
+  vtkDataArray* tangent = out->GetPointData()->GetArray("Tangent");
+  vtkDataArray* normal = out->GetPointData()->GetArray("Normal");
+  ASSERT_TRUE(tangent && normal && out->GetPointData()->GetArray("FaceId") &&
+    out->GetPointData()->GetArray("Barycentric"));
+  std::set<int> axes;
+  vtkNew<vtkIdList> ids;
+  out->GetLines()->InitTraversal();
+  while (out->GetLines()->GetNextCell(ids))
+  {
+    EXPECT_EQ(ids->GetNumberOfIds(), 25); // closed: the first id again
+    EXPECT_EQ(ids->GetId(0), ids->GetId(24));
+    double x[3];
+    out->GetPoint(ids->GetId(0), x);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      axis = std::abs(x[a]) > std::abs(x[axis]) ? a : axis;
+    }
+    axes.insert(2 * axis + (x[axis] < 0 ? 1 : 0));
+    for (vtkIdType i = 0; i < 24; ++i)
+    {
+      out->GetPoint(ids->GetId(i), x);
+      EXPECT_NEAR(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1.0 * std::sqrt(1 + 0.14 * 0.14), 0.03);
+      double t[3], n[3];
+      tangent->GetTuple(ids->GetId(i), t);
+      normal->GetTuple(ids->GetId(i), n);
+      EXPECT_NEAR(std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]), 1.0, 1e-9);
+      EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-9);
+      EXPECT_NEAR(t[0] * n[0] + t[1] * n[1] + t[2] * n[2], 0.0, 0.2); // along the surface
+    }
+  }
+  EXPECT_EQ(axes.size(), 5u);
+  EXPECT_EQ(axes.count(0), 0u); // not on +x, the source's protrusion
+  vtkPolyData* source = propagation->GetOutput(1);
+  ASSERT_EQ(source->GetNumberOfPoints(), 24);
+
+  // The source's own surface points give the same suggestions.
+  vtkNew<vtkCurvePropagation> again;
+  again->SetInputData(mesh);
+  again->SetCurveData(source);
+  again->SetSignatureArrayName("Radius");
+  again->Update();
+  ASSERT_EQ(again->GetErrorCode(), 0u);
+  ASSERT_EQ(again->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    out->GetPoint(p, a);
+    again->GetOutput()->GetPoint(p, b);
+    EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), 0.0, 1e-9);
+  }
+
+  auto fails = [&](vtkPolyData* curve, const char* array)
+  {
+    vtkNew<vtkCurvePropagation> bad;
+    bad->SetInputData(mesh);
+    bad->SetCurveData(curve);
+    bad->SetSignatureArrayName(array);
+    bad->Update();
+    return bad->GetErrorCode() != 0 && bad->GetOutput()->GetNumberOfPoints() == 0;
+  };
+  EXPECT_TRUE(fails(RingPolyline(false), "NoSuchArray"));
+  vtkNew<vtkPolyData> empty;
+  EXPECT_TRUE(fails(empty, "Radius"));
+  vtkNew<vtkPolyData> offFaces;
+  offFaces->DeepCopy(source);
+  offFaces->GetPointData()->GetArray("FaceId")->SetComponent(0, 0, 1e9);
+  EXPECT_TRUE(fails(offFaces, "Radius"));
+  std::ostringstream printed;
+  propagation->Print(printed);
+  for (const char* name : { "SignatureArrayName", "Scale", "NumberOfSuggestions", "NumberOfSeeds",
+         "RandomSeed", "Closed" })
+  {
+    EXPECT_NE(printed.str().find(name), std::string::npos) << name;
+  }
 }

@@ -21,7 +21,8 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkSmoothShapeDiameterSignature", "vtkLaplaceBeltramiEigenpairs",
                      "vtkHeatKernelSignature", "vtkWaveKernelSignature", "vtkSimilarityMap",
                      "vtkMinCutSegmentation", "vtkRingDescriptors",
-                     "vtkDescriptorReduction", "vtkDescriptorStability"):
+                     "vtkDescriptorReduction", "vtkDescriptorStability",
+                     "vtkDescriptorSensitivity", "vtkCurvePropagation"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Curve propagation (SelfSim::Curves kernel): k = 10 suggestions from 500 seeds for a 50-point
+// closed curve, on the turbine blade (99,519 vertices) and a subdivided sphere, split into
+// seeding and optimisation. Goal (issue 8): under 300 ms on 2 cores at 100k vertices. The paper
+// reports 4–27 s per result; its code is not packaged, so there is no peer in the same run.
+//
+// Usage: BenchCurves [--quick]   (without ../shared/data: the sphere only)
+#include "selfsimCurvePropagation.h"
+#include "selfsimMeshOperators.h"
+#include "selfsimTestMeshes.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+#include <vtksys/SystemTools.hxx>
+
+namespace
+{
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+void Report(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
+{
+  const selfsim::CurveSurface surface(mesh.Vertices, mesh.Faces);
+  // φ: a smooth field (height along the longest axis plus a ripple); the cost does not depend on
+  // what the signature is.
+  Eigen::VectorXd phi(mesh.Vertices.rows());
+  for (Eigen::Index v = 0; v < phi.size(); ++v)
+  {
+    phi[v] = mesh.Vertices(v, 2) + 0.1 * std::sin(7.0 * mesh.Vertices(v, 0));
+  }
+  // A 50-point closed curve: a circle of 2% of the diagonal around vertex 0, in its tangent
+  // plane, projected.
+  const double diagonal = selfsim::BoundingBoxDiagonal(mesh.Vertices);
+  const Eigen::MatrixXd normals = selfsim::VertexNormals(mesh.Vertices, mesh.Faces);
+  const Eigen::Vector3d p = mesh.Vertices.row(0).transpose(), n = normals.row(0).transpose();
+  const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+  selfsim::SurfaceCurve curve;
+  curve.Closed = true;
+  for (int i = 0; i < 50; ++i)
+  {
+    const double t = 2 * M_PI * i / 50;
+    curve.Points.push_back(surface.Project(p + 0.02 * diagonal * (std::cos(t) * u + std::sin(t) * w)));
+  }
+  selfsim::PropagationOptions options;
+  options.Suggestions = 10;
+  options.Seeds = 500;
+  std::vector<double> total, seeding, optimising;
+  size_t found = 0;
+  for (int r = 0; r < repetitions; ++r)
+  {
+    selfsim::PropagationStatistics statistics;
+    const auto start = std::chrono::steady_clock::now();
+    found = selfsim::PropagateCurve(surface, phi, curve, options, &statistics).size();
+    total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seeding.push_back(statistics.SeedSeconds);
+    optimising.push_back(statistics.OptimiseSeconds);
+  }
+  std::printf("%s: %lld vertices, %zu suggestions: %.1f ms (seeding %.1f ms, optimising %.1f ms)\n",
+    name, static_cast<long long>(mesh.Vertices.rows()), found, 1e3 * Median(total),
+    1e3 * Median(seeding), 1e3 * Median(optimising));
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  std::printf("threads: %d\n", omp_get_max_threads());
+  Report("icosphere", selfsim::test::Icosphere(quick ? 3 : 6), quick ? 1 : 5);
+  if (quick)
+  {
+    return 0;
+  }
+  const std::string path = std::string(SELFSIM_SHARED_DATA_DIR) + "/vtk-data/turbineblade.ply";
+  selfsim::TriangleMesh blade;
+  if (!vtksys::SystemTools::FileExists(path) || !selfsim::test::LoadCleanMesh(path, blade))
+  {
+    std::printf("skipped: %s is not present\n", path.c_str());
+    return 0;
+  }
+  Report("turbine blade", blade, 5);
+  return 0;
+}
