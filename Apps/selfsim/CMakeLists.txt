@@ -5,6 +5,7 @@ add_executable(selfsim
   selfsimAppChart.cxx
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
+  selfsimCommandCurves.cxx
   selfsimCommandInfo.cxx
   selfsimCommandReduce.cxx
   selfsimCommandRings.cxx
@@ -13,7 +14,7 @@ add_executable(selfsim
   selfsimCommandSimilar.cxx
   selfsimCommandStudy.cxx)
 target_link_libraries(selfsim PRIVATE
-  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
+  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves
   VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType

@@ -23,6 +23,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner rings = selfsim::app::AddRingsCommand(app);
   selfsim::app::Runner reduce = selfsim::app::AddReduceCommand(app);
   selfsim::app::Runner study = selfsim::app::AddStudyCommand(app);
+  selfsim::app::Runner curves = selfsim::app::AddCurvesCommand(app);
 
   try
   {
@@ -56,6 +57,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("reduce"))
   {
     return reduce();
+  }
+  if (app.got_subcommand("curves"))
+  {
+    return curves();
   }
   if (app.got_subcommand("rings"))
   {

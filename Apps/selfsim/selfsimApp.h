@@ -33,6 +33,7 @@ Runner AddSegmentCommand(CLI::App& parent);
 Runner AddRingsCommand(CLI::App& parent);
 Runner AddReduceCommand(CLI::App& parent);
 Runner AddStudyCommand(CLI::App& parent);
+Runner AddCurvesCommand(CLI::App& parent);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput

@@ -237,3 +237,19 @@ selfsim_app_test(study.sensitivity.badvertex FAIL COMMAND study sensitivity "${d
   --points "${scratch}/bad_vertex.csv" -o "${scratch}/bad_sensitivity.csv"
   WRITE_FILE "${scratch}/bad_vertex.csv" WRITE_CONTENT "0,1,a\n0,99999,a\n"
   STDERR "vertex 99999 is not a point of mesh 0")
+
+# Curve propagation: a ring around the head of the bundled man (HKS), projected onto the
+# surface; a missing signature and a missing curve file.
+selfsim_app_test(curves.signature COMMAND hks "${data}/human_man.obj" -o "${scratch}/man_hks.vtp"
+  --eigenpairs 60 --scales 20 -q FIXTURES_SETUP curves.signature)
+selfsim_app_test(curves.run COMMAND curves "${scratch}/man_hks.vtp" --curve "${scratch}/head_ring.vtk"
+  --signature HKS -k 3 --seeds 200 -o "${scratch}/man_suggestions.vtp"
+  --source "${scratch}/man_source.vtp"
+  WRITE_FILE "${scratch}/head_ring.vtk"
+  WRITE_CONTENT "# vtk DataFile Version 3.0\nring\nASCII\nDATASET POLYDATA\nPOINTS 16 float\n0.0900 1.6000 0.0200 0.0831 1.6000 0.0544 0.0636 1.6000 0.0836 0.0344 1.6000 0.1031 0.0000 1.6000 0.1100 -0.0344 1.6000 0.1031 -0.0636 1.6000 0.0836 -0.0831 1.6000 0.0544 -0.0900 1.6000 0.0200 -0.0831 1.6000 -0.0144 -0.0636 1.6000 -0.0436 -0.0344 1.6000 -0.0631 -0.0000 1.6000 -0.0700 0.0344 1.6000 -0.0631 0.0636 1.6000 -0.0436 0.0831 1.6000 -0.0144\nLINES 1 18\n17 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 0\n"
+  STDERR "[1-3] suggestions?.*wrote" FIXTURES_REQUIRED curves.signature)
+selfsim_app_test(curves.nosignature FAIL COMMAND curves "${scratch}/man_hks.vtp"
+  --curve "${scratch}/head_ring.vtk" --signature NoSuch -o "${scratch}/bad_curves.vtp"
+  STDERR "no point array 'NoSuch'" FIXTURES_REQUIRED curves.signature)
+selfsim_app_test(curves.nocurve FAIL COMMAND curves "${data}/human_man.obj"
+  --curve "${scratch}/no_such_curve.vtp" -o "${scratch}/bad_curves.vtp" STDERR "no such file")
