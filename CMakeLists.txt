@@ -26,7 +26,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms
   FiltersCore FiltersGeneral FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   ChartsCore CommonColor InteractionStyle ViewsContext2D RenderingCore RenderingContext2D

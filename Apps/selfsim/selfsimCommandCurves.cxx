@@ -1,13 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// selfsim curves: the k most similar placements of a curve on the surface (paper 000 §5).
+// selfsim curves: the k most similar placements of a curve on the surface (paper 000 §5), with
+// accept/reject feedback into a similarity model (§6.2 step 5) and geometry transfer.
 #include "selfsimApp.h"
 
+#include "vtkCurveGeometryTransfer.h"
 #include "vtkCurvePropagation.h"
 #include "vtkMeshReader.h"
 #include "vtkMeshWriter.h"
+#include "vtkSimilarityMap.h"
+#include "vtkSurfaceCurveReader.h"
+#include "vtkSurfaceCurveWriter.h"
 
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <iostream>
 #include <memory>
@@ -20,11 +27,50 @@ namespace
 {
 struct CurvesOptions
 {
-  std::string Mesh, Curve, Output, Signature, Source;
+  std::string Mesh, Curve, Output, Signature, Source, Model, Accepted, Template, Transfer;
+  std::vector<int> Accept, Reject;
   int Suggestions = 0, Seeds = 0, Seed = 1;
   double Scale = -1.0;
-  bool Closed = false, Quiet = false;
+  bool Closed = false, Commit = false, ScaleByLength = false, Quiet = false;
 };
+
+bool IsCurveFile(const std::string& path)
+{
+  const std::string extension =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  return extension == ".json" || extension == ".obj";
+}
+
+/// Writes curves to path: .json and .obj through the curve writer, else as a mesh file.
+bool WriteCurves(vtkPolyData* curves, const std::string& path)
+{
+  if (IsCurveFile(path))
+  {
+    vtkNew<vtkSurfaceCurveWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(curves);
+    return writer->Write() == 1;
+  }
+  vtkNew<vtkMeshWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(curves);
+  return writer->Write() == 1;
+}
+
+vtkSmartPointer<vtkIdList> ToIdList(const std::vector<int>& values)
+{
+  vtkNew<vtkIdList> list;
+  for (int value : values)
+  {
+    list->InsertNextId(value);
+  }
+  return list;
+}
+
+bool CheckCurveOutput(const std::string& path)
+{
+  return path.empty() || IsCurveFile(path) || CheckOutputExtension(path);
+}
 } // namespace
 
 Runner AddCurvesCommand(CLI::App& parent)
@@ -34,10 +80,11 @@ Runner AddCurvesCommand(CLI::App& parent)
     "curves", "Suggest where else a curve fits the surface (paper 000 §5: unrolling, seeds, L-BFGS)");
   command->add_option("MESH", options->Mesh, "Mesh with a signature (e.g. from ssds)")->required();
   command->add_option("--curve", options->Curve,
-    "The source curve: a polyline (.vtp, .vtk, .obj) near the surface, projected onto it; "
-    "FaceId and Barycentric point arrays are used when present")->required();
-  command->add_option("-o,--output", options->Output, "Suggestions as polylines (.vtp keeps the arrays)")
-    ->required();
+    "The source curve: curve JSON or OBJ (.json, .obj, from selfsim curves -o) or a polyline "
+    "(.vtp, .vtk) near the surface, projected onto it; FaceId and Barycentric point arrays are "
+    "used when present")->required();
+  command->add_option("-o,--output", options->Output,
+    "Suggestions: .json or .obj (curve files), or a polydata (.vtp keeps the arrays)")->required();
   command->add_option("-k,--suggestions", options->Suggestions, "How many (filter default 5)")
     ->check(CLI::Range(1, 1000));
   command->add_option("--seeds", options->Seeds, "Random faces to start from (filter default 500)")
@@ -45,22 +92,65 @@ Runner AddCurvesCommand(CLI::App& parent)
   command->add_option("--seed", options->Seed, "Random seed (default 1)");
   command->add_option("--signature", options->Signature, "Signature point array (filter default SSDS)");
   command->add_option("--scale", options->Scale,
-    "Scale to read a multi-scale signature at (default: the mesh's SimilarityScale, else the middle)");
+    "Scale to read a multi-scale signature at (default: the model's scale with its exceptions, "
+    "else the mesh's SimilarityScale, else the middle sample)");
   command->add_flag("--closed", options->Closed, "The curve is closed (also when its polyline repeats its first point)");
   command->add_option("--source", options->Source, "Also write the source curve on the surface");
+  command->add_option("--model", options->Model,
+    "Similarity model (JSON): read if it exists; the source curve's faces are similar; "
+    "suggestions avoid its labeled faces; --accept/--reject write into it");
+  command->add_option("--accept", options->Accept,
+    "Suggestions (from 0, as this command gives them without --accept/--reject) to label similar")
+    ->delimiter(',');
+  command->add_option("--reject", options->Reject, "Suggestions to label dissimilar")->delimiter(',');
+  command->add_flag("--commit", options->Commit,
+    "Also remember this relation set (scale, interval, exceptions) in the model");
+  command->add_option("--accepted", options->Accepted, "Write the accepted curves (.json, .obj, .vtp)");
+  command->add_option("--template", options->Template,
+    "Geometry authored around the source curve, copied onto the accepted curves (or all suggestions)");
+  command->add_option("--transfer", options->Transfer, "Where to write the copies of --template");
+  command->add_flag("--scale-by-length", options->ScaleByLength,
+    "Scale each copy by its curve's length over the source's");
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
   {
-    if (!CheckOutputExtension(options->Output) ||
-      (!options->Source.empty() && !CheckOutputExtension(options->Source)))
+    if (!CheckCurveOutput(options->Output) || !CheckCurveOutput(options->Source) ||
+      !CheckCurveOutput(options->Accepted) || !CheckCurveOutput(options->Transfer))
     {
       return 2;
     }
-    vtkNew<vtkMeshReader> mesh, curve;
+    const bool feedback = !options->Accept.empty() || !options->Reject.empty();
+    if ((feedback || options->Commit) && options->Model.empty())
+    {
+      PrintError("--accept, --reject and --commit write labels into a model: give --model FILE");
+      return 2;
+    }
+    if (options->Template.empty() != options->Transfer.empty())
+    {
+      PrintError("--template and --transfer go together");
+      return 2;
+    }
+    if (!options->Accepted.empty() && options->Accept.empty())
+    {
+      PrintError("--accepted writes the curves of --accept: give --accept too");
+      return 2;
+    }
+    vtkNew<vtkMeshReader> mesh;
     mesh->SetFileName(options->Mesh.c_str());
-    curve->SetFileName(options->Curve.c_str());
+    vtkSmartPointer<vtkAlgorithm> curve;
+    if (IsCurveFile(options->Curve))
+    {
+      vtkNew<vtkSurfaceCurveReader> reader;
+      reader->SetFileName(options->Curve.c_str());
+      curve = reader;
+    }
+    else
+    {
+      vtkNew<vtkMeshReader> reader;
+      reader->SetFileName(options->Curve.c_str());
+      curve = reader;
+    }
     vtkNew<vtkCurvePropagation> propagation;
-    propagation->SetInputConnection(0, mesh->GetOutputPort());
     propagation->SetCurveConnection(curve->GetOutputPort());
     if (!options->Signature.empty())
     {
@@ -77,19 +167,139 @@ Runner AddCurvesCommand(CLI::App& parent)
     propagation->SetRandomSeed(options->Seed);
     propagation->SetScale(options->Scale);
     propagation->SetClosed(options->Closed);
+
+    // With a model: the similarity map between the mesh and the propagation.
+    vtkNew<vtkSimilarityMap> map;
+    vtkNew<vtkIdList> sourceCells;
+    if (!options->Model.empty())
+    {
+      // The source curve's faces first (no suggestions: only its place on the surface).
+      vtkNew<vtkCurvePropagation> place;
+      place->SetInputConnection(0, mesh->GetOutputPort());
+      place->SetCurveConnection(curve->GetOutputPort());
+      place->SetSignatureArrayName(propagation->GetSignatureArrayName());
+      place->SetClosed(options->Closed);
+      place->SetNumberOfSuggestions(0);
+      place->SetScale(options->Scale);
+      if (!Run(place))
+      {
+        return 1;
+      }
+      place->GetCoverFaces(-1, sourceCells);
+      map->SetInputConnection(mesh->GetOutputPort());
+      map->SetSignatureArrayName(propagation->GetSignatureArrayName());
+      map->SetLabelArrayName(nullptr);
+      if (vtksys::SystemTools::FileExists(options->Model, true) && !map->LoadModel(options->Model.c_str()))
+      {
+        return 1;
+      }
+      map->AddRegion(sourceCells, 1);
+      propagation->SetInputConnection(0, map->GetOutputPort());
+      propagation->SetAvoidLabelArrayName("SimilarityLabel");
+    }
+    else
+    {
+      propagation->SetInputConnection(0, mesh->GetOutputPort());
+    }
     ShowProgress(propagation, "curves", options->Quiet);
     if (!Run(propagation))
     {
       return 1;
     }
-    if (!options->Source.empty())
+    vtkSmartPointer<vtkPolyData> accepted;
+    if (feedback)
     {
-      vtkNew<vtkMeshWriter> writer;
-      writer->SetFileName(options->Source.c_str());
-      writer->SetInputConnection(propagation->GetOutputPort(1));
-      if (!writer->Write())
+      accepted = vtkSmartPointer<vtkPolyData>::New();
+      vtkNew<vtkPolyData> rejected;
+      if (!propagation->GetSuggestions(ToIdList(options->Accept), accepted) ||
+        !propagation->GetSuggestions(ToIdList(options->Reject), rejected))
       {
-        PrintError("cannot write '" + options->Source + "'");
+        return 2;
+      }
+      std::vector<std::pair<vtkSmartPointer<vtkIdList>, int>> regions;
+      for (const auto& [which, label] : { std::make_pair(&options->Accept, 1), std::make_pair(&options->Reject, 2) })
+      {
+        for (int i : *which)
+        {
+          vtkNew<vtkIdList> cells;
+          propagation->GetCoverFaces(i, cells);
+          regions.emplace_back(cells.Get(), label);
+        }
+      }
+      for (const auto& [cells, label] : regions)
+      {
+        map->AddRegion(cells, label);
+      }
+      if (!Run(map))
+      {
+        return 1;
+      }
+      if (options->Commit)
+      {
+        // The set is remembered; its labels stay so that later rounds avoid those places.
+        if (!map->Commit())
+        {
+          return 1;
+        }
+        map->AddRegion(sourceCells, 1);
+        for (const auto& [cells, label] : regions)
+        {
+          map->AddRegion(cells, label);
+        }
+        if (!Run(map))
+        {
+          return 1;
+        }
+      }
+      if (!map->SaveModel(options->Model.c_str()))
+      {
+        return 1;
+      }
+      if (!options->Quiet)
+      {
+        std::cerr << "selfsim: labeled " << options->Accept.size() << " accepted and "
+                  << options->Reject.size() << " rejected suggestions in " << options->Model
+                  << (options->Commit ? " (committed)" : "") << "; the next suggestions follow\n";
+      }
+      // The next round sees the new labels.
+      if (!Run(propagation))
+      {
+        return 1;
+      }
+    }
+    else if (options->Commit)
+    {
+      if (!Run(map) || !map->Commit() || !map->SaveModel(options->Model.c_str()))
+      {
+        return 1;
+      }
+    }
+    if (!options->Source.empty() && !WriteCurves(propagation->GetOutput(1), options->Source))
+    {
+      return 1;
+    }
+    if (!options->Accepted.empty() && !WriteCurves(accepted, options->Accepted))
+    {
+      return 1;
+    }
+    if (!options->Template.empty())
+    {
+      vtkNew<vtkMeshReader> shape;
+      shape->SetFileName(options->Template.c_str());
+      vtkNew<vtkCurveGeometryTransfer> transfer;
+      transfer->SetTemplateConnection(shape->GetOutputPort());
+      transfer->SetSourceCurveConnection(propagation->GetOutputPort(1));
+      if (accepted)
+      {
+        transfer->SetTargetCurvesData(accepted);
+      }
+      else
+      {
+        transfer->SetTargetCurvesConnection(propagation->GetOutputPort(0));
+      }
+      transfer->SetScaleByLength(options->ScaleByLength);
+      if (!Run(transfer) || WriteMesh(transfer, options->Transfer, options->Quiet) != 0)
+      {
         return 1;
       }
     }
@@ -97,6 +307,18 @@ Runner AddCurvesCommand(CLI::App& parent)
     {
       const vtkIdType found = propagation->GetOutput()->GetNumberOfLines();
       std::cerr << "selfsim: " << found << (found == 1 ? " suggestion\n" : " suggestions\n");
+    }
+    if (IsCurveFile(options->Output))
+    {
+      if (!WriteCurves(propagation->GetOutput(), options->Output))
+      {
+        return 1;
+      }
+      if (!options->Quiet)
+      {
+        std::cerr << "selfsim: wrote " << options->Output << "\n";
+      }
+      return 0;
     }
     return WriteMesh(propagation, options->Output, options->Quiet);
   };

@@ -1,11 +1,17 @@
 # Surface curves (paper 000 §5).
 set(classes
-  vtkCurvePropagation)
+  vtkCurveGeometryTransfer
+  vtkCurveImprint
+  vtkCurvePropagation
+  vtkSurfaceCurveReader
+  vtkSurfaceCurveWriter)
 
 set(private_sources
+  selfsimCurvePolyData.cxx
   selfsimCurvePropagation.cxx
   selfsimSurfaceCurve.cxx)
 set(private_headers
+  selfsimCurvePolyData.h
   selfsimCurvePropagation.h
   selfsimSurfaceCurve.h)
 
@@ -14,4 +20,4 @@ vtk_module_add_module(SelfSim::Curves
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 # LBFGSpp (Debian liblbfgspp-dev) is header-only, in /usr/include.
-vtk_module_link(SelfSim::Curves PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+vtk_module_link(SelfSim::Curves PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

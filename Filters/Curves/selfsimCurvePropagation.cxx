@@ -9,6 +9,8 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 namespace selfsim
 {
@@ -129,89 +131,120 @@ std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface, const E
   }
   stats.SeedSeconds = std::chrono::duration<double>(clock() - seedStart).count();
 
-  // Local step.
+  // Local step, in rounds: refine the best seeded placements not starting on a taken face,
+  // suppress, and refine more while fewer than Suggestions survive.
   const auto optimiseStart = clock();
-  const int refine = std::min<int>(options.Refine, static_cast<int>(placements.size()));
-  std::vector<Placement> refined(static_cast<size_t>(refine));
-  int failures = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failures)
-  for (int r = 0; r < refine; ++r)
+  std::vector<char> taken(static_cast<size_t>(surface.NumberOfFaces()), 0);
+  if (!options.Blocked.empty())
   {
-    Placement p = placements[static_cast<size_t>(r)];
-    if (!std::isfinite(p.Energy))
+    if (options.Blocked.size() != taken.size())
     {
-      refined[static_cast<size_t>(r)] = p;
-      continue;
+      throw std::invalid_argument("Blocked has " + std::to_string(options.Blocked.size()) +
+        " entries for " + std::to_string(taken.size()) + " faces");
     }
-    PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
-    LBFGSpp::LBFGSParam<double> parameters;
-    parameters.max_iterations = options.MaximumIterations;
-    parameters.epsilon = 1e-8;
-    parameters.epsilon_rel = 1e-8;
-    parameters.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
-    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(parameters);
-    Eigen::VectorXd x = p.Motion;
-    double energy = p.Energy;
-    try
-    {
-      solver.minimize(placed, x, energy);
-    }
-    catch (const std::exception&)
-    {
-      ++failures; // x holds the solver's last point: kept below if it is better
-    }
-    PlaneMotion motion;
-    motion.Translation = x.head<2>();
-    motion.Angle = x[2];
-    const double reached = placed.Evaluate(motion, nullptr);
-    if (std::isfinite(reached) && reached <= p.Energy)
-    {
-      p.Motion = x;
-      p.Energy = reached;
-    }
-    refined[static_cast<size_t>(r)] = p;
+    taken = options.Blocked;
   }
-  stats.LineSearchFailures = failures;
-  stats.Optimised = refine;
-  std::stable_sort(refined.begin(), refined.end(),
-    [](const Placement& a, const Placement& b) { return a.Energy < b.Energy; });
-
-  // Non-maximum suppression by shared cover faces.
-  std::set<int> taken;
   for (const UnrolledFace& f : sourceCover.Faces)
   {
-    taken.insert(f.Face);
+    taken[static_cast<size_t>(f.Face)] = 1;
   }
+  const std::vector<char> fixedTaken = taken;
+  const int batch = std::max(options.Refine, 4 * options.Suggestions);
+  const int rounds = std::max(1, options.Rounds);
+  std::vector<Placement> refined;
   std::vector<CurveSuggestion> suggestions;
-  for (const Placement& p : refined)
+  size_t next = 0;
+  int failures = 0;
+  for (int round = 0; round < rounds && static_cast<int>(suggestions.size()) < options.Suggestions;
+       ++round)
   {
-    if (static_cast<int>(suggestions.size()) >= options.Suggestions || !std::isfinite(p.Energy))
+    std::vector<Placement> chosen;
+    for (; next < placements.size() && static_cast<int>(chosen.size()) < batch; ++next)
+    {
+      const Placement& p = placements[next];
+      if (std::isfinite(p.Energy) && !taken[static_cast<size_t>(p.Face)])
+      {
+        chosen.push_back(p);
+      }
+    }
+    if (chosen.empty())
     {
       break;
     }
-    PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
-    PlaneMotion motion;
-    motion.Translation = p.Motion.head<2>();
-    motion.Angle = p.Motion[2];
-    CurveSuggestion suggestion;
-    suggestion.Energy = placed.Evaluate(motion, nullptr);
-    bool overlaps = false;
-    for (const UnrolledFace& f : placed.Cover.Faces)
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failures)
+    for (int r = 0; r < static_cast<int>(chosen.size()); ++r)
     {
-      overlaps = overlaps || taken.count(f.Face) > 0;
+      Placement& p = chosen[static_cast<size_t>(r)];
+      PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
+      LBFGSpp::LBFGSParam<double> parameters;
+      parameters.max_iterations = options.MaximumIterations;
+      parameters.epsilon = 1e-8;
+      parameters.epsilon_rel = 1e-8;
+      parameters.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+      LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(parameters);
+      Eigen::VectorXd x = p.Motion;
+      double energy = p.Energy;
+      try
+      {
+        solver.minimize(placed, x, energy);
+      }
+      catch (const std::exception&)
+      {
+        ++failures; // x holds the solver's last point: kept below if it is better
+      }
+      PlaneMotion motion;
+      motion.Translation = x.head<2>();
+      motion.Angle = x[2];
+      const double reached = placed.Evaluate(motion, nullptr);
+      if (std::isfinite(reached) && reached <= p.Energy)
+      {
+        p.Motion = x;
+        p.Energy = reached;
+      }
     }
-    if (overlaps)
+    stats.Optimised += static_cast<int>(chosen.size());
+    refined.insert(refined.end(), chosen.begin(), chosen.end());
+    std::stable_sort(refined.begin(), refined.end(),
+      [](const Placement& a, const Placement& b) { return a.Energy < b.Energy; });
+
+    // Non-maximum suppression by shared cover faces, over everything refined so far.
+    taken = fixedTaken;
+    suggestions.clear();
+    for (const Placement& p : refined)
     {
-      continue;
+      if (static_cast<int>(suggestions.size()) >= options.Suggestions)
+      {
+        break;
+      }
+      PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
+      PlaneMotion motion;
+      motion.Translation = p.Motion.head<2>();
+      motion.Angle = p.Motion[2];
+      CurveSuggestion suggestion;
+      suggestion.Energy = placed.Evaluate(motion, nullptr);
+      if (!std::isfinite(suggestion.Energy))
+      {
+        continue;
+      }
+      bool overlaps = false;
+      for (const UnrolledFace& f : placed.Cover.Faces)
+      {
+        overlaps = overlaps || taken[static_cast<size_t>(f.Face)];
+      }
+      if (overlaps)
+      {
+        continue;
+      }
+      for (const UnrolledFace& f : placed.Cover.Faces)
+      {
+        taken[static_cast<size_t>(f.Face)] = 1;
+      }
+      suggestion.Curve = placed.Curve;
+      suggestion.Cover = placed.Cover;
+      suggestions.push_back(std::move(suggestion));
     }
-    for (const UnrolledFace& f : placed.Cover.Faces)
-    {
-      taken.insert(f.Face);
-    }
-    suggestion.Curve = placed.Curve;
-    suggestion.Cover = placed.Cover;
-    suggestions.push_back(std::move(suggestion));
   }
+  stats.LineSearchFailures = failures;
   stats.OptimiseSeconds = std::chrono::duration<double>(clock() - optimiseStart).count();
   if (statistics)
   {

@@ -9,10 +9,12 @@
  * the first. Global step: Seeds random faces (deterministic from RandomSeed), the shape laid
  * down from each face's centroid at Orientations angles (the face's own unrolled frame), each
  * placement ranked by the energy E = Σ (φ(P_i) − φ(Q_i))². Local step: L-BFGS (LBFGSpp,
- * Nocedal–Wright strong-Wolfe line search) on (x, y, θ) from the Refine best, with the analytic gradient; a
- * placement that leaves the surface costs +∞ to the line search, and a failed line search keeps
- * the best point seen. Then the results in order of energy, dropping any that shares a cover
- * face with the source or with one already kept; the first Suggestions are returned.
+ * Nocedal–Wright strong-Wolfe line search) on (x, y, θ) from the best placements that do not
+ * start on a taken face, with the analytic gradient; a placement that leaves the surface costs
+ * +∞ to the line search, and a failed line search keeps the best point seen. Then the results in
+ * order of energy, dropping any that shares a cover face with the source, a blocked face or one
+ * already kept; while fewer than Suggestions survive, the next batch of seeds is refined (at
+ * most Rounds batches).
  */
 #ifndef selfsimCurvePropagation_h
 #define selfsimCurvePropagation_h
@@ -30,9 +32,14 @@ struct PropagationOptions
   int Seeds = 500;
   unsigned int RandomSeed = 1;
   int Orientations = 8;
-  /// How many of the best seeded placements are optimised.
+  /// How many of the best seeded placements are optimised per round (at least 4 · Suggestions).
   int Refine = 40;
+  /// Rounds of refinement: another batch is refined while fewer than Suggestions survive.
+  int Rounds = 4;
   int MaximumIterations = 50;
+  /// Per face (empty, or one per face): 1 where no suggestion may lie (e.g. faces labeled by
+  /// accepted or rejected suggestions).
+  std::vector<char> Blocked;
 };
 
 struct CurveSuggestion

@@ -1,27 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkCurvePropagation.h"
 
+#include "selfsimCurvePolyData.h"
 #include "selfsimCurvePropagation.h"
 #include "selfsimMeshOperators.h"
+#include "selfsimMultiScaleSignature.h"
 #include "selfsimPolyDataConversion.h"
 
-#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
-#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
-#include <vtkCellData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,64 +31,100 @@ vtkStandardNewMacro(vtkCurvePropagation);
 
 namespace
 {
-/// Appends curve as one polyline to out with its point arrays.
-void AppendCurve(const selfsim::CurveSurface& surface, const selfsim::TriangleMesh& mesh,
-  const Eigen::MatrixXd& faceNormals, const selfsim::SurfaceCurve& curve, vtkPolyData* out)
+/**
+ * φ at the input point ids (one value per point) by the rules of the class documentation;
+ * "" on success, else why. usedScale: the scale read, −1 for a one-component array.
+ */
+std::string ReadSignature(vtkPolyData* input, const std::string& name, double scale,
+  std::vector<double>& phi, double& usedScale)
 {
-  vtkPoints* points = out->GetPoints();
-  auto* faceIds = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("FaceId"));
-  auto* barycentric = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Barycentric"));
-  auto* tangents = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Tangent"));
-  auto* normals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("Normal"));
-  const size_t n = curve.Points.size();
-  std::vector<Eigen::Vector3d> x;
-  for (const selfsim::SurfacePoint& p : curve.Points)
+  vtkDataArray* signature = input->GetPointData()->GetArray(name.c_str());
+  if (!signature)
   {
-    x.push_back(surface.Position(p));
+    return "the mesh has no point array '" + name +
+      "': compute a signature first (e.g. vtkSmoothShapeDiameterSignature) or set SignatureArrayName";
   }
-  vtkNew<vtkIdList> line;
-  for (size_t i = 0; i < n; ++i)
+  const vtkIdType n = input->GetNumberOfPoints();
+  phi.assign(static_cast<size_t>(n), 0.0);
+  const int columns = signature->GetNumberOfComponents();
+  usedScale = -1.0;
+  if (columns == 1)
   {
-    const vtkIdType id = points->InsertNextPoint(x[i].data());
-    line->InsertNextId(id);
-    const selfsim::SurfacePoint& p = curve.Points[i];
-    faceIds->InsertNextValue(mesh.InputCellIds[p.Face]);
-    barycentric->InsertNextTuple(p.Barycentric.data());
-    // Along the curve: central differences, one-sided at the ends of an open curve.
-    const size_t before = i > 0 ? i - 1 : (curve.Closed ? n - 1 : 0);
-    const size_t after = i + 1 < n ? i + 1 : (curve.Closed ? 0 : n - 1);
-    Eigen::Vector3d t = x[after] - x[before];
-    t = t.norm() > 0.0 ? Eigen::Vector3d(t.normalized()) : Eigen::Vector3d::Zero();
-    tangents->InsertNextTuple(t.data());
-    const Eigen::Vector3d normal = faceNormals.row(p.Face).transpose();
-    normals->InsertNextTuple(normal.data());
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      phi[static_cast<size_t>(v)] = signature->GetComponent(v, 0);
+    }
+    return "";
   }
-  if (curve.Closed && n > 2)
+  vtkFieldData* field = input->GetFieldData();
+  vtkDataArray* perturbed = input->GetPointData()->GetArray((name + "AtSimilarityScale").c_str());
+  vtkDataArray* modelScale = field->GetArray("SimilarityScale");
+  if (scale < 0.0 && perturbed && perturbed->GetNumberOfComponents() == 1)
   {
-    line->InsertNextId(line->GetId(0));
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      phi[static_cast<size_t>(v)] = perturbed->GetComponent(v, 0);
+    }
+    usedScale = modelScale ? modelScale->GetComponent(0, 0) : -1.0;
+    return "";
   }
-  out->GetLines()->InsertNextCell(line);
-}
-
-vtkSmartPointer<vtkPolyData> NewCurves()
-{
-  vtkNew<vtkPolyData> out;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  out->SetPoints(points);
-  vtkNew<vtkCellArray> lines;
-  out->SetLines(lines);
-  vtkNew<vtkIdTypeArray> faceIds;
-  faceIds->SetName("FaceId");
-  out->GetPointData()->AddArray(faceIds);
-  for (const char* name : { "Barycentric", "Tangent", "Normal" })
+  if (scale < 0.0 && modelScale)
   {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->SetNumberOfComponents(3);
-    out->GetPointData()->AddArray(array);
+    scale = modelScale->GetComponent(0, 0);
   }
-  return out;
+  vtkDataArray* scales = field->GetArray((name + "Scales").c_str());
+  const bool haveScales = scales && scales->GetNumberOfTuples() == columns;
+  if (scale < 0.0 || !haveScales)
+  {
+    if (scale >= 0.0)
+    {
+      return "'" + name + "' has no field array '" + name + "Scales' with " +
+        std::to_string(columns) + " values to find scale " + std::to_string(scale) + " in";
+    }
+    const int middle = columns / 2;
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      phi[static_cast<size_t>(v)] = signature->GetComponent(v, middle);
+    }
+    usedScale = haveScales ? scales->GetComponent(middle, 0) : -1.0;
+    return "";
+  }
+  // Linear in the grid's own variable between the bracketing samples (clamped at the ends).
+  selfsim::ScaleKind kind = selfsim::ScaleKind::Linear;
+  if (auto* kindArray = vtkStringArray::SafeDownCast(
+        field->GetAbstractArray((name + "ScaleKind").c_str())))
+  {
+    if (kindArray->GetNumberOfValues() > 0 && !selfsim::ParseScaleKind(kindArray->GetValue(0), kind))
+    {
+      return "'" + name + "ScaleKind' is '" + kindArray->GetValue(0) +
+        "', not linear, log or log-length";
+    }
+  }
+  std::vector<double> grid(static_cast<size_t>(columns));
+  for (int j = 0; j < columns; ++j)
+  {
+    grid[static_cast<size_t>(j)] = selfsim::GridVariable(kind, scales->GetComponent(j, 0));
+    if (!std::isfinite(grid[static_cast<size_t>(j)]) ||
+      (j > 0 && grid[static_cast<size_t>(j)] <= grid[static_cast<size_t>(j - 1)]))
+    {
+      return "'" + name + "Scales' is not increasing inside the domain of its scale kind";
+    }
+  }
+  const double u = std::min(std::max(selfsim::GridVariable(kind, scale), grid.front()), grid.back());
+  int j = 0;
+  while (j + 2 < columns && grid[static_cast<size_t>(j + 1)] < u)
+  {
+    ++j;
+  }
+  const double w = (u - grid[static_cast<size_t>(j)]) /
+    (grid[static_cast<size_t>(j + 1)] - grid[static_cast<size_t>(j)]);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    phi[static_cast<size_t>(v)] =
+      (1.0 - w) * signature->GetComponent(v, j) + w * signature->GetComponent(v, j + 1);
+  }
+  usedScale = selfsim::ScaleFromGrid(kind, u);
+  return "";
 }
 } // namespace
 
@@ -101,6 +138,7 @@ vtkCurvePropagation::vtkCurvePropagation()
 vtkCurvePropagation::~vtkCurvePropagation()
 {
   this->SetSignatureArrayName(nullptr);
+  this->SetAvoidLabelArrayName(nullptr);
 }
 
 void vtkCurvePropagation::SetCurveData(vtkPolyData* curve)
@@ -108,10 +146,51 @@ void vtkCurvePropagation::SetCurveData(vtkPolyData* curve)
   this->SetInputData(1, curve);
 }
 
-int vtkCurvePropagation::FillInputPortInformation(int port, vtkInformation* info)
+bool vtkCurvePropagation::GetCoverFaces(int suggestion, vtkIdList* cells)
+{
+  if (!cells)
+  {
+    return false;
+  }
+  cells->Reset();
+  const size_t index = static_cast<size_t>(suggestion + 1);
+  if (suggestion < -1 || index >= this->Covers.size())
+  {
+    return false;
+  }
+  for (vtkIdType cell : this->Covers[index])
+  {
+    cells->InsertNextId(cell);
+  }
+  return true;
+}
+
+bool vtkCurvePropagation::GetSuggestions(vtkIdList* ranks, vtkPolyData* out)
+{
+  if (!ranks || !out)
+  {
+    vtkErrorMacro(<< "GetSuggestions needs a list of ranks and an output polydata.");
+    return false;
+  }
+  std::vector<int> which;
+  for (vtkIdType i = 0; i < ranks->GetNumberOfIds(); ++i)
+  {
+    which.push_back(static_cast<int>(ranks->GetId(i)));
+  }
+  std::string why;
+  vtkSmartPointer<vtkPolyData> picked = selfsim::ExtractCurves(this->GetOutput(0), which, &why);
+  if (!picked)
+  {
+    vtkErrorMacro(<< "No such suggestion: " << why << ".");
+    return false;
+  }
+  out->ShallowCopy(picked);
+  return true;
+}
+
+int vtkCurvePropagation::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  (void)port;
   return 1;
 }
 
@@ -123,6 +202,7 @@ int vtkCurvePropagation::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* sourceOutput = vtkPolyData::GetData(outputVector, 1);
   this->SetErrorCode(vtkErrorCode::NoError);
+  this->Covers.clear();
   auto fail = [this](const std::string& message)
   {
     vtkErrorMacro(<< message);
@@ -134,33 +214,12 @@ int vtkCurvePropagation::RequestData(
     return fail("No source curve: connect a polydata with the curve's points to port 1.");
   }
   const std::string name = this->SignatureArrayName ? this->SignatureArrayName : "";
-  vtkDataArray* signature = name.empty() ? nullptr : input->GetPointData()->GetArray(name.c_str());
-  if (!signature)
+  std::vector<double> values;
+  double usedScale = -1.0;
+  std::string problem = ReadSignature(input, name, this->Scale, values, usedScale);
+  if (!problem.empty())
   {
-    return fail("The mesh has no point array '" + name +
-      "': compute a signature first (e.g. vtkSmoothShapeDiameterSignature) or set SignatureArrayName.");
-  }
-  // The component: nearest to Scale (or the similarity model's scale) in <Name>Scales.
-  int component = signature->GetNumberOfComponents() / 2;
-  vtkDataArray* scales = input->GetFieldData()->GetArray((name + "Scales").c_str());
-  double scale = this->Scale;
-  if (scale < 0.0 && input->GetFieldData()->GetArray("SimilarityScale"))
-  {
-    scale = input->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0);
-  }
-  if (scales && scale >= 0.0 && scales->GetNumberOfTuples() == signature->GetNumberOfComponents())
-  {
-    double best = std::numeric_limits<double>::infinity();
-    for (vtkIdType j = 0; j < scales->GetNumberOfTuples(); ++j)
-    {
-      const double gap = std::abs(std::log(std::max(scales->GetComponent(j, 0), 1e-300)) -
-        std::log(std::max(scale, 1e-300)));
-      if (gap < best)
-      {
-        best = gap;
-        component = static_cast<int>(j);
-      }
-    }
+    return fail("No signature to compare: " + problem + ".");
   }
   selfsim::TriangleMesh mesh;
   if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
@@ -171,81 +230,34 @@ int vtkCurvePropagation::RequestData(
   Eigen::VectorXd phi(mesh.NumberOfVertices());
   for (int v = 0; v < mesh.NumberOfVertices(); ++v)
   {
-    phi[v] = signature->GetComponent(mesh.InputPointIds[v], component);
+    phi[v] = values[static_cast<size_t>(mesh.InputPointIds[v])];
   }
   if (!phi.allFinite())
   {
     return fail("'" + name + "' holds values that are not finite.");
   }
   const selfsim::CurveSurface surface(mesh.Vertices, mesh.Faces);
+  const std::vector<int> triangleOfCell = selfsim::TriangleOfCell(mesh, input->GetNumberOfCells());
 
-  // The source curve: its polyline order (or the point order), projected or as given.
-  std::vector<vtkIdType> order;
-  bool closed = this->Closed != 0;
-  if (curveInput->GetNumberOfLines() > 0)
+  std::vector<selfsim::CurveLine> lines = selfsim::CurveLines(curveInput);
+  if (lines.size() > 1)
   {
-    vtkNew<vtkIdList> ids;
-    curveInput->GetLines()->InitTraversal();
-    curveInput->GetLines()->GetNextCell(ids);
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      order.push_back(ids->GetId(i));
-    }
-    if (order.size() > 2 && order.front() == order.back())
-    {
-      order.pop_back();
-      closed = true;
-    }
+    vtkWarningMacro(<< "The curve input has " << lines.size() << " polylines; the first is the source.");
   }
-  else
+  selfsim::CurveLine line = lines.front();
+  line.Closed = line.Closed || this->Closed;
+  if (line.Points.size() < 2)
   {
-    for (vtkIdType i = 0; i < curveInput->GetNumberOfPoints(); ++i)
-    {
-      order.push_back(i);
-    }
+    return fail("The source curve has " + std::to_string(line.Points.size()) +
+      " point: a curve needs at least 2 (a ring around a finger, a stripe).");
   }
-  vtkDataArray* givenFaces = curveInput->GetPointData()->GetArray("FaceId");
-  vtkDataArray* givenWeights = curveInput->GetPointData()->GetArray("Barycentric");
-  const bool given = givenFaces && givenWeights && givenWeights->GetNumberOfComponents() == 3;
-  std::vector<int> triangleOfCell;
-  if (given)
-  {
-    triangleOfCell.assign(static_cast<size_t>(input->GetNumberOfCells()), -1);
-    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-    {
-      int& slot = triangleOfCell[static_cast<size_t>(mesh.InputCellIds[f])];
-      slot = slot == -1 ? f : -2; // −2: the cell gave several triangles
-    }
-  }
+  double bounds[6];
+  input->GetBounds(bounds);
+  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
+    std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
   selfsim::SurfaceCurve source;
-  source.Closed = closed;
-  for (vtkIdType id : order)
-  {
-    selfsim::SurfacePoint point;
-    if (given)
-    {
-      const vtkIdType cell = static_cast<vtkIdType>(givenFaces->GetComponent(id, 0));
-      if (cell < 0 || cell >= static_cast<vtkIdType>(triangleOfCell.size()) ||
-        triangleOfCell[static_cast<size_t>(cell)] < 0)
-      {
-        return fail("Curve point " + std::to_string(id) + " names face " + std::to_string(cell) +
-          ", which is not a triangle of the mesh.");
-      }
-      point.Face = triangleOfCell[static_cast<size_t>(cell)];
-      for (int c = 0; c < 3; ++c)
-      {
-        point.Barycentric[c] = givenWeights->GetComponent(id, c);
-      }
-    }
-    else
-    {
-      double x[3];
-      curveInput->GetPoint(id, x);
-      point = surface.Project(Eigen::Vector3d(x[0], x[1], x[2]));
-    }
-    source.Points.push_back(point);
-  }
-  const std::string problem = surface.Check(source);
+  problem = selfsim::ToSurfaceCurve(curveInput, line, surface, triangleOfCell,
+    this->ProjectionTolerance * diagonal, source);
   if (!problem.empty())
   {
     return fail("The source curve is not on the surface: " + problem + ".");
@@ -256,10 +268,26 @@ int vtkCurvePropagation::RequestData(
   options.Suggestions = this->NumberOfSuggestions;
   options.Seeds = this->NumberOfSeeds;
   options.RandomSeed = static_cast<unsigned int>(this->RandomSeed);
+  if (this->AvoidLabelArrayName && *this->AvoidLabelArrayName)
+  {
+    if (vtkDataArray* labels = input->GetCellData()->GetArray(this->AvoidLabelArrayName))
+    {
+      options.Blocked.assign(static_cast<size_t>(mesh.NumberOfFaces()), 0);
+      for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+      {
+        options.Blocked[static_cast<size_t>(f)] = labels->GetComponent(mesh.InputCellIds[f], 0) != 0.0;
+      }
+    }
+  }
   std::vector<selfsim::CurveSuggestion> suggestions;
+  std::vector<std::vector<vtkIdType>> covers;
   try
   {
-    suggestions = selfsim::PropagateCurve(surface, phi, source, options);
+    if (options.Suggestions > 0)
+    {
+      suggestions = selfsim::PropagateCurve(surface, phi, source, options);
+    }
+    covers.push_back(selfsim::CoverCells(mesh, surface.Unroll(source)));
   }
   catch (const std::exception& error)
   {
@@ -268,30 +296,36 @@ int vtkCurvePropagation::RequestData(
   this->UpdateProgress(0.9);
   if (static_cast<int>(suggestions.size()) < this->NumberOfSuggestions)
   {
-    vtkWarningMacro(<< "Found " << suggestions.size() << " placements that do not overlap the source "
-                    << "or each other, fewer than the " << this->NumberOfSuggestions << " asked.");
+    vtkWarningMacro(<< "Found " << suggestions.size() << " placements that do not overlap the source, "
+                    << "each other or labeled faces, fewer than the " << this->NumberOfSuggestions
+                    << " asked.");
   }
-  const Eigen::MatrixXd faceNormals = selfsim::FaceNormals(mesh.Vertices, mesh.Faces);
-  vtkSmartPointer<vtkPolyData> curves = NewCurves();
-  vtkNew<vtkDoubleArray> energy, energies;
+  const Eigen::MatrixXd vertexNormals = selfsim::VertexNormals(mesh.Vertices, mesh.Faces);
+  vtkSmartPointer<vtkPolyData> curves = selfsim::NewCurvePolyData();
+  vtkNew<vtkDoubleArray> energy, energies, scaleArray;
   energy->SetName("Energy");
   energies->SetName("Energies");
+  scaleArray->SetName("PropagationScale");
+  scaleArray->InsertNextValue(usedScale);
   vtkNew<vtkIntArray> rank;
   rank->SetName("Rank");
   for (size_t i = 0; i < suggestions.size(); ++i)
   {
-    AppendCurve(surface, mesh, faceNormals, suggestions[i].Curve, curves);
+    selfsim::AppendSurfaceCurve(surface, mesh, vertexNormals, suggestions[i].Curve, curves);
     energy->InsertNextValue(suggestions[i].Energy);
     energies->InsertNextValue(suggestions[i].Energy);
     rank->InsertNextValue(static_cast<int>(i));
+    covers.push_back(selfsim::CoverCells(mesh, suggestions[i].Cover));
   }
   curves->GetCellData()->AddArray(energy);
   curves->GetCellData()->AddArray(rank);
   curves->GetFieldData()->AddArray(energies);
+  curves->GetFieldData()->AddArray(scaleArray);
   output->ShallowCopy(curves);
-  vtkSmartPointer<vtkPolyData> onSurface = NewCurves();
-  AppendCurve(surface, mesh, faceNormals, source, onSurface);
+  vtkSmartPointer<vtkPolyData> onSurface = selfsim::NewCurvePolyData();
+  selfsim::AppendSurfaceCurve(surface, mesh, vertexNormals, source, onSurface);
   sourceOutput->ShallowCopy(onSurface);
+  this->Covers = std::move(covers);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -306,4 +340,7 @@ void vtkCurvePropagation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSeeds: " << this->NumberOfSeeds << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "Closed: " << (this->Closed ? "On" : "Off") << "\n";
+  os << indent << "AvoidLabelArrayName: "
+     << (this->AvoidLabelArrayName ? this->AvoidLabelArrayName : "(none)") << "\n";
+  os << indent << "ProjectionTolerance: " << this->ProjectionTolerance << "\n";
 }

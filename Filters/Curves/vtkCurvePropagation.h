@@ -3,33 +3,43 @@
  * @class   vtkCurvePropagation
  * @brief   The k most similar placements of a curve elsewhere on the surface (paper 000 §5).
  *
- * Input 0: the mesh with a point signature (SignatureArrayName; a multi-scale array is read at
- * the component nearest Scale in its `<Name>Scales` field array, or at the input's
- * `SimilarityScale` field value when Scale is negative, or at its middle component when there
- * is neither). Input 1: the source curve as a polydata whose points lie on or near the surface
- * (one polyline, or the points in order): each point is projected to its closest surface
- * point, unless the curve carries the point arrays `FaceId` (1 component) and `Barycentric`
- * (3), which are used as they are. The curve is closed when its polyline repeats its first
- * point id at the end, or when Closed is on.
+ * Input 0: the mesh with a point signature φ (SignatureArrayName), read as
+ * - the array itself when it has one component;
+ * - at Scale, when Scale ≥ 0: linear in the scale grid's own variable (`<Name>ScaleKind`:
+ *   linear, log or log-length) between the samples of `<Name>Scales`;
+ * - else `<Name>AtSimilarityScale` when the input has it (vtkSimilarityMap's output: the
+ *   perturbed signature at the model's scale, exceptions included, paper §5.2);
+ * - else at the input's `SimilarityScale` field value; else at its middle sample.
+ * Input 1: the source curve, one polyline (or the points in order) on or near the surface:
+ * each point is projected to its closest surface point (refused farther than
+ * ProjectionTolerance), unless the curve carries the point arrays `FaceId` (input cell ids) and
+ * `Barycentric` (3), used as they are. A polyline repeating its first point id at the end, or
+ * Closed on, makes a closed curve.
  *
  * The curve is unrolled into the tangent plane of its first face and its shape is laid down
  * from NumberOfSeeds random faces (RandomSeed) at 8 angles; the best placements are refined by
  * L-BFGS on the rigid motion (x, y, θ) with the analytic gradient of E = Σ (φ(P_i) − φ(Q_i))²,
- * and kept in order of energy when they share no face with the source or an earlier one (see
- * selfsimCurvePropagation.h).
+ * and kept in order of energy when they share no face with the source, an earlier suggestion or
+ * a labeled face (AvoidLabelArrayName, e.g. the covers of accepted and rejected suggestions);
+ * see selfsimCurvePropagation.h. GetCoverFaces() gives each suggestion's faces afterwards, to
+ * label them (vtkSimilarityMap::AddRegion) when the user accepts or rejects it.
  *
  * Output 0, one polyline per suggestion, best first:
- * - points on the surface; point arrays `FaceId` (vtkIdTypeArray, 1), `Barycentric`
- *   (vtkDoubleArray, 3), `Tangent` (vtkDoubleArray, 3, unit, along the curve) and `Normal`
- *   (vtkDoubleArray, 3, unit, the face normal);
- * - cell array `Energy` (vtkDoubleArray, 1, signature units squared) and `Rank` (vtkIntArray, 1,
- *   from 0); field array `Energies` (vtkDoubleArray, one per suggestion).
+ * - points on the surface; point arrays `FaceId` (vtkIdTypeArray, 1, input cell id),
+ *   `Barycentric` (vtkDoubleArray, 3), `Tangent` (vtkDoubleArray, 3, unit, along the curve) and
+ *   `Normal` (vtkDoubleArray, 3, unit, the interpolated vertex normal);
+ * - cell arrays `Energy` (vtkDoubleArray, 1, signature units squared) and `Rank` (vtkIntArray,
+ *   1, from 0); field arrays `Energies` (vtkDoubleArray, one per suggestion) and
+ *   `PropagationScale` (vtkDoubleArray, 1: the scale φ was read at, −1 for a one-component
+ *   array).
  * Output 1: the source curve on the surface, with the same point arrays.
  *
- * @warning The curve must lie on one connected component and stay away from the boundary when
- * moved; fewer suggestions than asked come back when fewer non-overlapping placements exist.
+ * @warning The curve needs at least 2 points on one connected component. Placements that
+ * would cross the mesh boundary are dropped, never clipped; fewer suggestions than asked come
+ * back (with a warning) when fewer non-overlapping placements exist.
  *
- * @sa vtkSimilarityMap vtkSmoothShapeDiameterSignature
+ * @sa vtkSimilarityMap vtkSmoothShapeDiameterSignature vtkCurveGeometryTransfer vtkCurveImprint
+ * vtkSurfaceCurveWriter
  */
 #ifndef vtkCurvePropagation_h
 #define vtkCurvePropagation_h
@@ -37,6 +47,10 @@
 #include "SelfSimCurvesModule.h"
 
 #include <vtkPolyDataAlgorithm.h>
+
+#include <vector>
+
+class vtkIdList;
 
 class SELFSIMCURVES_EXPORT vtkCurvePropagation : public vtkPolyDataAlgorithm
 {
@@ -59,8 +73,9 @@ public:
   ///@}
 
   ///@{
-  /// k, the number of suggestions. Default 5, range [1, 1000].
-  vtkSetClampMacro(NumberOfSuggestions, int, 1, 1000);
+  /// k, the number of suggestions; 0 only puts the source curve on the surface (output 1,
+  /// GetCoverFaces(−1)). Default 5, range [0, 1000].
+  vtkSetClampMacro(NumberOfSuggestions, int, 0, 1000);
   vtkGetMacro(NumberOfSuggestions, int);
   ///@}
 
@@ -84,6 +99,33 @@ public:
   vtkBooleanMacro(Closed, vtkTypeBool);
   ///@}
 
+  ///@{
+  /// A cell array whose non-zero cells no suggestion may cover (e.g. `SimilarityLabel`, the
+  /// labels of accepted and rejected suggestions); none when unset or absent. Default none.
+  vtkSetStringMacro(AvoidLabelArrayName);
+  vtkGetStringMacro(AvoidLabelArrayName);
+  ///@}
+
+  ///@{
+  /// How far a projected curve point may be from the surface, as a fraction of the mesh's
+  /// bounding-box diagonal. Default 0.05, range [0, 1e6].
+  vtkSetClampMacro(ProjectionTolerance, double, 0.0, 1e6);
+  vtkGetMacro(ProjectionTolerance, double);
+  ///@}
+
+  /**
+   * After an update: the input cell ids covered by suggestion i (−1: the source curve), the
+   * faces to label when the user accepts or rejects it. False (list emptied) for a bad index.
+   */
+  bool GetCoverFaces(int suggestion, vtkIdList* cells);
+
+  /**
+   * After an update: the suggestions with the given ranks (e.g. the accepted ones), in that
+   * order, as polylines with all their arrays, into out. False (with an error, out unchanged)
+   * for a rank that is not in the output.
+   */
+  bool GetSuggestions(vtkIdList* ranks, vtkPolyData* out);
+
   /// The source curve (port 1).
   void SetCurveData(vtkPolyData* curve);
   void SetCurveConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
@@ -101,10 +143,15 @@ protected:
   int NumberOfSeeds = 500;
   int RandomSeed = 1;
   vtkTypeBool Closed = 0;
+  char* AvoidLabelArrayName = nullptr;
+  double ProjectionTolerance = 0.05;
 
 private:
   vtkCurvePropagation(const vtkCurvePropagation&) = delete;
   void operator=(const vtkCurvePropagation&) = delete;
+
+  /// Cover cells of the source (first) and of each suggestion, from the last update.
+  std::vector<std::vector<vtkIdType>> Covers;
 };
 
 #endif

@@ -274,6 +274,26 @@ int vtkSimilarityMap::RequestData(
   }
   output->GetPointData()->AddArray(similar);
   output->GetPointData()->AddArray(score);
+  {
+    // S'(x, t_s) with the committed sets' and this labeling's exceptions, in signature units:
+    // what curve propagation compares along curves.
+    const selfsim::MultiScaleSignature& signature = internal.Model.Signature();
+    Eigen::VectorXd column;
+    signature.Column(result.Set.GridScale, column);
+    for (const selfsim::Bump& bump : result.Set.Bumps)
+    {
+      column[bump.Vertex] +=
+        bump.Offset * selfsim::Falloff(std::abs(result.Set.GridScale - bump.Center) / bump.Width);
+    }
+    vtkNew<vtkDoubleArray> atScale;
+    atScale->SetName((signature.Name() + "AtSimilarityScale").c_str());
+    atScale->SetNumberOfValues(n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      atScale->SetValue(v, column[v] * signature.Unit());
+    }
+    output->GetPointData()->AddArray(atScale);
+  }
   vtkNew<vtkUnsignedCharArray> similarCells;
   similarCells->SetName("Similar");
   similarCells->SetNumberOfValues(cells);

@@ -23,6 +23,9 @@
  *   keep their label.
  * - `SimilarityScore` (point, vtkDoubleArray, 1): signed distance of S'(x, t_s) to the nearer
  *   end of the interval in MAD units (positive inside the interval).
+ * - `<Name>AtSimilarityScale` (point, vtkDoubleArray, 1), e.g. `SSDSAtSimilarityScale`: the
+ *   perturbed signature S'(x, t_s) in signature units (committed and current exceptions
+ *   included); vtkCurvePropagation compares curves on it.
  * - `Similar` (cell, vtkUnsignedCharArray, 1): 1 when all the cell's vertices are similar.
  * - `SimilarityLabel` (cell, vtkUnsignedCharArray, 1): the labels this update used (0 none,
  *   1 similar, 2 dissimilar): the label array with the regions applied.

@@ -6,7 +6,7 @@ file(MAKE_DIRECTORY "${scratch}")
 set(run "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
 
 function (selfsim_app_test name)
-  cmake_parse_arguments(arg "FAIL" "STDOUT;STDERR;WRITE_FILE;WRITE_CONTENT;CHECK_FILE;CHECK_REGEX"
+  cmake_parse_arguments(arg "FAIL" "STDOUT;STDERR;WRITE_FILE;WRITE_CONTENT;CHECK_FILE;CHECK_REGEX;REMOVE_FILE"
     "COMMAND;FIXTURES_SETUP;FIXTURES_REQUIRED" ${ARGN})
   # Arguments travel as one |-separated string: a ;-list would be split by add_test.
   string(REPLACE ";" "|" command "$<TARGET_FILE:selfsim>;${arg_COMMAND}")
@@ -21,6 +21,9 @@ function (selfsim_app_test name)
   endforeach ()
   if (DEFINED arg_WRITE_FILE)
     list(APPEND defines "-DWRITE_FILE=${arg_WRITE_FILE}" "-DWRITE_CONTENT=${arg_WRITE_CONTENT}")
+  endif ()
+  if (DEFINED arg_REMOVE_FILE)
+    list(APPEND defines "-DREMOVE_FILE=${arg_REMOVE_FILE}")
   endif ()
   if (DEFINED arg_CHECK_FILE)
     list(APPEND defines "-DCHECK_FILE=${arg_CHECK_FILE}" "-DCHECK_REGEX=${arg_CHECK_REGEX}")
@@ -247,9 +250,41 @@ selfsim_app_test(curves.run COMMAND curves "${scratch}/man_hks.vtp" --curve "${s
   --source "${scratch}/man_source.vtp"
   WRITE_FILE "${scratch}/head_ring.vtk"
   WRITE_CONTENT "# vtk DataFile Version 3.0\nring\nASCII\nDATASET POLYDATA\nPOINTS 16 float\n0.0900 1.6000 0.0200 0.0831 1.6000 0.0544 0.0636 1.6000 0.0836 0.0344 1.6000 0.1031 0.0000 1.6000 0.1100 -0.0344 1.6000 0.1031 -0.0636 1.6000 0.0836 -0.0831 1.6000 0.0544 -0.0900 1.6000 0.0200 -0.0831 1.6000 -0.0144 -0.0636 1.6000 -0.0436 -0.0344 1.6000 -0.0631 -0.0000 1.6000 -0.0700 0.0344 1.6000 -0.0631 0.0636 1.6000 -0.0436 0.0831 1.6000 -0.0144\nLINES 1 18\n17 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 0\n"
-  STDERR "[1-3] suggestions?.*wrote" FIXTURES_REQUIRED curves.signature)
+  STDERR "[1-3] suggestions?.*wrote" FIXTURES_SETUP curves.run FIXTURES_REQUIRED curves.signature)
 selfsim_app_test(curves.nosignature FAIL COMMAND curves "${scratch}/man_hks.vtp"
   --curve "${scratch}/head_ring.vtk" --signature NoSuch -o "${scratch}/bad_curves.vtp"
   STDERR "no point array 'NoSuch'" FIXTURES_REQUIRED curves.signature)
 selfsim_app_test(curves.nocurve FAIL COMMAND curves "${data}/human_man.obj"
   --curve "${scratch}/no_such_curve.vtp" -o "${scratch}/bad_curves.vtp" STDERR "no such file")
+
+# Curve files, feedback into a model and geometry transfer: the suggestions as JSON read back
+# as a source; one accepted and one rejected suggestion labeled and committed in a new model,
+# the accepted curve written as OBJ, a template copied onto it; feedback needs --model.
+selfsim_app_test(curves.json COMMAND curves "${scratch}/man_hks.vtp" --curve "${scratch}/man_source.vtp"
+  --signature HKS -k 3 --seeds 200 -o "${scratch}/man_suggestions.json"
+  --source "${scratch}/man_source.json"
+  CHECK_FILE "${scratch}/man_suggestions.json"
+  CHECK_REGEX "\"format\": \"selfsim-surface-curves\".*\"closed\":true,\"energy\":[-+.e0-9]+,\"rank\":0, \"points\""
+  FIXTURES_SETUP curves.json FIXTURES_REQUIRED "curves.signature;curves.run")
+selfsim_app_test(curves.feedback COMMAND curves "${scratch}/man_hks.vtp"
+  --curve "${scratch}/man_source.json" --signature HKS -k 3 --seeds 200
+  -o "${scratch}/man_next.vtp" --model "${scratch}/man_curve_model.json" --accept 0 --reject 1
+  --commit --accepted "${scratch}/man_accepted.obj" --template "${data}/joint.off"
+  --transfer "${scratch}/man_transferred.vtp" REMOVE_FILE "${scratch}/man_curve_model.json"
+  STDERR "labeled 1 accepted and 1 rejected suggestions.*committed.*wrote.*man_transferred.*suggestions?.*wrote.*man_next"
+  CHECK_FILE "${scratch}/man_accepted.obj" CHECK_REGEX "^# selfsim surface curves[^\n]*\n(v [^\n]+\n)+l [0-9 ]+\n$"
+  FIXTURES_SETUP curves.feedback FIXTURES_REQUIRED "curves.signature;curves.json")
+selfsim_app_test(curves.feedback.model COMMAND info "${scratch}/man_hks.vtp"
+  CHECK_FILE "${scratch}/man_curve_model.json"
+  CHECK_REGEX "\"faces\": [0-9]+,\n *\"similar\": .\n *[0-9]+"
+  FIXTURES_REQUIRED curves.feedback)
+selfsim_app_test(curves.feedback.committed COMMAND info "${scratch}/man_hks.vtp"
+  CHECK_FILE "${scratch}/man_curve_model.json" CHECK_REGEX "\"relationSets\": .\n *{"
+  FIXTURES_REQUIRED curves.feedback)
+selfsim_app_test(curves.feedback.nomodel FAIL COMMAND curves "${scratch}/man_hks.vtp"
+  --curve "${scratch}/man_source.json" --signature HKS --accept 0 -o "${scratch}/bad_curves.vtp"
+  STDERR "give --model" FIXTURES_REQUIRED curves.json)
+selfsim_app_test(curves.feedback.badindex FAIL COMMAND curves "${scratch}/man_hks.vtp"
+  --curve "${scratch}/man_source.json" --signature HKS -k 2 --seeds 100 --accept 5
+  --model "${scratch}/bad_curve_model.json" -o "${scratch}/bad_curves.vtp"
+  STDERR "no curve 5" FIXTURES_REQUIRED curves.json)

@@ -5,6 +5,10 @@
 #   -DSTDERR_REGEX=...       stderr must match
 #   -DWRITE_FILE=path -DWRITE_CONTENT=text   written before running (malformed inputs)
 #   -DCHECK_FILE=path -DCHECK_REGEX=...      a file the command wrote must match
+#   -DREMOVE_FILE=path       removed before running (a model the command starts afresh)
+if (DEFINED REMOVE_FILE)
+  file(REMOVE "${REMOVE_FILE}")
+endif ()
 if (DEFINED WRITE_FILE)
   file(WRITE "${WRITE_FILE}" "${WRITE_CONTENT}")
 endif ()

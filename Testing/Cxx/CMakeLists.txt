@@ -15,6 +15,7 @@ target_compile_definitions(selfsimTestSupport PUBLIC
 target_include_directories(selfsimTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 set(selfsim_tests
+  TestCurveEditing
   TestDescriptorReduction
   TestDescriptorSensitivity
   TestHeatGeodesicDistance

@@ -374,50 +374,16 @@ TEST(CurvePropagation, RingOnTheJack)
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 
-namespace
-{
-vtkSmartPointer<vtkPolyData> RingPolyline(bool repeatFirst)
-{
-  vtkNew<vtkPolyData> curve;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkIdList> line;
-  for (int i = 0; i < 24; ++i)
-  {
-    const double t = 2 * M_PI * i / 24;
-    line->InsertNextId(points->InsertNextPoint(1.0, 0.14 * std::cos(t), 0.14 * std::sin(t)));
-  }
-  if (repeatFirst)
-  {
-    line->InsertNextId(0);
-  }
-  vtkNew<vtkCellArray> lines;
-  lines->InsertNextCell(line);
-  curve->SetPoints(points);
-  curve->SetLines(lines);
-  return curve;
-}
-} // namespace
 
 // The filter on the jack (φ = |x| as a point array): 5 closed polylines on the surface, one per
 // other protrusion, best first, with unit tangents along the curve and unit normals, and the
 // source on output 1; the same from the source's own FaceId/Barycentric arrays; errors.
 TEST(CurvePropagation, Filter)
 {
-  const selfsim::test::Creature jack = selfsim::test::MakeJack();
-  vtkNew<vtkPolyData> mesh;
-  mesh->ShallowCopy(jack.Mesh);
-  vtkNew<vtkDoubleArray> radius;
-  radius->SetName("Radius");
-  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-  {
-    double x[3];
-    mesh->GetPoint(v, x);
-    radius->InsertNextValue(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
-  }
-  mesh->GetPointData()->AddArray(radius);
+  vtkSmartPointer<vtkPolyData> mesh = selfsim::test::JackWithRadius();
   vtkNew<vtkCurvePropagation> propagation;
   propagation->SetInputData(mesh);
-  propagation->SetCurveData(RingPolyline(true));
+  propagation->SetCurveData(selfsim::test::JackRingPolyline(true));
   propagation->SetSignatureArrayName("Radius");
   propagation->Update();
   ASSERT_EQ(propagation->GetErrorCode(), 0u);
@@ -491,7 +457,7 @@ TEST(CurvePropagation, Filter)
     bad->Update();
     return bad->GetErrorCode() != 0 && bad->GetOutput()->GetNumberOfPoints() == 0;
   };
-  EXPECT_TRUE(fails(RingPolyline(false), "NoSuchArray"));
+  EXPECT_TRUE(fails(selfsim::test::JackRingPolyline(false), "NoSuchArray"));
   vtkNew<vtkPolyData> empty;
   EXPECT_TRUE(fails(empty, "Radius"));
   vtkNew<vtkPolyData> offFaces;

@@ -12,6 +12,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -441,6 +442,43 @@ std::vector<vtkIdType> CellsOf(vtkPolyData* mesh, const std::vector<int>& part, 
     }
   }
   return cells;
+}
+
+vtkSmartPointer<vtkPolyData> JackWithRadius()
+{
+  vtkNew<vtkPolyData> mesh;
+  mesh->ShallowCopy(MakeJack().Mesh);
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("Radius");
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    mesh->GetPoint(v, x);
+    radius->InsertNextValue(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
+  }
+  mesh->GetPointData()->AddArray(radius);
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> JackRingPolyline(bool repeatFirst)
+{
+  vtkNew<vtkPolyData> curve;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkIdList> line;
+  for (int i = 0; i < 24; ++i)
+  {
+    const double t = 2 * M_PI * i / 24;
+    line->InsertNextId(points->InsertNextPoint(1.0, 0.14 * std::cos(t), 0.14 * std::sin(t)));
+  }
+  if (repeatFirst)
+  {
+    line->InsertNextId(0);
+  }
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(line);
+  curve->SetPoints(points);
+  curve->SetLines(lines);
+  return curve;
 }
 
 vtkSmartPointer<vtkIdList> IdList(const std::vector<vtkIdType>& ids)

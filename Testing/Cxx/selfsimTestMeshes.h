@@ -66,6 +66,14 @@ Creature MakeCreature();
 /// reaching 1.3 along +x, −x, +y, −y, +z, −z), as MakeCreature builds it.
 Creature MakeJack();
 
+/// The jack with the point array `Radius` (distance from the centre: the same on every
+/// protrusion at a given height).
+vtkSmartPointer<vtkPolyData> JackWithRadius();
+
+/// A closed ring of 24 points around the jack's +x protrusion at x = 1 (radius 0.14, just
+/// inside the surface); repeatFirst closes the polyline by repeating point 0.
+vtkSmartPointer<vtkPolyData> JackRingPolyline(bool repeatFirst);
+
 /// Cells whose points all have the given part.
 std::vector<vtkIdType> CellsOf(vtkPolyData* mesh, const std::vector<int>& part, int which);
 

@@ -22,7 +22,9 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkHeatKernelSignature", "vtkWaveKernelSignature", "vtkSimilarityMap",
                      "vtkMinCutSegmentation", "vtkRingDescriptors",
                      "vtkDescriptorReduction", "vtkDescriptorStability",
-                     "vtkDescriptorSensitivity", "vtkCurvePropagation"):
+                     "vtkDescriptorSensitivity", "vtkCurvePropagation",
+                     "vtkCurveGeometryTransfer", "vtkCurveImprint", "vtkSurfaceCurveReader",
+                     "vtkSurfaceCurveWriter"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
