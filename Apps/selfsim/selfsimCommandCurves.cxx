@@ -27,7 +27,7 @@ namespace
 {
 struct CurvesOptions
 {
-  std::string Mesh, Curve, Output, Signature, Source, Model, Accepted, Template, Transfer;
+  std::string Mesh, Curve, Output, Signature, Source, Model, Accepted, Template, Transfer, Alignment;
   std::vector<int> Accept, Reject;
   int Suggestions = 0, Seeds = 0, Seed = 1;
   double Scale = -1.0;
@@ -97,8 +97,8 @@ Runner AddCurvesCommand(CLI::App& parent)
   command->add_flag("--closed", options->Closed, "The curve is closed (also when its polyline repeats its first point)");
   command->add_option("--source", options->Source, "Also write the source curve on the surface");
   command->add_option("--model", options->Model,
-    "Similarity model (JSON): read if it exists; the source curve's faces are similar; "
-    "suggestions avoid its labeled faces; --accept/--reject write into it");
+    "Similarity model (JSON): if it exists, suggestions follow its scale and exceptions and "
+    "avoid its labeled faces; --accept/--reject write into it (the source's faces as similar)");
   command->add_option("--accept", options->Accept,
     "Suggestions (from 0, as this command gives them without --accept/--reject) to label similar")
     ->delimiter(',');
@@ -109,6 +109,10 @@ Runner AddCurvesCommand(CLI::App& parent)
   command->add_option("--template", options->Template,
     "Geometry authored around the source curve, copied onto the accepted curves (or all suggestions)");
   command->add_option("--transfer", options->Transfer, "Where to write the copies of --template");
+  command->add_option("--alignment", options->Alignment,
+    "How copies follow their curves: best-fit (all points, filter default) or first-point "
+    "(the frame at the curve's start)")
+    ->check(CLI::IsMember({ "best-fit", "first-point" }));
   command->add_flag("--scale-by-length", options->ScaleByLength,
     "Scale each copy by its curve's length over the source's");
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
@@ -189,13 +193,24 @@ Runner AddCurvesCommand(CLI::App& parent)
       map->SetInputConnection(mesh->GetOutputPort());
       map->SetSignatureArrayName(propagation->GetSignatureArrayName());
       map->SetLabelArrayName(nullptr);
-      if (vtksys::SystemTools::FileExists(options->Model, true) && !map->LoadModel(options->Model.c_str()))
+      map->AddRegion(sourceCells, 1);
+    }
+    // A model that exists gives φ (its scale and exceptions) and the places to avoid; without
+    // one the first round reads the signature as the filter does (a model of the source alone
+    // would only pick the flattest scale).
+    auto useModel = [&]()
+    {
+      propagation->SetInputConnection(0, map->GetOutputPort());
+      propagation->SetAvoidLabelArrayName("SimilarityLabel");
+    };
+    if (!options->Model.empty() && vtksys::SystemTools::FileExists(options->Model, true))
+    {
+      if (!map->LoadModel(options->Model.c_str()))
       {
         return 1;
       }
       map->AddRegion(sourceCells, 1);
-      propagation->SetInputConnection(0, map->GetOutputPort());
-      propagation->SetAvoidLabelArrayName("SimilarityLabel");
+      useModel();
     }
     else
     {
@@ -262,6 +277,7 @@ Runner AddCurvesCommand(CLI::App& parent)
                   << (options->Commit ? " (committed)" : "") << "; the next suggestions follow\n";
       }
       // The next round sees the new labels.
+      useModel();
       if (!Run(propagation))
       {
         return 1;
@@ -298,6 +314,14 @@ Runner AddCurvesCommand(CLI::App& parent)
         transfer->SetTargetCurvesConnection(propagation->GetOutputPort(0));
       }
       transfer->SetScaleByLength(options->ScaleByLength);
+      if (options->Alignment == "first-point")
+      {
+        transfer->SetAlignmentToFirstPointFrame();
+      }
+      else if (options->Alignment == "best-fit")
+      {
+        transfer->SetAlignmentToBestFit();
+      }
       if (!Run(transfer) || WriteMesh(transfer, options->Transfer, options->Quiet) != 0)
       {
         return 1;

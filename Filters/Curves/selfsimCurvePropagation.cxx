@@ -39,8 +39,11 @@ public:
     for (const Eigen::Vector2d& d : shape)
     {
       this->Unmoved.push_back(centre + d);
+      this->Extent = std::max(this->Extent, d.norm());
     }
   }
+
+  bool FiniteDifferences = false;
 
   /// Energy (and gradient) at motion; +∞ when the placement leaves the surface.
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
@@ -49,8 +52,29 @@ public:
     motion.Translation = x.head<2>();
     motion.Angle = x[2];
     Eigen::Vector3d g;
-    const double energy = this->Evaluate(motion, &g);
-    gradient = std::isfinite(energy) ? Eigen::VectorXd(g) : Eigen::VectorXd::Zero(3);
+    const double energy = this->Evaluate(motion, this->FiniteDifferences ? nullptr : &g);
+    if (this->FiniteDifferences && std::isfinite(energy))
+    {
+      // Steps relative to the shape's extent (translation) and one microradian (angle).
+      for (int k = 0; k < 3; ++k)
+      {
+        const double h = k < 2 ? 1e-6 * this->Extent : 1e-6;
+        PlaneMotion plus = motion, minus = motion;
+        if (k < 2)
+        {
+          plus.Translation[k] += h;
+          minus.Translation[k] -= h;
+        }
+        else
+        {
+          plus.Angle += h;
+          minus.Angle -= h;
+        }
+        g[k] = (this->Evaluate(plus, nullptr) - this->Evaluate(minus, nullptr)) / (2.0 * h);
+      }
+      this->Evaluate(motion, nullptr); // leave Curve and Cover at x
+    }
+    gradient = std::isfinite(energy) && g.allFinite() ? Eigen::VectorXd(g) : Eigen::VectorXd::Zero(3);
     return energy;
   }
 
@@ -75,6 +99,7 @@ private:
   bool Closed;
   UnrolledFace Start;
   std::vector<Eigen::Vector2d> Unmoved;
+  double Extent = 0.0;
 };
 } // namespace
 
@@ -176,6 +201,7 @@ std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface, const E
     {
       Placement& p = chosen[static_cast<size_t>(r)];
       PlacedShape placed(surface, phi, values, shape, source.Closed, p.Face);
+      placed.FiniteDifferences = options.FiniteDifferenceGradient;
       LBFGSpp::LBFGSParam<double> parameters;
       parameters.max_iterations = options.MaximumIterations;
       parameters.epsilon = 1e-8;

@@ -40,6 +40,9 @@ struct PropagationOptions
   /// Per face (empty, or one per face): 1 where no suggestion may lie (e.g. faces labeled by
   /// accepted or rejected suggestions).
   std::vector<char> Blocked;
+  /// Central finite differences for the gradient instead of eqs. 8–12 (what the reference
+  /// code does; for comparisons).
+  bool FiniteDifferenceGradient = false;
 };
 
 struct CurveSuggestion

@@ -42,21 +42,36 @@ Eigen::Vector3d Point(vtkPolyData* curves, vtkIdType id)
   return Eigen::Vector3d(x[0], x[1], x[2]);
 }
 
-/// The frame at the line's first point; "" or why not.
-std::string FrameOf(vtkPolyData* curves, const selfsim::CurveLine& line, CurveFrame& frame)
+/// The line's length and, when withAxes, the frame at its first point; "" or why not.
+std::string FrameOf(vtkPolyData* curves, const selfsim::CurveLine& line, bool withAxes, CurveFrame& frame)
 {
   if (line.Points.size() < 2)
   {
     return "has fewer than 2 points";
   }
+  frame.Length = 0.0;
+  for (size_t i = 0; i + 1 < line.Points.size(); ++i)
+  {
+    frame.Length += (Point(curves, line.Points[i + 1]) - Point(curves, line.Points[i])).norm();
+  }
+  if (line.Closed)
+  {
+    frame.Length += (Point(curves, line.Points.front()) - Point(curves, line.Points.back())).norm();
+  }
+  const vtkIdType first = line.Points.front();
+  frame.Origin = Point(curves, first);
+  frame.Axes.setIdentity();
+  if (!withAxes)
+  {
+    return "";
+  }
   vtkDataArray* tangents = curves->GetPointData()->GetArray("Tangent");
   vtkDataArray* normals = curves->GetPointData()->GetArray("Normal");
   if (!normals || normals->GetNumberOfComponents() != 3)
   {
-    return "has no 3-component point array 'Normal' (vtkCurvePropagation's outputs have it)";
+    return "has no 3-component point array 'Normal' (vtkCurvePropagation's outputs have it; "
+           "BestFit alignment does without)";
   }
-  const vtkIdType first = line.Points.front();
-  frame.Origin = Point(curves, first);
   Eigen::Vector3d t;
   if (tangents && tangents->GetNumberOfComponents() == 3)
   {
@@ -84,15 +99,6 @@ std::string FrameOf(vtkPolyData* curves, const selfsim::CurveLine& line, CurveFr
   frame.Axes.col(0) = t;
   frame.Axes.col(1) = e3.cross(t);
   frame.Axes.col(2) = e3;
-  frame.Length = 0.0;
-  for (size_t i = 0; i + 1 < line.Points.size(); ++i)
-  {
-    frame.Length += (Point(curves, line.Points[i + 1]) - Point(curves, line.Points[i])).norm();
-  }
-  if (line.Closed)
-  {
-    frame.Length += (Point(curves, line.Points.front()) - Point(curves, line.Points.back())).norm();
-  }
   return "";
 }
 } // namespace
@@ -132,7 +138,8 @@ int vtkCurveGeometryTransfer::RequestData(
     return fail("The source curve is empty.");
   }
   CurveFrame from;
-  std::string problem = FrameOf(source, sourceLines.front(), from);
+  const bool withAxes = this->Alignment == FirstPointFrame;
+  std::string problem = FrameOf(source, sourceLines.front(), withAxes, from);
   if (!problem.empty())
   {
     return fail("The source curve " + problem + ".");
@@ -148,7 +155,7 @@ int vtkCurveGeometryTransfer::RequestData(
   std::vector<CurveFrame> frames(targetLines.size());
   for (size_t i = 0; i < targetLines.size(); ++i)
   {
-    problem = FrameOf(targets, targetLines[i], frames[i]);
+    problem = FrameOf(targets, targetLines[i], withAxes, frames[i]);
     if (!problem.empty())
     {
       return fail("Target curve " + std::to_string(i) + " " + problem + ".");
@@ -158,14 +165,50 @@ int vtkCurveGeometryTransfer::RequestData(
   {
     return fail("The source curve has length 0: ScaleByLength needs a length to divide by.");
   }
+  // BestFit: the source's points, centred, for the Kabsch fits.
+  const selfsim::CurveLine& sourceLine = sourceLines.front();
+  Eigen::MatrixXd sourcePoints(static_cast<Eigen::Index>(sourceLine.Points.size()), 3);
+  for (size_t k = 0; k < sourceLine.Points.size(); ++k)
+  {
+    sourcePoints.row(static_cast<Eigen::Index>(k)) = Point(source, sourceLine.Points[k]).transpose();
+  }
+  const Eigen::RowVector3d sourceCentre = sourcePoints.colwise().mean();
   vtkNew<vtkAppendPolyData> append;
   vtkNew<vtkDoubleArray> scales;
   scales->SetName("CurveScales");
   for (size_t i = 0; i < frames.size(); ++i)
   {
     const double s = this->ScaleByLength ? frames[i].Length / from.Length : 1.0;
-    const Eigen::Matrix3d linear = s * frames[i].Axes * from.Axes.transpose();
-    const Eigen::Vector3d offset = frames[i].Origin - linear * from.Origin;
+    Eigen::Matrix3d linear = s * frames[i].Axes * from.Axes.transpose();
+    Eigen::Vector3d offset = frames[i].Origin - linear * from.Origin;
+    if (this->Alignment == BestFit)
+    {
+      const selfsim::CurveLine& line = targetLines[i];
+      if (line.Points.size() != sourceLine.Points.size() || line.Points.size() < 3)
+      {
+        return fail("Target curve " + std::to_string(i) + " has " + std::to_string(line.Points.size()) +
+          " points and the source " + std::to_string(sourceLine.Points.size()) +
+          ": BestFit pairs them point by point (use FirstPointFrame).");
+      }
+      Eigen::MatrixXd targetPoints(sourcePoints.rows(), 3);
+      for (size_t k = 0; k < line.Points.size(); ++k)
+      {
+        targetPoints.row(static_cast<Eigen::Index>(k)) = Point(targets, line.Points[k]).transpose();
+      }
+      const Eigen::RowVector3d targetCentre = targetPoints.colwise().mean();
+      const Eigen::Matrix3d covariance =
+        (targetPoints.rowwise() - targetCentre).transpose() * (sourcePoints.rowwise() - sourceCentre);
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      if (svd.singularValues()[1] <= 1e-12 * std::max(1.0, svd.singularValues()[0]))
+      {
+        return fail("Target curve " + std::to_string(i) +
+          " and the source lie on a line: BestFit cannot fix the rotation about it.");
+      }
+      Eigen::Matrix3d reflect = Eigen::Matrix3d::Identity();
+      reflect(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+      linear = s * svd.matrixU() * reflect * svd.matrixV().transpose();
+      offset = targetCentre.transpose() - linear * sourceCentre.transpose();
+    }
     vtkNew<vtkMatrix4x4> matrix;
     for (int r = 0; r < 3; ++r)
     {
@@ -204,4 +247,5 @@ void vtkCurveGeometryTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ScaleByLength: " << (this->ScaleByLength ? "On" : "Off") << "\n";
+  os << indent << "Alignment: " << (this->Alignment == BestFit ? "BestFit" : "FirstPointFrame") << "\n";
 }

@@ -11,15 +11,19 @@
  * normal is then required). Each curve's frame is taken at its first point: origin the point,
  * e₁ the tangent, e₃ the normal made orthogonal to e₁, e₂ = e₃ × e₁. A copy is mapped by
  * x ↦ o_t + s R_t R_sᵀ (x − o_s) (R = [e₁ e₂ e₃]), with s = 1 or, with ScaleByLength, the target
- * curve's length over the source's (closing segments included). Point normals and vectors of
- * the template are rotated with it (vtkTransformPolyDataFilter).
+ * curve's length over the source's (closing segments included). With Alignment BestFit the
+ * rotation and translation are instead the least-squares rigid motion (Kabsch) taking the
+ * source's points onto the target's, point i onto point i (suggestions keep the source's point
+ * order), which does not hang on one point's normal. Point normals and vectors of the template
+ * are rotated with it (vtkTransformPolyDataFilter).
  *
  * Output: all copies appended, the template's arrays passed, plus the cell array `CurveIndex`
  * (vtkIntArray, 1: the target polyline the copy belongs to, from 0) and the field array
  * `CurveScales` (vtkDoubleArray, one s per target).
  *
  * @warning The source and target curves need at least 2 points and a normal at their first
- * point that is not parallel to their tangent.
+ * point that is not parallel to their tangent; BestFit needs the same number of points on each
+ * and at least 3 not on one line.
  *
  * @sa vtkCurvePropagation vtkCurveImprint
  */
@@ -36,6 +40,21 @@ public:
   static vtkCurveGeometryTransfer* New();
   vtkTypeMacro(vtkCurveGeometryTransfer, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum AlignmentType
+  {
+    FirstPointFrame = 0, ///< the frame (tangent, normal) at each curve's first point
+    BestFit = 1          ///< least-squares rigid motion over all corresponding points
+  };
+  ///@{
+  /// How a copy is aligned with its curve: 0 FirstPointFrame, 1 BestFit (needs as many points
+  /// on the target as on the source, as suggestions have). Default BestFit: one point's normal
+  /// tilts copies visibly on fingers (Documentation/Curves.md).
+  vtkSetClampMacro(Alignment, int, FirstPointFrame, BestFit);
+  vtkGetMacro(Alignment, int);
+  void SetAlignmentToFirstPointFrame() { this->SetAlignment(FirstPointFrame); }
+  void SetAlignmentToBestFit() { this->SetAlignment(BestFit); }
+  ///@}
 
   ///@{
   /// Scale each copy by the target curve's length over the source curve's. Default off.
@@ -60,6 +79,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkTypeBool ScaleByLength = 0;
+  int Alignment = BestFit;
 
 private:
   vtkCurveGeometryTransfer(const vtkCurveGeometryTransfer&) = delete;

@@ -50,23 +50,39 @@ void Report(const char* name, const selfsim::TriangleMesh& mesh, int repetitions
     const double t = 2 * M_PI * i / 50;
     curve.Points.push_back(surface.Project(p + 0.02 * diagonal * (std::cos(t) * u + std::sin(t) * w)));
   }
-  selfsim::PropagationOptions options;
-  options.Suggestions = 10;
-  options.Seeds = 500;
-  std::vector<double> total, seeding, optimising;
-  size_t found = 0;
+  // Analytic gradient (eqs. 8–12) against central differences (the reference code's choice),
+  // interleaved in the same run.
+  std::vector<double> total[2], seeding[2], optimising[2];
+  size_t found[2] = { 0, 0 };
+  double best[2] = { 0.0, 0.0 };
   for (int r = 0; r < repetitions; ++r)
   {
-    selfsim::PropagationStatistics statistics;
-    const auto start = std::chrono::steady_clock::now();
-    found = selfsim::PropagateCurve(surface, phi, curve, options, &statistics).size();
-    total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    seeding.push_back(statistics.SeedSeconds);
-    optimising.push_back(statistics.OptimiseSeconds);
+    for (int fd = 0; fd < 2; ++fd)
+    {
+      selfsim::PropagationOptions options;
+      options.Suggestions = 10;
+      options.Seeds = 500;
+      options.FiniteDifferenceGradient = fd == 1;
+      selfsim::PropagationStatistics statistics;
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<selfsim::CurveSuggestion> suggestions =
+        selfsim::PropagateCurve(surface, phi, curve, options, &statistics);
+      total[fd].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      seeding[fd].push_back(statistics.SeedSeconds);
+      optimising[fd].push_back(statistics.OptimiseSeconds);
+      found[fd] = suggestions.size();
+      best[fd] = suggestions.empty() ? 0.0 : suggestions.front().Energy;
+    }
   }
-  std::printf("%s: %lld vertices, %zu suggestions: %.1f ms (seeding %.1f ms, optimising %.1f ms)\n",
-    name, static_cast<long long>(mesh.Vertices.rows()), found, 1e3 * Median(total),
-    1e3 * Median(seeding), 1e3 * Median(optimising));
+  for (int fd = 0; fd < 2; ++fd)
+  {
+    std::printf("%s%s: %lld vertices, %zu suggestions (best energy %.3g): %.1f ms (seeding %.1f ms, "
+                "optimising %.1f ms)\n",
+      name, fd ? " [finite differences]" : "", static_cast<long long>(mesh.Vertices.rows()), found[fd],
+      best[fd], 1e3 * Median(total[fd]), 1e3 * Median(seeding[fd]), 1e3 * Median(optimising[fd]));
+  }
+  std::printf("%s: optimisation with finite differences / analytic = %.2f\n", name,
+    Median(optimising[1]) / Median(optimising[0]));
 }
 } // namespace
 

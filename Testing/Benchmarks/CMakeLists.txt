@@ -58,4 +58,4 @@ target_link_libraries(BenchCurves PRIVATE selfsimTestSupport SelfSim::Mesh SelfS
   OpenMP::OpenMP_CXX VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME bench.curves.smoke COMMAND BenchCurves --quick)
 set_tests_properties(bench.curves.smoke PROPERTIES LABELS "bench"
-  PASS_REGULAR_EXPRESSION "suggestions: [0-9.]+ ms")
+  PASS_REGULAR_EXPRESSION "suggestions \\(best energy [-+.e0-9]+\\): [0-9.]+ ms")

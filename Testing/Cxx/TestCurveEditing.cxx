@@ -31,6 +31,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace
@@ -434,6 +435,9 @@ TEST(CurveGeometryTransfer, RingsOnTheJack)
     torus.Vertices.row(v) << x.z() + 1.0, x.x(), x.y();
   }
   vtkSmartPointer<vtkPolyData> ring = selfsim::test::ToPolyData(torus);
+  for (const int alignment : { vtkCurveGeometryTransfer::FirstPointFrame, vtkCurveGeometryTransfer::BestFit })
+  {
+  SCOPED_TRACE(alignment == vtkCurveGeometryTransfer::BestFit ? "best fit" : "first-point frame");
   auto transfer = [&](vtkPolyData* targets, bool scale)
   {
     vtkNew<vtkCurveGeometryTransfer> filter;
@@ -441,6 +445,7 @@ TEST(CurveGeometryTransfer, RingsOnTheJack)
     filter->SetSourceCurveData(source);
     filter->SetTargetCurvesData(targets);
     filter->SetScaleByLength(scale);
+    filter->SetAlignment(alignment);
     filter->Update();
     return vtkSmartPointer<vtkCurveGeometryTransfer>(filter);
   };
@@ -508,13 +513,38 @@ TEST(CurveGeometryTransfer, RingsOnTheJack)
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca((X.rowwise() - centre).transpose() * (X.rowwise() - centre));
     EXPECT_GE(std::abs(pca.eigenvectors().col(0).dot(axis)), 0.98) << i;
   }
-  // No normals on the targets: refused.
+  // No normals on the targets: refused by the first-point frame, not needed by the best fit.
   vtkNew<vtkPolyData> bare;
   bare->DeepCopy(propagation->GetOutput());
   bare->GetPointData()->RemoveArray("Normal");
-  vtkSmartPointer<vtkCurveGeometryTransfer> refused = transfer(bare, false);
-  EXPECT_NE(refused->GetErrorCode(), 0u);
-  EXPECT_EQ(refused->GetOutput()->GetNumberOfPoints(), 0);
+  vtkSmartPointer<vtkCurveGeometryTransfer> withoutNormals = transfer(bare, false);
+  if (alignment == vtkCurveGeometryTransfer::FirstPointFrame)
+  {
+    EXPECT_NE(withoutNormals->GetErrorCode(), 0u);
+    EXPECT_EQ(withoutNormals->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  else
+  {
+    ASSERT_EQ(withoutNormals->GetErrorCode(), 0u);
+    ASSERT_EQ(withoutNormals->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      EXPECT_EQ(PointOf(withoutNormals->GetOutput(), p), PointOf(out, p));
+    }
+    // A target with another number of points cannot be paired.
+    vtkNew<vtkPolyData> shorter;
+    shorter->DeepCopy(source);
+    vtkNew<vtkIdList> part;
+    for (vtkIdType p = 0; p < 10; ++p)
+    {
+      part->InsertNextId(p);
+    }
+    vtkNew<vtkCellArray> partLines;
+    partLines->InsertNextCell(part);
+    shorter->SetLines(partLines);
+    EXPECT_NE(transfer(shorter, false)->GetErrorCode(), 0u);
+  }
+  }
 }
 
 // Imprinting a straight curve on a plane: the band follows w = (1 − (d/W)²)², the distance is
@@ -715,4 +745,49 @@ TEST(CurvePropagation, RingAroundAPSBFinger)
     }
   }
   EXPECT_GE(good, 3);
+
+  // Rings on fingers (Figure 2): a torus around the source ring, copied by the best fit, sits
+  // centred on every suggestion (measured 0.03–0.04 ring radii; the first-point frame is off
+  // by 0.16–0.75 here).
+  vtkPolyData* source = propagation->GetOutput(1);
+  auto centreOf = [](vtkPolyData* data, const std::vector<vtkIdType>& ids)
+  {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (vtkIdType id : ids)
+    {
+      sum += PointOf(data, id);
+    }
+    return Eigen::Vector3d(sum / static_cast<double>(ids.size()));
+  };
+  std::vector<vtkIdType> sourceIds(static_cast<size_t>(source->GetNumberOfPoints()));
+  std::iota(sourceIds.begin(), sourceIds.end(), 0);
+  const Eigen::Vector3d ringCentre = centreOf(source, sourceIds);
+  double radius = 0.0;
+  for (vtkIdType id : sourceIds)
+  {
+    radius += (PointOf(source, id) - ringCentre).norm() / static_cast<double>(sourceIds.size());
+  }
+  selfsim::TriangleMesh torus = selfsim::test::Torus(24, 8, 1.15 * radius, 0.25 * radius);
+  const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  for (Eigen::Index v = 0; v < torus.Vertices.rows(); ++v)
+  {
+    torus.Vertices.row(v) = (turn * torus.Vertices.row(v).transpose() + ringCentre).transpose();
+  }
+  vtkNew<vtkCurveGeometryTransfer> transfer;
+  transfer->SetTemplateData(selfsim::test::ToPolyData(torus));
+  transfer->SetSourceCurveConnection(propagation->GetOutputPort(1));
+  transfer->SetTargetCurvesConnection(propagation->GetOutputPort(0));
+  transfer->Update();
+  ASSERT_EQ(transfer->GetErrorCode(), 0u);
+  vtkPolyData* rings = transfer->GetOutput();
+  const vtkIdType perRing = static_cast<vtkIdType>(torus.Vertices.rows());
+  const std::vector<std::vector<vtkIdType>> curves = Lines(out);
+  ASSERT_EQ(rings->GetNumberOfPoints(), perRing * static_cast<vtkIdType>(curves.size()));
+  for (size_t c = 0; c < curves.size(); ++c)
+  {
+    std::vector<vtkIdType> copy(static_cast<size_t>(perRing));
+    std::iota(copy.begin(), copy.end(), static_cast<vtkIdType>(c) * perRing);
+    const std::vector<vtkIdType> target(curves[c].begin(), curves[c].end() - 1);
+    EXPECT_LE((centreOf(rings, copy) - centreOf(out, target)).norm(), 0.1 * radius) << c;
+  }
 }

@@ -220,6 +220,38 @@ TEST(SimilarityMap, RegionsModelsAndArrays)
   // Adding and removing a region restores the previous result exactly.
   const int toe = map->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
   map->Update();
+  {
+    // HKSAtSimilarityScale, S'(x, t_s) in HKS units: the finger's values span the interval,
+    // the toe's (dissimilar, pushed by the exception map) lie outside it.
+    vtkPolyData* pushed = map->GetOutput();
+    vtkDataArray* atScale = pushed->GetPointData()->GetArray("HKSAtSimilarityScale");
+    ASSERT_NE(atScale, nullptr);
+    vtkDataArray* interval = pushed->GetFieldData()->GetArray("SimilarityInterval");
+    const double low = interval->GetComponent(0, 0), high = interval->GetComponent(1, 0);
+    const double slack = 1e-9 * std::max(std::abs(low), std::abs(high));
+    double lowest = high, highest = low;
+    int toeInside = 0, toeVertices = 0;
+    for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
+    {
+      const double value = atScale->GetComponent(v, 0);
+      if (creature.Part[static_cast<size_t>(v)] == 1)
+      {
+        lowest = std::min(lowest, value);
+        highest = std::max(highest, value);
+      }
+      else if (creature.Part[static_cast<size_t>(v)] == 5)
+      {
+        ++toeVertices;
+        toeInside += value > low - slack && value < high + slack;
+      }
+    }
+    EXPECT_NEAR(lowest, low, slack);
+    EXPECT_NEAR(highest, high, slack);
+    EXPECT_GT(toeVertices, 0);
+    EXPECT_EQ(toeInside, 0);
+    // Some toe vertices were inside before the exception map pushed them out.
+    EXPECT_GT(pushed->GetFieldData()->GetArray("SimilarityExceptions")->GetComponent(0, 0), 0.0);
+  }
   EXPECT_TRUE(map->RemoveRegion(toe));
   EXPECT_FALSE(map->RemoveRegion(toe));
   map->Update();

@@ -123,6 +123,35 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(validator.GetOutput().GetNumberOfPoints(), 0)
 
 
+    def test_curves_example(self):
+        """Documentation/examples/curves_hand.py on PSB hand 181 (skipped without shared data)."""
+        shared = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "psb")
+        mesh = os.path.join(shared, "off", "181.off")
+        labels = os.path.join(shared, "labels_kalogerakis2010", "Hand", "181_labels.txt")
+        if not (os.path.exists(mesh) and os.path.exists(labels)):
+            self.skipTest("PSB hand 181 is not in ../shared/data")
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Documentation",
+                                        "examples"))
+        import curves_hand
+        suggestions, rings, landed = curves_hand.run(mesh, labels, k=4)
+        self.assertEqual(suggestions.GetNumberOfLines(), 4)
+        others = {name for name in landed.values() if name not in ("finger1", "hand")}
+        self.assertGreaterEqual(len(others), 3)
+        self.assertEqual(rings.GetCellData().GetArray("CurveIndex").GetRange()[1], 3)
+        # The suggestions written as curve JSON and read back are the same polylines.
+        path = os.path.join(os.environ.get("TMPDIR", "/tmp"), "selfsim_python_curves.json")
+        writer = selfsim.vtkSurfaceCurveWriter()
+        writer.SetFileName(path)
+        writer.SetInputData(suggestions)
+        self.assertEqual(writer.Write(), 1)
+        reader = selfsim.vtkSurfaceCurveReader()
+        reader.SetFileName(path)
+        reader.Update()
+        back = reader.GetOutput()
+        self.assertEqual(back.GetNumberOfLines(), 4)
+        self.assertEqual(back.GetPoint(7), suggestions.GetPoint(7))
+
+
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result
     sys.exit(0 if result.wasSuccessful() else 1)
