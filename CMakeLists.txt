@@ -29,7 +29,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms
   FiltersCore FiltersGeneral FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
-  ChartsCore CommonColor InteractionStyle ViewsContext2D RenderingCore RenderingContext2D
+  ChartsCore CommonColor InteractionStyle InteractionWidgets ViewsContext2D RenderingCore
+  RenderingContext2D
   RenderingContextOpenGL2
   RenderingOpenGL2 RenderingFreeType
   WrappingPythonCore)
@@ -48,7 +49,8 @@ set(selfsim_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/SelfSim")
 set(selfsim_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 
 # --- VTK modules ------------------------------------------------------------------------------
-vtk_module_find_modules(selfsim_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+vtk_module_find_modules(selfsim_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Widgets")
 vtk_module_scan(
   MODULE_FILES ${selfsim_module_files}
   PROVIDES_MODULES selfsim_modules
@@ -107,6 +109,7 @@ install(FILES
   DESTINATION "${selfsim_cmake_destination}")
 
 add_subdirectory(Apps)
+add_subdirectory(Documentation/examples)
 
 if (SELFSIM_BUILD_TESTING)
   enable_testing()

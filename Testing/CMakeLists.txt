@@ -32,6 +32,38 @@ if (SELFSIM_WRAP_PYTHON)
     PASS_REGULAR_EXPRESSION "toe dissimilar: IoU with the fingers 0\\.(8|9)")
 endif ()
 
+# The widget examples (C++ and Python) replay a recorded stroke file and must give the same
+# similarity counts and the same picture (Testing/Data/Baseline/widgets_demo.png).
+find_program(SELFSIM_XVFB_RUN_EXAMPLES xvfb-run)
+set(example_launcher "")
+if (SELFSIM_XVFB_RUN_EXAMPLES)
+  set(example_launcher "${SELFSIM_XVFB_RUN_EXAMPLES}" -a)
+endif ()
+set(demo_events "${CMAKE_CURRENT_SOURCE_DIR}/Data/widgets_demo_events.txt")
+set(demo_regex "similar vertices: 718 of 6890.*similar vertices: 448 of 6890")
+add_test(NAME examples.widgets_demo
+  COMMAND ${example_launcher} $<TARGET_FILE:selfsimWidgetsDemo> "${PROJECT_SOURCE_DIR}/Data/human_man.obj"
+    --play "${demo_events}" --screenshot "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo.png" --size 400)
+set_tests_properties(examples.widgets_demo PROPERTIES LABELS "example;render"
+  PASS_REGULAR_EXPRESSION "${demo_regex}" FIXTURES_SETUP widgets.demo)
+add_test(NAME examples.widgets_demo.image COMMAND selfsimImageCompare
+  "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/widgets_demo.png" "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo.png")
+set_tests_properties(examples.widgets_demo.image PROPERTIES LABELS "example;image"
+  FIXTURES_REQUIRED widgets.demo)
+if (SELFSIM_WRAP_PYTHON)
+  add_test(NAME examples.widgets_demo.py
+    COMMAND ${example_launcher} "${Python3_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Documentation/examples/widgets_demo.py" "${PROJECT_SOURCE_DIR}/Data/human_man.obj"
+      --play "${demo_events}" --screenshot "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo_py.png" --size 400)
+  set_tests_properties(examples.widgets_demo.py PROPERTIES LABELS "example;python;render"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
+    PASS_REGULAR_EXPRESSION "${demo_regex}" FIXTURES_SETUP widgets.demo.py)
+  add_test(NAME examples.widgets_demo.py.image COMMAND selfsimImageCompare
+    "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/widgets_demo.png" "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo_py.png")
+  set_tests_properties(examples.widgets_demo.py.image PROPERTIES LABELS "example;python;image"
+    FIXTURES_REQUIRED widgets.demo.py)
+endif ()
+
 # The installed CMake package: install into the build tree, then configure, build and run a
 # consumer project against it.
 option(SELFSIM_TEST_INSTALL "Test the installed package with a consumer project" ON)

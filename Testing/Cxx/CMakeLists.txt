@@ -4,6 +4,10 @@ include(GoogleTest)
 set(selfsim_scratch_dir "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
 
+add_library(selfsimImageCheck STATIC selfsimImageCheck.cxx)
+target_link_libraries(selfsimImageCheck PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+target_include_directories(selfsimImageCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
 target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures
   SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
@@ -48,4 +52,15 @@ gtest_discover_tests(TestShapeDiameterCGAL DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 
 # The image regression check used by the rendering tests (Testing/Apps).
 add_executable(selfsimImageCompare selfsimImageCompare.cxx)
-target_link_libraries(selfsimImageCompare PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+target_link_libraries(selfsimImageCompare PRIVATE selfsimImageCheck)
+
+# The interactor widgets: recorded event streams replayed under a display (xvfb-run), an image
+# baseline.
+add_executable(TestWidgets TestWidgets.cxx)
+target_link_libraries(TestWidgets PRIVATE selfsimTestSupport selfsimImageCheck SelfSim::Widgets
+  GTest::gtest_main VTK::InteractionStyle VTK::RenderingOpenGL2 VTK::RenderingCore
+  VTK::InteractionWidgets)
+target_compile_definitions(TestWidgets PRIVATE
+  SELFSIM_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+vtk_module_autoinit(TARGETS TestWidgets MODULES VTK::InteractionStyle VTK::RenderingOpenGL2)
+gtest_discover_tests(TestWidgets DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx;image")

@@ -1,0 +1,16 @@
+# Interactor widgets (paper 000 §3 scenarios A and B, §4, §5).
+set(classes
+  vtkLabelBrushRepresentation
+  vtkLabelBrushWidget
+  vtkSurfaceCurveRepresentation
+  vtkSurfaceCurveWidget)
+
+set(private_sources
+  selfsimSurfacePicker.cxx)
+set(private_headers
+  selfsimSurfacePicker.h)
+
+vtk_module_add_module(SelfSim::Widgets
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})

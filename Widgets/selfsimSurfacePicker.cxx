@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimSurfacePicker.h"
+
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkStaticCellLocator.h>
+#include <vtkStaticPointLocator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+
+namespace selfsim
+{
+namespace
+{
+double Distance(const double a[3], const double b[3])
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+} // namespace
+
+SurfacePicker::SurfacePicker() = default;
+SurfacePicker::~SurfacePicker() = default;
+
+void SurfacePicker::SetMesh(vtkPolyData* mesh)
+{
+  this->Mesh = mesh;
+}
+
+void SurfacePicker::Update()
+{
+  vtkPolyData* mesh = this->Mesh;
+  if (!mesh || !mesh->GetPoints())
+  {
+    return;
+  }
+  vtkMTimeType time = mesh->GetPoints()->GetMTime();
+  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+  {
+    time = std::max(time, cells ? cells->GetMTime() : 0);
+  }
+  if (mesh == this->CachedMesh && time == this->GeometryTime && this->Locator)
+  {
+    return;
+  }
+  this->CachedMesh = mesh;
+  this->GeometryTime = time;
+  this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+  this->Locator->SetDataSet(mesh);
+  this->Locator->BuildLocator();
+
+  const vtkIdType n = mesh->GetNumberOfCells();
+  this->Centroids.assign(static_cast<size_t>(3 * n), 0.0);
+  std::vector<std::pair<std::uint64_t, vtkIdType>> edges;
+  edges.reserve(static_cast<size_t>(3 * n));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    const vtkIdType k = ids->GetNumberOfIds();
+    double* centroid = &this->Centroids[static_cast<size_t>(3 * c)];
+    for (vtkIdType i = 0; i < k; ++i)
+    {
+      double x[3];
+      mesh->GetPoint(ids->GetId(i), x);
+      for (int d = 0; d < 3; ++d)
+      {
+        centroid[d] += x[d] / static_cast<double>(k);
+      }
+    }
+    if (k >= 3)
+    {
+      for (vtkIdType i = 0; i < k; ++i)
+      {
+        const auto a = static_cast<std::uint64_t>(ids->GetId(i));
+        const auto b = static_cast<std::uint64_t>(ids->GetId((i + 1) % k));
+        edges.emplace_back((std::min(a, b) << 32) | std::max(a, b), c);
+      }
+    }
+  }
+  // Cells sharing an edge are neighbours (every pair, on non-manifold edges too).
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i;
+    while (j < edges.size() && edges[j].first == edges[i].first)
+    {
+      ++j;
+    }
+    for (size_t a = i; a < j; ++a)
+    {
+      for (size_t b = a + 1; b < j; ++b)
+      {
+        pairs.emplace_back(edges[a].second, edges[b].second);
+        pairs.emplace_back(edges[b].second, edges[a].second);
+      }
+    }
+    i = j;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  this->NeighbourStart.assign(static_cast<size_t>(n + 1), 0);
+  this->Neighbours.clear();
+  for (const auto& [from, to] : pairs)
+  {
+    ++this->NeighbourStart[static_cast<size_t>(from + 1)];
+    this->Neighbours.push_back(to);
+  }
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    this->NeighbourStart[static_cast<size_t>(c + 1)] += this->NeighbourStart[static_cast<size_t>(c)];
+  }
+
+  this->CentroidCloud = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    points->SetPoint(c, &this->Centroids[static_cast<size_t>(3 * c)]);
+  }
+  this->CentroidCloud->SetPoints(points);
+  this->CentroidLocator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  this->CentroidLocator->SetDataSet(this->CentroidCloud);
+  this->CentroidLocator->BuildLocator();
+}
+
+double SurfacePicker::Diagonal()
+{
+  if (!this->Mesh)
+  {
+    return 0.0;
+  }
+  return this->Mesh->GetLength();
+}
+
+void SurfacePicker::CellNormal(vtkIdType cell, double normal[3])
+{
+  vtkNew<vtkIdList> ids;
+  this->Mesh->GetCellPoints(cell, ids);
+  normal[0] = normal[1] = 0.0;
+  normal[2] = 1.0;
+  if (ids->GetNumberOfIds() < 3)
+  {
+    return;
+  }
+  double a[3], b[3], c[3];
+  this->Mesh->GetPoint(ids->GetId(0), a);
+  this->Mesh->GetPoint(ids->GetId(1), b);
+  this->Mesh->GetPoint(ids->GetId(2), c);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (length > 0.0)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      normal[d] = n[d] / length;
+    }
+  }
+}
+
+bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick& pick)
+{
+  this->Update();
+  if (!renderer || !this->Locator || this->Mesh->GetNumberOfCells() == 0)
+  {
+    return false;
+  }
+  double ends[2][3];
+  for (int e = 0; e < 2; ++e)
+  {
+    double world[4];
+    renderer->SetDisplayPoint(x, y, e == 0 ? 0.0 : 1.0);
+    renderer->DisplayToWorld();
+    renderer->GetWorldPoint(world);
+    if (world[3] == 0.0)
+    {
+      return false;
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      ends[e][d] = world[d] / world[3];
+    }
+  }
+  double t = 0.0, pcoords[3];
+  int subId = 0;
+  vtkIdType cell = -1;
+  if (!this->Locator->IntersectWithLine(ends[0], ends[1], 0.0, t, pick.Position, pcoords, subId, cell) ||
+    cell < 0)
+  {
+    return false;
+  }
+  pick.Cell = cell;
+  this->CellNormal(cell, pick.Normal);
+  // Towards the viewer, whatever the winding, so that what is drawn "above" the surface shows.
+  double toEye = 0.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    toEye += pick.Normal[d] * (ends[0][d] - pick.Position[d]);
+  }
+  if (toEye < 0.0)
+  {
+    for (double& n : pick.Normal)
+    {
+      n = -n;
+    }
+  }
+  // Barycentric weights of the hit in the cell's first three points (exact for triangles).
+  vtkNew<vtkIdList> ids;
+  this->Mesh->GetCellPoints(cell, ids);
+  if (ids->GetNumberOfIds() >= 3)
+  {
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Mesh->GetPoint(ids->GetId(k), p[k]);
+    }
+    double e1[3], e2[3], w[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      e1[d] = p[1][d] - p[0][d];
+      e2[d] = p[2][d] - p[0][d];
+      w[d] = pick.Position[d] - p[0][d];
+    }
+    auto dot = [](const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2);
+    const double b1 = dot(w, e1), b2 = dot(w, e2);
+    const double det = a11 * a22 - a12 * a12;
+    if (det > 0.0)
+    {
+      double s = (a22 * b1 - a12 * b2) / det, r = (a11 * b2 - a12 * b1) / det;
+      s = std::max(0.0, s);
+      r = std::max(0.0, r);
+      const double sum = s + r;
+      if (sum > 1.0)
+      {
+        s /= sum;
+        r /= sum;
+      }
+      pick.Barycentric[0] = 1.0 - s - r;
+      pick.Barycentric[1] = s;
+      pick.Barycentric[2] = r;
+      for (int d = 0; d < 3; ++d)
+      {
+        pick.Position[d] = pick.Barycentric[0] * p[0][d] + s * p[1][d] + r * p[2][d];
+      }
+    }
+  }
+  return true;
+}
+
+std::vector<vtkIdType> SurfacePicker::CellsWithin(
+  const double centre[3], vtkIdType start, double radius, bool geodesic)
+{
+  this->Update();
+  std::vector<vtkIdType> cells;
+  if (!this->Locator || start < 0)
+  {
+    return cells;
+  }
+  if (!geodesic)
+  {
+    vtkNew<vtkIdList> found;
+    this->CentroidLocator->FindPointsWithinRadius(radius, centre, found);
+    cells.assign(found->begin(), found->end());
+    cells.push_back(start);
+  }
+  else
+  {
+    // Dijkstra over edge-adjacent cells' centroids, cut at radius.
+    std::unordered_map<vtkIdType, double> distance;
+    using Entry = std::pair<double, vtkIdType>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    const double first = Distance(centre, &this->Centroids[static_cast<size_t>(3 * start)]);
+    distance[start] = first;
+    queue.emplace(first, start);
+    while (!queue.empty())
+    {
+      const auto [d, c] = queue.top();
+      queue.pop();
+      if (d > distance[c])
+      {
+        continue;
+      }
+      cells.push_back(c);
+      for (vtkIdType k = this->NeighbourStart[static_cast<size_t>(c)];
+           k < this->NeighbourStart[static_cast<size_t>(c + 1)]; ++k)
+      {
+        const vtkIdType next = this->Neighbours[static_cast<size_t>(k)];
+        const double through = d +
+          Distance(&this->Centroids[static_cast<size_t>(3 * c)], &this->Centroids[static_cast<size_t>(3 * next)]);
+        if (through <= radius)
+        {
+          auto it = distance.find(next);
+          if (it == distance.end() || through < it->second)
+          {
+            distance[next] = through;
+            queue.emplace(through, next);
+          }
+        }
+      }
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
+}
+} // namespace selfsim

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimSurfacePicker.h
+ * @brief Picking a mesh's surface under a display position, with the caches the widgets share
+ * (private to SelfSim::Widgets).
+ *
+ * The mesh is picked directly (a ray from the camera through the display position against a
+ * vtkStaticCellLocator of the mesh), not through the renderer's props, so any actor may show it
+ * (coloured by a filter downstream, say) as long as it is not transformed. The locator, the cell
+ * centroids and the edge adjacency are rebuilt only when the mesh's points or cells change, not
+ * when a label array does.
+ */
+#ifndef selfsimSurfacePicker_h
+#define selfsimSurfacePicker_h
+
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <vector>
+
+class vtkPolyData;
+class vtkRenderer;
+class vtkStaticCellLocator;
+class vtkStaticPointLocator;
+
+namespace selfsim
+{
+struct SurfacePick
+{
+  vtkIdType Cell = -1;
+  double Position[3] = { 0.0, 0.0, 0.0 };
+  /// Weights of the cell's points 0, 1, 2 (triangles; for other cells the parametric
+  /// coordinates' weights of the first three points).
+  double Barycentric[3] = { 1.0, 0.0, 0.0 };
+  /// Unit normal of the picked cell, turned towards the viewer.
+  double Normal[3] = { 0.0, 0.0, 1.0 };
+};
+
+class SurfacePicker
+{
+public:
+  SurfacePicker();
+  ~SurfacePicker();
+
+  void SetMesh(vtkPolyData* mesh);
+  vtkPolyData* GetMesh() const { return this->Mesh; }
+
+  /// The surface under display position (x, y) of renderer; false when the ray misses.
+  bool Pick(vtkRenderer* renderer, double x, double y, SurfacePick& pick);
+
+  /// The bounding-box diagonal of the mesh.
+  double Diagonal();
+
+  /// Cells whose centroids lie within radius of centre (Euclidean reach), or whose shortest
+  /// path from start through edge-adjacent cells' centroids is within radius (geodesic
+  /// reach; start's own distance is that of its centroid from centre). Sorted.
+  std::vector<vtkIdType> CellsWithin(const double centre[3], vtkIdType start, double radius, bool geodesic);
+
+  /// Unit normal of a cell.
+  void CellNormal(vtkIdType cell, double normal[3]);
+
+private:
+  /// Rebuilds the caches when the mesh's geometry changed.
+  void Update();
+
+  vtkSmartPointer<vtkPolyData> Mesh;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  vtkSmartPointer<vtkStaticPointLocator> CentroidLocator;
+  vtkSmartPointer<vtkPolyData> CentroidCloud;
+  std::vector<double> Centroids;              // 3 per cell
+  std::vector<vtkIdType> NeighbourStart;      // CSR: cells sharing an edge
+  std::vector<vtkIdType> Neighbours;
+  vtkMTimeType GeometryTime = 0;
+  vtkPolyData* CachedMesh = nullptr;
+};
+} // namespace selfsim
+
+#endif
