@@ -54,71 +54,99 @@ void SurfacePicker::Update()
   }
   this->CachedMesh = mesh;
   this->GeometryTime = time;
+  this->NeighbourhoodsBuilt = false;
+  // The locator sees the mesh's points and cells only: painting a label array changes the
+  // mesh's MTime, which would make a locator of the mesh itself rebuild at every dab.
+  this->Geometry = vtkSmartPointer<vtkPolyData>::New();
+  this->Geometry->SetPoints(mesh->GetPoints());
+  this->Geometry->SetVerts(mesh->GetVerts());
+  this->Geometry->SetLines(mesh->GetLines());
+  this->Geometry->SetPolys(mesh->GetPolys());
+  this->Geometry->SetStrips(mesh->GetStrips());
   this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-  this->Locator->SetDataSet(mesh);
+  this->Locator->SetDataSet(this->Geometry);
   this->Locator->BuildLocator();
+}
 
+void SurfacePicker::UpdateNeighbourhoods()
+{
+  this->Update();
+  vtkPolyData* mesh = this->Geometry;
+  if (!mesh || this->NeighbourhoodsBuilt)
+  {
+    return;
+  }
+  this->NeighbourhoodsBuilt = true;
   const vtkIdType n = mesh->GetNumberOfCells();
   this->Centroids.assign(static_cast<size_t>(3 * n), 0.0);
-  std::vector<std::pair<std::uint64_t, vtkIdType>> edges;
-  edges.reserve(static_cast<size_t>(3 * n));
-  vtkNew<vtkIdList> ids;
+  // Point → cells links (counting sort), then each cell's edge neighbours: the other cells
+  // holding both ends of one of its edges (non-manifold edges give several).
+  const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
+  std::vector<vtkIdType> linkStart(static_cast<size_t>(numberOfPoints + 1), 0), links;
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
   for (vtkIdType c = 0; c < n; ++c)
   {
-    mesh->GetCellPoints(c, ids);
-    const vtkIdType k = ids->GetNumberOfIds();
+    mesh->GetCellPoints(c, count, ids);
     double* centroid = &this->Centroids[static_cast<size_t>(3 * c)];
-    for (vtkIdType i = 0; i < k; ++i)
+    for (vtkIdType i = 0; i < count; ++i)
     {
       double x[3];
-      mesh->GetPoint(ids->GetId(i), x);
+      mesh->GetPoint(ids[i], x);
       for (int d = 0; d < 3; ++d)
       {
-        centroid[d] += x[d] / static_cast<double>(k);
+        centroid[d] += x[d] / static_cast<double>(count);
       }
-    }
-    if (k >= 3)
-    {
-      for (vtkIdType i = 0; i < k; ++i)
-      {
-        const auto a = static_cast<std::uint64_t>(ids->GetId(i));
-        const auto b = static_cast<std::uint64_t>(ids->GetId((i + 1) % k));
-        edges.emplace_back((std::min(a, b) << 32) | std::max(a, b), c);
-      }
+      ++linkStart[static_cast<size_t>(ids[i] + 1)];
     }
   }
-  // Cells sharing an edge are neighbours (every pair, on non-manifold edges too).
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
-  for (size_t i = 0; i < edges.size();)
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
   {
-    size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first)
-    {
-      ++j;
-    }
-    for (size_t a = i; a < j; ++a)
-    {
-      for (size_t b = a + 1; b < j; ++b)
-      {
-        pairs.emplace_back(edges[a].second, edges[b].second);
-        pairs.emplace_back(edges[b].second, edges[a].second);
-      }
-    }
-    i = j;
+    linkStart[static_cast<size_t>(p + 1)] += linkStart[static_cast<size_t>(p)];
   }
-  std::sort(pairs.begin(), pairs.end());
-  this->NeighbourStart.assign(static_cast<size_t>(n + 1), 0);
-  this->Neighbours.clear();
-  for (const auto& [from, to] : pairs)
-  {
-    ++this->NeighbourStart[static_cast<size_t>(from + 1)];
-    this->Neighbours.push_back(to);
-  }
+  links.resize(static_cast<size_t>(linkStart.back()));
+  std::vector<vtkIdType> fill(linkStart.begin(), linkStart.end() - 1);
   for (vtkIdType c = 0; c < n; ++c)
   {
-    this->NeighbourStart[static_cast<size_t>(c + 1)] += this->NeighbourStart[static_cast<size_t>(c)];
+    mesh->GetCellPoints(c, count, ids);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      links[static_cast<size_t>(fill[static_cast<size_t>(ids[i])]++)] = c;
+    }
   }
+  this->NeighbourStart.assign(static_cast<size_t>(n + 1), 0);
+  this->Neighbours.clear();
+  this->Neighbours.reserve(static_cast<size_t>(3 * n));
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    mesh->GetCellPoints(c, count, ids);
+    this->NeighbourStart[static_cast<size_t>(c)] = static_cast<vtkIdType>(this->Neighbours.size());
+    if (count < 3)
+    {
+      continue;
+    }
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const vtkIdType a = ids[i], b = ids[(i + 1) % count];
+      for (vtkIdType k = linkStart[static_cast<size_t>(a)]; k < linkStart[static_cast<size_t>(a + 1)]; ++k)
+      {
+        const vtkIdType other = links[static_cast<size_t>(k)];
+        if (other == c)
+        {
+          continue;
+        }
+        for (vtkIdType j = linkStart[static_cast<size_t>(b)]; j < linkStart[static_cast<size_t>(b + 1)]; ++j)
+        {
+          if (links[static_cast<size_t>(j)] == other)
+          {
+            this->Neighbours.push_back(other);
+            break;
+          }
+        }
+      }
+    }
+  }
+  this->NeighbourStart[static_cast<size_t>(n)] = static_cast<vtkIdType>(this->Neighbours.size());
 
   this->CentroidCloud = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -136,11 +164,9 @@ void SurfacePicker::Update()
 
 double SurfacePicker::Diagonal()
 {
-  if (!this->Mesh)
-  {
-    return 0.0;
-  }
-  return this->Mesh->GetLength();
+  this->Update();
+  // From the geometry copy: its bounds stay cached while labels change.
+  return this->Geometry ? this->Geometry->GetLength() : 0.0;
 }
 
 void SurfacePicker::CellNormal(vtkIdType cell, double normal[3])
@@ -263,7 +289,7 @@ bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick&
 std::vector<vtkIdType> SurfacePicker::CellsWithin(
   const double centre[3], vtkIdType start, double radius, bool geodesic)
 {
-  this->Update();
+  this->UpdateNeighbourhoods();
   std::vector<vtkIdType> cells;
   if (!this->Locator || start < 0)
   {

@@ -60,10 +60,15 @@ public:
   void CellNormal(vtkIdType cell, double normal[3]);
 
 private:
-  /// Rebuilds the caches when the mesh's geometry changed.
+  /// Rebuilds the locator when the mesh's geometry changed.
   void Update();
+  /// Builds the centroids and the edge adjacency (first dab after a geometry change).
+  void UpdateNeighbourhoods();
 
   vtkSmartPointer<vtkPolyData> Mesh;
+  /// The mesh's points and cells without its attributes (what the locator sees).
+  vtkSmartPointer<vtkPolyData> Geometry;
+  bool NeighbourhoodsBuilt = false;
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   vtkSmartPointer<vtkStaticPointLocator> CentroidLocator;
   vtkSmartPointer<vtkPolyData> CentroidCloud;

@@ -2,7 +2,8 @@
 // Curve propagation (SelfSim::Curves kernel): k = 10 suggestions from 500 seeds for a 50-point
 // closed curve, on the turbine blade (99,519 vertices) and a subdivided sphere, split into
 // seeding and optimisation. Goal (issue 8): under 300 ms on 2 cores at 100k vertices. The paper
-// reports 4–27 s per result; its code is not packaged, so there is no peer in the same run.
+// reports 4–27 s per result; its code is not packaged, so the peer in the same run is its choice
+// of gradient, central differences, interleaved with the analytic one.
 //
 // Usage: BenchCurves [--quick]   (without ../shared/data: the sphere only)
 #include "selfsimCurvePropagation.h"

@@ -59,3 +59,12 @@ target_link_libraries(BenchCurves PRIVATE selfsimTestSupport SelfSim::Mesh SelfS
 add_test(NAME bench.curves.smoke COMMAND BenchCurves --quick)
 set_tests_properties(bench.curves.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "suggestions \\(best energy [-+.e0-9]+\\): [0-9.]+ ms")
+
+# Picking and painting on 1.3M faces against vtkCellPicker with a locator.
+add_executable(BenchWidgets BenchWidgets.cxx)
+target_link_libraries(BenchWidgets PRIVATE selfsimTestSupport SelfSim::Widgets VTK::CommonCore
+  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchWidgets MODULES VTK::RenderingOpenGL2)
+add_test(NAME bench.widgets.smoke COMMAND BenchWidgets --quick)
+set_tests_properties(bench.widgets.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "ratio peer/brush [0-9.]+")

@@ -24,7 +24,8 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkDescriptorReduction", "vtkDescriptorStability",
                      "vtkDescriptorSensitivity", "vtkCurvePropagation",
                      "vtkCurveGeometryTransfer", "vtkCurveImprint", "vtkSurfaceCurveReader",
-                     "vtkSurfaceCurveWriter"):
+                     "vtkSurfaceCurveWriter", "vtkLabelBrushWidget", "vtkLabelBrushRepresentation",
+                     "vtkSurfaceCurveWidget", "vtkSurfaceCurveRepresentation"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
