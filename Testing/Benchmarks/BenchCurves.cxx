@@ -6,6 +6,7 @@
 // of gradient, central differences, interleaved with the analytic one.
 //
 // Usage: BenchCurves [--quick]   (without ../shared/data: the sphere only)
+#include "selfsimBenchTiming.h"
 #include "selfsimCurvePropagation.h"
 #include "selfsimMeshOperators.h"
 #include "selfsimTestMeshes.h"
@@ -22,11 +23,7 @@
 
 namespace
 {
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
+using selfsim::bench::Median;
 
 void Report(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
 {

@@ -8,6 +8,7 @@
 // curvature filter) is timed next to our quadric fit.
 //
 // Usage: BenchDescriptors [--quick]   (without ../shared/data: the quick sphere only)
+#include "selfsimBenchTiming.h"
 #include "selfsimTestMeshes.h"
 #include "vtkRingDescriptors.h"
 
@@ -29,11 +30,7 @@
 
 namespace
 {
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
+using selfsim::bench::Median;
 
 double Time(vtkPolyData* mesh, const std::string& descriptors, double spacingFactor, int repetitions,
   int sampler = vtkRingDescriptors::SPHERE)

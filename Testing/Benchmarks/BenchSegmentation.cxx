@@ -9,6 +9,7 @@
 // (vtkPolyData::GetCellEdgeNeighbors per edge, after BuildLinks).
 //
 // Usage: BenchSegmentation [--quick]   (without ../shared/data: the quick sphere only)
+#include "selfsimBenchTiming.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimMinCut.h"
 #include "selfsimTestMeshes.h"
@@ -36,16 +37,8 @@
 
 namespace
 {
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
+using selfsim::bench::Median;
+using selfsim::bench::Seconds;
 
 /// One 1-to-4 midpoint subdivision.
 selfsim::TriangleMesh Subdivide(const selfsim::TriangleMesh& mesh)

@@ -5,6 +5,7 @@
 // O(k²) definition (what the pair loops of a direct implementation cost).
 //
 // Usage: BenchSimilarity [--quick]
+#include "selfsimBenchTiming.h"
 #include "selfsimSimilarityModel.h"
 #include "selfsimTestMeshes.h"
 
@@ -19,16 +20,9 @@
 
 namespace
 {
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using selfsim::bench::Median;
+using selfsim::bench::Seconds;
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 } // namespace
 
 int main(int argc, char** argv)

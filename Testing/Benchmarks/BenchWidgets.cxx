@@ -5,6 +5,7 @@
 // (building locators, centroids, adjacency) are reported apart from the per-event costs.
 //
 // Usage: BenchWidgets [--quick]   (quick: a 20k-face sphere)
+#include "selfsimBenchTiming.h"
 #include "selfsimTestMeshes.h"
 #include "vtkLabelBrushRepresentation.h"
 
@@ -27,16 +28,9 @@
 
 namespace
 {
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using selfsim::bench::Median;
+using selfsim::bench::Seconds;
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 } // namespace
 
 int main(int argc, char** argv)
