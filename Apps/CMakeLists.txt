@@ -1,1 +1,3 @@
+find_package(CLI11 REQUIRED)
 add_subdirectory(selfsim)
+add_subdirectory(studio)

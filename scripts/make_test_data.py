@@ -61,6 +61,28 @@ def write_strips():
     writer.Write()
 
 
+def write_creature():
+    """The studio's quick-start mesh: the similarity scenario's creature (a body, four thin
+    fingers and four thicker toes, marching cubes) with its point array Part (0 body, 1-4
+    fingers, 5-8 toes). Needs numpy (Debian python3-numpy)."""
+    import sys
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    sys.path.insert(0, os.path.join(DATA, "..", "Documentation", "examples"))
+    from similarity_scenario import creature
+    mesh, part = creature()
+    array = numpy_to_vtk(part.astype(np.int32), deep=True)
+    array.SetName("Part")
+    mesh.GetPointData().AddArray(array)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(mesh)
+    writer.SetFileName(os.path.join(DATA, "creature.vtp"))
+    writer.SetDataModeToBinary()
+    writer.SetCompressorTypeToZLib()
+    writer.Write()
+
+
 if __name__ == "__main__":
     write_nonmanifold()
     write_strips()
+    write_creature()

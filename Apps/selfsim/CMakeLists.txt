@@ -1,4 +1,3 @@
-find_package(CLI11 REQUIRED)
 
 add_executable(selfsim
   main.cxx

@@ -288,3 +288,30 @@ selfsim_app_test(curves.feedback.badindex FAIL COMMAND curves "${scratch}/man_hk
   --curve "${scratch}/man_source.json" --signature HKS -k 2 --seeds 100 --accept 5
   --model "${scratch}/bad_curve_model.json" -o "${scratch}/bad_curves.vtp"
   STDERR "no curve 5" FIXTURES_REQUIRED curves.json)
+
+# The studio, headless: scenario A on the bundled creature (finger similar, toe dissimilar)
+# replayed from a stroke file; the classification checked against the fingers, the
+# screenshot against its baseline.
+find_program(SELFSIM_XVFB_RUN_STUDIO xvfb-run)
+set(studio_launcher "")
+if (SELFSIM_XVFB_RUN_STUDIO)
+  set(studio_launcher "${SELFSIM_XVFB_RUN_STUDIO}" -a)
+endif ()
+add_test(NAME studio.scenario_a
+  COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${data}/creature.vtp" --no-cache --scales 20
+    --play "${PROJECT_SOURCE_DIR}/Testing/Data/studio_scenario_a.txt" --width 800 --height 600
+    --screenshot "${scratch}/studio_scenario_a.png" --save "${scratch}/studio_scenario_a.vtp"
+    --output-dir "${scratch}")
+set_tests_properties(studio.scenario_a PROPERTIES LABELS "app;render"
+  PASS_REGULAR_EXPRESSION "similar vertices: [0-9]+ of 18630.*similar vertices: [0-9]+ of 18630.*screenshot"
+  FIXTURES_SETUP studio.scenario_a)
+if (SELFSIM_WRAP_PYTHON)
+  add_test(NAME studio.scenario_a.classification COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/check_studio_scenario.py" "${scratch}/studio_scenario_a.vtp")
+  set_tests_properties(studio.scenario_a.classification PROPERTIES LABELS "app"
+    FIXTURES_REQUIRED studio.scenario_a)
+endif ()
+add_test(NAME studio.scenario_a.image COMMAND selfsimImageCompare
+  "${baselines}/studio_scenario_a.png" "${scratch}/studio_scenario_a.png")
+set_tests_properties(studio.scenario_a.image PROPERTIES LABELS "app;image"
+  FIXTURES_REQUIRED studio.scenario_a)

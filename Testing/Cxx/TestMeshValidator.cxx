@@ -139,6 +139,21 @@ TEST(MeshValidator, TriangleStripsGiveTheSameReport)
   EXPECT_EQ(ids->GetRange()[1], 339);
 }
 
+// The studio's quick-start creature (marching cubes: closed, inward-wound like every
+// marching-cubes surface here) with its Part array.
+TEST(MeshValidator, BundledCreature)
+{
+  auto mesh = Read("creature.vtp");
+  ASSERT_NE(mesh->GetPointData()->GetArray("Part"), nullptr);
+  EXPECT_EQ(mesh->GetPointData()->GetArray("Part")->GetRange()[1], 8);
+  auto output = Validate(mesh);
+  ExpectCounts(output,
+    { { "NumberOfVertices", 18630 }, { "NumberOfFaces", 37256 }, { "NumberOfComponents", 1 },
+      { "EulerCharacteristic", 2 }, { "Genus", 0 }, { "NumberOfBoundaryLoops", 0 },
+      { "NumberOfNonManifoldEdges", 0 }, { "OrientationConsistent", 1 } },
+    "creature");
+}
+
 TEST(MeshValidator, MultiComponentMesh)
 {
   auto output = Validate(Read("footbones.ply"));

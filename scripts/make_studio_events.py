@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Writes Testing/Data/studio_scenario_a.txt: the recorded strokes of the studio's scenario A on
+Data/creature.vtp (one finger painted similar, a screenshot (w), then one toe dissimilar),
+as vtkInteractorEventRecorder events (StreamVersion 1.1) for an 800×600 studio window.
+
+The display positions come from the studio's default camera (ResetCamera on the mesh), so the
+strokes land on the finger and the toe that face the viewer.
+
+Usage: /usr/bin/python3 scripts/make_studio_events.py
+"""
+import os
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+WIDTH, HEIGHT = 800, 600
+
+
+def main():
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(HERE, "..", "Data", "creature.vtp"))
+    reader.Update()
+    mesh = reader.GetOutput()
+    part = mesh.GetPointData().GetArray("Part")
+    renderer = vtkRenderer()
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.AddRenderer(renderer)
+    window.SetSize(WIDTH, HEIGHT)
+    # The studio's camera: ResetCamera, then a three-quarter view.
+    renderer.ResetCamera(mesh.GetBounds())
+    camera = renderer.GetActiveCamera()
+    camera.Elevation(30.0)
+    camera.Azimuth(20.0)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCamera(mesh.GetBounds())
+
+    def display(x):
+        renderer.SetWorldPoint(x[0], x[1], x[2], 1.0)
+        renderer.WorldToDisplay()
+        d = renderer.GetDisplayPoint()
+        return int(round(d[0])), int(round(d[1]))
+
+    def stroke(which, modifiers):
+        # Along the part from near its base to near its tip, on the side facing the viewer:
+        # the part's points ordered along x, the nearest to the camera of each slice.
+        eye = camera.GetPosition()
+        points = [mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints()) if part.GetValue(i) == which]
+        points.sort(key=lambda p: abs(p[0]))
+        n = len(points)
+        path = []
+        for f in (0.15, 0.35, 0.55, 0.75, 0.9):
+            chunk = points[int(f * n) - n // 20:int(f * n) + n // 20]
+            path.append(min(chunk, key=lambda p: sum((p[d] - eye[d]) ** 2 for d in range(3))))
+        lines = []
+        start = display(path[0])
+        lines.append("MouseMoveEvent %d %d %d 0 0 0" % (start[0], start[1], modifiers))
+        lines.append("LeftButtonPressEvent %d %d %d 0 0 0" % (start[0], start[1], modifiers))
+        at = start
+        for a, b in zip(path, path[1:]):
+            for k in range(1, 5):
+                t = k / 4.0
+                at = display([a[d] + t * (b[d] - a[d]) for d in range(3)])
+                lines.append("MouseMoveEvent %d %d %d 0 0 0" % (at[0], at[1], modifiers))
+        lines.append("LeftButtonReleaseEvent %d %d %d 0 0 0" % (at[0], at[1], modifiers))
+        return lines
+
+    events = ["# StreamVersion 1.1",
+              "# scenario A on Data/creature.vtp (800x600): finger 1 similar, toe 5 dissimilar;",
+              "# written by scripts/make_studio_events.py"]
+    events += stroke(1, 0)
+    events += ["KeyPressEvent 400 300 0 119 1 w", "KeyReleaseEvent 400 300 0 119 1 w"]  # screenshot
+    events += stroke(5, 1)
+    path = os.path.join(HERE, "..", "Testing", "Data", "studio_scenario_a.txt")
+    with open(path, "w") as out:
+        out.write("\n".join(events) + "\n")
+    print("wrote", path)
+
+
+if __name__ == "__main__":
+    main()
