@@ -79,6 +79,23 @@ def main():
         out.write("\n".join(events) + "\n")
     print("wrote", path)
 
+    def key(symbol, code):
+        return ["KeyPressEvent 400 300 0 %d 1 %s" % (code, symbol),
+                "KeyReleaseEvent 400 300 0 %d 1 %s" % (code, symbol)]
+
+    # The other tools: segment and back, save the model, commit, then a curve along the same
+    # finger, placements elsewhere, accept the first, export.
+    tools = ["# StreamVersion 1.1",
+             "# the studio's tools on Data/creature.vtp (800x600); written by scripts/make_studio_events.py"]
+    tools += stroke(1, 0)
+    tools += key("g", 103) + key("g", 103) + key("s", 115) + key("k", 107)
+    tools += key("m", 109) + stroke(1, 0) + key("p", 112) + key("1", 49) + key("a", 97)
+    tools += key("e", 101) + key("h", 104)
+    path = os.path.join(HERE, "..", "Testing", "Data", "studio_tools.txt")
+    with open(path, "w") as out:
+        out.write("\n".join(tools) + "\n")
+    print("wrote", path)
+
 
 if __name__ == "__main__":
     main()

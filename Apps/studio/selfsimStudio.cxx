@@ -277,9 +277,11 @@ bool Studio::LoadMesh()
       auto* self = static_cast<Studio*>(client);
       auto* algorithm = static_cast<vtkAlgorithm*>(caller);
       const double fraction = *static_cast<double*>(data);
-      char text[160];
-      std::snprintf(text, sizeof(text), "computing %s: %3.0f%%   (Escape cancels)",
-        self->ArrayName().c_str(), 100.0 * fraction);
+      const int done = static_cast<int>(std::lround(30.0 * std::min(std::max(fraction, 0.0), 1.0)));
+      const std::string bar = std::string(static_cast<size_t>(done), '#') + std::string(static_cast<size_t>(30 - done), '.');
+      char text[200];
+      std::snprintf(text, sizeof(text), "computing %s [%s] %3.0f%%   (Escape cancels)",
+        self->ArrayName().c_str(), bar.c_str(), 100.0 * fraction);
       if (self->Opts.Play.empty())
       {
         self->Status->SetInput(text);
@@ -840,6 +842,8 @@ void Studio::OnKey(const std::string& key)
     const bool ok = key == "s" ? (this->HaveMap && this->Map->SaveModel(model.c_str()) == 1)
                                : this->Map->LoadModel(model.c_str()) == 1;
     this->SetStatus((ok ? (key == "s" ? "saved " : "loaded ") : std::string("could not use ")) + model);
+    std::printf("%s model %s\n", ok ? (key == "s" ? "saved" : "loaded") : "could not use", model.c_str());
+    std::fflush(stdout);
     if (ok && key == "l")
     {
       // The model's labels come back as the map's regions: show them through the map.

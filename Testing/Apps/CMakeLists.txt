@@ -297,8 +297,11 @@ set(studio_launcher "")
 if (SELFSIM_XVFB_RUN_STUDIO)
   set(studio_launcher "${SELFSIM_XVFB_RUN_STUDIO}" -a)
 endif ()
+# A copy of the creature in the scratch folder: the first run caches its signature next to it,
+# the second (studio.tools) opens it from the cache.
+configure_file("${data}/creature.vtp" "${scratch}/creature.vtp" COPYONLY)
 add_test(NAME studio.scenario_a
-  COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${data}/creature.vtp" --no-cache --scales 20
+  COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${scratch}/creature.vtp" --scales 20
     --play "${PROJECT_SOURCE_DIR}/Testing/Data/studio_scenario_a.txt" --width 800 --height 600
     --screenshot "${scratch}/studio_scenario_a.png" --save "${scratch}/studio_scenario_a.vtp"
     --output-dir "${scratch}")
@@ -315,3 +318,13 @@ add_test(NAME studio.scenario_a.image COMMAND selfsimImageCompare
   "${baselines}/studio_scenario_a.png" "${scratch}/studio_scenario_a.png")
 set_tests_properties(studio.scenario_a.image PROPERTIES LABELS "app;image"
   FIXTURES_REQUIRED studio.scenario_a)
+# The other tools, headless: segment and back, save the model, commit, a curve along a finger,
+# four placements, accept one, export the labelled mesh and the accepted curve, the help.
+add_test(NAME studio.tools
+  COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${scratch}/creature.vtp" --scales 20
+    --play "${PROJECT_SOURCE_DIR}/Testing/Data/studio_tools.txt" --width 800 --height 600
+    --model "${scratch}/studio_model.json" --output-dir "${scratch}"
+    --screenshot "${scratch}/studio_tools.png")
+set_tests_properties(studio.tools PROPERTIES LABELS "app;render"
+  FIXTURES_REQUIRED studio.scenario_a
+  PASS_REGULAR_EXPRESSION "SSDS from [^\n]*creature.ssds.vtp.*segments: [1-9].*saved model [^\n]*studio_model.json.*committed sets: 1.*suggestions: 4.*wrote [^\n]*creature_labelled.vtp.*wrote [^\n]*creature_accepted_curves.json.*screenshot")
