@@ -2,8 +2,10 @@ set(classes
   vtkMinCutSegmentation)
 
 set(private_sources
+  selfsimInstanceSplit.cxx
   selfsimMinCut.cxx)
 set(private_headers
+  selfsimInstanceSplit.h
   selfsimMinCut.h)
 
 vtk_module_add_module(SelfSim::Segmentation

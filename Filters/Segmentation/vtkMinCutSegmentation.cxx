@@ -2,6 +2,7 @@
 #include "vtkMinCutSegmentation.h"
 
 #include "selfsimMeshTopology.h"
+#include "selfsimInstanceSplit.h"
 #include "selfsimMinCut.h"
 #include "selfsimPolyDataConversion.h"
 
@@ -40,6 +41,7 @@ struct vtkMinCutSegmentation::Internals
   selfsim::DualGraph Graph;
   std::vector<int> CellNode;        // per input cell: its node, −1 for cells without triangles
   std::vector<vtkIdType> NodeCell;  // per node: its input cell
+  Eigen::MatrixXd NodeCentroids;    // per node: the mean centroid of its triangles
 };
 
 namespace
@@ -218,6 +220,21 @@ int vtkMinCutSegmentation::RequestData(
     {
       faceNode[f] = internal.CellNode[static_cast<size_t>(mesh.InputCellIds[f])];
     }
+    internal.NodeCentroids.setZero(static_cast<Eigen::Index>(internal.NodeCell.size()), 3);
+    Eigen::VectorXd triangles = Eigen::VectorXd::Zero(internal.NodeCentroids.rows());
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      const int node = faceNode[f];
+      internal.NodeCentroids.row(node) += (mesh.Vertices.row(mesh.Faces(f, 0)) +
+                                            mesh.Vertices.row(mesh.Faces(f, 1)) +
+                                            mesh.Vertices.row(mesh.Faces(f, 2))) /
+        3.0;
+      triangles[node] += 1.0;
+    }
+    for (Eigen::Index i = 0; i < triangles.size(); ++i)
+    {
+      internal.NodeCentroids.row(i) /= std::max(1.0, triangles[i]);
+    }
     selfsim::DualGraphOptions options;
     options.DihedralWeight = this->DihedralWeight;
     options.LengthWeight = this->LengthWeight;
@@ -253,6 +270,7 @@ int vtkMinCutSegmentation::RequestData(
   const int nodes = graph.NumberOfNodes;
   std::vector<int> nodeSegment(static_cast<size_t>(nodes), -1), nodeFamily(static_cast<size_t>(nodes), -1);
   std::vector<double> cutCosts;
+  std::vector<int> splitCounts;
   int segmentCount = 0;
   vtkNew<vtkIdList> points;
   for (int k = 0; k < families; ++k)
@@ -350,9 +368,42 @@ int vtkMinCutSegmentation::RequestData(
                       << " is similar: each connected component is one segment.");
     }
     std::vector<unsigned char> sourceSide;
+    Eigen::VectorXi segment;
+    int count = 0;
     try
     {
       cutCosts.push_back(selfsim::MinimumCut(graph, terminal, sourceWeights, sinkWeights, sourceSide));
+      for (int i = 0; i < nodes; ++i)
+      {
+        if (nodeSegment[static_cast<size_t>(i)] >= 0)
+        {
+          sourceSide[static_cast<size_t>(i)] = 0; // an earlier family's segment keeps it
+        }
+      }
+      count = selfsim::ConnectedSegments(graph, sourceSide, segment);
+      if (this->SplitInstances)
+      {
+        // The labeled similar cells are the part every copy should look like.
+        std::vector<unsigned char> reference(static_cast<size_t>(nodes), 0);
+        for (int i = 0; i < nodes; ++i)
+        {
+          const vtkIdType c = internal.NodeCell[static_cast<size_t>(i)];
+          reference[static_cast<size_t>(i)] =
+            labels && std::lround(labels->GetComponent(c, 0)) == 1 && sourceSide[static_cast<size_t>(i)];
+        }
+        selfsim::InstanceSplitOptions splitOptions;
+        splitOptions.CoreFraction = this->CoreFraction;
+        Eigen::VectorXi split;
+        const selfsim::InstanceSplitResult splitResult = selfsim::SplitInstances(
+          graph, internal.NodeCentroids, segment, count, reference, splitOptions, split);
+        segment = std::move(split);
+        count = splitResult.NumberOfSegments;
+        splitCounts.push_back(splitResult.SplitSegments);
+      }
+      else
+      {
+        splitCounts.push_back(0);
+      }
     }
     catch (const std::exception& error)
     {
@@ -360,15 +411,6 @@ int vtkMinCutSegmentation::RequestData(
       this->SetErrorCode(vtkErrorCode::UserError);
       return 0;
     }
-    for (int i = 0; i < nodes; ++i)
-    {
-      if (nodeSegment[static_cast<size_t>(i)] >= 0)
-      {
-        sourceSide[static_cast<size_t>(i)] = 0; // an earlier family's segment keeps it
-      }
-    }
-    Eigen::VectorXi segment;
-    const int count = selfsim::ConnectedSegments(graph, sourceSide, segment);
     for (int i = 0; i < nodes; ++i)
     {
       if (segment[i] >= 0)
@@ -439,6 +481,13 @@ int vtkMinCutSegmentation::RequestData(
   {
     costs->InsertNextValue(cost);
   }
+  vtkNew<vtkIntArray> splitArray;
+  splitArray->SetName("SplitSegments");
+  for (int split : splitCounts)
+  {
+    splitArray->InsertNextValue(split);
+  }
+  output->GetFieldData()->AddArray(splitArray);
   output->GetFieldData()->AddArray(segmentCountArray);
   output->GetFieldData()->AddArray(cellCounts);
   output->GetFieldData()->AddArray(costs);
@@ -476,5 +525,7 @@ void vtkMinCutSegmentation::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ScoreArrayName: " << (this->ScoreArrayName ? this->ScoreArrayName : "(none)")
      << "\n";
+  os << indent << "SplitInstances: " << (this->SplitInstances ? "On" : "Off") << "\n";
+  os << indent << "CoreFraction: " << this->CoreFraction << "\n";
   os << indent << "GenerateSegmentPieces: " << (this->GenerateSegmentPieces ? "On" : "Off") << "\n";
 }

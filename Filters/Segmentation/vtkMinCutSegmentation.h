@@ -18,6 +18,11 @@
  * where creases make it cheapest. "Infinite" links are the finite 1 + Σ capacities. The BK
  * maxflow (Boykov & Kolmogorov 2004, libmaxflow) solves the cut; the segments are the
  * connected components of the source side (smallest minimum cut), found breadth-first.
+ * With SplitInstances (default) a component that holds several copies of the labeled part,
+ * joined through a few similar cells, becomes one segment per copy: the cells deeper than
+ * CoreFraction times the labeled part's depth form one core per copy, and each core is cut
+ * from the other cores on the component's own graph (the cheapest closed cut, at a crease);
+ * the joining cells no cut gives to a core become background.
  * Graus, Jacobson, Gingold, "Shape Diameter Signature…", CAD 2021, §6.1.
  *
  * Input: one or more connections on port 0, each the output of a vtkSimilarityMap on the same
@@ -35,6 +40,8 @@
  * - `SegmentCount` (field, vtkIntArray, 1): the number of segments.
  * - `SegmentCellCount` (field, vtkIntArray, one value per segment): cells in each segment.
  * - `CutCost` (field, vtkDoubleArray, one value per family): the minimum cut's capacity.
+ * - `SplitSegments` (field, vtkIntArray, one value per family): connected pieces of the source
+ *   side that held several copies and were split (0 with SplitInstances off).
  * Port 1: a vtkMultiBlockDataSet with one vtkPolyData per segment (its cells, its points and
  * their arrays; block name `Segment<i>`) when GenerateSegmentPieces is on, else empty.
  *
@@ -116,6 +123,23 @@ public:
   ///@}
 
   ///@{
+  /// One segment per similar part: a connected piece of the source side that holds several
+  /// copies of the labeled part (joined through a few similar cells) is cut into one segment
+  /// per copy (Documentation/Architecture.md, "Segmentation"). Default on.
+  vtkSetMacro(SplitInstances, bool);
+  vtkGetMacro(SplitInstances, bool);
+  vtkBooleanMacro(SplitInstances, bool);
+  ///@}
+
+  ///@{
+  /// With SplitInstances: a copy's core is where the surface distance to its segment's border
+  /// is at least this fraction of the labeled part's depth (the largest distance of a labeled
+  /// cell to the border of the labeled cells). Default 0.4, range [0.05, 1].
+  vtkSetClampMacro(CoreFraction, double, 0.05, 1.0);
+  vtkGetMacro(CoreFraction, double);
+  ///@}
+
+  ///@{
   /// Also output every segment as its own polydata on port 1. Default off.
   vtkSetMacro(GenerateSegmentPieces, bool);
   vtkGetMacro(GenerateSegmentPieces, bool);
@@ -141,6 +165,8 @@ protected:
   char* LabelArrayName = nullptr;
   char* ScoreArrayName = nullptr;
   bool GenerateSegmentPieces = false;
+  bool SplitInstances = true;
+  double CoreFraction = 0.4;
 
 private:
   vtkMinCutSegmentation(const vtkMinCutSegmentation&) = delete;

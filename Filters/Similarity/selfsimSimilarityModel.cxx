@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -22,6 +23,10 @@ constexpr int UnlabeledSample = 4096;
 constexpr double IntervalTolerance = 1e-9;
 /// The ε of the exception offsets (MAD units).
 constexpr double ExceptionGap = 1e-7;
+/// Signature curves compared on at most this many scale samples, against at most this many
+/// labeled vertices of each kind (DissimilarReach).
+constexpr int CurveScales = 32;
+constexpr int CurveSamples = 128;
 
 double Now()
 {
@@ -207,7 +212,8 @@ std::string SimilarityModel::SetSignature(const std::string& name, const Eigen::
 }
 
 std::string SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVertices,
-  const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts)
+  const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts,
+  bool similarWins)
 {
   if (faceLabels.size() != static_cast<size_t>(F.rows()))
   {
@@ -237,7 +243,11 @@ std::string SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVerti
   {
     if (seen[v] == 3)
     {
-      ++conflicts; // adjacent strokes: the shared vertex is left unlabeled
+      ++conflicts; // adjacent strokes: the shared vertex is left unlabeled (or similar)
+      if (similarWins)
+      {
+        vertexLabels[v] = SimilarLabel;
+      }
     }
     else
     {
@@ -287,8 +297,12 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   {
     return "every vertex is labeled: nothing is left to classify";
   }
+  // The multi-scale classification reads t_s only for the exception map and the outputs at
+  // t_s; the flattest scale (the paper's m = 0 rule) would be a poor one for them.
+  const NoDissimilarRule rule =
+    options.Method == ClassificationMethod::MultiScale ? NoDissimilarRule::Discriminative : options.Rule;
   std::vector<int> sample;
-  if (dissimilar.empty() && options.Rule == NoDissimilarRule::Discriminative)
+  if (dissimilar.empty() && rule == NoDissimilarRule::Discriminative)
   {
     const size_t stride =
       std::max<size_t>(1, (unlabeled.size() + UnlabeledSample - 1) / UnlabeledSample);
@@ -316,7 +330,7 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
       N.Assign(values, nullptr);
       S.SampleAt(sample, j, values);
       U.Assign(values, nullptr);
-      result.Objective[j] = Objective(P, N, U, options.Rule, nullptr);
+      result.Objective[j] = Objective(P, N, U, rule, nullptr);
     }
   }
   Eigen::Index best = 0;
@@ -331,7 +345,7 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   start = Now();
   if (options.Refine)
   {
-    ScaleObjective objective(S, similar, dissimilar, sample, options.Rule);
+    ScaleObjective objective(S, similar, dissimilar, sample, rule);
     LBFGSpp::LBFGSBParam<double> parameters;
     parameters.m = 5;
     parameters.epsilon = 1e-10;
@@ -542,14 +556,20 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   }
   result.ExceptionSeconds = Now() - start;
 
-  // Classification on S' with this set's own bumps (f(0) = 1 at t_s).
   start = Now();
+  result.Similar.assign(static_cast<size_t>(n), 0);
+  result.Score.resize(n);
+  if (options.Method == ClassificationMethod::MultiScale)
+  {
+    this->ClassifyOverScales(vertexLabels, similar, options, result);
+    result.ClassifySeconds = Now() - start;
+    return {};
+  }
+  // Classification on S' with this set's own bumps (f(0) = 1 at t_s).
   for (const Bump& bump : set.Bumps)
   {
     column[bump.Vertex] += bump.Offset;
   }
-  result.Similar.assign(static_cast<size_t>(n), 0);
-  result.Score.resize(n);
   for (int v = 0; v < n; ++v)
   {
     const double value = column[v];
@@ -560,6 +580,138 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   }
   result.ClassifySeconds = Now() - start;
   return {};
+}
+
+void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexLabels,
+  const std::vector<int>& similar, const SimilarityOptions& options,
+  SimilarityResult& result) const
+{
+  const MultiScaleSignature& S = this->Perturbed;
+  const int n = S.NumberOfVertices(), a = S.NumberOfScales();
+  // Each sample's interval of the similar vertices (committed exceptions included), widened.
+  Eigen::VectorXd low(a), high(a);
+  Eigen::VectorXd values;
+  for (int j = 0; j < a; ++j)
+  {
+    S.SampleAt(similar, j, values);
+    const double lo = values.minCoeff(), hi = values.maxCoeff();
+    const double margin = options.IntervalMargin * (hi - lo);
+    low[j] = lo - margin - IntervalTolerance;
+    high[j] = hi + margin + IntervalTolerance;
+  }
+  // A vertex is similar when it is inside at no fewer than k of the a samples: when the k-th
+  // largest of its signed distances (positive inside) is ≥ 0.
+  const int k = std::clamp(
+    static_cast<int>(std::ceil(options.ScaleFraction * a - 1e-9)), 1, a);
+  const Eigen::MatrixXd& values0 = S.Values();
+  const bool bumps = !S.Bumps().empty();
+#pragma omp parallel
+  {
+    std::vector<double> distance(static_cast<size_t>(a));
+    std::vector<int> one(1);
+    Eigen::VectorXd sample;
+#pragma omp for schedule(static)
+    for (int v = 0; v < n; ++v)
+    {
+      for (int j = 0; j < a; ++j)
+      {
+        double value = values0(v, j);
+        if (bumps)
+        {
+          one[0] = v;
+          S.SampleAt(one, j, sample);
+          value = sample[0];
+        }
+        distance[static_cast<size_t>(j)] = std::min(value - low[j], high[j] - value);
+      }
+      std::nth_element(distance.begin(), distance.begin() + (k - 1), distance.end(),
+        std::greater<double>());
+      const double score = distance[static_cast<size_t>(k - 1)];
+      result.Score[v] = score;
+      const signed char label = vertexLabels[static_cast<size_t>(v)];
+      result.Similar[static_cast<size_t>(v)] =
+        label == SimilarLabel || (label == Unlabeled && score >= 0.0);
+    }
+  }
+  if (options.DissimilarReach > 0.0)
+  {
+    this->RemoveNearDissimilar(vertexLabels, similar, options.DissimilarReach, result);
+  }
+}
+
+void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& vertexLabels,
+  const std::vector<int>& similar, double reach, SimilarityResult& result) const
+{
+  const MultiScaleSignature& S = this->Perturbed;
+  const int n = S.NumberOfVertices(), a = S.NumberOfScales();
+  std::vector<int> dissimilar, candidates;
+  for (int v = 0; v < n; ++v)
+  {
+    const signed char label = vertexLabels[static_cast<size_t>(v)];
+    if (label == DissimilarLabel)
+    {
+      dissimilar.push_back(v);
+    }
+    else if (label == Unlabeled && result.Similar[static_cast<size_t>(v)])
+    {
+      candidates.push_back(v);
+    }
+  }
+  if (dissimilar.empty() || candidates.empty())
+  {
+    return;
+  }
+  // Curves compared on at most CurveScales samples, against at most CurveSamples evenly
+  // spaced labeled vertices of each kind (deterministic, fast enough for every stroke).
+  const int stride = (a + CurveScales - 1) / CurveScales;
+  std::vector<int> columns;
+  for (int j = 0; j < a; j += stride)
+  {
+    columns.push_back(j);
+  }
+  auto spaced = [](const std::vector<int>& all)
+  {
+    if (all.size() <= static_cast<size_t>(CurveSamples))
+    {
+      return all;
+    }
+    std::vector<int> some(static_cast<size_t>(CurveSamples));
+    for (size_t i = 0; i < some.size(); ++i)
+    {
+      some[i] = all[i * (all.size() - 1) / (some.size() - 1)];
+    }
+    return some;
+  };
+  auto curves = [&](const std::vector<int>& vertices)
+  {
+    Eigen::MatrixXd out(static_cast<Eigen::Index>(columns.size()),
+      static_cast<Eigen::Index>(vertices.size()));
+    Eigen::VectorXd values;
+    for (size_t c = 0; c < columns.size(); ++c)
+    {
+      S.SampleAt(vertices, columns[c], values);
+      out.row(static_cast<Eigen::Index>(c)) = values.transpose();
+    }
+    return out;
+  };
+  const Eigen::MatrixXd P = curves(spaced(similar)), N = curves(spaced(dissimilar));
+  const Eigen::MatrixXd X = curves(candidates);
+  auto nearest = [](const Eigen::MatrixXd& from, const Eigen::VectorXd& x)
+  {
+    return (from.colwise() - x).colwise().squaredNorm().minCoeff();
+  };
+  const double reach2 = reach * reach;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < X.cols(); ++i)
+  {
+    const Eigen::VectorXd x = X.col(i);
+    if (nearest(N, x) < reach2 * nearest(P, x))
+    {
+      const int v = candidates[static_cast<size_t>(i)];
+      result.Similar[static_cast<size_t>(v)] = 0;
+      result.Score[v] = -result.Score[v]; // as far outside as it was inside
+    }
+  }
 }
 
 void SimilarityModel::Commit(const RelationSet& set)

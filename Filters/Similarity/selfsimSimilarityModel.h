@@ -40,9 +40,29 @@ enum VertexLabel : signed char
   DissimilarLabel = 2
 };
 
+/// How vertices are classified once the labels are known (Documentation/Architecture.md).
+enum class ClassificationMethod
+{
+  /// The paper's: S'(x, t_s) inside the similar vertices' interval at the one chosen scale.
+  Paper,
+  /// Over the whole signature: S'(x, u_j) inside the similar vertices' interval at sample j,
+  /// widened by IntervalMargin of its width, at no fewer than ScaleFraction of the samples.
+  /// Dissimilar labels remove only their own vertices, so a correction never moves the map.
+  MultiScale
+};
+
 struct SimilarityOptions
 {
   NoDissimilarRule Rule = NoDissimilarRule::Paper;
+  ClassificationMethod Method = ClassificationMethod::Paper;
+  /// MultiScale: the fraction of scale samples a similar vertex is inside at, in (0, 1].
+  double ScaleFraction = 0.5;
+  /// MultiScale: each sample's interval grows by this fraction of its width on both sides.
+  double IntervalMargin = 0.1;
+  /// MultiScale: an unlabeled vertex is not similar when its signature curve is nearer to a
+  /// dissimilar vertex's than DissimilarReach times its distance to the nearest similar
+  /// vertex's (root mean square over scales); 0 lets dissimilar labels remove only themselves.
+  double DissimilarReach = 0.25;
   /// L-BFGS-B refinement of the best coarse sample (the paper does it; its code does not).
   bool Refine = true;
   int MaximumRefinementIterations = 50;
@@ -65,7 +85,9 @@ struct SimilarityResult
   Eigen::VectorXd Objective;
   double CoarseObjective = 0.0, ChosenObjective = 0.0;
   /// Per vertex: 1 similar, 0 not; and the signed distance of S'(x, t_s) to the nearer end
-  /// of the interval (MAD units, positive inside).
+  /// of the interval (MAD units, positive inside). MultiScale: the ⌈ScaleFraction·a⌉-th
+  /// largest of the signed distances to the widened intervals of the a samples (positive
+  /// exactly for the vertices classified similar).
   std::vector<unsigned char> Similar;
   Eigen::VectorXd Score;
   /// Dissimilar vertices pushed out (|Q|) and unlabeled vertices pushed with them.
@@ -85,11 +107,13 @@ public:
 
   /**
    * Face labels (0 none, 1 similar, 2 dissimilar; one per face of F) to vertex labels. A
-   * vertex of both a similar and a dissimilar face becomes unlabeled and is counted in
-   * conflicts. Returns an error for labels out of range or of the wrong count.
+   * vertex of both a similar and a dissimilar face is counted in conflicts and becomes
+   * unlabeled, or similar with similarWins (the similar part's rim belongs to its range).
+   * Returns an error for labels out of range or of the wrong count.
    */
   static std::string VertexLabels(const FaceMatrix& F, int numberOfVertices,
-    const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts);
+    const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts,
+    bool similarWins = false);
 
   /// One labelling: scale search, interval, exceptions, classification. "" on success.
   std::string Evaluate(const std::vector<signed char>& vertexLabels,
@@ -116,6 +140,13 @@ public:
 
 private:
   void ApplyCommittedBumps();
+  /// ClassificationMethod::MultiScale: Similar and Score of result from every sample.
+  void ClassifyOverScales(const std::vector<signed char>& vertexLabels,
+    const std::vector<int>& similar, const SimilarityOptions& options,
+    SimilarityResult& result) const;
+  /// Unlabeled similar vertices whose curve is much nearer a dissimilar one become not similar.
+  void RemoveNearDissimilar(const std::vector<signed char>& vertexLabels,
+    const std::vector<int>& similar, double reach, SimilarityResult& result) const;
 
   MultiScaleSignature Perturbed;
   std::vector<RelationSet> Sets;

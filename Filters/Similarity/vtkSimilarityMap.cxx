@@ -239,13 +239,19 @@ int vtkSimilarityMap::RequestData(
   }
   std::vector<signed char> vertexLabels;
   int conflicts = 0;
+  const bool multiScale = this->Method == MultiScaleMethod;
   std::string error = selfsim::SimilarityModel::VertexLabels(
-    mesh.Faces, mesh.NumberOfVertices(), faceLabels, vertexLabels, conflicts);
+    mesh.Faces, mesh.NumberOfVertices(), faceLabels, vertexLabels, conflicts, multiScale);
   selfsim::SimilarityOptions options;
   options.Rule = this->NoDissimilarRule == DiscriminativeRule
     ? selfsim::NoDissimilarRule::Discriminative
     : selfsim::NoDissimilarRule::Paper;
   options.Refine = this->RefineScale;
+  options.Method = multiScale ? selfsim::ClassificationMethod::MultiScale
+                              : selfsim::ClassificationMethod::Paper;
+  options.ScaleFraction = this->ScaleFraction;
+  options.IntervalMargin = this->IntervalMargin;
+  options.DissimilarReach = this->DissimilarReach;
   selfsim::SimilarityResult result;
   if (error.empty())
   {
@@ -300,13 +306,22 @@ int vtkSimilarityMap::RequestData(
   vtkNew<vtkIdList> points;
   for (vtkIdType c = 0; c < cells; ++c)
   {
+    const int label = cellLabels[static_cast<size_t>(c)];
+    if (label != 0)
+    {
+      similarCells->SetValue(c, label == 1 ? 1 : 0);
+      continue;
+    }
     input->GetCellPoints(c, points);
-    unsigned char all = points->GetNumberOfIds() > 0 ? 1 : 0;
+    bool all = true, any = false;
     for (vtkIdType i = 0; i < points->GetNumberOfIds() && all; ++i)
     {
-      all = result.Similar[static_cast<size_t>(points->GetId(i))];
+      const size_t v = static_cast<size_t>(points->GetId(i));
+      const bool isSimilar = result.Similar[v] != 0;
+      any = any || isSimilar;
+      all = isSimilar || vertexLabels[v] == selfsim::DissimilarLabel;
     }
-    similarCells->SetValue(c, all);
+    similarCells->SetValue(c, all && any ? 1 : 0);
   }
   output->GetCellData()->AddArray(similarCells);
   // The labels as used (array and regions), so that later steps (segmentation) see them.
@@ -511,6 +526,11 @@ void vtkSimilarityMap::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NoDissimilarRule: "
      << (this->NoDissimilarRule == DiscriminativeRule ? "Discriminative" : "Paper") << "\n";
+  os << indent << "Method: " << (this->Method == MultiScaleMethod ? "MultiScale" : "Paper")
+     << "\n";
+  os << indent << "ScaleFraction: " << this->ScaleFraction << "\n";
+  os << indent << "IntervalMargin: " << this->IntervalMargin << "\n";
+  os << indent << "DissimilarReach: " << this->DissimilarReach << "\n";
   os << indent << "RefineScale: " << (this->RefineScale ? "On" : "Off") << "\n";
   os << indent << "NumberOfRegions: " << this->Internal->Regions.size() << "\n";
   os << indent << "NumberOfCommittedSets: " << this->Internal->Model.Committed().size() << "\n";

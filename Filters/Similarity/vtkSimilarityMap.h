@@ -9,7 +9,8 @@
  * the similar values at t_s, pushes dissimilar values out of it with the exception map (C¹
  * impulse falloff of eq. 5 across scales), and marks every vertex whose perturbed value lies in
  * the interval. Committed relation sets are remembered: later labelings see their exceptions.
- * Graus, Jacobson, Gingold, "Shape Diameter Signature…", CAD 2021, §4.
+ * Graus, Jacobson, Gingold, "Shape Diameter Signature…", CAD 2021, §4. The default Method
+ * classifies over the whole signature instead of at t_s alone (see SetMethod).
  *
  * Input: a triangle mesh (polygons and strips are triangulated; labels stay per input cell)
  * with a multi-scale point array (ALGORITHMS.md §1: `<Name>`, field `<Name>Scales`, field
@@ -22,11 +23,16 @@
  * - `Similar` (point, vtkUnsignedCharArray, 1 component): 1 similar, 0 not; labeled vertices
  *   keep their label.
  * - `SimilarityScore` (point, vtkDoubleArray, 1): signed distance of S'(x, t_s) to the nearer
- *   end of the interval in MAD units (positive inside the interval).
+ *   end of the interval in MAD units (positive inside the interval); with the multi-scale
+ *   method the ⌈ScaleFraction·a⌉-th largest of the signed distances to the a samples' widened
+ *   intervals (positive exactly where the vertex is classified similar).
  * - `<Name>AtSimilarityScale` (point, vtkDoubleArray, 1), e.g. `SSDSAtSimilarityScale`: the
  *   perturbed signature S'(x, t_s) in signature units (committed and current exceptions
  *   included); vtkCurvePropagation compares curves on it.
- * - `Similar` (cell, vtkUnsignedCharArray, 1): 1 when all the cell's vertices are similar.
+ * - `Similar` (cell, vtkUnsignedCharArray, 1): labeled cells keep their label (1 similar, 0
+ *   dissimilar); any other cell is 1 when each of its vertices is similar or labeled
+ *   dissimilar and at least one is similar (a dissimilar stroke next to a part does not take
+ *   the part's rim with it).
  * - `SimilarityLabel` (cell, vtkUnsignedCharArray, 1): the labels this update used (0 none,
  *   1 similar, 2 dissimilar): the label array with the regions applied.
  * - `SimilarityScale` (field, vtkDoubleArray, 1): t_s in the signature's scale parameter.
@@ -90,6 +96,50 @@ public:
   vtkGetMacro(NoDissimilarRule, int);
   ///@}
 
+  enum
+  {
+    PaperMethod = 0,
+    MultiScaleMethod = 1
+  };
+  ///@{
+  /// How vertices are classified: 0 the paper's (inside the similar interval at the one scale
+  /// t_s, dissimilar labels pushed out by the exception map), 1 over the whole signature
+  /// (inside each scale sample's interval of the similar vertices, widened by IntervalMargin,
+  /// at no fewer than ScaleFraction of the samples; dissimilar labels remove their own cells and
+  /// the vertices whose curves are much nearer to theirs, see DissimilarReach, and never move
+  /// the rest of the map). Default 1, chosen on the PSB
+  /// workflow benchmark (Documentation/Performance.md). With 1, t_s (for the outputs at the
+  /// similarity scale and the exception map) uses the discriminative objective when there are
+  /// no dissimilar labels, whatever NoDissimilarRule says.
+  vtkSetClampMacro(Method, int, 0, 1);
+  vtkGetMacro(Method, int);
+  void SetMethodToPaper() { this->SetMethod(PaperMethod); }
+  void SetMethodToMultiScale() { this->SetMethod(MultiScaleMethod); }
+  ///@}
+
+  ///@{
+  /// Method 1: the fraction of scale samples at which a similar vertex lies inside the
+  /// interval. Default 0.5, range [0.01, 1].
+  vtkSetClampMacro(ScaleFraction, double, 0.01, 1.0);
+  vtkGetMacro(ScaleFraction, double);
+  ///@}
+
+  ///@{
+  /// Method 1: each sample's interval grows by this fraction of its width on both sides.
+  /// Default 0.1, range [0, 10].
+  vtkSetClampMacro(IntervalMargin, double, 0.0, 10.0);
+  vtkGetMacro(IntervalMargin, double);
+  ///@}
+
+  ///@{
+  /// Method 1: an unlabeled vertex is not similar when its signature curve (over the scales) is
+  /// nearer to a dissimilar vertex's than DissimilarReach times its distance to the nearest
+  /// similar vertex's, so one dissimilar stroke removes the copies of what it covers; 0 lets a
+  /// dissimilar label remove only its own cells. Default 0.25, range [0, 1].
+  vtkSetClampMacro(DissimilarReach, double, 0.0, 1.0);
+  vtkGetMacro(DissimilarReach, double);
+  ///@}
+
   ///@{
   /// Refine the best scale sample with L-BFGS-B. Default on.
   vtkSetMacro(RefineScale, bool);
@@ -129,6 +179,10 @@ protected:
   char* SignatureArrayName = nullptr;
   char* LabelArrayName = nullptr;
   int NoDissimilarRule = PaperRule;
+  int Method = MultiScaleMethod;
+  double ScaleFraction = 0.5;
+  double IntervalMargin = 0.1;
+  double DissimilarReach = 0.25;
   bool RefineScale = true;
 
 private:
