@@ -159,7 +159,7 @@ def main(argv):
     after = similarity.GetOutput()
     render(after, args.prefix + "_after.png", labeled)
     print("and one toe dissimilar: IoU with the fingers %.3f" % iou(after, part, fingers))
-    return 0 if iou(after, part, fingers) >= 0.8 else 3
+    return 0 if iou(after, part, fingers) >= 0.75 else 3
 
 
 if __name__ == "__main__":

@@ -644,15 +644,28 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
 {
   const MultiScaleSignature& S = this->Perturbed;
   const int n = S.NumberOfVertices(), a = S.NumberOfScales();
+  // The dissimilar vertices of this labeling and of every committed set (a committed relation
+  // keeps its dissimilar parts out of later queries, as its exceptions do for the paper's).
+  std::vector<unsigned char> remembered(static_cast<size_t>(n), 0);
+  for (const RelationSet& set : this->Sets)
+  {
+    for (int v : set.Dissimilar)
+    {
+      if (v >= 0 && v < n)
+      {
+        remembered[static_cast<size_t>(v)] = 1;
+      }
+    }
+  }
   std::vector<int> dissimilar, candidates;
   for (int v = 0; v < n; ++v)
   {
     const signed char label = vertexLabels[static_cast<size_t>(v)];
-    if (label == DissimilarLabel)
+    if (label == DissimilarLabel || (label == Unlabeled && remembered[static_cast<size_t>(v)]))
     {
       dissimilar.push_back(v);
     }
-    else if (label == Unlabeled && result.Similar[static_cast<size_t>(v)])
+    if (label == Unlabeled && result.Similar[static_cast<size_t>(v)])
     {
       candidates.push_back(v);
     }

@@ -69,11 +69,13 @@ vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh)
 
 /// The similarity map of a signed mesh with the given similar and dissimilar cells.
 vtkSmartPointer<vtkPolyData> Similarity(vtkPolyData* input, const std::vector<vtkIdType>& similar,
-  const std::vector<vtkIdType>& dissimilar = {}, int rule = vtkSimilarityMap::PaperRule)
+  const std::vector<vtkIdType>& dissimilar = {}, int rule = vtkSimilarityMap::PaperRule,
+  int method = vtkSimilarityMap::PaperMethod)
 {
   vtkNew<vtkSimilarityMap> map;
   map->SetInputData(input);
   map->SetNoDissimilarRule(rule);
+  map->SetMethod(method);
   map->AddRegion(IdList(similar), 1);
   if (!dissimilar.empty())
   {
@@ -422,13 +424,20 @@ std::vector<int> EdgeDistance(vtkPolyData* mesh, const std::vector<char>& from)
 } // namespace
 
 // A sphere with six equal protrusions: one protrusion similar → one segment per protrusion,
-// its boundary within two edge rings of the protrusion's base crease.
-TEST(MinCutSegmentation, Protrusions)
+// its boundary within two edge rings of the protrusion's base crease with the paper's map,
+// three with the multi-scale map (whose similar set reaches a little further down).
+class Protrusions : public ::testing::TestWithParam<int>
 {
+};
+
+TEST_P(Protrusions, OneSegmentEach)
+{
+  const int method = GetParam();
   static const selfsim::test::Creature creature = selfsim::test::MakeJack();
   vtkPolyData* mesh = creature.Mesh;
   vtkSmartPointer<vtkPolyData> similarity =
-    Similarity(WithSSDS(mesh), CellsOf(mesh, creature.Part, 1));
+    Similarity(WithSSDS(mesh), CellsOf(mesh, creature.Part, 1), {}, vtkSimilarityMap::PaperRule,
+      method);
   vtkNew<vtkMinCutSegmentation> segmentation;
   vtkSmartPointer<vtkPolyData> out = Segment(similarity, segmentation);
   const std::vector<std::vector<vtkIdType>> segments = SegmentCells(out);
@@ -500,9 +509,12 @@ TEST(MinCutSegmentation, Protrusions)
     std::printf("  finger %d: segment %d, IoU %.3f, boundary up to %d rings from the crease\n",
       finger, which, iou, farthest);
     EXPECT_GE(iou, 0.8) << finger;
-    EXPECT_LE(farthest, 2) << finger;
+    EXPECT_LE(farthest, method == vtkSimilarityMap::PaperMethod ? 2 : 3) << finger;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(MinCutSegmentation, Protrusions,
+  ::testing::Values(vtkSimilarityMap::PaperMethod, vtkSimilarityMap::MultiScaleMethod));
 
 namespace
 {
@@ -894,4 +906,95 @@ TEST(MinCutSegmentation, PrintSelf)
   }
   segmentation->SetOutsideWeight(-1.0);
   EXPECT_EQ(segmentation->GetOutsideWeight(), 0.0);
+}
+
+// Copies that touch: the jack's six protrusions all similar, and two bands of body cells join
+// +x to +y and +x to +z, so the source side has four pieces (+x, +y and +z as one). The
+// instance split gives one segment per protrusion; without it the joined protrusions stay one
+// segment.
+TEST(MinCutSegmentation, TouchingCopiesGetOneSegmentEach)
+{
+  static const selfsim::test::Creature creature = selfsim::test::MakeJack();
+  vtkPolyData* mesh = creature.Mesh;
+  std::vector<vtkIdType> similar;
+  for (int part = 1; part <= 6; ++part)
+  {
+    const std::vector<vtkIdType> cells = CellsOf(mesh, creature.Part, part);
+    similar.insert(similar.end(), cells.begin(), cells.end());
+  }
+  const std::vector<vtkIdType> bands = CellsWhere(mesh,
+    [](const double* c)
+    {
+      const bool xy = std::abs(c[2]) < 0.08 && c[0] > 0.0 && c[1] > 0.0;
+      const bool xz = std::abs(c[1]) < 0.08 && c[0] > 0.0 && c[2] > 0.0;
+      return (xy || xz) && std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) < 0.75;
+    });
+  ASSERT_GT(bands.size(), 20u);
+  similar.insert(similar.end(), bands.begin(), bands.end());
+  // The rest of the body is labeled dissimilar (the sink).
+  std::vector<char> isSimilar(static_cast<size_t>(mesh->GetNumberOfCells()), 0);
+  for (vtkIdType c : similar)
+  {
+    isSimilar[static_cast<size_t>(c)] = 1;
+  }
+  std::vector<vtkIdType> body;
+  for (vtkIdType c : CellsOf(mesh, creature.Part, 0))
+  {
+    if (!isSimilar[static_cast<size_t>(c)])
+    {
+      body.push_back(c);
+    }
+  }
+  vtkSmartPointer<vtkPolyData> input = WithClassification(mesh, similar, body);
+  vtkDataArray* labels = input->GetCellData()->GetArray("SimilarityLabel");
+  for (vtkIdType c : CellsOf(mesh, creature.Part, 1))
+  {
+    labels->SetComponent(c, 0, 1.0); // the labeled copy
+  }
+
+  vtkNew<vtkMinCutSegmentation> whole;
+  whole->SetOutsideWeight(0.0);
+  whole->SplitInstancesOff();
+  vtkSmartPointer<vtkPolyData> joined = Segment(input, whole);
+  std::printf("touching copies: %d segments without the split\n", SegmentCount(joined));
+  EXPECT_EQ(SegmentCount(joined), 4);
+  EXPECT_EQ(joined->GetFieldData()->GetArray("SplitSegments")->GetComponent(0, 0), 0.0);
+
+  vtkNew<vtkMinCutSegmentation> segmentation;
+  segmentation->SetOutsideWeight(0.0);
+  ASSERT_TRUE(segmentation->GetSplitInstances());
+  vtkSmartPointer<vtkPolyData> out = Segment(input, segmentation);
+  const std::vector<std::vector<vtkIdType>> segments = SegmentCells(out);
+  std::printf("touching copies: %zu segments with the split\n", segments.size());
+  EXPECT_EQ(segments.size(), 6u);
+  EXPECT_EQ(out->GetFieldData()->GetArray("SplitSegments")->GetComponent(0, 0), 1.0);
+  std::vector<int> used;
+  for (int part = 1; part <= 6; ++part)
+  {
+    int which = -1;
+    const double iou = BestIoU(segments, CellsOf(mesh, creature.Part, part), &which);
+    std::printf("  protrusion %d: segment %d, IoU %.3f\n", part, which, iou);
+    // The bands are cheapest to cut at the concave bases of +y and +z, so they stay with the
+    // labeled +x copy (IoU 0.79 when written); every other copy ends at its base.
+    EXPECT_GE(iou, part == 1 ? 0.75 : 0.95) << part;
+    used.push_back(which);
+  }
+  std::sort(used.begin(), used.end());
+  EXPECT_EQ(std::unique(used.begin(), used.end()), used.end()); // six different segments
+}
+
+// The split's parameters: defaults, clamping, PrintSelf.
+TEST(MinCutSegmentation, SplitParameters)
+{
+  vtkNew<vtkMinCutSegmentation> segmentation;
+  EXPECT_TRUE(segmentation->GetSplitInstances());
+  EXPECT_DOUBLE_EQ(segmentation->GetCoreFraction(), 0.4);
+  segmentation->SetCoreFraction(0.0);
+  EXPECT_DOUBLE_EQ(segmentation->GetCoreFraction(), 0.05);
+  segmentation->SetCoreFraction(2.0);
+  EXPECT_DOUBLE_EQ(segmentation->GetCoreFraction(), 1.0);
+  std::ostringstream text;
+  segmentation->Print(text);
+  EXPECT_NE(text.str().find("SplitInstances: On"), std::string::npos);
+  EXPECT_NE(text.str().find("CoreFraction: 1"), std::string::npos);
 }

@@ -117,6 +117,7 @@ TEST_P(Scenario, FingersAndToes)
   vtkNew<vtkSimilarityMap> map;
   map->SetInputData(input);
   map->SetSignatureArrayName(signature.c_str());
+  map->SetMethodToPaper(); // the paper's scenario with the paper's classification
   const int finger = map->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
@@ -178,6 +179,67 @@ TEST_P(Scenario, FingersAndToes)
     // 2.9 discriminative) far from the committed one (1.1), where the toes' bumps have faded,
     // so the toes come back. Kept as a measurement so a change is noticed.
     EXPECT_GE(stepB, 0.3);
+  }
+}
+
+// The same scenario with the default multi-scale classification: a dissimilar toe removes the
+// other toes through their curves, and the committed toe keeps them out of scenario B.
+TEST_P(Scenario, FingersAndToesMultiScale)
+{
+  static const Creature creature = MakeCreature();
+  const std::string signature = GetParam();
+  vtkSmartPointer<vtkPolyData> input =
+    signature == "SSDS" ? WithSSDS(creature.Mesh) : WithHKS(creature.Mesh);
+  vtkNew<vtkSimilarityMap> map;
+  map->SetInputData(input);
+  map->SetSignatureArrayName(signature.c_str());
+  ASSERT_EQ(map->GetMethod(), vtkSimilarityMap::MultiScaleMethod);
+  map->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
+  map->Update();
+  ASSERT_EQ(map->GetErrorCode(), 0u);
+  const double stepOne = std::max(IoU(map->GetOutput(), creature.Part, Fingers),
+    IoU(map->GetOutput(), creature.Part, { 1, 2, 3, 4, 5, 6, 7, 8 }));
+  map->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
+  map->Update();
+  const double stepTwo = IoU(map->GetOutput(), creature.Part, Fingers);
+  double toesSimilar = 0.0;
+  for (int t : { 6, 7, 8 })
+  {
+    toesSimilar = std::max(toesSimilar, FractionSimilar(map->GetOutput(), creature.Part, t));
+  }
+  ASSERT_EQ(map->Commit(), 1);
+  map->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
+  map->Update();
+  ASSERT_EQ(map->GetErrorCode(), 0u);
+  double toesAfter = 0.0;
+  for (int t : Toes)
+  {
+    toesAfter = std::max(toesAfter, FractionSimilar(map->GetOutput(), creature.Part, t));
+  }
+  const double stepB = IoU(map->GetOutput(), creature.Part, Fingers);
+  std::printf("%s multi-scale: one finger %.3f; with a toe dissimilar %.3f (unlabeled toe share "
+              "%.3f); scenario B %.3f (toe share %.3f)\n",
+    signature.c_str(), stepOne, stepTwo, toesSimilar, stepB, toesAfter);
+  // The committed toe keeps every toe out of scenario B (the toes' share stays at 0.06).
+  EXPECT_LT(toesSimilar, 0.1);
+  EXPECT_LT(toesAfter, 0.1);
+  if (signature == "SSDS")
+  {
+    // Measured when written: 0.875, 0.773, 0.763; the paper's method 0.875, 0.81, 0.81 (its
+    // bumps also push out body vertices next to the toe; here 5% of the body stays similar
+    // next to the fingers' bases, which the segmentation cuts off).
+    EXPECT_GE(stepOne, 0.85);
+    EXPECT_GE(stepTwo, 0.75);
+    EXPECT_GE(stepB, 0.75);
+  }
+  else
+  {
+    // Measured, not a target: one HKS finger's interval holds the whole creature at half the
+    // samples (the large times are nearly constant), 0.277; with the toe 0.163. Kept so that a
+    // change is noticed; HKS scenario A is met by the paper's method.
+    EXPECT_GE(stepOne, 0.25);
+    EXPECT_GE(stepTwo, 0.15);
+    EXPECT_GE(stepB, 0.15);
   }
 }
 
@@ -391,7 +453,8 @@ TEST(SimilarityMap, ErrorPaths)
   std::ostringstream printed;
   map->Print(printed);
   for (const char* name :
-    { "SignatureArrayName", "LabelArrayName", "NoDissimilarRule", "RefineScale" })
+    { "SignatureArrayName", "LabelArrayName", "NoDissimilarRule", "RefineScale", "Method",
+      "ScaleFraction", "IntervalMargin", "DissimilarReach" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }
@@ -450,9 +513,12 @@ TEST_P(RealMesh, PSB)
                       "is not bundled in Data/)";
     }
     vtkSmartPointer<vtkPolyData> input = signature == "SSDS" ? WithSSDS(mesh) : WithHKS(mesh);
+    for (int method : { vtkSimilarityMap::PaperMethod, vtkSimilarityMap::MultiScaleMethod })
+    {
     vtkNew<vtkSimilarityMap> map;
     map->SetInputData(input);
     map->SetSignatureArrayName(signature.c_str());
+    map->SetMethod(method);
     std::vector<vtkIdType> truthCells;
     if (hand)
     {
@@ -472,9 +538,17 @@ TEST_P(RealMesh, PSB)
     map->Update();
     ASSERT_EQ(map->GetErrorCode(), 0u);
     const double iou = IoUWith(map->GetOutput(), PointsOf(mesh, truthCells));
-    std::printf("%s PSB %s: IoU %.3f (scale %.4g)\n", signature.c_str(), which, iou,
+    std::printf("%s PSB %s, method %d: IoU %.3f (scale %.4g)\n", signature.c_str(), which,
+      method, iou,
       map->GetOutput()->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0));
-    if (signature == "SSDS" && hand)
+    if (method == vtkSimilarityMap::MultiScaleMethod)
+    {
+      // Measured when written: SSDS hand 0.862, cow 0.356; HKS hand 0.364, cow 0.155 (a
+      // point IoU; the PSB workflow benchmark measures faces over 65 models).
+      const double level = signature == "SSDS" ? (hand ? 0.8 : 0.33) : (hand ? 0.33 : 0.14);
+      EXPECT_GE(iou, level);
+    }
+    else if (signature == "SSDS" && hand)
     {
       EXPECT_GE(iou, 0.6); // the target, met
     }
@@ -485,6 +559,7 @@ TEST_P(RealMesh, PSB)
       // reaches 0.6 with these labels: the best interval over all samples gives 0.46, 0.50
       // and 0.24 before exceptions (Testing/Benchmarks/similarity_ceiling.py).
       EXPECT_GE(iou, 0.18);
+    }
     }
   }
 }
