@@ -38,10 +38,10 @@ Runner AddCurvesCommand(CLI::App& parent);
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput
 {
-  std::string Mesh, Labels, Signature, Model, Rule;
+  std::string Mesh, Labels, Signature, Model, Rule, Method;
 };
 
-/// Registers MESH, --labels, --signature and --rule (each command adds its own --model help).
+/// Registers MESH, --labels, --signature, --rule and --method (each command adds its own --model help).
 void AddSimilarityOptions(CLI::App* command, SimilarityInput& input);
 
 /// Sets up reader (MESH) and map (signature, rule, the model if its file exists, the labels

@@ -28,6 +28,7 @@ struct SegmentOptions
   SimilarityInput Input;
   std::string Output;
   bool Pieces = false;
+  bool NoSplit = false;
   bool Quiet = false;
   double OutsideWeight = 0.0, SimilarWeight = 0.0, DihedralWeight = 0.0, LengthWeight = 0.0;
   CLI::Option *Outside = nullptr, *Similar = nullptr, *Dihedral = nullptr, *Length = nullptr;
@@ -58,6 +59,8 @@ Runner AddSegmentCommand(CLI::App& parent)
     "Similarity model (JSON) read if it exists: its committed sets act on this query");
   command->add_flag("--pieces", options->Pieces,
     "Also write each segment to its own file, OUT's name with _segment<i>");
+  command->add_flag("--no-split", options->NoSplit,
+    "Keep copies joined through similar cells as one segment (filter default: one per copy)");
   options->Outside = command->add_option("--outside-weight", options->OutsideWeight,
     "Sink link of cells outside the interval, per median distance (filter default 1)");
   options->Similar = command->add_option("--similar-weight", options->SimilarWeight,
@@ -81,6 +84,10 @@ Runner AddSegmentCommand(CLI::App& parent)
     }
     vtkNew<vtkMinCutSegmentation> segmentation;
     segmentation->SetInputConnection(map->GetOutputPort());
+    if (options->NoSplit)
+    {
+      segmentation->SplitInstancesOff();
+    }
     if (options->Outside->count())
     {
       segmentation->SetOutsideWeight(options->OutsideWeight);

@@ -140,6 +140,10 @@ void AddSimilarityOptions(CLI::App* command, SimilarityInput& input)
     "--signature", input.Signature, "Signature array (default: the first multi-scale one)");
   command->add_option("--rule", input.Rule, "Objective without dissimilar labels")
     ->check(CLI::IsMember({ "paper", "discriminative" }));
+  command
+    ->add_option("--method", input.Method,
+      "Classification: multiscale (every scale sample, the default) or paper (one scale)")
+    ->check(CLI::IsMember({ "multiscale", "paper" }));
 }
 
 int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtkSimilarityMap* map)
@@ -153,6 +157,14 @@ int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtk
   if (input.Rule == "discriminative")
   {
     map->SetNoDissimilarRule(vtkSimilarityMap::DiscriminativeRule);
+  }
+  if (input.Method == "paper")
+  {
+    map->SetMethodToPaper();
+  }
+  else if (input.Method == "multiscale")
+  {
+    map->SetMethodToMultiScale();
   }
   if (!input.Model.empty() && vtksys::SystemTools::FileExists(input.Model, true))
   {

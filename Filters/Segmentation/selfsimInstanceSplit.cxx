@@ -115,12 +115,11 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
   result.NumberOfSegments = count;
   split = segment;
 
-  // R: how deep the labeled part is inside itself.
-  Eigen::VectorXi labeled(n);
+  // R: how deep the labeled cells reach inside their segments (a stroke along a finger
+  // reaches the finger's tip, however narrow the stroke is).
   int referenceNodes = 0;
   for (int i = 0; i < n; ++i)
   {
-    labeled[i] = reference[static_cast<size_t>(i)] ? 0 : -1;
     referenceNodes += reference[static_cast<size_t>(i)] != 0;
   }
   if (referenceNodes == 0)
@@ -128,11 +127,11 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
     return result;
   }
   Eigen::VectorXd depth;
-  GroupDepth(graph, centroids, labeled, depth);
+  GroupDepth(graph, centroids, segment, depth);
   double reach = 0.0;
   for (int i = 0; i < n; ++i)
   {
-    if (reference[static_cast<size_t>(i)] && std::isfinite(depth[i]))
+    if (reference[static_cast<size_t>(i)] && segment[i] >= 0 && std::isfinite(depth[i]))
     {
       reach = std::max(reach, depth[i]);
     }
@@ -144,7 +143,6 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
   }
 
   // Cores: deep nodes of each segment, one connected piece per copy.
-  GroupDepth(graph, centroids, segment, depth);
   const double threshold = options.CoreFraction * reach;
   std::vector<unsigned char> core(static_cast<size_t>(n), 0);
   for (int i = 0; i < n; ++i)

@@ -7,9 +7,9 @@
  *
  * No VTK inside. Works on the dual graph of selfsimMinCut.h. A copy of the labeled part is
  * recognised by its *depth*: the distance along the surface (through node centroids) from a
- * node to the border of its segment. The labeled part's own depth (from the border of the
- * labeled nodes) gives the scale R: the nodes deeper than CoreFraction·R in a segment form
- * cores, one per copy, while the cells that bridge two copies are shallow. A segment with two
+ * node to the border of its segment. The deepest labeled node gives the scale R (a stroke
+ * along a finger reaches the finger's tip): the nodes deeper than CoreFraction·R in a segment
+ * form cores, one per copy, while the cells that bridge two copies are shallow. A segment with two
  * or more cores is cut once per core (that core tied to the source, the other cores to the
  * sink, on the segment's own subgraph, the BK maxflow), so each copy ends at its cheapest
  * closed cut (a concave crease at its base); cells no cut gives to a core (the bridge) become
@@ -40,7 +40,7 @@ struct InstanceSplitResult
   int NumberOfSegments = 0;
   /// Segments of the input that held two or more cores and were split.
   int SplitSegments = 0;
-  /// R: the largest depth of a labeled node inside the labeled nodes (0 when none).
+  /// R: the largest depth of a labeled node inside its segment (0 when none).
   double ReferenceDepth = 0.0;
 };
 

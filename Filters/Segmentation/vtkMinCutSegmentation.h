@@ -133,8 +133,8 @@ public:
 
   ///@{
   /// With SplitInstances: a copy's core is where the surface distance to its segment's border
-  /// is at least this fraction of the labeled part's depth (the largest distance of a labeled
-  /// cell to the border of the labeled cells). Default 0.4, range [0.05, 1].
+  /// is at least this fraction of the labeled part's depth (the largest such distance of a
+  /// labeled cell). Default 0.4, range [0.05, 1].
   vtkSetClampMacro(CoreFraction, double, 0.05, 1.0);
   vtkGetMacro(CoreFraction, double);
   ///@}

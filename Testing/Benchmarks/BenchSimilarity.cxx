@@ -78,14 +78,20 @@ int main(int argc, char** argv)
     const char* Name;
     const std::vector<signed char>* Labels;
     selfsim::NoDissimilarRule Rule;
+    selfsim::ClassificationMethod Method = selfsim::ClassificationMethod::Paper;
   };
   const Case cases[] = { { "P+N", &labels, selfsim::NoDissimilarRule::Paper },
     { "P only, paper rule", &similarOnly, selfsim::NoDissimilarRule::Paper },
-    { "P only, discriminative rule", &similarOnly, selfsim::NoDissimilarRule::Discriminative } };
+    { "P only, discriminative rule", &similarOnly, selfsim::NoDissimilarRule::Discriminative },
+    { "P+N, multi-scale", &labels, selfsim::NoDissimilarRule::Paper,
+      selfsim::ClassificationMethod::MultiScale },
+    { "P only, multi-scale", &similarOnly, selfsim::NoDissimilarRule::Paper,
+      selfsim::ClassificationMethod::MultiScale } };
   for (const Case& c : cases)
   {
     selfsim::SimilarityOptions options;
     options.Rule = c.Rule;
+    options.Method = c.Method;
     std::vector<double> total, search, refine, exceptions, classify;
     selfsim::SimilarityResult result;
     for (int r = 0; r < (quick ? 1 : 11); ++r)

@@ -18,7 +18,8 @@ table per signature and method (median, min, per-model rows); --csv writes the r
     PYTHONPATH=build/release/lib/python3/dist-packages /usr/bin/python3 \\
       Testing/Benchmarks/psb_workflow.py [--signature SSDS,HKS] [--method multiscale,paper] \\
       [--categories Hand,Octopus,Ant,FourLeg,Teddy,Human] [--data ../shared/data] \\
-      [--cache build/release/psb-cache] [--models 181,182] [--csv rows.csv]
+      [--cache build/release/psb-cache] [--models 181,182] [--csv rows.csv] [--rows] \\
+      [--no-split]
 
 Exits 0 with a message when the shared data are absent (a benchmark, not a test).
 """
@@ -120,7 +121,7 @@ def signature_mesh(data, cache, model, name):
     return out, seconds
 
 
-def run_model(data, cache, category, model, name, method):
+def run_model(data, cache, category, model, name, method, split=True):
     labels = read_labels(os.path.join(data, "psb", "labels_kalogerakis2010", category,
                                       f"{model}_labels.txt"))
     mesh, signature_seconds = signature_mesh(data, cache, model, name)
@@ -153,6 +154,7 @@ def run_model(data, cache, category, model, name, method):
     similarity.SetMethod(METHODS[method])
     segmentation = selfsim.vtkMinCutSegmentation()
     segmentation.SetInputConnection(similarity.GetOutputPort())
+    segmentation.SetSplitInstances(split)
 
     def query():
         start = time.perf_counter()
@@ -228,6 +230,8 @@ def main():
     parser.add_argument("--models", default="", help="only these model ids (comma separated)")
     parser.add_argument("--csv", default="")
     parser.add_argument("--rows", action="store_true", help="print the per-model rows")
+    parser.add_argument("--no-split", action="store_true",
+                        help="segments without the instance split (the state before it)")
     args = parser.parse_args()
     label_root = os.path.join(args.data, "psb", "labels_kalogerakis2010")
     if not os.path.isdir(label_root):
@@ -246,7 +250,8 @@ def main():
                     model = file.split("_")[0]
                     if only and model not in only:
                         continue
-                    row = run_model(args.data, args.cache, category, model, name, method)
+                    row = run_model(args.data, args.cache, category, model, name, method,
+                                    not args.no_split)
                     if row is None:
                         print(f"  {category} {model}: fewer than 2 instances, skipped",
                               file=sys.stderr)
@@ -257,7 +262,8 @@ def main():
                               f" -> {row['iou_corrected']:.3f}, recovered "
                               f"{row['recovered_first']}/{row['instances']} -> "
                               f"{row['recovered_corrected']}/{row['instances']}", flush=True)
-            print(f"\n### {name}, method {method}\n")
+            print(f"\n### {name}, method {method}"
+                  f"{', no instance split' if args.no_split else ''}\n")
             summary(current, sys.stdout)
             rows.extend(current)
     print(f"\n{len(rows)} runs in {time.perf_counter() - start:.0f} s")
