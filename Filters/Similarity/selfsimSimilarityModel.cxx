@@ -603,34 +603,41 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
   // largest of its signed distances (positive inside) is ≥ 0.
   const int k = std::clamp(
     static_cast<int>(std::ceil(options.ScaleFraction * a - 1e-9)), 1, a);
-  const Eigen::MatrixXd& values0 = S.Values();
-  const bool bumps = !S.Bumps().empty();
+  // Blocks of vertices: each sample's column is read contiguously, every block independently
+  // (the same result for any thread count).
+  constexpr int Block = 256;
+  const int blocks = (n + Block - 1) / Block;
 #pragma omp parallel
   {
-    std::vector<double> distance(static_cast<size_t>(a));
-    std::vector<int> one(1);
-    Eigen::VectorXd sample;
+    std::vector<int> vertices;
+    Eigen::VectorXd column;
+    std::vector<double> distance(static_cast<size_t>(Block) * static_cast<size_t>(a));
 #pragma omp for schedule(static)
-    for (int v = 0; v < n; ++v)
+    for (int b = 0; b < blocks; ++b)
     {
+      const int first = b * Block, count = std::min(Block, n - first);
+      vertices.resize(static_cast<size_t>(count));
+      std::iota(vertices.begin(), vertices.end(), first);
       for (int j = 0; j < a; ++j)
       {
-        double value = values0(v, j);
-        if (bumps)
+        S.SampleAt(vertices, j, column);
+        for (int i = 0; i < count; ++i)
         {
-          one[0] = v;
-          S.SampleAt(one, j, sample);
-          value = sample[0];
+          distance[static_cast<size_t>(i) * static_cast<size_t>(a) + static_cast<size_t>(j)] =
+            std::min(column[i] - low[j], high[j] - column[i]);
         }
-        distance[static_cast<size_t>(j)] = std::min(value - low[j], high[j] - value);
       }
-      std::nth_element(distance.begin(), distance.begin() + (k - 1), distance.end(),
-        std::greater<double>());
-      const double score = distance[static_cast<size_t>(k - 1)];
-      result.Score[v] = score;
-      const signed char label = vertexLabels[static_cast<size_t>(v)];
-      result.Similar[static_cast<size_t>(v)] =
-        label == SimilarLabel || (label == Unlabeled && score >= 0.0);
+      for (int i = 0; i < count; ++i)
+      {
+        const auto begin = distance.begin() + static_cast<std::ptrdiff_t>(i) * a;
+        std::nth_element(begin, begin + (k - 1), begin + a, std::greater<double>());
+        const double score = *(begin + (k - 1));
+        const int v = first + i;
+        result.Score[v] = score;
+        const signed char label = vertexLabels[static_cast<size_t>(v)];
+        result.Similar[static_cast<size_t>(v)] =
+          label == SimilarLabel || (label == Unlabeled && score >= 0.0);
+      }
     }
   }
   if (options.DissimilarReach > 0.0)
@@ -709,16 +716,23 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
   };
   const Eigen::MatrixXd P = curves(spaced(similar)), N = curves(spaced(dissimilar));
   const Eigen::MatrixXd X = curves(candidates);
-  auto nearest = [](const Eigen::MatrixXd& from, const Eigen::VectorXd& x)
+  // Squared distances by products: |x|² − 2x·y + |y|² (the minimum over each kind).
+  auto nearest = [&X](const Eigen::MatrixXd& Y)
   {
-    return (from.colwise() - x).colwise().squaredNorm().minCoeff();
+    const Eigen::MatrixXd cross = X.transpose() * Y; // candidates × labeled
+    const Eigen::RowVectorXd y2 = Y.colwise().squaredNorm();
+    Eigen::VectorXd best(X.cols());
+    for (Eigen::Index i = 0; i < X.cols(); ++i)
+    {
+      best[i] = (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(i).squaredNorm();
+    }
+    return best;
   };
+  const Eigen::VectorXd toSimilar = nearest(P), toDissimilar = nearest(N);
   const double reach2 = reach * reach;
-#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < X.cols(); ++i)
   {
-    const Eigen::VectorXd x = X.col(i);
-    if (nearest(N, x) < reach2 * nearest(P, x))
+    if (toDissimilar[i] < reach2 * toSimilar[i])
     {
       const int v = candidates[static_cast<size_t>(i)];
       result.Similar[static_cast<size_t>(v)] = 0;

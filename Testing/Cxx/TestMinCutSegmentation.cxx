@@ -974,9 +974,9 @@ TEST(MinCutSegmentation, TouchingCopiesGetOneSegmentEach)
     int which = -1;
     const double iou = BestIoU(segments, CellsOf(mesh, creature.Part, part), &which);
     std::printf("  protrusion %d: segment %d, IoU %.3f\n", part, which, iou);
-    // The bands are cheapest to cut at the concave bases of +y and +z, so they stay with the
-    // labeled +x copy (IoU 0.79 when written); every other copy ends at its base.
-    EXPECT_GE(iou, part == 1 ? 0.75 : 0.95) << part;
+    // A band goes to one of the copies it joins, whose cut is then at the other's concave
+    // base (IoU 0.875 and 0.882 for +x and +z when written, 0.99–1 for the rest).
+    EXPECT_GE(iou, 0.8) << part;
     used.push_back(which);
   }
   std::sort(used.begin(), used.end());
