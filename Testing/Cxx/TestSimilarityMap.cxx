@@ -76,6 +76,17 @@ double FractionSimilar(vtkPolyData* output, const std::vector<int>& part, int wh
   return count ? static_cast<double>(yes) / count : 0.0;
 }
 
+/// The largest share of similar vertices among the given parts.
+double LargestShare(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts)
+{
+  double largest = 0.0;
+  for (int which : parts)
+  {
+    largest = std::max(largest, FractionSimilar(output, part, which));
+  }
+  return largest;
+}
+
 vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh)
 {
   vtkNew<vtkSmoothShapeDiameterSignature> ssds;
@@ -138,11 +149,7 @@ TEST_P(Scenario, FingersAndToes)
   map->Update();
   shares("with a toe");
   const double stepTwo = IoU(map->GetOutput(), creature.Part, Fingers);
-  double toesSimilar = 0.0;
-  for (int t : { 6, 7, 8 })
-  {
-    toesSimilar = std::max(toesSimilar, FractionSimilar(map->GetOutput(), creature.Part, t));
-  }
+  const double toesSimilar = LargestShare(map->GetOutput(), creature.Part, { 6, 7, 8 });
   std::printf("%s scenario A: IoU one finger %.3f; with a toe dissimilar %.3f (largest share of "
               "an unlabeled toe similar %.3f)\n",
     signature.c_str(), stepOne, stepTwo, toesSimilar);
@@ -158,11 +165,7 @@ TEST_P(Scenario, FingersAndToes)
   map->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
-  double toesAfter = 0.0;
-  for (int t : Toes)
-  {
-    toesAfter = std::max(toesAfter, FractionSimilar(map->GetOutput(), creature.Part, t));
-  }
+  const double toesAfter = LargestShare(map->GetOutput(), creature.Part, Toes);
   shares("scenario B");
   const double stepB = IoU(map->GetOutput(), creature.Part, Fingers);
   std::printf("%s scenario B: IoU another finger alone after the commit %.3f (largest share of "
@@ -202,20 +205,12 @@ TEST_P(Scenario, FingersAndToesMultiScale)
   map->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
   map->Update();
   const double stepTwo = IoU(map->GetOutput(), creature.Part, Fingers);
-  double toesSimilar = 0.0;
-  for (int t : { 6, 7, 8 })
-  {
-    toesSimilar = std::max(toesSimilar, FractionSimilar(map->GetOutput(), creature.Part, t));
-  }
+  const double toesSimilar = LargestShare(map->GetOutput(), creature.Part, { 6, 7, 8 });
   ASSERT_EQ(map->Commit(), 1);
   map->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
-  double toesAfter = 0.0;
-  for (int t : Toes)
-  {
-    toesAfter = std::max(toesAfter, FractionSimilar(map->GetOutput(), creature.Part, t));
-  }
+  const double toesAfter = LargestShare(map->GetOutput(), creature.Part, Toes);
   const double stepB = IoU(map->GetOutput(), creature.Part, Fingers);
   std::printf("%s multi-scale: one finger %.3f; with a toe dissimilar %.3f (unlabeled toe share "
               "%.3f); scenario B %.3f (toe share %.3f)\n",
