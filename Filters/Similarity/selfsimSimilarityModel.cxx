@@ -25,8 +25,29 @@ constexpr double IntervalTolerance = 1e-9;
 constexpr double ExceptionGap = 1e-7;
 /// Signature curves compared on at most this many scale samples, against at most this many
 /// labeled vertices of each kind (DissimilarReach).
-constexpr int CurveScales = 32;
-constexpr int CurveSamples = 128;
+constexpr int CurveScales = 16;
+constexpr int CurveSamples = 64;
+/// The multi-scale score reads about this many of the scale samples.
+constexpr int ScoreScales = 25;
+/// Farthest-point sampling picks the CurveSamples from at most this many evenly spaced ones.
+constexpr int CurveCandidates = 4096;
+/// The multi-scale method's scale search reads at most this many vertices of each label.
+constexpr int SearchSamples = 1024;
+
+/// At most count evenly spaced entries of all (all itself when it is short enough).
+std::vector<int> Spaced(const std::vector<int>& all, int count)
+{
+  if (all.size() <= static_cast<size_t>(count) || count < 2)
+  {
+    return all;
+  }
+  std::vector<int> some(static_cast<size_t>(count));
+  for (size_t i = 0; i < some.size(); ++i)
+  {
+    some[i] = all[i * (all.size() - 1) / (some.size() - 1)];
+  }
+  return some;
+}
 
 double Now()
 {
@@ -297,6 +318,13 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   {
     return "every vertex is labeled: nothing is left to classify";
   }
+  // The multi-scale classification needs t_s only for its outputs at one scale: its search
+  // reads at most SearchSamples evenly spaced vertices of each label and of the unlabeled
+  // sample (the paper's reads all labeled vertices and UnlabeledSample unlabeled ones).
+  const bool multiScale = options.Method == ClassificationMethod::MultiScale;
+  const std::vector<int> searchSimilar = multiScale ? Spaced(similar, SearchSamples) : similar;
+  const std::vector<int> searchDissimilar =
+    multiScale ? Spaced(dissimilar, SearchSamples) : dissimilar;
   // The multi-scale classification reads t_s only for the exception map and the outputs at
   // t_s; the flattest scale (the paper's m = 0 rule) would be a poor one for them.
   const NoDissimilarRule rule =
@@ -304,8 +332,8 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   std::vector<int> sample;
   if (dissimilar.empty() && rule == NoDissimilarRule::Discriminative)
   {
-    const size_t stride =
-      std::max<size_t>(1, (unlabeled.size() + UnlabeledSample - 1) / UnlabeledSample);
+    const size_t cap = multiScale ? SearchSamples : UnlabeledSample;
+    const size_t stride = std::max<size_t>(1, (unlabeled.size() + cap - 1) / cap);
     for (size_t i = 0; i < unlabeled.size(); i += stride)
     {
       sample.push_back(unlabeled[i]);
@@ -324,9 +352,9 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
 #pragma omp for schedule(static)
     for (int j = 0; j < a; ++j)
     {
-      S.SampleAt(similar, j, values);
+      S.SampleAt(searchSimilar, j, values);
       P.Assign(values, nullptr);
-      S.SampleAt(dissimilar, j, values);
+      S.SampleAt(searchDissimilar, j, values);
       N.Assign(values, nullptr);
       S.SampleAt(sample, j, values);
       U.Assign(values, nullptr);
@@ -345,7 +373,7 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   start = Now();
   if (options.Refine)
   {
-    ScaleObjective objective(S, similar, dissimilar, sample, rule);
+    ScaleObjective objective(S, searchSimilar, searchDissimilar, sample, rule);
     LBFGSpp::LBFGSBParam<double> parameters;
     parameters.m = 5;
     parameters.epsilon = 1e-10;
@@ -594,49 +622,85 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
   for (int j = 0; j < a; ++j)
   {
     S.SampleAt(similar, j, values);
-    const double lo = values.minCoeff(), hi = values.maxCoeff();
+    double lo = values.minCoeff(), hi = values.maxCoeff();
+    if (options.IntervalQuantile > 0.0 && values.size() > 1)
+    {
+      // The interval between the q and 1 − q quantiles (linear between order statistics).
+      std::sort(values.data(), values.data() + values.size());
+      auto quantile = [&values](double q)
+      {
+        const double at = q * static_cast<double>(values.size() - 1);
+        const Eigen::Index below = static_cast<Eigen::Index>(std::floor(at));
+        const Eigen::Index above = std::min<Eigen::Index>(below + 1, values.size() - 1);
+        return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
+      };
+      lo = quantile(options.IntervalQuantile);
+      hi = quantile(1.0 - options.IntervalQuantile);
+    }
     const double margin = options.IntervalMargin * (hi - lo);
     low[j] = lo - margin - IntervalTolerance;
     high[j] = hi + margin + IntervalTolerance;
   }
-  // A vertex is similar when it is inside at no fewer than k of the a samples: when the k-th
-  // largest of its signed distances (positive inside) is ≥ 0.
+  // A vertex is similar when it is inside at no fewer than k of the a samples. Its score: the
+  // k'-th largest of its signed distances at every stride-th sample (k' = ⌈q·m⌉ of the m
+  // read), with its sign set by the classification: the exact k-th largest of all a is a
+  // selection per vertex that cost more than the rest of the update at 100k vertices, and the
+  // thinned one differs from it only near the interval's ends.
   const int k = std::clamp(
     static_cast<int>(std::ceil(options.ScaleFraction * a - 1e-9)), 1, a);
   // Blocks of vertices: each sample's column is read contiguously, every block independently
   // (the same result for any thread count).
   constexpr int Block = 256;
   const int blocks = (n + Block - 1) / Block;
+  const bool bumps = !S.Bumps().empty();
+  const int stride = (a + ScoreScales - 1) / ScoreScales;
+  const int m = (a + stride - 1) / stride;
+  const int kScore = std::clamp(static_cast<int>(std::ceil(options.ScaleFraction * m - 1e-9)), 1, m);
 #pragma omp parallel
   {
     std::vector<int> vertices;
     Eigen::VectorXd column;
-    std::vector<double> distance(static_cast<size_t>(Block) * static_cast<size_t>(a));
+    std::vector<int> inside(static_cast<size_t>(Block));
+    std::vector<double> thinned(static_cast<size_t>(Block) * static_cast<size_t>(m));
 #pragma omp for schedule(static)
     for (int b = 0; b < blocks; ++b)
     {
       const int first = b * Block, count = std::min(Block, n - first);
       vertices.resize(static_cast<size_t>(count));
       std::iota(vertices.begin(), vertices.end(), first);
+      std::fill(inside.begin(), inside.end(), 0);
       for (int j = 0; j < a; ++j)
       {
-        S.SampleAt(vertices, j, column);
+        // Without exceptions the values are the signature's column itself (no per-vertex call).
+        const double* values = S.Values().col(j).data() + first;
+        if (bumps)
+        {
+          S.SampleAt(vertices, j, column);
+          values = column.data();
+        }
         for (int i = 0; i < count; ++i)
         {
-          distance[static_cast<size_t>(i) * static_cast<size_t>(a) + static_cast<size_t>(j)] =
-            std::min(column[i] - low[j], high[j] - column[i]);
+          const double distance = std::min(values[i] - low[j], high[j] - values[i]);
+          inside[static_cast<size_t>(i)] += distance >= 0.0;
+          if (j % stride == 0)
+          {
+            thinned[static_cast<size_t>(i) * static_cast<size_t>(m) +
+              static_cast<size_t>(j / stride)] = distance;
+          }
         }
       }
       for (int i = 0; i < count; ++i)
       {
-        const auto begin = distance.begin() + static_cast<std::ptrdiff_t>(i) * a;
-        std::nth_element(begin, begin + (k - 1), begin + a, std::greater<double>());
-        const double score = *(begin + (k - 1));
         const int v = first + i;
-        result.Score[v] = score;
+        const bool isInside = inside[static_cast<size_t>(i)] >= k;
+        const auto begin = thinned.begin() + static_cast<std::ptrdiff_t>(i) * m;
+        std::nth_element(begin, begin + (kScore - 1), begin + m, std::greater<double>());
+        const double score = *(begin + (kScore - 1));
+        result.Score[v] =
+          isInside ? std::max(score, 0.0) : std::min(score, -IntervalTolerance);
         const signed char label = vertexLabels[static_cast<size_t>(v)];
         result.Similar[static_cast<size_t>(v)] =
-          label == SimilarLabel || (label == Unlabeled && score >= 0.0);
+          label == SimilarLabel || (label == Unlabeled && isInside);
       }
     }
   }
@@ -681,27 +745,14 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
   {
     return;
   }
-  // Curves compared on at most CurveScales samples, against at most CurveSamples evenly
-  // spaced labeled vertices of each kind (deterministic, fast enough for every stroke).
+  // Curves compared on at most CurveScales samples, against at most CurveSamples labeled
+  // vertices of each kind (deterministic, fast enough for every stroke).
   const int stride = (a + CurveScales - 1) / CurveScales;
   std::vector<int> columns;
   for (int j = 0; j < a; j += stride)
   {
     columns.push_back(j);
   }
-  auto spaced = [](const std::vector<int>& all)
-  {
-    if (all.size() <= static_cast<size_t>(CurveSamples))
-    {
-      return all;
-    }
-    std::vector<int> some(static_cast<size_t>(CurveSamples));
-    for (size_t i = 0; i < some.size(); ++i)
-    {
-      some[i] = all[i * (all.size() - 1) / (some.size() - 1)];
-    }
-    return some;
-  };
   auto curves = [&](const std::vector<int>& vertices)
   {
     Eigen::MatrixXd out(static_cast<Eigen::Index>(columns.size()),
@@ -714,17 +765,45 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
     }
     return out;
   };
-  const Eigen::MatrixXd P = curves(spaced(similar)), N = curves(spaced(dissimilar));
+  // The labeled curves thinned by farthest-point sampling (from the first vertex), so that a
+  // few of them cover every kind of curve the labels hold.
+  auto farthest = [](const Eigen::MatrixXd& all)
+  {
+    const Eigen::Index m = all.cols();
+    if (m <= CurveSamples)
+    {
+      return all;
+    }
+    Eigen::MatrixXd some(all.rows(), CurveSamples);
+    Eigen::VectorXd distance = Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
+    Eigen::Index next = 0;
+    for (int i = 0; i < CurveSamples; ++i)
+    {
+      some.col(i) = all.col(next);
+      distance = distance.cwiseMin((all.colwise() - all.col(next)).colwise().squaredNorm().transpose());
+      distance.maxCoeff(&next); // the first of equal maxima: deterministic
+    }
+    return some;
+  };
+  const Eigen::MatrixXd P = farthest(curves(Spaced(similar, CurveCandidates))),
+                        N = farthest(curves(Spaced(dissimilar, CurveCandidates)));
   const Eigen::MatrixXd X = curves(candidates);
   // Squared distances by products: |x|² − 2x·y + |y|² (the minimum over each kind).
   auto nearest = [&X](const Eigen::MatrixXd& Y)
   {
-    const Eigen::MatrixXd cross = X.transpose() * Y; // candidates × labeled
     const Eigen::RowVectorXd y2 = Y.colwise().squaredNorm();
     Eigen::VectorXd best(X.cols());
-    for (Eigen::Index i = 0; i < X.cols(); ++i)
+    constexpr Eigen::Index Block = 1024;
+    const Eigen::Index blocks = (X.cols() + Block - 1) / Block;
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index b = 0; b < blocks; ++b)
     {
-      best[i] = (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(i).squaredNorm();
+      const Eigen::Index first = b * Block, count = std::min(Block, X.cols() - first);
+      const Eigen::MatrixXd cross = X.middleCols(first, count).transpose() * Y;
+      for (Eigen::Index i = 0; i < count; ++i)
+      {
+        best[first + i] = (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(first + i).squaredNorm();
+      }
     }
     return best;
   };
@@ -736,7 +815,8 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
     {
       const int v = candidates[static_cast<size_t>(i)];
       result.Similar[static_cast<size_t>(v)] = 0;
-      result.Score[v] = -result.Score[v]; // as far outside as it was inside
+      // removed: as far outside as it was deep inside (strictly negative)
+      result.Score[v] = std::min(-result.Score[v], -IntervalTolerance);
     }
   }
 }

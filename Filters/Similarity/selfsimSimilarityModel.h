@@ -59,6 +59,9 @@ struct SimilarityOptions
   double ScaleFraction = 0.5;
   /// MultiScale: each sample's interval grows by this fraction of its width on both sides.
   double IntervalMargin = 0.1;
+  /// MultiScale: each sample's interval runs from this quantile of the similar values to one
+  /// minus it, in [0, 0.25); 0 is [min, max].
+  double IntervalQuantile = 0.0;
   /// MultiScale: an unlabeled vertex is not similar when its signature curve is nearer to a
   /// dissimilar vertex's than DissimilarReach times its distance to the nearest similar
   /// vertex's (root mean square over scales); 0 lets dissimilar labels remove only themselves.
@@ -85,9 +88,9 @@ struct SimilarityResult
   Eigen::VectorXd Objective;
   double CoarseObjective = 0.0, ChosenObjective = 0.0;
   /// Per vertex: 1 similar, 0 not; and the signed distance of S'(x, t_s) to the nearer end
-  /// of the interval (MAD units, positive inside). MultiScale: the ⌈ScaleFraction·a⌉-th
-  /// largest of the signed distances to the widened intervals of the a samples (positive
-  /// exactly for the vertices classified similar).
+  /// of the interval (MAD units, positive inside). MultiScale: the ⌈ScaleFraction·m⌉-th
+  /// largest signed distance to the widened intervals of m ≈ 25 evenly spaced samples, its
+  /// sign set by the classification (≥ 0 exactly for the vertices classified similar).
   std::vector<unsigned char> Similar;
   Eigen::VectorXd Score;
   /// Dissimilar vertices pushed out (|Q|) and unlabeled vertices pushed with them.

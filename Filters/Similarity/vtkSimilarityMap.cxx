@@ -251,6 +251,7 @@ int vtkSimilarityMap::RequestData(
                               : selfsim::ClassificationMethod::Paper;
   options.ScaleFraction = this->ScaleFraction;
   options.IntervalMargin = this->IntervalMargin;
+  options.IntervalQuantile = this->IntervalQuantile;
   options.DissimilarReach = this->DissimilarReach;
   selfsim::SimilarityResult result;
   if (error.empty())
@@ -530,6 +531,7 @@ void vtkSimilarityMap::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ScaleFraction: " << this->ScaleFraction << "\n";
   os << indent << "IntervalMargin: " << this->IntervalMargin << "\n";
+  os << indent << "IntervalQuantile: " << this->IntervalQuantile << "\n";
   os << indent << "DissimilarReach: " << this->DissimilarReach << "\n";
   os << indent << "RefineScale: " << (this->RefineScale ? "On" : "Off") << "\n";
   os << indent << "NumberOfRegions: " << this->Internal->Regions.size() << "\n";

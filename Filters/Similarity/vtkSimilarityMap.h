@@ -24,8 +24,8 @@
  *   keep their label.
  * - `SimilarityScore` (point, vtkDoubleArray, 1): signed distance of S'(x, t_s) to the nearer
  *   end of the interval in MAD units (positive inside the interval); with the multi-scale
- *   method the ⌈ScaleFraction·a⌉-th largest of the signed distances to the a samples' widened
- *   intervals (positive exactly where the vertex is classified similar).
+ *   method the ⌈ScaleFraction·m⌉-th largest signed distance to the widened intervals of m ≈ 25
+ *   evenly spaced samples, with the sign of the classification (≥ 0 exactly where similar).
  * - `<Name>AtSimilarityScale` (point, vtkDoubleArray, 1), e.g. `SSDSAtSimilarityScale`: the
  *   perturbed signature S'(x, t_s) in signature units (committed and current exceptions
  *   included); vtkCurvePropagation compares curves on it.
@@ -132,6 +132,16 @@ public:
   ///@}
 
   ///@{
+  /// Method 1: each sample's interval runs from this quantile of the similar vertices' values
+  /// to one minus it (before the margin), so that a few extreme labeled vertices do not widen
+  /// it; 0 is [min, max]. Default 0, range [0, 0.25]. On the PSB workflow benchmark 0.05 lifts
+  /// the first query on Teddy from 0.50 to 0.66 but lowers it on Human from 0.88 to 0.74
+  /// (Documentation/Architecture.md).
+  vtkSetClampMacro(IntervalQuantile, double, 0.0, 0.25);
+  vtkGetMacro(IntervalQuantile, double);
+  ///@}
+
+  ///@{
   /// Method 1: an unlabeled vertex is not similar when its signature curve (over the scales) is
   /// nearer to a dissimilar vertex's than DissimilarReach times its distance to the nearest
   /// similar vertex's, so one dissimilar stroke removes the copies of what it covers; 0 lets a
@@ -182,6 +192,7 @@ protected:
   int Method = MultiScaleMethod;
   double ScaleFraction = 0.5;
   double IntervalMargin = 0.1;
+  double IntervalQuantile = 0.0;
   double DissimilarReach = 0.25;
   bool RefineScale = true;
 

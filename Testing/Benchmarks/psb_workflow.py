@@ -19,7 +19,7 @@ table per signature and method (median, min, per-model rows); --csv writes the r
       Testing/Benchmarks/psb_workflow.py [--signature SSDS,HKS] [--method multiscale,paper] \\
       [--categories Hand,Octopus,Ant,FourLeg,Teddy,Human] [--data ../shared/data] \\
       [--cache build/release/psb-cache] [--models 181,182] [--csv rows.csv] [--rows] \\
-      [--no-split]
+      [--no-split] [--quantile Q]
 
 Exits 0 with a message when the shared data are absent (a benchmark, not a test).
 """
@@ -121,7 +121,7 @@ def signature_mesh(data, cache, model, name):
     return out, seconds
 
 
-def run_model(data, cache, category, model, name, method, split=True):
+def run_model(data, cache, category, model, name, method, split=True, quantile=0.0):
     labels = read_labels(os.path.join(data, "psb", "labels_kalogerakis2010", category,
                                       f"{model}_labels.txt"))
     mesh, signature_seconds = signature_mesh(data, cache, model, name)
@@ -152,6 +152,7 @@ def run_model(data, cache, category, model, name, method, split=True):
     similarity.SetInputData(mesh)
     similarity.SetSignatureArrayName(name)
     similarity.SetMethod(METHODS[method])
+    similarity.SetIntervalQuantile(quantile)
     segmentation = selfsim.vtkMinCutSegmentation()
     segmentation.SetInputConnection(similarity.GetOutputPort())
     segmentation.SetSplitInstances(split)
@@ -230,6 +231,8 @@ def main():
     parser.add_argument("--models", default="", help="only these model ids (comma separated)")
     parser.add_argument("--csv", default="")
     parser.add_argument("--rows", action="store_true", help="print the per-model rows")
+    parser.add_argument("--quantile", type=float, default=0.0,
+                        help="vtkSimilarityMap IntervalQuantile (multi-scale method)")
     parser.add_argument("--no-split", action="store_true",
                         help="segments without the instance split (the state before it)")
     args = parser.parse_args()
@@ -251,7 +254,7 @@ def main():
                     if only and model not in only:
                         continue
                     row = run_model(args.data, args.cache, category, model, name, method,
-                                    not args.no_split)
+                                    not args.no_split, args.quantile)
                     if row is None:
                         print(f"  {category} {model}: fewer than 2 instances, skipped",
                               file=sys.stderr)

@@ -215,12 +215,13 @@ TEST_P(Scenario, FingersAndToesMultiScale)
   std::printf("%s multi-scale: one finger %.3f; with a toe dissimilar %.3f (unlabeled toe share "
               "%.3f); scenario B %.3f (toe share %.3f)\n",
     signature.c_str(), stepOne, stepTwo, toesSimilar, stepB, toesAfter);
-  // The committed toe keeps every toe out of scenario B (the toes' share stays at 0.06).
+  // The committed toe keeps every toe out of scenario B (the largest toe share 0.008 with SSDS
+  // and 0.075 with HKS when written).
   EXPECT_LT(toesSimilar, 0.1);
   EXPECT_LT(toesAfter, 0.1);
   if (signature == "SSDS")
   {
-    // Measured when written: 0.875, 0.773, 0.763; the paper's method 0.875, 0.81, 0.81 (its
+    // Measured when written: 0.875, 0.794, 0.792; the paper's method 0.875, 0.81, 0.81 (its
     // bumps also push out body vertices next to the toe; here 5% of the body stays similar
     // next to the fingers' bases, which the segmentation cuts off).
     EXPECT_GE(stepOne, 0.85);
@@ -449,7 +450,7 @@ TEST(SimilarityMap, ErrorPaths)
   map->Print(printed);
   for (const char* name :
     { "SignatureArrayName", "LabelArrayName", "NoDissimilarRule", "RefineScale", "Method",
-      "ScaleFraction", "IntervalMargin", "DissimilarReach" })
+      "ScaleFraction", "IntervalMargin", "IntervalQuantile", "DissimilarReach" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }

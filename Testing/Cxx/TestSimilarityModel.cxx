@@ -387,3 +387,124 @@ TEST(SimilarityModel, BadInput)
     std::string::npos);
   EXPECT_NE(SimilarityModel::VertexLabels(F, 4, { 1 }, vertexLabels, conflicts), "");
 }
+
+// The multi-scale classification on a hand-made signature (10 samples): inside at half the
+// samples is enough, the margin and the quantile act on each sample's interval, a dissimilar
+// curve removes only the curves much nearer to it, and dissimilar labels never add vertices.
+TEST(SimilarityModel, MultiScaleClassification)
+{
+  const int a = 10, background = 100;
+  const int n = 18 + background;
+  Eigen::MatrixXd S(n, a);
+  for (int v = 0; v < 10; ++v)
+  {
+    S.row(v).setConstant(1.0 + 0.01 * v); // P: [1.00, 1.09] at every sample
+  }
+  S.row(10).setConstant(1.05);            // inside everywhere
+  S.row(11).setConstant(1.05);
+  S.row(11).tail(5).setConstant(3.0);     // inside at 5 of 10
+  S.row(12).setConstant(1.05);
+  S.row(12).tail(6).setConstant(3.0);     // inside at 4 of 10
+  S.row(13).setConstant(1.095);           // inside by the margin only
+  S.row(14).setConstant(1.5);             // an outlying similar vertex
+  S.row(15).setConstant(1.3);             // inside only because of 14
+  S.row(16).setConstant(1.41);            // dissimilar
+  S.row(17).setConstant(1.4);             // a copy of 16
+  for (int i = 0; i < background; ++i)
+  {
+    S.row(18 + i).setConstant(5.0 + 0.1 * i);
+  }
+  SimilarityModel model;
+  ASSERT_EQ(
+    model.SetSignature("S", S, Eigen::VectorXd::LinSpaced(a, 0.0, 1.0), ScaleKind::Linear), "");
+  std::vector<signed char> labels(static_cast<size_t>(n), Unlabeled);
+  for (int v = 0; v < 10; ++v)
+  {
+    labels[static_cast<size_t>(v)] = SimilarLabel;
+  }
+  SimilarityOptions options;
+  options.Method = ClassificationMethod::MultiScale;
+  SimilarityResult result;
+  auto similar = [&](int v) { return result.Similar[static_cast<size_t>(v)] != 0; };
+  auto consistent = [&]()
+  {
+    for (int v = 0; v < n; ++v)
+    {
+      if (labels[static_cast<size_t>(v)] == Unlabeled)
+      {
+        EXPECT_EQ(similar(v), result.Score[v] >= 0.0) << v;
+      }
+    }
+  };
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  consistent();
+  EXPECT_TRUE(similar(10));
+  EXPECT_TRUE(similar(11));
+  EXPECT_FALSE(similar(12));
+  EXPECT_TRUE(similar(13));
+  EXPECT_FALSE(similar(15));
+  EXPECT_FALSE(similar(20));
+  options.IntervalMargin = 0.0;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  EXPECT_FALSE(similar(13));
+  EXPECT_TRUE(similar(10));
+
+  // The outlier widens every interval to 1.5; the quantile takes it out again.
+  options = SimilarityOptions();
+  options.Method = ClassificationMethod::MultiScale;
+  labels[14] = SimilarLabel;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  EXPECT_TRUE(similar(15));
+  EXPECT_TRUE(similar(17));
+  options.IntervalQuantile = 0.1;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  EXPECT_FALSE(similar(15));
+  EXPECT_TRUE(similar(10));
+  options.IntervalQuantile = 0.0;
+
+  // 16 dissimilar: its copy 17 goes (0.01 from 16, 0.1 from the nearest similar curve), the
+  // similar set's own copies stay; without reach only 16 itself goes.
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  const std::vector<unsigned char> before = result.Similar;
+  labels[16] = DissimilarLabel;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  consistent();
+  EXPECT_FALSE(similar(16));
+  EXPECT_FALSE(similar(17));
+  EXPECT_TRUE(similar(10));
+  EXPECT_TRUE(similar(15));
+  for (int v = 0; v < n; ++v)
+  {
+    EXPECT_LE(result.Similar[static_cast<size_t>(v)], before[static_cast<size_t>(v)]) << v;
+  }
+  options.DissimilarReach = 0.0;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  EXPECT_FALSE(similar(16));
+  EXPECT_TRUE(similar(17));
+
+  // Committed: 16's relation is remembered, so 17 stays out of a later query without labels
+  // on 16.
+  options.DissimilarReach = 0.25;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  model.Commit(result.Set);
+  labels[16] = Unlabeled;
+  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  EXPECT_FALSE(similar(17));
+  EXPECT_FALSE(similar(16));
+}
+
+// A vertex of a similar and a dissimilar face: unlabeled by default, similar with similarWins.
+TEST(SimilarityModel, ConflictsSimilarWins)
+{
+  FaceMatrix F(2, 3);
+  F << 0, 1, 2, 1, 3, 2;
+  std::vector<signed char> labels;
+  int conflicts = 0;
+  ASSERT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts), "");
+  EXPECT_EQ(conflicts, 2);
+  EXPECT_EQ(labels, (std::vector<signed char>{ SimilarLabel, Unlabeled, Unlabeled, DissimilarLabel }));
+  ASSERT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts, true), "");
+  EXPECT_EQ(conflicts, 2);
+  EXPECT_EQ(labels,
+    (std::vector<signed char>{ SimilarLabel, SimilarLabel, SimilarLabel, DissimilarLabel }));
+}
