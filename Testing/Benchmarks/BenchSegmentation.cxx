@@ -10,6 +10,7 @@
 //
 // Usage: BenchSegmentation [--quick]   (without ../shared/data: the quick sphere only)
 #include "selfsimBenchTiming.h"
+#include "selfsimInstanceSplit.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimMinCut.h"
 #include "selfsimTestMeshes.h"
@@ -123,6 +124,13 @@ vtkSmartPointer<vtkPolyData> Classified(const selfsim::TriangleMesh& mesh)
       inside = inside && score->GetValue(mesh.Faces(f, c)) > 0.0;
     }
     similar->SetValue(f, inside ? 1 : 0);
+    // The first blob is the labeled part (so the instance split runs, with one core per blob).
+    bool labeled = inside;
+    for (int c = 0; c < 3 && labeled; ++c)
+    {
+      labeled = (mesh.Vertices.row(mesh.Faces(f, c)) - mesh.Vertices.row(0)).norm() < radius;
+    }
+    labels->SetValue(f, labeled ? 1 : 0);
   }
   poly->GetPointData()->AddArray(score);
   poly->GetCellData()->AddArray(similar);
@@ -157,7 +165,7 @@ size_t VTKDualGraph(vtkPolyData* poly, std::vector<std::pair<vtkIdType, vtkIdTyp
 void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
 {
   vtkSmartPointer<vtkPolyData> poly = Classified(mesh);
-  std::vector<double> first, cached, topologyTimes, build, cut, components, peer;
+  std::vector<double> first, cached, topologyTimes, build, cut, components, splitTimes, peer;
   int segments = 0;
   for (int r = 0; r < repetitions; ++r)
   {
@@ -199,8 +207,23 @@ void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
     cut.push_back(Seconds(start));
     Eigen::VectorXi segment;
     start = std::chrono::steady_clock::now();
-    selfsim::ConnectedSegments(graph, side, segment);
+    const int pieces = selfsim::ConnectedSegments(graph, side, segment);
     components.push_back(Seconds(start));
+    Eigen::MatrixXd centroids(mesh.NumberOfFaces(), 3);
+    std::vector<unsigned char> reference(static_cast<size_t>(mesh.NumberOfFaces()));
+    vtkDataArray* labels = poly->GetCellData()->GetArray("SimilarityLabel");
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      centroids.row(f) = (mesh.Vertices.row(mesh.Faces(f, 0)) + mesh.Vertices.row(mesh.Faces(f, 1)) +
+                           mesh.Vertices.row(mesh.Faces(f, 2))) /
+        3.0;
+      reference[static_cast<size_t>(f)] = labels->GetComponent(f, 0) == 1.0 && side[static_cast<size_t>(f)];
+    }
+    Eigen::VectorXi split;
+    start = std::chrono::steady_clock::now();
+    selfsim::SplitInstances(graph, centroids, segment, pieces, reference,
+      selfsim::InstanceSplitOptions(), split);
+    splitTimes.push_back(Seconds(start));
 
     std::vector<std::pair<vtkIdType, vtkIdType>> edges;
     vtkNew<vtkPolyData> copy;
@@ -215,15 +238,16 @@ void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
     }
   }
   const double graphTime = Median(topologyTimes) + Median(build);
-  const double kernel = graphTime + Median(cut) + Median(components);
+  const double kernel = graphTime + Median(cut) + Median(components) + Median(splitTimes);
   std::printf("%s: %d vertices, %d faces, %d segments (medians of %d)\n", name,
     mesh.NumberOfVertices(), mesh.NumberOfFaces(), segments, repetitions);
   std::printf("  filter, first run   %8.3f s  (conversion, orientation, graph, cut, arrays)\n",
     Median(first));
   std::printf("  filter, graph cached %7.3f s\n", Median(cached));
   std::printf("  kernel: graph %.3f s (edges %.3f + dual graph %.3f) + maxflow %.3f s + "
-              "components %.3f s = %.3f s\n",
-    graphTime, Median(topologyTimes), Median(build), Median(cut), Median(components), kernel);
+              "components %.3f s + instance split %.3f s = %.3f s\n",
+    graphTime, Median(topologyTimes), Median(build), Median(cut), Median(components),
+    Median(splitTimes), kernel);
   std::printf("  peer: VTK GetCellEdgeNeighbors graph %.3f s; ratio VTK/SelfSim (graph) %.1f\n",
     Median(peer), Median(peer) / graphTime);
 }
