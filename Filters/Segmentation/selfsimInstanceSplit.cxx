@@ -161,7 +161,8 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
       coreSegment[static_cast<size_t>(c)] = segment[i];
     }
   }
-  const double minimumSize = std::max(1.0, options.MinimumCoreFraction * referenceNodes);
+  // A core of one or two cells is noise, not a copy (each core costs a cut).
+  const double minimumSize = std::max(3.0, options.MinimumCoreFraction * referenceNodes);
   std::vector<std::vector<int>> segmentCores(static_cast<size_t>(count));
   for (int c = 0; c < cores; ++c)
   {
@@ -215,6 +216,11 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
       sub.Capacities[static_cast<Eigen::Index>(r)] = graph.Capacities[e];
     }
     const Eigen::VectorXd none = Eigen::VectorXd::Zero(sub.NumberOfNodes);
+    std::vector<unsigned char> kept(static_cast<size_t>(cores), 0); // this segment's cores
+    for (int c : mine)
+    {
+      kept[static_cast<size_t>(c)] = 1;
+    }
     std::vector<int> owner(nodes.size(), -1);
     for (int c : mine)
     {
@@ -226,7 +232,7 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
         {
           terminal[k] = TerminalLink::Source;
         }
-        else if (other >= 0 && std::find(mine.begin(), mine.end(), other) != mine.end())
+        else if (other >= 0 && kept[static_cast<size_t>(other)])
         {
           terminal[k] = TerminalLink::Sink;
         }

@@ -30,7 +30,7 @@ struct InstanceSplitOptions
 {
   /// Core nodes are at least this fraction of the labeled part's depth inside their segment.
   double CoreFraction = 0.4;
-  /// Cores of fewer nodes than this fraction of the labeled nodes are ignored.
+  /// Cores of fewer nodes than this fraction of the labeled nodes (and than 3) are ignored.
   double MinimumCoreFraction = 0.05;
 };
 
@@ -45,9 +45,9 @@ struct InstanceSplitResult
 };
 
 /**
- * Depth of every node with inside[i] != 0: the shortest path (edges weighted by the distance
- * between node centroids) to a node of the same group (group, #nodes) that has a neighbour of
- * another group; +∞ where a group has no such border. depth is #nodes, 0 outside.
+ * Depth of every node with group[i] ≥ 0 (group, #nodes): the shortest path (edges weighted by
+ * the distance between node centroids) to a node of the same group that has a neighbour of
+ * another group; +∞ where a group has no such border. depth is #nodes, 0 where group[i] < 0.
  */
 void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& group, Eigen::VectorXd& depth);

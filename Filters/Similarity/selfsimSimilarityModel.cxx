@@ -27,6 +27,8 @@ constexpr double ExceptionGap = 1e-7;
 /// labeled vertices of each kind (DissimilarReach).
 constexpr int CurveScales = 16;
 constexpr int CurveSamples = 64;
+/// Below this width (MAD units) a sample's interval counts as a point (MultiScale margin).
+constexpr double MinimumWidth = 1e-6;
 /// The multi-scale score reads about this many of the scale samples.
 constexpr int ScoreScales = 25;
 /// Farthest-point sampling picks the CurveSamples from at most this many evenly spaced ones.
@@ -313,6 +315,15 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   if (similar.empty())
   {
     return "no similar label: mark at least one face similar";
+  }
+  if (options.Method == ClassificationMethod::MultiScale &&
+    !(options.ScaleFraction > 0.0 && options.ScaleFraction <= 1.0 &&
+      options.IntervalMargin >= 0.0 && std::isfinite(options.IntervalMargin) &&
+      options.IntervalQuantile >= 0.0 && options.IntervalQuantile < 0.5 &&
+      options.DissimilarReach >= 0.0 && std::isfinite(options.DissimilarReach)))
+  {
+    return "the multi-scale options are out of range (ScaleFraction in (0, 1], IntervalMargin "
+           "and DissimilarReach finite and >= 0, IntervalQuantile in [0, 0.5))";
   }
   if (unlabeled.empty())
   {
@@ -626,18 +637,28 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
     if (options.IntervalQuantile > 0.0 && values.size() > 1)
     {
       // The interval between the q and 1 − q quantiles (linear between order statistics).
-      std::sort(values.data(), values.data() + values.size());
       auto quantile = [&values](double q)
       {
-        const double at = q * static_cast<double>(values.size() - 1);
+        double* data = values.data();
+        const Eigen::Index size = values.size();
+        const double at = q * static_cast<double>(size - 1);
         const Eigen::Index below = static_cast<Eigen::Index>(std::floor(at));
-        const Eigen::Index above = std::min<Eigen::Index>(below + 1, values.size() - 1);
-        return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
+        std::nth_element(data, data + below, data + size);
+        const double value = data[below];
+        if (below + 1 >= size)
+        {
+          return value;
+        }
+        const double next = *std::min_element(data + below + 1, data + size);
+        return value + (at - static_cast<double>(below)) * (next - value);
       };
       lo = quantile(options.IntervalQuantile);
       hi = quantile(1.0 - options.IntervalQuantile);
     }
-    const double margin = options.IntervalMargin * (hi - lo);
+    // One similar vertex (or equal values) has no width: the margin is then taken of one MAD
+    // unit, so that the copies of that vertex are not held to round-off.
+    const double width = hi - lo > MinimumWidth ? hi - lo : 1.0;
+    const double margin = options.IntervalMargin * width;
     low[j] = lo - margin - IntervalTolerance;
     high[j] = hi + margin + IntervalTolerance;
   }
@@ -696,11 +717,12 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
         const auto begin = thinned.begin() + static_cast<std::ptrdiff_t>(i) * m;
         std::nth_element(begin, begin + (kScore - 1), begin + m, std::greater<double>());
         const double score = *(begin + (kScore - 1));
-        result.Score[v] =
-          isInside ? std::max(score, 0.0) : std::min(score, -IntervalTolerance);
         const signed char label = vertexLabels[static_cast<size_t>(v)];
-        result.Similar[static_cast<size_t>(v)] =
-          label == SimilarLabel || (label == Unlabeled && isInside);
+        // Labels win over the intervals, and the score's sign follows the result.
+        const bool isSimilar = label == SimilarLabel || (label == Unlabeled && isInside);
+        result.Similar[static_cast<size_t>(v)] = isSimilar;
+        result.Score[v] =
+          isSimilar ? std::max(score, 0.0) : std::min(score, -IntervalTolerance);
       }
     }
   }
@@ -802,7 +824,8 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
       const Eigen::MatrixXd cross = X.middleCols(first, count).transpose() * Y;
       for (Eigen::Index i = 0; i < count; ++i)
       {
-        best[first + i] = (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(first + i).squaredNorm();
+        best[first + i] = std::max(
+          0.0, (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(first + i).squaredNorm());
       }
     }
     return best;

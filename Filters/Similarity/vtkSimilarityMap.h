@@ -40,13 +40,16 @@
  * - `ScaleObjective` (field, vtkDoubleArray, one value per scale sample): E_scale at each
  *   sample of `<Name>Scales` (Figure 4).
  * - `SimilarityConflicts` (field, vtkIntArray, 1): vertices shared by a similar and a
- *   dissimilar face, left unlabeled.
+ *   dissimilar face (left unlabeled by the paper's method, similar by the multi-scale one).
  * - `SimilarityExceptions` (field, vtkIntArray, 2): dissimilar and unlabeled vertices pushed
- *   out of the interval by this labeling.
+ *   out of the interval at t_s by this labeling's exception map (the paper's classification
+ *   uses it; the multi-scale one does not, but a committed set keeps these bumps, so later
+ *   queries of either method see them).
  *
  * @warning The signature needs at least 2 scales; there must be at least one similar label
  * and at least one unlabeled vertex. A vertex of both a similar and a dissimilar face becomes
- * unlabeled (counted in `SimilarityConflicts`), which is not an error.
+ * unlabeled with the paper's method and similar with the multi-scale one (counted in
+ * `SimilarityConflicts`), which is not an error.
  *
  * @sa vtkSmoothShapeDiameterSignature vtkHeatKernelSignature vtkWaveKernelSignature
  */

@@ -430,10 +430,7 @@ TEST(SimilarityModel, MultiScaleClassification)
   {
     for (int v = 0; v < n; ++v)
     {
-      if (labels[static_cast<size_t>(v)] == Unlabeled)
-      {
-        EXPECT_EQ(similar(v), result.Score[v] >= 0.0) << v;
-      }
+      EXPECT_EQ(similar(v), result.Score[v] >= 0.0) << v; // labeled vertices too
     }
   };
   ASSERT_EQ(model.Evaluate(labels, options, result), "");
@@ -458,6 +455,7 @@ TEST(SimilarityModel, MultiScaleClassification)
   EXPECT_TRUE(similar(17));
   options.IntervalQuantile = 0.1;
   ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  consistent(); // 14, labeled similar, lies outside its own trimmed intervals
   EXPECT_FALSE(similar(15));
   EXPECT_TRUE(similar(10));
   options.IntervalQuantile = 0.0;
@@ -481,6 +479,22 @@ TEST(SimilarityModel, MultiScaleClassification)
   ASSERT_EQ(model.Evaluate(labels, options, result), "");
   EXPECT_FALSE(similar(16));
   EXPECT_TRUE(similar(17));
+
+  // Options out of range are refused; one similar vertex still has copies.
+  SimilarityOptions bad = options;
+  bad.IntervalQuantile = 0.5;
+  EXPECT_NE(model.Evaluate(labels, bad, result), "");
+  bad = options;
+  bad.ScaleFraction = std::nan("");
+  EXPECT_NE(model.Evaluate(labels, bad, result), "");
+  {
+    std::vector<signed char> one(static_cast<size_t>(n), Unlabeled);
+    one[10] = SimilarLabel;
+    ASSERT_EQ(model.Evaluate(one, options, result), "");
+    EXPECT_TRUE(similar(5)); // 1.05 against 1.05: the same curve
+    EXPECT_TRUE(similar(0)); // 1.00: within a tenth of a MAD unit
+    EXPECT_FALSE(similar(20));
+  }
 
   // Committed: 16's relation is remembered, so 17 stays out of a later query without labels
   // on 16.
