@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimSurfacePicker.h"
 
+#include "selfsimPolyDataConversion.h"
+
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -13,9 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
-#include <queue>
-#include <unordered_map>
 #include <utility>
 
 namespace selfsim
@@ -43,17 +42,12 @@ void SurfacePicker::Update()
   {
     return;
   }
-  vtkMTimeType time = mesh->GetPoints()->GetMTime();
-  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
-  {
-    time = std::max(time, cells ? cells->GetMTime() : 0);
-  }
-  if (mesh == this->CachedMesh && time == this->GeometryTime && this->Locator)
+  const GeometryKey key = GeometryKeyOf(mesh);
+  if (key == this->CachedGeometry && this->Locator)
   {
     return;
   }
-  this->CachedMesh = mesh;
-  this->GeometryTime = time;
+  this->CachedGeometry = key;
   this->NeighbourhoodsBuilt = false;
   // The locator sees the mesh's points and cells only: painting a label array changes the
   // mesh's MTime, which would make a locator of the mesh itself rebuild at every dab.
@@ -114,13 +108,15 @@ void SurfacePicker::UpdateNeighbourhoods()
       links[static_cast<size_t>(fill[static_cast<size_t>(ids[i])]++)] = c;
     }
   }
-  this->NeighbourStart.assign(static_cast<size_t>(n + 1), 0);
-  this->Neighbours.clear();
-  this->Neighbours.reserve(static_cast<size_t>(3 * n));
+  DualGraph& graph = this->CellGraph;
+  graph = DualGraph();
+  graph.NumberOfNodes = static_cast<int>(n);
+  graph.Offsets.assign(static_cast<size_t>(n + 1), 0);
+  graph.Neighbours.reserve(static_cast<size_t>(3 * n));
   for (vtkIdType c = 0; c < n; ++c)
   {
     mesh->GetCellPoints(c, count, ids);
-    this->NeighbourStart[static_cast<size_t>(c)] = static_cast<vtkIdType>(this->Neighbours.size());
+    graph.Offsets[static_cast<size_t>(c)] = static_cast<int>(graph.Neighbours.size());
     if (count < 3)
     {
       continue;
@@ -139,14 +135,24 @@ void SurfacePicker::UpdateNeighbourhoods()
         {
           if (links[static_cast<size_t>(j)] == other)
           {
-            this->Neighbours.push_back(other);
+            graph.Neighbours.push_back(static_cast<int>(other));
             break;
           }
         }
       }
     }
   }
-  this->NeighbourStart[static_cast<size_t>(n)] = static_cast<vtkIdType>(this->Neighbours.size());
+  graph.Offsets[static_cast<size_t>(n)] = static_cast<int>(graph.Neighbours.size());
+  this->CellLengths.resize(graph.Neighbours.size());
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    for (int k = graph.Offsets[static_cast<size_t>(c)]; k < graph.Offsets[static_cast<size_t>(c) + 1];
+         ++k)
+    {
+      this->CellLengths[static_cast<size_t>(k)] = Distance(&this->Centroids[static_cast<size_t>(3 * c)],
+        &this->Centroids[static_cast<size_t>(3 * graph.Neighbours[static_cast<size_t>(k)])]);
+    }
+  }
 
   this->CentroidCloud = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -227,7 +233,8 @@ bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick&
   {
     return false;
   }
-  pick.Cell = cell;
+  pick.Face = static_cast<int>(cell);
+  pick.Barycentric = Eigen::Vector3d(1.0, 0.0, 0.0);
   this->CellNormal(cell, pick.Normal);
   // Towards the viewer, whatever the winding, so that what is drawn "above" the surface shows.
   double toEye = 0.0;
@@ -252,35 +259,13 @@ bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick&
     {
       this->Mesh->GetPoint(ids->GetId(k), p[k]);
     }
-    double e1[3], e2[3], w[3];
+    const Eigen::Vector3d a(p[0]), b(p[1]), q(p[2]), x(pick.Position);
+    pick.Barycentric = ClosestBarycentric(x, a, b, q);
+    const Eigen::Vector3d on = pick.Barycentric[0] * a + pick.Barycentric[1] * b +
+      pick.Barycentric[2] * q;
     for (int d = 0; d < 3; ++d)
     {
-      e1[d] = p[1][d] - p[0][d];
-      e2[d] = p[2][d] - p[0][d];
-      w[d] = pick.Position[d] - p[0][d];
-    }
-    auto dot = [](const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-    const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2);
-    const double b1 = dot(w, e1), b2 = dot(w, e2);
-    const double det = a11 * a22 - a12 * a12;
-    if (det > 0.0)
-    {
-      double s = (a22 * b1 - a12 * b2) / det, r = (a11 * b2 - a12 * b1) / det;
-      s = std::max(0.0, s);
-      r = std::max(0.0, r);
-      const double sum = s + r;
-      if (sum > 1.0)
-      {
-        s /= sum;
-        r /= sum;
-      }
-      pick.Barycentric[0] = 1.0 - s - r;
-      pick.Barycentric[1] = s;
-      pick.Barycentric[2] = r;
-      for (int d = 0; d < 3; ++d)
-      {
-        pick.Position[d] = pick.Barycentric[0] * p[0][d] + s * p[1][d] + r * p[2][d];
-      }
+      pick.Position[d] = on[d];
     }
   }
   return true;
@@ -305,38 +290,10 @@ std::vector<vtkIdType> SurfacePicker::CellsWithin(
   else
   {
     // Dijkstra over edge-adjacent cells' centroids, cut at radius.
-    std::unordered_map<vtkIdType, double> distance;
-    using Entry = std::pair<double, vtkIdType>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
     const double first = Distance(centre, &this->Centroids[static_cast<size_t>(3 * start)]);
-    distance[start] = first;
-    queue.emplace(first, start);
-    while (!queue.empty())
-    {
-      const auto [d, c] = queue.top();
-      queue.pop();
-      if (d > distance[c])
-      {
-        continue;
-      }
-      cells.push_back(c);
-      for (vtkIdType k = this->NeighbourStart[static_cast<size_t>(c)];
-           k < this->NeighbourStart[static_cast<size_t>(c + 1)]; ++k)
-      {
-        const vtkIdType next = this->Neighbours[static_cast<size_t>(k)];
-        const double through = d +
-          Distance(&this->Centroids[static_cast<size_t>(3 * c)], &this->Centroids[static_cast<size_t>(3 * next)]);
-        if (through <= radius)
-        {
-          auto it = distance.find(next);
-          if (it == distance.end() || through < it->second)
-          {
-            distance[next] = through;
-            queue.emplace(through, next);
-          }
-        }
-      }
-    }
+    this->Search.Run(this->CellGraph, this->CellLengths, { { static_cast<int>(start), first } },
+      radius);
+    cells.assign(this->Search.Settled().begin(), this->Search.Settled().end());
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());

@@ -13,6 +13,10 @@
 #ifndef selfsimSurfacePicker_h
 #define selfsimSurfacePicker_h
 
+#include "selfsimDualGraph.h"
+#include "selfsimGeometryKey.h"
+#include "selfsimSurfacePoint.h"
+
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
@@ -25,13 +29,11 @@ class vtkStaticPointLocator;
 
 namespace selfsim
 {
-struct SurfacePick
+/// A pick is a surface point (Face: the picked cell; Barycentric: the weights of its points 0,
+/// 1, 2, exact for triangles, of the first three points for other cells) seen from a camera.
+struct SurfacePick : SurfacePoint
 {
-  vtkIdType Cell = -1;
   double Position[3] = { 0.0, 0.0, 0.0 };
-  /// Weights of the cell's points 0, 1, 2 (triangles; for other cells the parametric
-  /// coordinates' weights of the first three points).
-  double Barycentric[3] = { 1.0, 0.0, 0.0 };
   /// Unit normal of the picked cell, turned towards the viewer.
   double Normal[3] = { 0.0, 0.0, 1.0 };
 };
@@ -72,11 +74,11 @@ private:
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   vtkSmartPointer<vtkStaticPointLocator> CentroidLocator;
   vtkSmartPointer<vtkPolyData> CentroidCloud;
-  std::vector<double> Centroids;              // 3 per cell
-  std::vector<vtkIdType> NeighbourStart;      // CSR: cells sharing an edge
-  std::vector<vtkIdType> Neighbours;
-  vtkMTimeType GeometryTime = 0;
-  vtkPolyData* CachedMesh = nullptr;
+  std::vector<double> Centroids; // 3 per cell
+  DualGraph CellGraph;           // cells sharing an edge
+  std::vector<double> CellLengths; // per CellGraph entry: the distance between the centroids
+  GraphDijkstra Search;
+  GeometryKey CachedGeometry;
 };
 } // namespace selfsim
 

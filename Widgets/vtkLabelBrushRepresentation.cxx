@@ -143,7 +143,7 @@ bool vtkLabelBrushRepresentation::Dab(double x, double y)
   vtkDataArray* labels = LabelsOf(internal.Picker.GetMesh(), this->LabelArrayName);
   const double radius = this->GetEffectiveBrushRadius();
   bool changed = false;
-  for (vtkIdType cell : internal.Picker.CellsWithin(pick.Position, pick.Cell, radius, this->Reach == Geodesic))
+  for (vtkIdType cell : internal.Picker.CellsWithin(pick.Position, pick.Face, radius, this->Reach == Geodesic))
   {
     const double old = labels->GetComponent(cell, 0);
     if (old != this->PaintLabel)

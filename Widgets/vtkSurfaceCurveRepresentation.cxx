@@ -206,7 +206,7 @@ int vtkSurfaceCurveRepresentation::GetNumberOfCurvePoints()
 
 vtkIdType vtkSurfaceCurveRepresentation::GetCurvePointCell(int i)
 {
-  return i >= 0 && i < this->GetNumberOfCurvePoints() ? this->Internal->Points[static_cast<size_t>(i)].Cell : -1;
+  return i >= 0 && i < this->GetNumberOfCurvePoints() ? this->Internal->Points[static_cast<size_t>(i)].Face : -1;
 }
 
 bool vtkSurfaceCurveRepresentation::GetCurvePointBarycentric(int i, double weights[3])
@@ -250,7 +250,7 @@ bool vtkSurfaceCurveRepresentation::AddCurvePoint(vtkIdType cell, const double w
     return false;
   }
   selfsim::SurfacePick pick;
-  pick.Cell = cell;
+  pick.Face = static_cast<int>(cell);
   for (int k = 0; k < 3; ++k)
   {
     pick.Barycentric[k] = weights[k];
@@ -309,8 +309,8 @@ void vtkSurfaceCurveRepresentation::GetCurve(vtkPolyData* curve)
   for (const selfsim::SurfacePick& p : this->Internal->Points)
   {
     line->InsertNextId(points->InsertNextPoint(p.Position));
-    faces->InsertNextValue(p.Cell);
-    weights->InsertNextTuple(p.Barycentric);
+    faces->InsertNextValue(p.Face);
+    weights->InsertNextTuple(p.Barycentric.data());
   }
   if (this->ClosedCurve && line->GetNumberOfIds() >= 3)
   {

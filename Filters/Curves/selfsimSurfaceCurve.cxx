@@ -34,45 +34,6 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
   return a.x() * b.y() - a.y() * b.x();
 }
 
-/// Closest point of triangle (a, b, c) to p as barycentric coordinates (Ericson, "Real-Time
-/// Collision Detection", 5.1.5).
-Eigen::Vector3d ClosestOnTriangle(
-  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
-{
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-    return { 1, 0, 0 };
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-    return { 0, 1, 0 };
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double v = d1 / (d1 - d3);
-    return { 1 - v, v, 0 };
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-    return { 0, 0, 1 };
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double w = d2 / (d2 - d6);
-    return { 1 - w, 0, w };
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return { 0, 1 - w, w };
-  }
-  const double denominator = 1.0 / (va + vb + vc);
-  const double v = vb * denominator, w = vc * denominator;
-  return { 1 - v - w, v, w };
-}
 } // namespace
 
 CurveSurface::CurveSurface(const VertexMatrix& V, const FaceMatrix& F)
@@ -85,6 +46,8 @@ CurveSurface::CurveSurface(const VertexMatrix& V, const FaceMatrix& F)
   {
     this->Centroids.row(f) = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
   }
+  this->Graph = BuildDualGraph(this->Topology, Eigen::VectorXi(), static_cast<int>(F.rows()));
+  this->Lengths = CentroidLengths(this->Graph, this->Centroids);
 }
 
 Eigen::Vector3d CurveSurface::Position(const SurfacePoint& point) const
@@ -106,7 +69,7 @@ SurfacePoint CurveSurface::Project(const Eigen::Vector3d& x) const
     const Eigen::Vector3d a = this->Vertices.row(this->Faces(f, 0)).transpose();
     const Eigen::Vector3d b = this->Vertices.row(this->Faces(f, 1)).transpose();
     const Eigen::Vector3d c = this->Vertices.row(this->Faces(f, 2)).transpose();
-    const Eigen::Vector3d w = ClosestOnTriangle(x, a, b, c);
+    const Eigen::Vector3d w = ClosestBarycentric(x, a, b, c);
     const double d = (w[0] * a + w[1] * b + w[2] * c - x).squaredNorm();
     if (d < bestDistance)
     {
@@ -216,52 +179,14 @@ UnrolledFace CurveSurface::UnrollAcross(const UnrolledFace& from, int face) cons
 
 std::vector<int> CurveSurface::FacePath(int from, int to) const
 {
-  const Eigen::Index m = this->Faces.rows();
-  std::vector<double> distance(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
-  std::vector<int> previous(static_cast<size_t>(m), -1);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance[static_cast<size_t>(from)] = 0.0;
-  queue.emplace(0.0, from);
-  while (!queue.empty())
-  {
-    const auto [d, f] = queue.top();
-    queue.pop();
-    if (d > distance[static_cast<size_t>(f)])
-    {
-      continue;
-    }
-    if (f == to)
-    {
-      break;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      const int g = this->Topology.FaceAdjacency(f, c);
-      if (g < 0)
-      {
-        continue;
-      }
-      const double next = d + (this->Centroids.row(f) - this->Centroids.row(g)).norm();
-      if (next < distance[static_cast<size_t>(g)])
-      {
-        distance[static_cast<size_t>(g)] = next;
-        previous[static_cast<size_t>(g)] = f;
-        queue.emplace(next, g);
-      }
-    }
-  }
-  if (!std::isfinite(distance[static_cast<size_t>(to)]))
+  GraphDijkstra search;
+  search.Run(this->Graph, this->Lengths, { { from, 0.0 } }, GraphDijkstra::Infinity, to);
+  std::vector<int> path = search.PathTo(to);
+  if (path.empty())
   {
     throw std::runtime_error("face " + std::to_string(to) + " cannot be reached from face " +
       std::to_string(from) + " across the surface");
   }
-  std::vector<int> path;
-  for (int f = to; f >= 0; f = previous[static_cast<size_t>(f)])
-  {
-    path.push_back(f);
-  }
-  std::reverse(path.begin(), path.end());
   return path;
 }
 

@@ -22,6 +22,8 @@
 #define selfsimSurfaceCurve_h
 
 #include "selfsimMeshTopology.h"
+#include "selfsimDualGraph.h"
+#include "selfsimSurfacePoint.h"
 #include "selfsimTriangleMesh.h"
 
 #include <Eigen/Core>
@@ -31,13 +33,6 @@
 
 namespace selfsim
 {
-
-struct SurfacePoint
-{
-  int Face = -1;
-  /// Weights of the face's corners 0, 1, 2 (sum 1).
-  Eigen::Vector3d Barycentric = Eigen::Vector3d::Constant(1.0 / 3.0);
-};
 
 struct SurfaceCurve
 {
@@ -120,6 +115,8 @@ private:
   FaceMatrix Faces;
   EdgeTopology Topology;
   Eigen::MatrixXd Centroids;
+  DualGraph Graph;
+  std::vector<double> Lengths;
 };
 
 /// The moved points' 2-D positions: R(θ)(p − p₀) + p₀ + t.

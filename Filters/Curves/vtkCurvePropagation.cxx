@@ -4,7 +4,7 @@
 #include "selfsimCurvePolyData.h"
 #include "selfsimCurvePropagation.h"
 #include "selfsimMeshOperators.h"
-#include "selfsimMultiScaleSignature.h"
+#include "selfsimMultiScaleArrays.h"
 #include "selfsimPolyDataConversion.h"
 
 #include <vtkCellData.h>
@@ -57,7 +57,8 @@ std::string ReadSignature(vtkPolyData* input, const std::string& name, double sc
     return "";
   }
   vtkFieldData* field = input->GetFieldData();
-  vtkDataArray* perturbed = input->GetPointData()->GetArray((name + "AtSimilarityScale").c_str());
+  vtkDataArray* perturbed =
+    input->GetPointData()->GetArray(selfsim::AtSimilarityScaleArrayName(name).c_str());
   vtkDataArray* modelScale = field->GetArray("SimilarityScale");
   if (scale < 0.0 && perturbed && perturbed->GetNumberOfComponents() == 1)
   {
@@ -72,13 +73,14 @@ std::string ReadSignature(vtkPolyData* input, const std::string& name, double sc
   {
     scale = modelScale->GetComponent(0, 0);
   }
-  vtkDataArray* scales = field->GetArray((name + "Scales").c_str());
-  const bool haveScales = scales && scales->GetNumberOfTuples() == columns;
+  selfsim::MultiScaleArrays arrays;
+  const std::string kindProblem = selfsim::GetMultiScaleArrays(input, name, false, arrays);
+  const bool haveScales = arrays.Scales && arrays.Scales->GetNumberOfTuples() == columns;
   if (scale < 0.0 || !haveScales)
   {
     if (scale >= 0.0)
     {
-      return "'" + name + "' has no field array '" + name + "Scales' with " +
+      return "'" + name + "' has no field array '" + selfsim::ScalesArrayName(name) + "' with " +
         std::to_string(columns) + " values to find scale " + std::to_string(scale) + " in";
     }
     const int middle = columns / 2;
@@ -86,44 +88,21 @@ std::string ReadSignature(vtkPolyData* input, const std::string& name, double sc
     {
       phi[static_cast<size_t>(v)] = signature->GetComponent(v, middle);
     }
-    usedScale = haveScales ? scales->GetComponent(middle, 0) : -1.0;
+    usedScale = haveScales ? arrays.Scales->GetComponent(middle, 0) : -1.0;
     return "";
   }
+  if (!kindProblem.empty())
+  {
+    return kindProblem;
+  }
   // Linear in the grid's own variable between the bracketing samples (clamped at the ends).
-  selfsim::ScaleKind kind = selfsim::ScaleKind::Linear;
-  if (auto* kindArray = vtkStringArray::SafeDownCast(
-        field->GetAbstractArray((name + "ScaleKind").c_str())))
+  Eigen::VectorXd column;
+  const std::string problem = selfsim::MultiScaleColumnAt(arrays, scale, column, usedScale);
+  if (!problem.empty())
   {
-    if (kindArray->GetNumberOfValues() > 0 && !selfsim::ParseScaleKind(kindArray->GetValue(0), kind))
-    {
-      return "'" + name + "ScaleKind' is '" + kindArray->GetValue(0) +
-        "', not linear, log or log-length";
-    }
+    return problem;
   }
-  std::vector<double> grid(static_cast<size_t>(columns));
-  for (int j = 0; j < columns; ++j)
-  {
-    grid[static_cast<size_t>(j)] = selfsim::GridVariable(kind, scales->GetComponent(j, 0));
-    if (!std::isfinite(grid[static_cast<size_t>(j)]) ||
-      (j > 0 && grid[static_cast<size_t>(j)] <= grid[static_cast<size_t>(j - 1)]))
-    {
-      return "'" + name + "Scales' is not increasing inside the domain of its scale kind";
-    }
-  }
-  const double u = std::min(std::max(selfsim::GridVariable(kind, scale), grid.front()), grid.back());
-  int j = 0;
-  while (j + 2 < columns && grid[static_cast<size_t>(j + 1)] < u)
-  {
-    ++j;
-  }
-  const double w = (u - grid[static_cast<size_t>(j)]) /
-    (grid[static_cast<size_t>(j + 1)] - grid[static_cast<size_t>(j)]);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    phi[static_cast<size_t>(v)] =
-      (1.0 - w) * signature->GetComponent(v, j) + w * signature->GetComponent(v, j + 1);
-  }
-  usedScale = selfsim::ScaleFromGrid(kind, u);
+  phi.assign(column.data(), column.data() + column.size());
   return "";
 }
 } // namespace

@@ -28,6 +28,7 @@
 #define selfsimRings_h
 
 #include "selfsimMeshTopology.h"
+#include "selfsimSurfacePoint.h"
 #include "selfsimTriangleMesh.h"
 
 #include <Eigen/Core>
@@ -38,11 +39,9 @@
 namespace selfsim
 {
 
-struct RingSample
+/// A sample of a ring: a surface point and its position.
+struct RingSample : SurfacePoint
 {
-  int Face = -1;
-  /// Barycentric coordinates in Face (for its corners 0, 1, 2).
-  Eigen::Vector3d Barycentric = Eigen::Vector3d::Zero();
   Eigen::Vector3d Point = Eigen::Vector3d::Zero();
 };
 

@@ -7,27 +7,25 @@ set(classes
   vtkOFFReader
   vtkOFFWriter)
 
-# Numerical kernels (namespace selfsim, Eigen types, no VTK) and the VTK bridge: private.
+# The one VTK bridge (vtkPolyData <-> Core's TriangleMesh, the multi-scale arrays, the geometry
+# key): installed, not wrapped, so that every module and consumer converts the same way.
+set(bridge_classes
+  selfsimMultiScaleArrays
+  selfsimPolyDataConversion)
+
+# Numerical kernels of this module (namespace selfsim, Eigen types, no VTK): private.
 set(private_sources
-  selfsimFiles.cxx
   selfsimHeatGeodesics.cxx
-  selfsimMeshOperators.cxx
-  selfsimMeshTopology.cxx
   selfsimMeshValidation.cxx
-  selfsimPolyDataConversion.cxx
   selfsimRayCaster.cxx)
 set(private_headers
-  selfsimFiles.h
   selfsimHeatGeodesics.h
-  selfsimMeshOperators.h
-  selfsimMeshTopology.h
   selfsimMeshValidation.h
-  selfsimPolyDataConversion.h
-  selfsimRayCaster.h
-  selfsimTriangleMesh.h)
+  selfsimRayCaster.h)
 
 vtk_module_add_module(SelfSim::Mesh
   CLASSES ${classes}
+  NOWRAP_CLASSES ${bridge_classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(SelfSim::Mesh PRIVATE Eigen3::Eigen embree OpenMP::OpenMP_CXX)

@@ -14,7 +14,9 @@
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <sstream>
 
@@ -284,4 +286,28 @@ void CopyAttributes(vtkPolyData* input, vtkPolyData* output,
   output->GetFieldData()->PassData(input->GetFieldData());
 }
 
+GeometryKey GeometryKeyOf(vtkPolyData* mesh)
+{
+  GeometryKey key;
+  if (!mesh)
+  {
+    return key;
+  }
+  vtkPoints* points = mesh->GetPoints();
+  key.Points = reinterpret_cast<std::uintptr_t>(points);
+  key.Cells = reinterpret_cast<std::uintptr_t>(mesh->GetPolys());
+  vtkMTimeType time = points ? points->GetMTime() : 0;
+  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(),
+         mesh->GetStrips() })
+  {
+    if (cells)
+    {
+      time = std::max(time, cells->GetMTime());
+    }
+  }
+  key.Time = time;
+  key.NumberOfPoints = mesh->GetNumberOfPoints();
+  key.NumberOfCells = mesh->GetNumberOfCells();
+  return key;
+}
 } // namespace selfsim

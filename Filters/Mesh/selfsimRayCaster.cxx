@@ -143,8 +143,7 @@ RayHit RayCaster::Cast(
   }
   result.Face = static_cast<int>(query.hit.primID);
   result.Distance = query.ray.tfar;
-  result.U = query.hit.u;
-  result.V = query.hit.v;
+  result.Barycentric = Eigen::Vector3d(1.0 - query.hit.u - query.hit.v, query.hit.u, query.hit.v);
   result.FromInside = this->Impl->FaceNormals.row(result.Face).dot(direction) > 0.0;
   return result;
 }

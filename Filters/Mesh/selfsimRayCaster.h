@@ -12,6 +12,7 @@
 #define selfsimRayCaster_h
 
 #include "SelfSimMeshModule.h"
+#include "selfsimSurfacePoint.h"
 #include "selfsimTriangleMesh.h"
 
 #include <limits>
@@ -20,15 +21,11 @@
 namespace selfsim
 {
 
-struct RayHit
+/// A hit is a surface point (Face −1 on a miss) at a distance along the ray.
+struct RayHit : SurfacePoint
 {
   /// Distance from the ray origin to the hit (+infinity on a miss).
   double Distance = std::numeric_limits<double>::infinity();
-  /// Index of the hit face, −1 on a miss.
-  int Face = -1;
-  /// Barycentric coordinates of the hit: point = (1−U−V)·p0 + U·p1 + V·p2.
-  double U = 0.0;
-  double V = 0.0;
   /// True when the ray travels along the hit face's normal, i.e. meets it from the inside of an
   /// outward-oriented mesh (CGAL's acceptance test for the shape diameter).
   bool FromInside = false;

@@ -24,8 +24,7 @@ vtkStandardNewMacro(vtkHeatGeodesicDistance);
 struct vtkHeatGeodesicDistance::Cache
 {
   selfsim::HeatGeodesicSolver Solver;
-  vtkPolyData* Input = nullptr; // identity only, never dereferenced
-  vtkMTimeType InputTime = 0;
+  selfsim::GeometryKey Geometry;
   double TimeFactor = 0.0;
 };
 
@@ -96,8 +95,9 @@ int vtkHeatGeodesicDistance::RequestData(
   }
 
   Cache& cache = *this->SolverCache;
-  const bool stale = !cache.Solver.IsReady() || cache.Input != input ||
-    cache.InputTime != input->GetMTime() || cache.TimeFactor != this->TimeFactor;
+  const selfsim::GeometryKey geometry = selfsim::GeometryKeyOf(input);
+  const bool stale = !cache.Solver.IsReady() || cache.Geometry != geometry ||
+    cache.TimeFactor != this->TimeFactor;
   if (stale)
   {
     selfsim::TriangleMesh mesh;
@@ -115,8 +115,7 @@ int vtkHeatGeodesicDistance::RequestData(
       return 0;
     }
     ++this->NumberOfFactorizations;
-    cache.Input = input;
-    cache.InputTime = input->GetMTime();
+    cache.Geometry = geometry;
     cache.TimeFactor = this->TimeFactor;
   }
   this->UpdateProgress(0.8);

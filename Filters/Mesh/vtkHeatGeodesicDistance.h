@@ -8,7 +8,7 @@
  * 2013): a short heat flow from all sources at once (time TimeFactor·h², h the mean edge
  * length; Neumann and Dirichlet solutions averaged on meshes with boundary), its normalised
  * gradient, and a Poisson solve. The three factorisations are cached and reused as long as the
- * input (its MTime) and TimeFactor do not change, so changing only the sources costs three
+ * input's geometry (its points and cells) and TimeFactor do not change, so changing only the sources costs three
  * back-substitutions.
  *
  * Output arrays:

@@ -3,10 +3,12 @@ set(classes
 
 set(private_sources
   selfsimInstanceSplit.cxx
-  selfsimMinCut.cxx)
+  selfsimMinCut.cxx
+  selfsimSegmentFamilies.cxx)
 set(private_headers
   selfsimInstanceSplit.h
-  selfsimMinCut.h)
+  selfsimMinCut.h
+  selfsimSegmentFamilies.h)
 
 vtk_module_add_module(SelfSim::Segmentation
   CLASSES ${classes}

@@ -3,20 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 
 namespace selfsim
 {
 namespace
 {
-double CentroidDistance(const Eigen::MatrixXd& centroids, int i, int j)
-{
-  return (centroids.row(i) - centroids.row(j)).norm();
-}
-
 /// Connected components of the nodes with core[i] != 0 that stay within one group.
 int CoreComponents(const DualGraph& graph, const Eigen::VectorXi& group,
   const std::vector<unsigned char>& core, std::vector<int>& component)
@@ -58,55 +51,35 @@ void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& group, Eigen::VectorXd& depth)
 {
   const int n = graph.NumberOfNodes;
-  constexpr double infinity = std::numeric_limits<double>::infinity();
-  depth.setZero(n);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  // Only edges within a group may be crossed; every node at a group's border is a source.
+  std::vector<double> lengths = CentroidLengths(graph, centroids);
+  std::vector<std::pair<int, double>> sources;
   for (int i = 0; i < n; ++i)
   {
-    if (group[i] < 0)
-    {
-      continue;
-    }
-    depth[i] = infinity;
-    for (int k = graph.Offsets[static_cast<size_t>(i)];
-         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
-    {
-      if (group[graph.Neighbours[static_cast<size_t>(k)]] != group[i])
-      {
-        depth[i] = 0.0;
-        queue.push({ 0.0, i });
-        break;
-      }
-    }
-  }
-  while (!queue.empty())
-  {
-    const auto [d, i] = queue.top();
-    queue.pop();
-    if (d > depth[i])
-    {
-      continue;
-    }
     for (int k = graph.Offsets[static_cast<size_t>(i)];
          k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
     {
       const int j = graph.Neighbours[static_cast<size_t>(k)];
       if (group[j] != group[i])
       {
-        continue;
-      }
-      const double candidate = d + CentroidDistance(centroids, i, j);
-      if (candidate < depth[j])
-      {
-        depth[j] = candidate;
-        queue.push({ candidate, j });
+        lengths[static_cast<size_t>(k)] = GraphDijkstra::Infinity;
+        if (group[i] >= 0 && (sources.empty() || sources.back().first != i))
+        {
+          sources.emplace_back(i, 0.0);
+        }
       }
     }
   }
+  GraphDijkstra dijkstra;
+  dijkstra.Run(graph, lengths, sources);
+  depth.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    depth[i] = group[i] < 0 ? 0.0 : dijkstra.Distance(i);
+  }
 }
 
-InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd& centroids,
+InstanceSplitResult SplitInstances(const CutGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& segment, int count, const std::vector<unsigned char>& reference,
   const InstanceSplitOptions& options, Eigen::VectorXi& split)
 {
@@ -196,7 +169,7 @@ InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd
         nodes.push_back(i);
       }
     }
-    DualGraph sub;
+    CutGraph sub;
     sub.NumberOfNodes = static_cast<int>(nodes.size());
     std::vector<Eigen::Index> rows;
     for (Eigen::Index e = 0; e < graph.Edges.rows(); ++e)

@@ -53,14 +53,14 @@ void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& group, Eigen::VectorXd& depth);
 
 /**
- * Splits segments (#nodes, −1 background, ids 0..count−1 as ConnectedSegments gives them) into
+ * Splits segments (#nodes, −1 background, ids 0..count−1 as ConnectedNodes gives them) into
  * one segment per copy of the labeled part; reference (#nodes) marks the nodes labeled
  * similar; centroids is #nodes×3. split (#nodes) gets the new ids, numbered in the order of each
  * segment's smallest node, −1 background. Segments with fewer than two cores are kept whole;
  * without reference nodes (or when they have no border) nothing is split. Deterministic.
  * Throws like MinimumCut.
  */
-InstanceSplitResult SplitInstances(const DualGraph& graph, const Eigen::MatrixXd& centroids,
+InstanceSplitResult SplitInstances(const CutGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& segment, int count, const std::vector<unsigned char>& reference,
   const InstanceSplitOptions& options, Eigen::VectorXi& split);
 

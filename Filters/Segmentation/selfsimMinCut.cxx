@@ -53,18 +53,17 @@ double InteriorDihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return convex ? pi - bend : pi + bend;
 }
 
-DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
+CutGraph BuildCutGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
   const Eigen::VectorXi& faceNode, int numberOfNodes, const DualGraphOptions& options)
 {
+  CutGraph graph;
+  static_cast<DualGraph&>(graph) = BuildDualGraph(topology, faceNode, numberOfNodes);
   const int numberOfEdges = topology.NumberOfEdges();
   const Eigen::VectorXi& offsets = topology.EdgeFaceOffsets;
-  const Eigen::VectorXi& corners = topology.EdgeFaceCorners;
-  auto nodeOf = [&](int k) { return faceNode[corners[k] / 3]; };
-  // Pass 1: pairs per edge, and edge lengths summed over fixed chunks (so that the mean, and
-  // everything after it, does not depend on the thread count).
+  // Edge lengths summed over fixed chunks (so that the mean, and everything after it, does not
+  // depend on the thread count).
   constexpr int chunk = 1 << 16;
   const int chunks = (numberOfEdges + chunk - 1) / chunk;
-  std::vector<int> pairCount(static_cast<size_t>(numberOfEdges) + 1, 0);
   std::vector<double> lengthSums(static_cast<size_t>(chunks), 0.0);
   int nonManifold = 0;
 #pragma omp parallel for schedule(static) reduction(+ : nonManifold)
@@ -74,15 +73,6 @@ DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeT
     for (int e = k * chunk; e < std::min(numberOfEdges, (k + 1) * chunk); ++e)
     {
       sum += (V.row(topology.Edges(e, 0)) - V.row(topology.Edges(e, 1))).norm();
-      int pairs = 0;
-      for (int i = offsets[e]; i < offsets[e + 1]; ++i)
-      {
-        for (int j = i + 1; j < offsets[e + 1]; ++j)
-        {
-          pairs += nodeOf(i) != nodeOf(j);
-        }
-      }
-      pairCount[static_cast<size_t>(e) + 1] = pairs;
       nonManifold += offsets[e + 1] - offsets[e] > 2;
     }
     lengthSums[static_cast<size_t>(k)] = sum;
@@ -92,93 +82,46 @@ DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeT
   {
     lengthSum += sum;
   }
-  for (int e = 0; e < numberOfEdges; ++e)
-  {
-    pairCount[static_cast<size_t>(e) + 1] += pairCount[static_cast<size_t>(e)];
-  }
-
-  DualGraph graph;
-  graph.NumberOfNodes = numberOfNodes;
   graph.NumberOfNonManifoldEdges = nonManifold;
   graph.MeanEdgeLength = numberOfEdges ? lengthSum / numberOfEdges : 0.0;
   const double meanLength = graph.MeanEdgeLength > 0.0 ? graph.MeanEdgeLength : 1.0;
-  const Eigen::Index numberOfPairs = pairCount.back();
-  graph.Edges.resize(numberOfPairs, 2);
-  graph.Capacities.resize(numberOfPairs);
+  const Eigen::Index rows = graph.Edges.rows();
+  graph.Capacities.resize(rows);
   constexpr double pi = 3.141592653589793;
-  // Pass 2: each edge writes its own rows.
 #pragma omp parallel for schedule(static, 4096)
-  for (int e = 0; e < numberOfEdges; ++e)
+  for (Eigen::Index row = 0; row < rows; ++row)
   {
-    Eigen::Index row = pairCount[static_cast<size_t>(e)];
-    if (row == pairCount[static_cast<size_t>(e) + 1])
-    {
-      continue;
-    }
+    const int e = graph.MeshEdges[row];
     const int a = topology.Edges(e, 0), b = topology.Edges(e, 1);
     const double length = (V.row(a) - V.row(b)).norm();
-    const bool manifold = offsets[e + 1] - offsets[e] == 2;
-    for (int i = offsets[e]; i < offsets[e + 1]; ++i)
+    double angle = pi;
+    if (offsets[e + 1] - offsets[e] == 2)
     {
-      for (int j = i + 1; j < offsets[e + 1]; ++j)
+      // The edge as the first face traverses it (F may be a reoriented copy of the faces the
+      // topology was built from: only the opposite vertices are taken from it).
+      const int f0 = graph.EdgeFaces(row, 0), f1 = graph.EdgeFaces(row, 1);
+      int k0 = 0;
+      while (F(f0, k0) == a || F(f0, k0) == b)
       {
-        const int n0 = nodeOf(i), n1 = nodeOf(j);
-        if (n0 == n1)
-        {
-          continue;
-        }
-        double angle = pi;
-        if (manifold)
-        {
-          // The edge as the first face traverses it (F may be a reoriented copy of the faces
-          // the topology was built from: only the opposite vertices are taken from it).
-          const int f0 = corners[i] / 3, f1 = corners[j] / 3;
-          int k0 = 0;
-          while (F(f0, k0) == a || F(f0, k0) == b)
-          {
-            ++k0;
-          }
-          int k1 = 0;
-          while (F(f1, k1) == a || F(f1, k1) == b)
-          {
-            ++k1;
-          }
-          const Eigen::Vector3d p = V.row(F(f0, (k0 + 1) % 3)).transpose();
-          const Eigen::Vector3d q = V.row(F(f0, (k0 + 2) % 3)).transpose();
-          angle = InteriorDihedralAngle(
-            p, q, V.row(F(f0, k0)).transpose(), V.row(F(f1, k1)).transpose());
-        }
-        graph.Edges(row, 0) = std::min(n0, n1);
-        graph.Edges(row, 1) = std::max(n0, n1);
-        graph.Capacities[row] =
-          CutCapacity(options.DihedralWeight, options.LengthWeight, angle, length, meanLength);
-        ++row;
+        ++k0;
       }
+      int k1 = 0;
+      while (F(f1, k1) == a || F(f1, k1) == b)
+      {
+        ++k1;
+      }
+      const Eigen::Vector3d p = V.row(F(f0, (k0 + 1) % 3)).transpose();
+      const Eigen::Vector3d q = V.row(F(f0, (k0 + 2) % 3)).transpose();
+      angle =
+        InteriorDihedralAngle(p, q, V.row(F(f0, k0)).transpose(), V.row(F(f1, k1)).transpose());
     }
-  }
-
-  graph.Offsets.assign(static_cast<size_t>(numberOfNodes) + 1, 0);
-  for (Eigen::Index e = 0; e < numberOfPairs; ++e)
-  {
-    ++graph.Offsets[static_cast<size_t>(graph.Edges(e, 0)) + 1];
-    ++graph.Offsets[static_cast<size_t>(graph.Edges(e, 1)) + 1];
-  }
-  for (int i = 0; i < numberOfNodes; ++i)
-  {
-    graph.Offsets[static_cast<size_t>(i) + 1] += graph.Offsets[static_cast<size_t>(i)];
-  }
-  graph.Neighbours.resize(static_cast<size_t>(graph.Offsets.back()));
-  std::vector<int> fill(graph.Offsets.begin(), graph.Offsets.end() - 1);
-  for (Eigen::Index e = 0; e < numberOfPairs; ++e)
-  {
-    const int i = graph.Edges(e, 0), j = graph.Edges(e, 1);
-    graph.Neighbours[static_cast<size_t>(fill[static_cast<size_t>(i)]++)] = j;
-    graph.Neighbours[static_cast<size_t>(fill[static_cast<size_t>(j)]++)] = i;
+    graph.Capacities[row] =
+      CutCapacity(options.DihedralWeight, options.LengthWeight, angle, length, meanLength);
   }
   return graph;
 }
 
-double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& terminal,
+double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& terminal,
   const Eigen::VectorXd& sourceWeights, const Eigen::VectorXd& sinkWeights,
   std::vector<unsigned char>& sourceSide)
 {
@@ -241,41 +184,6 @@ double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& termi
     sourceSide[static_cast<size_t>(i)] = cut.what_segment(i, MaxflowGraph::SINK) == MaxflowGraph::SOURCE;
   }
   return flow;
-}
-
-int ConnectedSegments(
-  const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& segment)
-{
-  const int n = graph.NumberOfNodes;
-  segment.setConstant(n, -1);
-  std::vector<int> queue;
-  queue.reserve(static_cast<size_t>(n));
-  int count = 0;
-  for (int seed = 0; seed < n; ++seed)
-  {
-    if (!inside[static_cast<size_t>(seed)] || segment[seed] >= 0)
-    {
-      continue;
-    }
-    queue.clear();
-    queue.push_back(seed);
-    segment[seed] = count;
-    for (size_t head = 0; head < queue.size(); ++head)
-    {
-      const int i = queue[head];
-      for (int k = graph.Offsets[static_cast<size_t>(i)]; k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
-      {
-        const int j = graph.Neighbours[static_cast<size_t>(k)];
-        if (inside[static_cast<size_t>(j)] && segment[j] < 0)
-        {
-          segment[j] = count;
-          queue.push_back(j);
-        }
-      }
-    }
-    ++count;
-  }
-  return count;
 }
 
 void ReserveMaxflowGraph(long long numberOfNodes, long long numberOfEdges)

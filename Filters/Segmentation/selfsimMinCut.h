@@ -11,6 +11,7 @@
 #ifndef selfsimMinCut_h
 #define selfsimMinCut_h
 
+#include "selfsimDualGraph.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimTriangleMesh.h"
 
@@ -47,28 +48,24 @@ struct DualGraphOptions
   double LengthWeight = 1.0;
 };
 
-struct DualGraph
+/// The dual graph with the cut's capacities.
+struct CutGraph : DualGraph
 {
-  int NumberOfNodes = 0;
-  /// #E×2 node pairs (first < second), one row per interior mesh edge between two nodes.
-  Eigen::MatrixXi Edges;
-  /// #E capacities e_ij (both directions).
+  /// #E capacities e_ij (both directions), one per row of Edges.
   Eigen::VectorXd Capacities;
   /// d̄: the mean length of all mesh edges (boundary ones included).
   double MeanEdgeLength = 0.0;
   /// Mesh edges shared by more than two faces (every pair joined, dihedral taken as flat).
   int NumberOfNonManifoldEdges = 0;
-  /// CSR adjacency: the neighbours of node i are Neighbours[Offsets[i] .. Offsets[i+1]).
-  std::vector<int> Offsets, Neighbours;
 };
 
 /**
- * Builds the dual graph of (V #V×3, F #F×3, consistently oriented) from the edge topology of F
- * (or of the same faces before some were flipped: only which faces share an edge is used)
- * with faceNode (#F, values in [0, numberOfNodes)) grouping faces into nodes; edges between
- * faces of one node are left out. O(#E), parallel, independent of the thread count.
+ * The dual graph of (V #V×3, F #F×3, consistently oriented) with its capacities, from the edge
+ * topology of F (or of the same faces before some were flipped: only which faces share an edge
+ * is used) with faceNode (#F, values in [0, numberOfNodes)) grouping faces into nodes (see
+ * selfsim::BuildDualGraph). O(#E), parallel, independent of the thread count.
  */
-DualGraph BuildDualGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
+CutGraph BuildCutGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
   const Eigen::VectorXi& faceNode, int numberOfNodes, const DualGraphOptions& options);
 
 enum class TerminalLink : unsigned char
@@ -87,16 +84,9 @@ enum class TerminalLink : unsigned char
  * Throws std::runtime_error when the maxflow library reports an error (its error callback
  * throws, so that the library never reaches its exit(1)) or the graph is too large for it.
  */
-double MinimumCut(const DualGraph& graph, const std::vector<TerminalLink>& terminal,
+double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& terminal,
   const Eigen::VectorXd& sourceWeights, const Eigen::VectorXd& sinkWeights,
   std::vector<unsigned char>& sourceSide);
-
-/**
- * Connected components (breadth-first) of the nodes with inside[i] != 0, numbered from 0 in
- * the order of their smallest node; segment (#nodes) gets −1 outside. Returns their count.
- */
-int ConnectedSegments(
-  const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& segment);
 
 /// Reserves a maxflow graph of the given size and frees it: for tests of the error path.
 /// Throws like MinimumCut.

@@ -4,10 +4,14 @@
 #include "selfsimMeshTopology.h"
 #include "selfsimInstanceSplit.h"
 #include "selfsimMinCut.h"
+#include "selfsimLabels.h"
 #include "selfsimPolyDataConversion.h"
+#include "selfsimSegmentFamilies.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkExtractCells.h>
+#include <vtkGeometryFilter.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
@@ -33,12 +37,10 @@ vtkStandardNewMacro(vtkMinCutSegmentation);
 
 struct vtkMinCutSegmentation::Internals
 {
-  // The dual graph of the first input, rebuilt when its geometry or the capacities change.
-  vtkPolyData* Source = nullptr;
-  vtkMTimeType PointsTime = 0, CellsTime = 0;
-  vtkIdType Points = -1, Cells = -1;
+  // The cut graph of the first input, rebuilt when its geometry or the capacities change.
+  selfsim::GeometryKey Geometry;
   double Eta = -1.0, Gamma = -1.0;
-  selfsim::DualGraph Graph;
+  selfsim::CutGraph Graph;
   std::vector<int> CellNode;        // per input cell: its node, −1 for cells without triangles
   std::vector<vtkIdType> NodeCell;  // per node: its input cell
   Eigen::MatrixXd NodeCentroids;    // per node: the mean centroid of its triangles
@@ -46,70 +48,21 @@ struct vtkMinCutSegmentation::Internals
 
 namespace
 {
-vtkMTimeType CellsTime(vtkPolyData* input)
-{
-  vtkMTimeType time = 0;
-  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(),
-         input->GetStrips() })
-  {
-    if (cells)
-    {
-      time = std::max(time, cells->GetMTime());
-    }
-  }
-  return time;
-}
-
 /// One polydata of the given cells of input, with their points and the arrays of both.
 vtkSmartPointer<vtkPolyData> ExtractCells(vtkPolyData* input, const std::vector<vtkIdType>& cells)
 {
-  std::vector<vtkIdType> newId(static_cast<size_t>(input->GetNumberOfPoints()), -1);
-  std::vector<vtkIdType> pointSource;
+  vtkNew<vtkIdList> ids;
+  ids->SetNumberOfIds(static_cast<vtkIdType>(cells.size()));
+  std::copy(cells.begin(), cells.end(), ids->begin());
+  vtkNew<vtkExtractCells> extract;
+  extract->SetInputData(input);
+  extract->SetCellList(ids);
+  vtkNew<vtkGeometryFilter> surface;
+  surface->SetInputConnection(extract->GetOutputPort());
+  surface->MergingOff();
+  surface->Update();
   auto piece = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkCellArray> polys, strips;
-  vtkNew<vtkIdList> points;
-  std::vector<vtkIdType> polySource, stripSource;
-  for (vtkIdType c : cells)
-  {
-    input->GetCellPoints(c, points);
-    for (vtkIdType i = 0; i < points->GetNumberOfIds(); ++i)
-    {
-      vtkIdType& id = newId[static_cast<size_t>(points->GetId(i))];
-      if (id < 0)
-      {
-        id = static_cast<vtkIdType>(pointSource.size());
-        pointSource.push_back(points->GetId(i));
-      }
-      points->SetId(i, id);
-    }
-    if (input->GetCellType(c) == VTK_TRIANGLE_STRIP)
-    {
-      strips->InsertNextCell(points);
-      stripSource.push_back(c);
-    }
-    else
-    {
-      polys->InsertNextCell(points);
-      polySource.push_back(c);
-    }
-  }
-  vtkNew<vtkPoints> newPoints;
-  newPoints->SetDataType(input->GetPoints()->GetDataType());
-  newPoints->SetNumberOfPoints(static_cast<vtkIdType>(pointSource.size()));
-  for (size_t i = 0; i < pointSource.size(); ++i)
-  {
-    newPoints->SetPoint(static_cast<vtkIdType>(i), input->GetPoint(pointSource[i]));
-  }
-  piece->SetPoints(newPoints);
-  piece->SetPolys(polys);
-  if (strips->GetNumberOfCells() > 0)
-  {
-    piece->SetStrips(strips);
-  }
-  // Polydata numbers polys before strips.
-  std::vector<vtkIdType> cellSource = polySource;
-  cellSource.insert(cellSource.end(), stripSource.begin(), stripSource.end());
-  selfsim::CopyAttributes(input, piece, pointSource, cellSource);
+  piece->ShallowCopy(surface->GetOutput());
   return piece;
 }
 } // namespace
@@ -184,16 +137,13 @@ int vtkMinCutSegmentation::RequestData(
     inputs.push_back(family);
   }
 
-  // The dual graph, cached on the geometry and the capacity weights.
+  // The cut graph, cached on the geometry and the capacity weights.
   Internals& internal = *this->Internal;
-  const vtkMTimeType pointsTime = input->GetPoints() ? input->GetPoints()->GetMTime() : 0;
-  const vtkMTimeType cellsTime = CellsTime(input);
-  if (internal.Source != input || internal.PointsTime != pointsTime ||
-    internal.CellsTime != cellsTime || internal.Points != input->GetNumberOfPoints() ||
-    internal.Cells != input->GetNumberOfCells() || internal.Eta != this->DihedralWeight ||
+  const selfsim::GeometryKey geometry = selfsim::GeometryKeyOf(input);
+  if (internal.Geometry != geometry || internal.Eta != this->DihedralWeight ||
     internal.Gamma != this->LengthWeight)
   {
-    internal.Source = nullptr;
+    internal.Geometry = selfsim::GeometryKey();
     selfsim::TriangleMesh mesh;
     if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
     {
@@ -244,13 +194,9 @@ int vtkMinCutSegmentation::RequestData(
     selfsim::FaceMatrix oriented;
     selfsim::OrientFaces(mesh.Vertices, mesh.Faces, topology, oriented, true);
     this->UpdateProgress(0.2);
-    internal.Graph = selfsim::BuildDualGraph(mesh.Vertices, oriented, topology, faceNode,
+    internal.Graph = selfsim::BuildCutGraph(mesh.Vertices, oriented, topology, faceNode,
       static_cast<int>(internal.NodeCell.size()), options);
-    internal.Source = input;
-    internal.PointsTime = pointsTime;
-    internal.CellsTime = cellsTime;
-    internal.Points = input->GetNumberOfPoints();
-    internal.Cells = input->GetNumberOfCells();
+    internal.Geometry = geometry;
     internal.Eta = this->DihedralWeight;
     internal.Gamma = this->LengthWeight;
     if (internal.Graph.NumberOfNonManifoldEdges > 0)
@@ -266,13 +212,18 @@ int vtkMinCutSegmentation::RequestData(
     return 0;
   }
 
-  const selfsim::DualGraph& graph = internal.Graph;
+  const selfsim::CutGraph& graph = internal.Graph;
   const int nodes = graph.NumberOfNodes;
   std::vector<int> nodeSegment(static_cast<size_t>(nodes), -1), nodeFamily(static_cast<size_t>(nodes), -1);
   std::vector<double> cutCosts;
   std::vector<int> splitCounts;
   int segmentCount = 0;
   vtkNew<vtkIdList> points;
+  selfsim::TerminalPolicy policy;
+  policy.SimilarWeight = this->SimilarWeight;
+  policy.OutsideWeight = this->OutsideWeight;
+  selfsim::InstanceSplitOptions splitOptions;
+  splitOptions.CoreFraction = this->CoreFraction;
   for (int k = 0; k < families; ++k)
   {
     vtkPolyData* family = inputs[static_cast<size_t>(k)];
@@ -301,30 +252,20 @@ int vtkMinCutSegmentation::RequestData(
       this->SetErrorCode(vtkErrorCode::UserError);
       return 0;
     }
-    std::vector<selfsim::TerminalLink> terminal(static_cast<size_t>(nodes),
-      selfsim::TerminalLink::None);
-    Eigen::VectorXd sourceWeights = Eigen::VectorXd::Zero(nodes);
-    Eigen::VectorXd sinkWeights = Eigen::VectorXd::Zero(nodes);
-    int sources = 0;
+    // The map, per node: its label, whether it is similar, its mean score.
+    std::vector<signed char> nodeLabel(static_cast<size_t>(nodes), selfsim::Unlabeled);
+    std::vector<unsigned char> nodeSimilar(static_cast<size_t>(nodes), 0);
+    Eigen::VectorXd nodeScore = Eigen::VectorXd::Constant(nodes, std::nan(""));
     for (int i = 0; i < nodes; ++i)
     {
       const vtkIdType c = internal.NodeCell[static_cast<size_t>(i)];
       const long label = labels ? std::lround(labels->GetComponent(c, 0)) : 0;
-      if (label == 2)
-      {
-        terminal[static_cast<size_t>(i)] = selfsim::TerminalLink::Sink;
-      }
-      else if (label == 1 || (similar->GetComponent(c, 0) != 0.0 && this->SimilarWeight <= 0.0))
-      {
-        terminal[static_cast<size_t>(i)] = selfsim::TerminalLink::Source;
-        ++sources;
-      }
-      else if (similar->GetComponent(c, 0) != 0.0)
-      {
-        sourceWeights[i] = this->SimilarWeight;
-        ++sources;
-      }
-      else if (this->OutsideWeight > 0.0)
+      nodeLabel[static_cast<size_t>(i)] = label == selfsim::SimilarLabel ||
+          label == selfsim::DissimilarLabel
+        ? static_cast<signed char>(label)
+        : selfsim::Unlabeled;
+      nodeSimilar[static_cast<size_t>(i)] = similar->GetComponent(c, 0) != 0.0;
+      if (scores && this->OutsideWeight > 0.0)
       {
         family->GetCellPoints(c, points);
         double mean = 0.0;
@@ -332,29 +273,12 @@ int vtkMinCutSegmentation::RequestData(
         {
           mean += scores->GetComponent(points->GetId(p), 0);
         }
-        mean /= std::max<vtkIdType>(1, points->GetNumberOfIds());
-        if (mean < 0.0 && std::isfinite(mean))
-        {
-          sinkWeights[i] = -mean;
-        }
+        nodeScore[i] = mean / std::max<vtkIdType>(1, points->GetNumberOfIds());
       }
     }
-    // Distances relative to their median over the outside cells: the score's units depend
-    // on how much the signature varies at the chosen scale, the capacities' do not.
-    std::vector<double> outside;
-    for (int i = 0; i < nodes; ++i)
-    {
-      if (sinkWeights[i] > 0.0)
-      {
-        outside.push_back(sinkWeights[i]);
-      }
-    }
-    if (!outside.empty())
-    {
-      std::nth_element(outside.begin(), outside.begin() + outside.size() / 2, outside.end());
-      sinkWeights *= this->OutsideWeight / outside[outside.size() / 2];
-    }
-    if (sources == 0)
+    const selfsim::TerminalLinks links =
+      selfsim::ComputeTerminalLinks(nodeLabel, nodeSimilar, nodeScore, policy);
+    if (links.Sources == 0)
     {
       vtkErrorMacro(<< "Input connection " << k << " has no cell classified similar (cell array '"
                     << similarName
@@ -362,48 +286,21 @@ int vtkMinCutSegmentation::RequestData(
       this->SetErrorCode(vtkErrorCode::UserError);
       return 0;
     }
-    if (sources == nodes)
+    if (links.Sources == nodes)
     {
       vtkWarningMacro(<< "Every cell of input connection " << k
                       << " is similar: each connected component is one segment.");
     }
-    std::vector<unsigned char> sourceSide;
-    Eigen::VectorXi segment;
-    int count = 0;
+    std::vector<unsigned char> taken(static_cast<size_t>(nodes), 0);
+    for (int i = 0; i < nodes; ++i)
+    {
+      taken[static_cast<size_t>(i)] = nodeSegment[static_cast<size_t>(i)] >= 0;
+    }
+    selfsim::FamilySegments result;
     try
     {
-      cutCosts.push_back(selfsim::MinimumCut(graph, terminal, sourceWeights, sinkWeights, sourceSide));
-      for (int i = 0; i < nodes; ++i)
-      {
-        if (nodeSegment[static_cast<size_t>(i)] >= 0)
-        {
-          sourceSide[static_cast<size_t>(i)] = 0; // an earlier family's segment keeps it
-        }
-      }
-      count = selfsim::ConnectedSegments(graph, sourceSide, segment);
-      if (this->SplitInstances)
-      {
-        // The labeled similar cells are the part every copy should look like.
-        std::vector<unsigned char> reference(static_cast<size_t>(nodes), 0);
-        for (int i = 0; i < nodes; ++i)
-        {
-          const vtkIdType c = internal.NodeCell[static_cast<size_t>(i)];
-          reference[static_cast<size_t>(i)] =
-            labels && std::lround(labels->GetComponent(c, 0)) == 1 && sourceSide[static_cast<size_t>(i)];
-        }
-        selfsim::InstanceSplitOptions splitOptions;
-        splitOptions.CoreFraction = this->CoreFraction;
-        Eigen::VectorXi split;
-        const selfsim::InstanceSplitResult splitResult = selfsim::SplitInstances(
-          graph, internal.NodeCentroids, segment, count, reference, splitOptions, split);
-        segment = std::move(split);
-        count = splitResult.NumberOfSegments;
-        splitCounts.push_back(splitResult.SplitSegments);
-      }
-      else
-      {
-        splitCounts.push_back(0);
-      }
+      result = selfsim::SegmentFamily(graph, internal.NodeCentroids, links, nodeLabel, taken,
+        this->SplitInstances != 0, splitOptions);
     }
     catch (const std::exception& error)
     {
@@ -411,15 +308,17 @@ int vtkMinCutSegmentation::RequestData(
       this->SetErrorCode(vtkErrorCode::UserError);
       return 0;
     }
+    cutCosts.push_back(result.CutCost);
+    splitCounts.push_back(result.SplitSegments);
     for (int i = 0; i < nodes; ++i)
     {
-      if (segment[i] >= 0)
+      if (result.Segment[i] >= 0)
       {
-        nodeSegment[static_cast<size_t>(i)] = segmentCount + segment[i];
+        nodeSegment[static_cast<size_t>(i)] = segmentCount + result.Segment[i];
         nodeFamily[static_cast<size_t>(i)] = k;
       }
     }
-    segmentCount += count;
+    segmentCount += result.Count;
     this->UpdateProgress(0.3 + 0.6 * (k + 1) / families);
     if (this->GetAbortExecute())
     {

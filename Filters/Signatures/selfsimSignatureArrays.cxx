@@ -17,44 +17,6 @@
 namespace selfsim
 {
 
-void AttachMultiScaleArrays(vtkPolyData* output, const std::string& name,
-  const Eigen::MatrixXd& values, const Eigen::VectorXd& scales, const std::string& kind,
-  bool doublePrecision)
-{
-  vtkSmartPointer<vtkDataArray> array;
-  if (doublePrecision)
-  {
-    array = vtkSmartPointer<vtkDoubleArray>::New();
-  }
-  else
-  {
-    array = vtkSmartPointer<vtkFloatArray>::New();
-  }
-  array->SetName(name.c_str());
-  array->SetNumberOfComponents(static_cast<int>(values.cols()));
-  array->SetNumberOfTuples(values.rows());
-  for (Eigen::Index v = 0; v < values.rows(); ++v)
-  {
-    for (Eigen::Index j = 0; j < values.cols(); ++j)
-    {
-      array->SetComponent(v, static_cast<int>(j), values(v, j));
-    }
-  }
-  output->GetPointData()->AddArray(array);
-  vtkNew<vtkDoubleArray> scaleArray;
-  scaleArray->SetName((name + "Scales").c_str());
-  scaleArray->SetNumberOfValues(scales.size());
-  for (Eigen::Index j = 0; j < scales.size(); ++j)
-  {
-    scaleArray->SetValue(j, scales[j]);
-  }
-  output->GetFieldData()->AddArray(scaleArray);
-  vtkNew<vtkStringArray> kindArray;
-  kindArray->SetName((name + "ScaleKind").c_str());
-  kindArray->InsertNextValue(kind);
-  output->GetFieldData()->AddArray(kindArray);
-}
-
 Eigen::VectorXd ExplicitScales(vtkDoubleArray* scales)
 {
   Eigen::VectorXd result(scales ? scales->GetNumberOfTuples() : 0);

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimSignatureArrays.h
- * @brief The VTK side shared by the signature filters: the multi-scale array convention
- * (ALGORITHMS.md §1) and reading or computing Laplace–Beltrami eigenpairs.
+ * @brief The VTK side shared by the signature filters: explicit scales and reading or
+ * computing Laplace–Beltrami eigenpairs (the multi-scale arrays are written with
+ * selfsimMultiScaleArrays.h of SelfSim::Mesh).
  */
 #ifndef selfsimSignatureArrays_h
 #define selfsimSignatureArrays_h
 
 #include "SelfSimSignaturesModule.h"
 
+#include "selfsimMultiScaleArrays.h"
 #include "selfsimTriangleMesh.h"
 #include "vtkSpectralSignature.h"
 
@@ -34,14 +36,6 @@ struct vtkSpectralSignature::Spectrum
 
 namespace selfsim
 {
-/**
- * Attaches the point array `name` (#V×#scales values, float32 unless doublePrecision), the
- * field array `<name>Scales` and the field string array `<name>ScaleKind` to output.
- */
-SELFSIMSIGNATURES_EXPORT void AttachMultiScaleArrays(vtkPolyData* output, const std::string& name,
-  const Eigen::MatrixXd& values, const Eigen::VectorXd& scales, const std::string& kind,
-  bool doublePrecision);
-
 /// The explicit scales of a filter (nullptr or empty: none).
 SELFSIMSIGNATURES_EXPORT Eigen::VectorXd ExplicitScales(vtkDoubleArray* scales);
 

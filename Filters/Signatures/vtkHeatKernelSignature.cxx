@@ -24,7 +24,7 @@ void vtkHeatKernelSignature::ComputeSignature(const Spectrum& spectrum, vtkPolyD
     spectrum.Eigenvectors, times, this->HeatTraceScaling,
     selfsim::FaceAreas(spectrum.Mesh.Vertices, spectrum.Mesh.Faces).sum());
   selfsim::AttachMultiScaleArrays(
-    output, "HKS", hks, times, "log", this->OutputPrecision == DOUBLE_PRECISION);
+    output, "HKS", hks, times, selfsim::ScaleKind::Log, this->OutputPrecision == DOUBLE_PRECISION);
 }
 
 void vtkHeatKernelSignature::PrintSelf(ostream& os, vtkIndent indent)

@@ -28,8 +28,16 @@
 
 vtkStandardNewMacro(vtkSmoothShapeDiameterSignature);
 
+struct vtkSmoothShapeDiameterSignature::ShapeDiameterCache
+{
+  vtkSmartPointer<vtkPolyData> ShapeDiameter;
+  selfsim::GeometryKey Geometry;
+  vtkMTimeType FilterTime = 0;
+};
+
 vtkSmoothShapeDiameterSignature::vtkSmoothShapeDiameterSignature()
   : ShapeDiameter(vtkSmartPointer<vtkShapeDiameterFunction>::New())
+  , Cache(new ShapeDiameterCache)
 {
 }
 
@@ -94,9 +102,10 @@ int vtkSmoothShapeDiameterSignature::RequestData(
   vtkDataArray* signal = nullptr;
   if (internal)
   {
-    const bool stale = !this->CachedShapeDiameter || this->CachedInput != input ||
-      this->CachedInputTime != input->GetMTime() ||
-      this->CachedFilterTime != this->ShapeDiameter->GetMTime();
+    ShapeDiameterCache& cache = *this->Cache;
+    const selfsim::GeometryKey geometry = selfsim::GeometryKeyOf(input);
+    const bool stale = !cache.ShapeDiameter || cache.Geometry != geometry ||
+      cache.FilterTime != this->ShapeDiameter->GetMTime();
     if (stale)
     {
       vtkNew<vtkPolyData> copy;
@@ -123,13 +132,12 @@ int vtkSmoothShapeDiameterSignature::RequestData(
         this->SetErrorCode(this->ShapeDiameter->GetErrorCode());
         return 0;
       }
-      this->CachedShapeDiameter = vtkSmartPointer<vtkPolyData>::New();
-      this->CachedShapeDiameter->ShallowCopy(this->ShapeDiameter->GetOutput());
-      this->CachedInput = input;
-      this->CachedInputTime = input->GetMTime();
-      this->CachedFilterTime = this->ShapeDiameter->GetMTime();
+      cache.ShapeDiameter = vtkSmartPointer<vtkPolyData>::New();
+      cache.ShapeDiameter->ShallowCopy(this->ShapeDiameter->GetOutput());
+      cache.Geometry = geometry;
+      cache.FilterTime = this->ShapeDiameter->GetMTime();
     }
-    signal = this->CachedShapeDiameter->GetPointData()->GetArray("ShapeDiameter");
+    signal = this->Cache->ShapeDiameter->GetPointData()->GetArray("ShapeDiameter");
   }
   else
   {
@@ -203,13 +211,13 @@ int vtkSmoothShapeDiameterSignature::RequestData(
   selfsim::PassInputToOutput(input, output);
 
   selfsim::AttachMultiScaleArrays(output, "SSDS", ssds, scales,
-    this->ScaleGrid == PAPER_GRID ? "linear" : "log-length",
+    this->ScaleGrid == PAPER_GRID ? selfsim::ScaleKind::Linear : selfsim::ScaleKind::LogLength,
     this->OutputPrecision == DOUBLE_PRECISION);
   if (internal)
   {
     output->GetPointData()->AddArray(signal);
     output->GetPointData()->AddArray(
-      this->CachedShapeDiameter->GetPointData()->GetArray("ShapeDiameterValid"));
+      this->Cache->ShapeDiameter->GetPointData()->GetArray("ShapeDiameterValid"));
   }
 
   this->UpdateProgress(1.0);

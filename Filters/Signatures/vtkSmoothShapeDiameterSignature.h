@@ -41,6 +41,8 @@
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkSmartPointer.h>
 
+#include <memory>
+
 class vtkDoubleArray;
 class vtkShapeDiameterFunction;
 
@@ -142,11 +144,9 @@ protected:
   vtkIdType NumberOfIterations = 0;
   vtkSmartPointer<vtkDoubleArray> Scales;
   vtkSmartPointer<vtkShapeDiameterFunction> ShapeDiameter;
-  // Cached shape diameter, keyed on the input and the SDF filter.
-  vtkSmartPointer<vtkPolyData> CachedShapeDiameter;
-  vtkMTimeType CachedInputTime = 0;
-  vtkMTimeType CachedFilterTime = 0;
-  void* CachedInput = nullptr;
+  // The shape diameter of the last input, keyed on its geometry and the SDF filter.
+  struct ShapeDiameterCache;
+  std::unique_ptr<ShapeDiameterCache> Cache;
 
 private:
   vtkSmoothShapeDiameterSignature(const vtkSmoothShapeDiameterSignature&) = delete;

@@ -29,7 +29,7 @@ void vtkWaveKernelSignature::ComputeSignature(const Spectrum& spectrum, vtkPolyD
   const Eigen::MatrixXd wks =
     selfsim::WaveKernelSignature(spectrum.Eigenvalues, spectrum.Eigenvectors, energies, sigma);
   selfsim::AttachMultiScaleArrays(
-    output, "WKS", wks, energies, "linear", this->OutputPrecision == DOUBLE_PRECISION);
+    output, "WKS", wks, energies, selfsim::ScaleKind::Linear, this->OutputPrecision == DOUBLE_PRECISION);
   vtkNew<vtkDoubleArray> sigmaArray;
   sigmaArray->SetName("WKSSigma");
   sigmaArray->InsertNextValue(sigma);

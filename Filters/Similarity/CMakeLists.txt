@@ -2,11 +2,9 @@ set(classes
   vtkSimilarityMap)
 
 set(private_sources
-  selfsimMultiScaleSignature.cxx
   selfsimSimilarityModel.cxx
   selfsimSimilarityModelFile.cxx)
 set(private_headers
-  selfsimMultiScaleSignature.h
   selfsimSimilarityModel.h)
 
 vtk_module_add_module(SelfSim::Similarity

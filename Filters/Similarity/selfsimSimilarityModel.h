@@ -14,6 +14,7 @@
 #define selfsimSimilarityModel_h
 
 #include "SelfSimSimilarityModule.h"
+#include "selfsimLabels.h"
 #include "selfsimMultiScaleSignature.h"
 #include "selfsimTriangleMesh.h"
 
@@ -30,14 +31,6 @@ enum class NoDissimilarRule
   /// Mean pairwise difference within P over the mean difference between P and the unlabeled
   /// vertices (a fixed stride sample of at most 4096 of them), each with a floor of 1e-3.
   Discriminative
-};
-
-/// Vertex labels: 0 unlabeled, 1 similar, 2 dissimilar.
-enum VertexLabel : signed char
-{
-  Unlabeled = 0,
-  SimilarLabel = 1,
-  DissimilarLabel = 2
 };
 
 /// How vertices are classified once the labels are known (Documentation/Architecture.md).

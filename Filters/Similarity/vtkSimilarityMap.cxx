@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkSimilarityMap.h"
 
+#include "selfsimLabels.h"
+#include "selfsimMultiScaleArrays.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimSimilarityModel.h"
 
@@ -54,7 +56,7 @@ struct vtkSimilarityMap::Internals
 vtkSimilarityMap::vtkSimilarityMap()
   : Internal(new Internals)
 {
-  this->SetLabelArrayName("Label");
+  this->SetLabelArrayName(selfsim::DefaultLabelArrayName);
 }
 
 vtkSimilarityMap::~vtkSimilarityMap()
@@ -63,36 +65,12 @@ vtkSimilarityMap::~vtkSimilarityMap()
   this->SetLabelArrayName(nullptr);
 }
 
-namespace
-{
-/// The signature array: the named one, or the first point array with a `<Name>Scales` field.
-vtkDataArray* FindSignature(vtkPolyData* input, const char* name)
-{
-  vtkPointData* pd = input->GetPointData();
-  if (name && *name)
-  {
-    return pd->GetArray(name);
-  }
-  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
-  {
-    vtkDataArray* array = pd->GetArray(i);
-    if (array && array->GetName() &&
-      input->GetFieldData()->GetArray((std::string(array->GetName()) + "Scales").c_str()))
-    {
-      return array;
-    }
-  }
-  return nullptr;
-}
-
-} // namespace
-
 std::string vtkSimilarityMap::PrepareSignature(vtkPolyData* input, bool& droppedCommitted)
 {
   const char* requested = this->SignatureArrayName;
   Internals& internal = *this->Internal;
   droppedCommitted = false;
-  vtkDataArray* array = FindSignature(input, requested);
+  vtkDataArray* array = selfsim::FindMultiScaleArray(input, requested ? requested : "");
   if (!array)
   {
     return requested && *requested
@@ -103,54 +81,23 @@ std::string vtkSimilarityMap::PrepareSignature(vtkPolyData* input, bool& dropped
                     "vtkSmoothShapeDiameterSignature or vtkHeatKernelSignature");
   }
   const std::string name = array->GetName();
-  vtkDataArray* scales = input->GetFieldData()->GetArray((name + "Scales").c_str());
-  if (!scales)
+  selfsim::MultiScaleArrays arrays;
+  const std::string problem = selfsim::GetMultiScaleArrays(input, name, true, arrays);
+  if (!problem.empty())
   {
-    return "the signature '" + name + "' has no field array '" + name +
-      "Scales' (the multi-scale array convention)";
+    return problem;
   }
-  vtkMTimeType time = std::max(array->GetMTime(), scales->GetMTime());
-  vtkAbstractArray* kindArray =
-    input->GetFieldData()->GetAbstractArray((name + "ScaleKind").c_str());
-  if (kindArray)
-  {
-    time = std::max(time, kindArray->GetMTime());
-  }
+  const vtkMTimeType time = arrays.Time;
   if (internal.Model.HasSignature() && internal.SourceArray == array &&
     internal.SourceTime == time && internal.SourcePoints == input->GetNumberOfPoints() &&
     internal.Model.Signature().Name() == name)
   {
     return {};
   }
-  selfsim::ScaleKind kind = selfsim::ScaleKind::Linear;
-  auto* kindStrings = vtkStringArray::SafeDownCast(kindArray);
-  if (kindStrings && kindStrings->GetNumberOfValues() > 0 &&
-    !selfsim::ParseScaleKind(kindStrings->GetValue(0), kind))
-  {
-    return "the signature '" + name + "' has the unknown scale kind '" + kindStrings->GetValue(0) +
-      "' (linear, log or log-length)";
-  }
+  const selfsim::ScaleKind kind = arrays.Kind;
   const vtkIdType n = input->GetNumberOfPoints();
-  const int a = array->GetNumberOfComponents();
-  if (scales->GetNumberOfTuples() * scales->GetNumberOfComponents() != a)
-  {
-    return "the signature '" + name + "' has " + std::to_string(a) + " components but " +
-      std::to_string(scales->GetNumberOfTuples()) + " scales";
-  }
-  Eigen::MatrixXd values(n, a);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    for (int j = 0; j < a; ++j)
-    {
-      values(v, j) = array->GetComponent(v, j);
-    }
-  }
-  Eigen::VectorXd scaleValues(a);
-  for (int j = 0; j < a; ++j)
-  {
-    scaleValues[j] = scales->GetComponent(
-      j / scales->GetNumberOfComponents(), j % scales->GetNumberOfComponents());
-  }
+  const Eigen::MatrixXd values = selfsim::MultiScaleValues(arrays);
+  const Eigen::VectorXd scaleValues = selfsim::MultiScaleScales(arrays);
   const selfsim::MultiScaleSignature& current = internal.Model.Signature();
   const bool same = internal.Model.HasSignature() && current.Name() == name &&
     current.NumberOfVertices() == n && current.Checksum() == selfsim::SignatureChecksum(values) &&
@@ -208,7 +155,7 @@ int vtkSimilarityMap::RequestData(
     for (vtkIdType c = 0; c < cells; ++c)
     {
       const double label = labelArray->GetComponent(c, 0);
-      if (!(label == 0.0 || label == 1.0 || label == 2.0))
+      if (selfsim::LabelFromValue(label) < 0)
       {
         vtkErrorMacro(<< "Cell " << c << " of the label array '" << this->LabelArrayName << "' is "
                       << label << "; labels are 0 (none), 1 (similar), 2 (dissimilar).");
@@ -310,7 +257,7 @@ int vtkSimilarityMap::RequestData(
     const int label = cellLabels[static_cast<size_t>(c)];
     if (label != 0)
     {
-      similarCells->SetValue(c, label == 1 ? 1 : 0);
+      similarCells->SetValue(c, label == selfsim::SimilarLabel ? 1 : 0);
       continue;
     }
     input->GetCellPoints(c, points);

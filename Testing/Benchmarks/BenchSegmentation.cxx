@@ -187,7 +187,7 @@ void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
     const selfsim::EdgeTopology topology = selfsim::ComputeEdgeTopology(mesh.Faces);
     topologyTimes.push_back(Seconds(start));
     start = std::chrono::steady_clock::now();
-    const selfsim::DualGraph graph = selfsim::BuildDualGraph(mesh.Vertices, mesh.Faces, topology,
+    const selfsim::CutGraph graph = selfsim::BuildCutGraph(mesh.Vertices, mesh.Faces, topology,
       faceNode, mesh.NumberOfFaces(), selfsim::DualGraphOptions());
     build.push_back(Seconds(start));
     std::vector<selfsim::TerminalLink> terminal(static_cast<size_t>(mesh.NumberOfFaces()));
@@ -207,7 +207,7 @@ void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
     cut.push_back(Seconds(start));
     Eigen::VectorXi segment;
     start = std::chrono::steady_clock::now();
-    const int pieces = selfsim::ConnectedSegments(graph, side, segment);
+    const int pieces = selfsim::ConnectedNodes(graph, side, segment);
     components.push_back(Seconds(start));
     Eigen::MatrixXd centroids(mesh.NumberOfFaces(), 3);
     std::vector<unsigned char> reference(static_cast<size_t>(mesh.NumberOfFaces()));

@@ -9,7 +9,7 @@ target_link_libraries(selfsimImageCheck PUBLIC VTK::CommonCore VTK::CommonDataMo
 target_include_directories(selfsimImageCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
-target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Mesh SelfSim::Signatures
+target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Core SelfSim::Mesh SelfSim::Signatures
   SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
   VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral)
 target_compile_definitions(selfsimTestSupport PUBLIC

@@ -164,7 +164,7 @@ vtkSmartPointer<vtkPolyData> Hinge(double bend)
   return mesh;
 }
 
-selfsim::DualGraph GraphOf(const selfsim::TriangleMesh& mesh, double eta = 1.0, double gamma = 1.0)
+selfsim::CutGraph GraphOf(const selfsim::TriangleMesh& mesh, double eta = 1.0, double gamma = 1.0)
 {
   Eigen::VectorXi faceNode(mesh.NumberOfFaces());
   for (int f = 0; f < mesh.NumberOfFaces(); ++f)
@@ -174,7 +174,7 @@ selfsim::DualGraph GraphOf(const selfsim::TriangleMesh& mesh, double eta = 1.0, 
   selfsim::DualGraphOptions options;
   options.DihedralWeight = eta;
   options.LengthWeight = gamma;
-  return selfsim::BuildDualGraph(mesh.Vertices, mesh.Faces,
+  return selfsim::BuildCutGraph(mesh.Vertices, mesh.Faces,
     selfsim::ComputeEdgeTopology(mesh.Faces), faceNode, mesh.NumberOfFaces(), options);
 }
 } // namespace
@@ -205,7 +205,7 @@ TEST(MinCut, TwoTriangleCapacities)
     selfsim::TriangleMesh mesh;
     ASSERT_EQ(selfsim::PolyDataToTriangleMesh(Hinge(bend), false, mesh).Status,
       selfsim::ConversionStatus::Ok);
-    const selfsim::DualGraph graph = GraphOf(mesh, 2.0, 0.5);
+    const selfsim::CutGraph graph = GraphOf(mesh, 2.0, 0.5);
     ASSERT_EQ(graph.Edges.rows(), 1);
     EXPECT_EQ(graph.Edges(0, 0), 0);
     EXPECT_EQ(graph.Edges(0, 1), 1);
@@ -238,7 +238,7 @@ TEST(MinCut, FourTriangleCapacities)
     mesh.Vertices << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 0.5, height;
     mesh.Faces.resize(4, 3);
     mesh.Faces << 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4;
-    const selfsim::DualGraph graph = GraphOf(mesh);
+    const selfsim::CutGraph graph = GraphOf(mesh);
     ASSERT_EQ(graph.Edges.rows(), 4);
     // The dihedral at an apex edge, from the two face normals.
     const Eigen::Vector3d apex(0.5, 0.5, height);
@@ -269,7 +269,7 @@ TEST(MinCut, FourTriangleCapacities)
 // node order.
 TEST(MinCut, CutAndComponents)
 {
-  selfsim::DualGraph graph;
+  selfsim::CutGraph graph;
   graph.NumberOfNodes = 5;
   graph.Edges.resize(3, 2);
   graph.Edges << 0, 1, 1, 2, 2, 3; // node 4 is isolated
@@ -294,7 +294,7 @@ TEST(MinCut, CutAndComponents)
   EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), weights, side), 3.0);
   EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 0, 0, 0, 0 }));
   Eigen::VectorXi segment;
-  EXPECT_EQ(selfsim::ConnectedSegments(graph, { 1, 0, 1, 1, 1 }, segment), 3);
+  EXPECT_EQ(selfsim::ConnectedNodes(graph, { 1, 0, 1, 1, 1 }, segment), 3);
   EXPECT_EQ(segment, (Eigen::VectorXi(5) << 0, -1, 1, 1, 2).finished());
 }
 

@@ -30,9 +30,9 @@ TEST(RayCaster, ChordsOfASphere)
       ASSERT_TRUE(hit.IsHit());
       EXPECT_NEAR(hit.Distance, 4.0 * std::cos(alpha), 4e-3);
       EXPECT_TRUE(hit.FromInside);
-      EXPECT_GE(hit.U, 0.0);
-      EXPECT_GE(hit.V, 0.0);
-      EXPECT_LE(hit.U + hit.V, 1.0 + 1e-6);
+      EXPECT_GE(hit.Barycentric[1], 0.0);
+      EXPECT_GE(hit.Barycentric[2], 0.0);
+      EXPECT_LE(hit.Barycentric[1] + hit.Barycentric[2], 1.0 + 1e-6);
     }
   }
   // From outside, towards the centre: hits the outside of the near side.

@@ -10,7 +10,7 @@
 #ifndef selfsimMeshTopology_h
 #define selfsimMeshTopology_h
 
-#include "SelfSimMeshModule.h"
+#include "SelfSimCoreModule.h"
 #include "selfsimTriangleMesh.h"
 
 #include <vector>
@@ -36,29 +36,29 @@ struct EdgeTopology
 };
 
 /// Builds the edge topology of F (any triangle soup; faces must not repeat a vertex).
-SELFSIMMESH_EXPORT EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces);
+SELFSIMCORE_EXPORT EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces);
 
 /// #V mask: 1 for vertices on an edge with exactly one face.
-SELFSIMMESH_EXPORT Eigen::VectorXi BoundaryVertexMask(
+SELFSIMCORE_EXPORT Eigen::VectorXi BoundaryVertexMask(
   const FaceMatrix& faces, const EdgeTopology& topology, int numberOfVertices);
 
 /// Boundary loops as ordered vertex lists (each loop closes back to its first vertex). Walks
 /// boundary edges without using their direction, so inconsistent orientation does not break it.
-SELFSIMMESH_EXPORT std::vector<std::vector<int>> BoundaryLoops(
+SELFSIMCORE_EXPORT std::vector<std::vector<int>> BoundaryLoops(
   const FaceMatrix& faces, const EdgeTopology& topology);
 
 /// Connected components through shared vertices. Writes #F component ids (0..count-1, numbered
 /// in order of first face) and returns the count. Unreferenced vertices belong to none.
-SELFSIMMESH_EXPORT int ConnectedComponents(
+SELFSIMCORE_EXPORT int ConnectedComponents(
   const FaceMatrix& faces, int numberOfVertices, Eigen::VectorXi& faceComponent);
 
 /// Vertices whose incident faces form more than one fan, faces being joined only across edges
 /// shared by exactly two faces (a bowtie, or the endpoints of an edge with three or more faces).
-SELFSIMMESH_EXPORT std::vector<int> NonManifoldVertices(
+SELFSIMCORE_EXPORT std::vector<int> NonManifoldVertices(
   const FaceMatrix& faces, const EdgeTopology& topology, int numberOfVertices);
 
 /// Number of two-face edges whose faces traverse them in the same direction.
-SELFSIMMESH_EXPORT int CountInconsistentlyOrientedEdges(
+SELFSIMCORE_EXPORT int CountInconsistentlyOrientedEdges(
   const FaceMatrix& faces, const EdgeTopology& topology);
 
 struct OrientationResult
@@ -76,13 +76,13 @@ struct OrientationResult
 /// their centroid: exact for closed patches, a guess for open ones (right for a scan with holes,
 /// meaningless for a flat sheet), so repairs leave it off. Writes the reoriented faces (same
 /// order, corners 1 and 2 swapped where flipped).
-SELFSIMMESH_EXPORT OrientationResult OrientFaces(const VertexMatrix& vertices,
+SELFSIMCORE_EXPORT OrientationResult OrientFaces(const VertexMatrix& vertices,
   const FaceMatrix& faces, const EdgeTopology& topology, FaceMatrix& orientedFaces,
   bool guessOpenPatches = false);
 
 /// Vertex neighbours through edges (CSR, each list sorted, no repeats): the neighbours of v are
 /// neighbours[offsets[v] .. offsets[v+1]).
-SELFSIMMESH_EXPORT void VertexNeighbours(const FaceMatrix& faces, int numberOfVertices,
+SELFSIMCORE_EXPORT void VertexNeighbours(const FaceMatrix& faces, int numberOfVertices,
   std::vector<int>& offsets, std::vector<int>& neighbours);
 
 /// Vertex-to-face incidence (CSR): faces of v are FaceCorners[Offsets[v] .. Offsets[v+1]) as f*3+c.
@@ -91,7 +91,7 @@ struct VertexFaceIncidence
   Eigen::VectorXi Offsets;
   Eigen::VectorXi FaceCorners;
 };
-SELFSIMMESH_EXPORT VertexFaceIncidence ComputeVertexFaceIncidence(
+SELFSIMCORE_EXPORT VertexFaceIncidence ComputeVertexFaceIncidence(
   const FaceMatrix& faces, int numberOfVertices);
 
 } // namespace selfsim

@@ -7,6 +7,21 @@
 
 namespace selfsim
 {
+std::string ScalesArrayName(const std::string& name)
+{
+  return name + "Scales";
+}
+
+std::string ScaleKindArrayName(const std::string& name)
+{
+  return name + "ScaleKind";
+}
+
+std::string AtSimilarityScaleArrayName(const std::string& name)
+{
+  return name + "AtSimilarityScale";
+}
+
 bool ParseScaleKind(const std::string& name, ScaleKind& kind)
 {
   if (name == "linear")
@@ -70,6 +85,30 @@ double ScaleFromGrid(ScaleKind kind, double u)
   }
 }
 
+std::string ScaleGrid(ScaleKind kind, const Eigen::VectorXd& scales, Eigen::VectorXd& grid)
+{
+  grid.resize(scales.size());
+  for (Eigen::Index j = 0; j < scales.size(); ++j)
+  {
+    grid[j] = GridVariable(kind, scales[j]);
+    if (!std::isfinite(grid[j]) || (j > 0 && !(grid[j] > grid[j - 1])))
+    {
+      return "the scales must increase and lie in the domain of their kind '" +
+        ScaleKindName(kind) + "'";
+    }
+  }
+  return {};
+}
+
+void GridSegment(const Eigen::VectorXd& grid, double u, int& j, double& weight)
+{
+  const int last = static_cast<int>(grid.size()) - 1;
+  u = std::clamp(u, grid[0], grid[last]);
+  j = static_cast<int>(std::upper_bound(grid.data(), grid.data() + last, u) - grid.data()) - 1;
+  j = std::clamp(j, 0, last - 1);
+  weight = (u - grid[j]) / (grid[j + 1] - grid[j]);
+}
+
 double Falloff(double p)
 {
   if (p < 1.0 / 3.0)
@@ -124,15 +163,11 @@ std::string MultiScaleSignature::Set(const std::string& name, const Eigen::Matri
   {
     return "the signature '" + name + "' has NaN or infinite values";
   }
-  Eigen::VectorXd grid(scales.size());
-  for (Eigen::Index j = 0; j < scales.size(); ++j)
+  Eigen::VectorXd grid;
+  if (!ScaleGrid(kind, scales, grid).empty())
   {
-    grid[j] = GridVariable(kind, scales[j]);
-    if (!std::isfinite(grid[j]) || (j > 0 && !(grid[j] > grid[j - 1])))
-    {
-      return "the scales of '" + name + "' must increase and lie in the domain of their kind '" +
-        ScaleKindName(kind) + "'";
-    }
+    return "the scales of '" + name + "' must increase and lie in the domain of their kind '" +
+      ScaleKindName(kind) + "'";
   }
   // One median absolute deviation over all vertices and scales (nth_element on copies).
   std::vector<double> all(values.data(), values.data() + values.size());
@@ -193,12 +228,7 @@ void MultiScaleSignature::SetBumps(std::vector<Bump> bumps)
 
 void MultiScaleSignature::Segment(double u, int& j, double& weight) const
 {
-  const Eigen::VectorXd& grid = this->GridValues;
-  const int last = static_cast<int>(grid.size()) - 1;
-  u = std::clamp(u, grid[0], grid[last]);
-  j = static_cast<int>(std::upper_bound(grid.data(), grid.data() + last, u) - grid.data()) - 1;
-  j = std::clamp(j, 0, last - 1);
-  weight = (u - grid[j]) / (grid[j + 1] - grid[j]);
+  GridSegment(this->GridValues, u, j, weight);
 }
 
 double MultiScaleSignature::BumpSum(int vertex, double u, double* derivative) const

@@ -10,7 +10,7 @@
 #ifndef selfsimMeshOperators_h
 #define selfsimMeshOperators_h
 
-#include "SelfSimMeshModule.h"
+#include "SelfSimCoreModule.h"
 #include "selfsimTriangleMesh.h"
 
 #include <Eigen/Sparse>
@@ -40,56 +40,56 @@ enum class VertexNormalWeighting
 
 /// Barycentric coordinates of x (projected onto the plane of a, b, c) in that triangle;
 /// (1/3, 1/3, 1/3) for a degenerate triangle.
-SELFSIMMESH_EXPORT Eigen::Vector3d BarycentricCoordinates(const Eigen::Vector3d& a,
+SELFSIMCORE_EXPORT Eigen::Vector3d BarycentricCoordinates(const Eigen::Vector3d& a,
   const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& x);
 
 /// #F face areas.
-SELFSIMMESH_EXPORT Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F);
 
 /// #F×3 unit face normals (right-hand rule); zero rows for degenerate faces.
-SELFSIMMESH_EXPORT Eigen::MatrixXd FaceNormals(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT Eigen::MatrixXd FaceNormals(const VertexMatrix& V, const FaceMatrix& F);
 
 /// #V×3 unit vertex normals; zero rows for vertices without a non-degenerate face.
-SELFSIMMESH_EXPORT Eigen::MatrixXd VertexNormals(const VertexMatrix& V, const FaceMatrix& F,
+SELFSIMCORE_EXPORT Eigen::MatrixXd VertexNormals(const VertexMatrix& V, const FaceMatrix& F,
   VertexNormalWeighting weighting = VertexNormalWeighting::Angle);
 
 /// #F×3 interior angle at each corner (radians).
-SELFSIMMESH_EXPORT Eigen::MatrixXd CornerAngles(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT Eigen::MatrixXd CornerAngles(const VertexMatrix& V, const FaceMatrix& F);
 
 /// #V angle defect: 2π − Σθ at interior vertices, π − Σθ on the boundary (integrated Gaussian
 /// curvature plus boundary geodesic curvature, so the sum is 2π·χ for any mesh).
-SELFSIMMESH_EXPORT Eigen::VectorXd AngleDefects(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT Eigen::VectorXd AngleDefects(const VertexMatrix& V, const FaceMatrix& F);
 
 /// #V×#V matrix holding the diagonal and every edge (i, j), i ≠ j, as explicit zeros (CSC,
 /// sorted). Operators with this pattern (L, M − tL) share one symbolic factorisation.
-SELFSIMMESH_EXPORT SparseMatrix VertexAdjacencyPattern(const FaceMatrix& F, int numberOfVertices);
+SELFSIMCORE_EXPORT SparseMatrix VertexAdjacencyPattern(const FaceMatrix& F, int numberOfVertices);
 
 /// #V×#V cotangent Laplacian, L_ij = ½(cot α_ij + cot β_ij), L_ii = −Σ_j L_ij (negative
 /// semi-definite, scale-invariant).
-SELFSIMMESH_EXPORT SparseMatrix CotangentLaplacian(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT SparseMatrix CotangentLaplacian(const VertexMatrix& V, const FaceMatrix& F);
 
 /// #V lumped vertex areas (the diagonal of the mass matrix).
-SELFSIMMESH_EXPORT Eigen::VectorXd VertexAreas(
+SELFSIMCORE_EXPORT Eigen::VectorXd VertexAreas(
   const VertexMatrix& V, const FaceMatrix& F, MassMatrixType type = MassMatrixType::Voronoi);
 
 /// #V×#V diagonal mass matrix.
-SELFSIMMESH_EXPORT SparseMatrix MassMatrix(
+SELFSIMCORE_EXPORT SparseMatrix MassMatrix(
   const VertexMatrix& V, const FaceMatrix& F, MassMatrixType type = MassMatrixType::Voronoi);
 
 /// 3#F×#V per-face gradient of piecewise-linear functions, rows stacked as all x components,
 /// then all y, then all z: (G u)[f + d·#F] = (∇u)_f,d.
-SELFSIMMESH_EXPORT SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT SparseMatrix Gradient(const VertexMatrix& V, const FaceMatrix& F);
 
 /// #V×#V Hessian energy with natural boundary conditions (Stein et al. 2018): Q = Hᵀ S H with
 /// H the mixed-FEM Hessian (9#V×#V) and S the inverse Voronoi areas, zero on boundary vertices.
 /// Symmetric positive semi-definite; affine functions are in its kernel on flat meshes.
-SELFSIMMESH_EXPORT SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT SparseMatrix HessianEnergy(const VertexMatrix& V, const FaceMatrix& F);
 
 /// Mean length over unique edges.
-SELFSIMMESH_EXPORT double MeanEdgeLength(const VertexMatrix& V, const FaceMatrix& F);
+SELFSIMCORE_EXPORT double MeanEdgeLength(const VertexMatrix& V, const FaceMatrix& F);
 
 /// Length of the diagonal of the axis-aligned bounding box of the rows of V.
-SELFSIMMESH_EXPORT double BoundingBoxDiagonal(const VertexMatrix& V);
+SELFSIMCORE_EXPORT double BoundingBoxDiagonal(const VertexMatrix& V);
 
 } // namespace selfsim
 

@@ -1,8 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimMultiScaleSignature.h
- * @brief A per-vertex multi-scale signature (ALGORITHMS.md §1, the multi-scale array
- * convention) with the exception map's bumps, evaluated at any scale (paper 000 §4).
+ * @brief The multi-scale signature convention of SelfSim (Documentation/Algorithms.md §1.1):
+ * array names, scale kinds, the grid variable, and a per-vertex signature with the exception
+ * map's bumps evaluated at any scale (Algorithms.md §5.4).
+ *
+ * A multi-scale signature `<Name>` is stored as three arrays: the point array `<Name>` (#V
+ * tuples of a components, one per scale), the field array `<Name>Scales` (the a increasing
+ * scales) and the field string array `<Name>ScaleKind` (`linear`, `log` or `log-length`: how
+ * the scales are spaced, hence the variable interpolation is linear in). Producers write them
+ * with selfsim::AttachMultiScaleArrays and consumers read them with
+ * selfsim::ReadMultiScaleArrays (SelfSim::Mesh, selfsimMultiScaleArrays.h).
  *
  * The signature is held once, divided by its median absolute deviation over all vertices and
  * scales (the "unit"), so every later quantity (objective, interval, offsets, scores) is in
@@ -13,7 +21,7 @@
 #ifndef selfsimMultiScaleSignature_h
 #define selfsimMultiScaleSignature_h
 
-#include "SelfSimSimilarityModule.h"
+#include "SelfSimCoreModule.h"
 
 #include <Eigen/Core>
 
@@ -30,17 +38,30 @@ enum class ScaleKind
   LogLength
 };
 
+/// `<name>Scales`: the field array of a signature's scales.
+SELFSIMCORE_EXPORT std::string ScalesArrayName(const std::string& name);
+/// `<name>ScaleKind`: the field string array naming the scales' kind.
+SELFSIMCORE_EXPORT std::string ScaleKindArrayName(const std::string& name);
+/// `<name>AtSimilarityScale`: the perturbed signature at a similarity map's chosen scale.
+SELFSIMCORE_EXPORT std::string AtSimilarityScaleArrayName(const std::string& name);
+
 /// `linear`, `log` or `log-length` (false when the name is none of them).
-SELFSIMSIMILARITY_EXPORT bool ParseScaleKind(const std::string& name, ScaleKind& kind);
-SELFSIMSIMILARITY_EXPORT std::string ScaleKindName(ScaleKind kind);
+SELFSIMCORE_EXPORT bool ParseScaleKind(const std::string& name, ScaleKind& kind);
+SELFSIMCORE_EXPORT std::string ScaleKindName(ScaleKind kind);
 /// u = g(t), the grid's own variable, and its inverse.
-SELFSIMSIMILARITY_EXPORT double GridVariable(ScaleKind kind, double scale);
-SELFSIMSIMILARITY_EXPORT double ScaleFromGrid(ScaleKind kind, double u);
+SELFSIMCORE_EXPORT double GridVariable(ScaleKind kind, double scale);
+SELFSIMCORE_EXPORT double ScaleFromGrid(ScaleKind kind, double u);
+/// The grid variable of every scale; "" when they are all finite and increasing, else why.
+SELFSIMCORE_EXPORT std::string ScaleGrid(
+  ScaleKind kind, const Eigen::VectorXd& scales, Eigen::VectorXd& grid);
+/// The segment [grid_j, grid_j+1] (grid increasing, ≥ 2 values) holding u clamped to the grid,
+/// and the weight of grid_j+1: a column at u is (1 − weight)·column_j + weight·column_j+1.
+SELFSIMCORE_EXPORT void GridSegment(const Eigen::VectorXd& grid, double u, int& j, double& weight);
 
 /// The C¹ impulse falloff of eq. 5: 1 − 3p² (p < 1/3), 1 − (−1.5p² + 3p − 0.5) (p < 1), else 0.
-SELFSIMSIMILARITY_EXPORT double Falloff(double p);
+SELFSIMCORE_EXPORT double Falloff(double p);
 /// Its derivative df/dp.
-SELFSIMSIMILARITY_EXPORT double FalloffDerivative(double p);
+SELFSIMCORE_EXPORT double FalloffDerivative(double p);
 
 /// One exception: S'(Vertex, u) += Offset · f(|u − Center| / Width) (MAD units, grid variable).
 struct Bump
@@ -52,9 +73,9 @@ struct Bump
 };
 
 /// The 64-bit FNV-1a hash of the values' bytes (doubles, column-major).
-SELFSIMSIMILARITY_EXPORT std::uint64_t SignatureChecksum(const Eigen::MatrixXd& values);
+SELFSIMCORE_EXPORT std::uint64_t SignatureChecksum(const Eigen::MatrixXd& values);
 
-class SELFSIMSIMILARITY_EXPORT MultiScaleSignature
+class SELFSIMCORE_EXPORT MultiScaleSignature
 {
 public:
   /**

@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimDualGraph.h"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+
+namespace selfsim
+{
+DualGraph BuildDualGraph(
+  const EdgeTopology& topology, const Eigen::VectorXi& faceNode, int numberOfNodes)
+{
+  const int numberOfEdges = topology.NumberOfEdges();
+  const Eigen::VectorXi& offsets = topology.EdgeFaceOffsets;
+  const Eigen::VectorXi& corners = topology.EdgeFaceCorners;
+  const bool grouped = faceNode.size() > 0;
+  auto nodeOf = [&](int k) { return grouped ? faceNode[corners[k] / 3] : corners[k] / 3; };
+  // Pass 1: the number of rows of every edge, then their offsets (a serial prefix sum, so the
+  // row order is the edge order whatever the thread count).
+  std::vector<int> rowStart(static_cast<size_t>(numberOfEdges) + 1, 0);
+#pragma omp parallel for schedule(static, 4096)
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    int pairs = 0;
+    for (int i = offsets[e]; i < offsets[e + 1]; ++i)
+    {
+      for (int j = i + 1; j < offsets[e + 1]; ++j)
+      {
+        pairs += nodeOf(i) != nodeOf(j);
+      }
+    }
+    rowStart[static_cast<size_t>(e) + 1] = pairs;
+  }
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    rowStart[static_cast<size_t>(e) + 1] += rowStart[static_cast<size_t>(e)];
+  }
+
+  DualGraph graph;
+  graph.NumberOfNodes = numberOfNodes;
+  const Eigen::Index rows = rowStart.back();
+  graph.Edges.resize(rows, 2);
+  graph.MeshEdges.resize(rows);
+  graph.EdgeFaces.resize(rows, 2);
+  // Pass 2: each edge writes its own rows.
+#pragma omp parallel for schedule(static, 4096)
+  for (int e = 0; e < numberOfEdges; ++e)
+  {
+    Eigen::Index row = rowStart[static_cast<size_t>(e)];
+    for (int i = offsets[e]; i < offsets[e + 1] && row < rowStart[static_cast<size_t>(e) + 1]; ++i)
+    {
+      for (int j = i + 1; j < offsets[e + 1]; ++j)
+      {
+        const int n0 = nodeOf(i), n1 = nodeOf(j);
+        if (n0 == n1)
+        {
+          continue;
+        }
+        graph.Edges(row, 0) = std::min(n0, n1);
+        graph.Edges(row, 1) = std::max(n0, n1);
+        graph.MeshEdges[row] = e;
+        graph.EdgeFaces(row, 0) = corners[i] / 3;
+        graph.EdgeFaces(row, 1) = corners[j] / 3;
+        ++row;
+      }
+    }
+  }
+
+  graph.Offsets.assign(static_cast<size_t>(numberOfNodes) + 1, 0);
+  for (Eigen::Index e = 0; e < rows; ++e)
+  {
+    ++graph.Offsets[static_cast<size_t>(graph.Edges(e, 0)) + 1];
+    ++graph.Offsets[static_cast<size_t>(graph.Edges(e, 1)) + 1];
+  }
+  for (int i = 0; i < numberOfNodes; ++i)
+  {
+    graph.Offsets[static_cast<size_t>(i) + 1] += graph.Offsets[static_cast<size_t>(i)];
+  }
+  graph.Neighbours.resize(static_cast<size_t>(graph.Offsets.back()));
+  std::vector<int> fill(graph.Offsets.begin(), graph.Offsets.end() - 1);
+  for (Eigen::Index e = 0; e < rows; ++e)
+  {
+    const int i = graph.Edges(e, 0), j = graph.Edges(e, 1);
+    graph.Neighbours[static_cast<size_t>(fill[static_cast<size_t>(i)]++)] = j;
+    graph.Neighbours[static_cast<size_t>(fill[static_cast<size_t>(j)]++)] = i;
+  }
+  return graph;
+}
+
+std::vector<double> CentroidLengths(const DualGraph& graph, const Eigen::MatrixXd& centroids)
+{
+  std::vector<double> lengths(graph.Neighbours.size());
+  for (int i = 0; i < graph.NumberOfNodes; ++i)
+  {
+    for (int k = graph.Offsets[static_cast<size_t>(i)];
+         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+    {
+      const int j = graph.Neighbours[static_cast<size_t>(k)];
+      lengths[static_cast<size_t>(k)] = (centroids.row(i) - centroids.row(j)).norm();
+    }
+  }
+  return lengths;
+}
+
+int ConnectedNodes(
+  const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& component)
+{
+  const int n = graph.NumberOfNodes;
+  component.setConstant(n, -1);
+  std::vector<int> queue;
+  queue.reserve(static_cast<size_t>(n));
+  int count = 0;
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (!inside[static_cast<size_t>(seed)] || component[seed] >= 0)
+    {
+      continue;
+    }
+    queue.clear();
+    queue.push_back(seed);
+    component[seed] = count;
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const int i = queue[head];
+      for (int k = graph.Offsets[static_cast<size_t>(i)];
+           k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+      {
+        const int j = graph.Neighbours[static_cast<size_t>(k)];
+        if (inside[static_cast<size_t>(j)] && component[j] < 0)
+        {
+          component[j] = count;
+          queue.push_back(j);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+void GraphDijkstra::Run(const DualGraph& graph, const std::vector<double>& lengths,
+  const std::vector<std::pair<int, double>>& sources, double radius, int target)
+{
+  const size_t n = static_cast<size_t>(graph.NumberOfNodes);
+  if (this->Distances.size() != n)
+  {
+    this->Distances.assign(n, Infinity);
+    this->Predecessors.assign(n, -1);
+    this->Touched.clear();
+  }
+  for (int node : this->Touched)
+  {
+    this->Distances[static_cast<size_t>(node)] = Infinity;
+    this->Predecessors[static_cast<size_t>(node)] = -1;
+  }
+  this->Touched.clear();
+  this->SettledNodes.clear();
+
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (const auto& [node, distance] : sources)
+  {
+    double& current = this->Distances[static_cast<size_t>(node)];
+    if (current == Infinity)
+    {
+      this->Touched.push_back(node);
+    }
+    if (distance < current)
+    {
+      current = distance;
+      queue.emplace(distance, node);
+    }
+  }
+  while (!queue.empty())
+  {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > this->Distances[static_cast<size_t>(i)])
+    {
+      continue;
+    }
+    this->SettledNodes.push_back(i);
+    if (i == target)
+    {
+      break;
+    }
+    for (int k = graph.Offsets[static_cast<size_t>(i)];
+         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+    {
+      const int j = graph.Neighbours[static_cast<size_t>(k)];
+      const double through = d + lengths[static_cast<size_t>(k)];
+      double& current = this->Distances[static_cast<size_t>(j)];
+      if (through <= radius && through < current)
+      {
+        if (current == Infinity)
+        {
+          this->Touched.push_back(j);
+        }
+        current = through;
+        this->Predecessors[static_cast<size_t>(j)] = i;
+        queue.emplace(through, j);
+      }
+    }
+  }
+}
+
+std::vector<int> GraphDijkstra::PathTo(int node) const
+{
+  std::vector<int> path;
+  if (this->Distance(node) == Infinity)
+  {
+    return path;
+  }
+  for (int i = node; i >= 0; i = this->Previous(i))
+  {
+    path.push_back(i);
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+} // namespace selfsim

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimDualGraph.h
+ * @brief The dual graph of a triangle mesh (nodes are faces, or groups of faces) and shortest
+ * paths over it (Documentation/Algorithms.md §2.3).
+ *
+ * Segmentation cuts it, curves unroll along its shortest paths, the label brush reaches
+ * geodesically through it and the instance split measures depth in it: all use this graph and
+ * this Dijkstra.
+ */
+#ifndef selfsimDualGraph_h
+#define selfsimDualGraph_h
+
+#include "SelfSimCoreModule.h"
+#include "selfsimMeshTopology.h"
+#include "selfsimTriangleMesh.h"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace selfsim
+{
+struct DualGraph
+{
+  int NumberOfNodes = 0;
+  /// #E×2 node pairs (first < second): one row per pair of faces of different nodes around an
+  /// interior mesh edge. Rows of one mesh edge are consecutive, mesh edges in order.
+  Eigen::MatrixXi Edges;
+  /// #E: the mesh edge (of the EdgeTopology) each row crosses.
+  Eigen::VectorXi MeshEdges;
+  /// #E×2: the faces of each row, in the order the edge–face incidence lists them.
+  Eigen::MatrixXi EdgeFaces;
+  /// CSR adjacency: the neighbours of node i are Neighbours[Offsets[i] .. Offsets[i+1]) (a
+  /// neighbour repeats when two nodes share several mesh edges).
+  std::vector<int> Offsets, Neighbours;
+};
+
+/**
+ * The dual graph of the faces whose edge topology is given, faceNode (#F, values in
+ * [0, numberOfNodes)) grouping faces into nodes (empty: every face is its own node). Every pair
+ * of faces of an edge is joined (a non-manifold edge joins all its faces); pairs within one
+ * node are left out. Parallel, independent of the thread count.
+ */
+SELFSIMCORE_EXPORT DualGraph BuildDualGraph(
+  const EdgeTopology& topology, const Eigen::VectorXi& faceNode, int numberOfNodes);
+
+/// The length of every CSR entry: the distance between the two nodes' centroids (#nodes×3).
+SELFSIMCORE_EXPORT std::vector<double> CentroidLengths(
+  const DualGraph& graph, const Eigen::MatrixXd& centroids);
+
+/**
+ * Connected components of the nodes with inside[i] != 0 (breadth-first), numbered from 0 in
+ * the order of their smallest node; component (#nodes) gets −1 outside. Returns their count.
+ */
+SELFSIMCORE_EXPORT int ConnectedNodes(
+  const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& component);
+
+/**
+ * Dijkstra's shortest paths over a DualGraph with one length per CSR entry. The object keeps
+ * its buffers between runs and resets only the nodes a run touched, so many small searches on
+ * a large mesh (a brush dab) cost what they visit.
+ */
+class SELFSIMCORE_EXPORT GraphDijkstra
+{
+public:
+  static constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+  /**
+   * Runs from sources (node, starting distance; every source is settled), over lengths (one per
+   * entry of graph.Neighbours; +∞ for an entry that may not be crossed), reaching no node
+   * further than radius, and stopping once target (≥ 0) is settled.
+   */
+  void Run(const DualGraph& graph, const std::vector<double>& lengths,
+    const std::vector<std::pair<int, double>>& sources, double radius = Infinity,
+    int target = -1);
+
+  /// Nodes in the order they were settled (nondecreasing distance).
+  const std::vector<int>& Settled() const { return this->SettledNodes; }
+  /// The distance of node from the nearest source, +∞ when the run did not reach it.
+  double Distance(int node) const { return this->Distances[static_cast<size_t>(node)]; }
+  /// The node before node on its shortest path, −1 for sources and unreached nodes.
+  int Previous(int node) const { return this->Predecessors[static_cast<size_t>(node)]; }
+  /// The nodes from a source to node (empty when node was not reached).
+  std::vector<int> PathTo(int node) const;
+
+private:
+  std::vector<double> Distances;
+  std::vector<int> Predecessors;
+  std::vector<int> Touched;
+  std::vector<int> SettledNodes;
+};
+} // namespace selfsim
+
+#endif
