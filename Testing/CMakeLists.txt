@@ -84,6 +84,21 @@ if (SELFSIM_TEST_INSTALL)
   add_test(NAME install.consumer.build COMMAND "${CMAKE_COMMAND}" --build "${consumer}")
   add_test(NAME install.consumer.run COMMAND "${consumer}/consumer" "${PROJECT_SOURCE_DIR}/Data/joint.off")
   set_tests_properties(install.consumer.run PROPERTIES PASS_REGULAR_EXPRESSION "genus 2")
+  # A consumer of SelfSim::Core alone (its headers and Eigen).
+  set(core_consumer "${CMAKE_BINARY_DIR}/_consumer_core")
+  add_test(NAME install.core_consumer.configure
+    COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/ConsumerCore" -B "${core_consumer}"
+      "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release
+      "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+  add_test(NAME install.core_consumer.build COMMAND "${CMAKE_COMMAND}" --build "${core_consumer}")
+  add_test(NAME install.core_consumer.run COMMAND "${core_consumer}/core_consumer")
+  set_tests_properties(install.core_consumer.configure PROPERTIES FIXTURES_REQUIRED installed
+    FIXTURES_SETUP core_consumer.configured LABELS install)
+  set_tests_properties(install.core_consumer.build PROPERTIES
+    FIXTURES_REQUIRED core_consumer.configured FIXTURES_SETUP core_consumer.built LABELS install)
+  set_tests_properties(install.core_consumer.run PROPERTIES
+    FIXTURES_REQUIRED "core_consumer.built;installed" LABELS install
+    PASS_REGULAR_EXPRESSION "edges 12 path 4 corner 0 0 1 area 6.9282[0-9]* column 0.5 similar 1 error ''")
   if (SELFSIM_WRAP_PYTHON)
     add_test(NAME install.python COMMAND "${Python3_EXECUTABLE}" -c
       "import selfsim; v = selfsim.vtkMeshValidator(); print(v.GetClassName(), selfsim.__file__)")
