@@ -8,6 +8,7 @@
 #include "vtkMeshReader.h"
 #include "vtkMeshWriter.h"
 #include "vtkSimilarityMap.h"
+#include "vtkSimilarityModel.h"
 #include "vtkSurfaceCurveReader.h"
 #include "vtkSurfaceCurveWriter.h"
 
@@ -193,7 +194,7 @@ Runner AddCurvesCommand(CLI::App& parent)
       map->SetInputConnection(mesh->GetOutputPort());
       map->SetSignatureArrayName(propagation->GetSignatureArrayName());
       map->SetLabelArrayName(nullptr);
-      map->AddRegion(sourceCells, 1);
+      map->GetModel()->AddRegion(sourceCells, 1);
     }
     // A model that exists gives φ (its scale and exceptions) and the places to avoid; without
     // one the first round reads the signature as the filter does (a model of the source alone
@@ -205,11 +206,13 @@ Runner AddCurvesCommand(CLI::App& parent)
     };
     if (!options->Model.empty() && vtksys::SystemTools::FileExists(options->Model, true))
     {
-      if (!map->LoadModel(options->Model.c_str()))
+      if (!Run(mesh) ||
+        !map->GetModel()->Load(
+          options->Model.c_str(), mesh->GetOutput(), propagation->GetSignatureArrayName()))
       {
         return 1;
       }
-      map->AddRegion(sourceCells, 1);
+      map->GetModel()->AddRegion(sourceCells, 1);
       useModel();
     }
     else
@@ -243,7 +246,7 @@ Runner AddCurvesCommand(CLI::App& parent)
       }
       for (const auto& [cells, label] : regions)
       {
-        map->AddRegion(cells, label);
+        map->GetModel()->AddRegion(cells, label);
       }
       if (!Run(map))
       {
@@ -252,21 +255,21 @@ Runner AddCurvesCommand(CLI::App& parent)
       if (options->Commit)
       {
         // The set is remembered; its labels stay so that later rounds avoid those places.
-        if (!map->Commit())
+        if (!map->GetModel()->Commit())
         {
           return 1;
         }
-        map->AddRegion(sourceCells, 1);
+        map->GetModel()->AddRegion(sourceCells, 1);
         for (const auto& [cells, label] : regions)
         {
-          map->AddRegion(cells, label);
+          map->GetModel()->AddRegion(cells, label);
         }
         if (!Run(map))
         {
           return 1;
         }
       }
-      if (!map->SaveModel(options->Model.c_str()))
+      if (!map->GetModel()->Save(options->Model.c_str()))
       {
         return 1;
       }
@@ -285,7 +288,7 @@ Runner AddCurvesCommand(CLI::App& parent)
     }
     else if (options->Commit)
     {
-      if (!Run(map) || !map->Commit() || !map->SaveModel(options->Model.c_str()))
+      if (!Run(map) || !map->GetModel()->Commit() || !map->GetModel()->Save(options->Model.c_str()))
       {
         return 1;
       }

@@ -5,6 +5,7 @@
 #include "vtkMeshReader.h"
 #include "vtkMeshWriter.h"
 #include "vtkSimilarityMap.h"
+#include "vtkSimilarityModel.h"
 
 #include <nlohmann/json.hpp>
 
@@ -168,11 +169,12 @@ int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtk
   }
   if (!input.Model.empty() && vtksys::SystemTools::FileExists(input.Model, true))
   {
-    if (!map->LoadModel(input.Model.c_str()))
+    if (!Run(reader) ||
+      !map->GetModel()->Load(input.Model.c_str(), reader->GetOutput(), map->GetSignatureArrayName()))
     {
       return 1;
     }
-    map->ClearRegions(); // this query's labels replace the saved ones
+    map->GetModel()->ClearRegions(); // this query's labels replace the saved ones
   }
   if (vtksys::SystemTools::FileExists(input.Labels, true))
   {
@@ -184,8 +186,8 @@ int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtk
       return 2;
     }
     map->SetLabelArrayName(nullptr);
-    map->AddRegion(ToIdList(similar), 1);
-    map->AddRegion(ToIdList(dissimilar), 2);
+    map->GetModel()->AddRegion(ToIdList(similar), 1);
+    map->GetModel()->AddRegion(ToIdList(dissimilar), 2);
     return 0;
   }
   if (!Run(reader))
@@ -248,7 +250,7 @@ Runner AddSimilarCommand(CLI::App& parent)
     }
     if (options->Commit)
     {
-      if (!map->Commit() || !map->SaveModel(options->Input.Model.c_str()))
+      if (!map->GetModel()->Commit() || !map->GetModel()->Save(options->Input.Model.c_str()))
       {
         return 1;
       }
@@ -270,7 +272,7 @@ Runner AddSimilarCommand(CLI::App& parent)
       std::cerr << "selfsim: wrote " << options->Output;
       if (options->Commit)
       {
-        std::cerr << " and " << options->Input.Model << " (" << map->GetNumberOfCommittedSets()
+        std::cerr << " and " << options->Input.Model << " (" << map->GetModel()->GetNumberOfCommittedSets()
                   << " committed sets)";
       }
       std::cerr << "\n";

@@ -12,6 +12,7 @@
 #include "vtkMeshWriter.h"
 #include "vtkMinCutSegmentation.h"
 #include "vtkSimilarityMap.h"
+#include "vtkSimilarityModel.h"
 #include "vtkSmoothShapeDiameterSignature.h"
 #include "vtkSpectralSignature.h"
 #include "vtkSurfaceCurveRepresentation.h"
@@ -689,9 +690,9 @@ void Studio::SetStatus(const std::string& extra)
       this->LastStrokeMs);
     text << line;
   }
-  if (this->Map->GetNumberOfCommittedSets() > 0)
+  if (this->Map->GetModel()->GetNumberOfCommittedSets() > 0)
   {
-    text << " | sets " << this->Map->GetNumberOfCommittedSets();
+    text << " | sets " << this->Map->GetModel()->GetNumberOfCommittedSets();
   }
   text << " | h: help";
   if (!extra.empty())
@@ -828,19 +829,20 @@ void Studio::OnKey(const std::string& key)
   }
   else if (key == "k")
   {
-    if (this->HaveMap && this->Map->Commit())
+    if (this->HaveMap && this->Map->GetModel()->Commit())
     {
       // The set is remembered; its labels are cleared for the next one (scenario B).
       this->Brush->GetLabelBrushRepresentation()->ClearLabels();
-      std::printf("committed sets: %d\n", this->Map->GetNumberOfCommittedSets());
+      std::printf("committed sets: %d\n", this->Map->GetModel()->GetNumberOfCommittedSets());
       this->Recolour();
     }
   }
   else if (key == "s" || key == "l")
   {
     const std::string model = this->Opts.Model.empty() ? this->Base() + ".model.json" : this->Opts.Model;
-    const bool ok = key == "s" ? (this->HaveMap && this->Map->SaveModel(model.c_str()) == 1)
-                               : this->Map->LoadModel(model.c_str()) == 1;
+    const bool ok = key == "s"
+      ? (this->HaveMap && this->Map->GetModel()->Save(model.c_str()) == 1)
+      : this->Map->GetModel()->Load(model.c_str(), this->Mesh, this->ArrayName().c_str()) == 1;
     this->SetStatus((ok ? (key == "s" ? "saved " : "loaded ") : std::string("could not use ")) + model);
     std::printf("%s model %s\n", ok ? (key == "s" ? "saved" : "loaded") : "could not use", model.c_str());
     std::fflush(stdout);

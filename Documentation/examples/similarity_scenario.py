@@ -143,7 +143,7 @@ def main(argv):
     similarity.SetInputConnection(signature.GetOutputPort())
     labeled = np.zeros(mesh.GetNumberOfPoints())
     fingers = [1, 2, 3, 4]
-    similarity.AddRegion(cells_of(mesh, part, 1), 1)
+    similarity.GetModel().AddRegion(cells_of(mesh, part, 1), 1)
     labeled[part == 1] = 1
     similarity.Update()
     if similarity.GetErrorCode() != 0:
@@ -153,7 +153,7 @@ def main(argv):
     render(before, args.prefix + "_before.png", labeled)
     print("one finger similar: IoU with the fingers %.3f, with fingers and toes %.3f"
           % (iou(before, part, fingers), iou(before, part, fingers + [5, 6, 7, 8])))
-    similarity.AddRegion(cells_of(mesh, part, 5), 2)
+    similarity.GetModel().AddRegion(cells_of(mesh, part, 5), 2)
     labeled[part == 5] = 1
     similarity.Update()
     after = similarity.GetOutput()

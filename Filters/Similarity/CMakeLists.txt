@@ -1,11 +1,13 @@
 set(classes
-  vtkSimilarityMap)
+  vtkSimilarityMap
+  vtkSimilarityModel)
 
 set(private_sources
   selfsimSimilarityModel.cxx
   selfsimSimilarityModelFile.cxx)
 set(private_headers
-  selfsimSimilarityModel.h)
+  selfsimSimilarityModel.h
+  selfsimSimilarityModelInternals.h)
 
 vtk_module_add_module(SelfSim::Similarity
   CLASSES ${classes}

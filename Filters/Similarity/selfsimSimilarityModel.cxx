@@ -593,6 +593,12 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
       }
     }
   }
+  // S'(x, t_s) with this set's own bumps (f(0) = 1 at t_s): the outputs at the chosen scale.
+  result.AtScale = std::move(column);
+  for (const Bump& bump : set.Bumps)
+  {
+    result.AtScale[bump.Vertex] += bump.Offset;
+  }
   result.ExceptionSeconds = Now() - start;
 
   start = Now();
@@ -604,14 +610,10 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
     result.ClassifySeconds = Now() - start;
     return {};
   }
-  // Classification on S' with this set's own bumps (f(0) = 1 at t_s).
-  for (const Bump& bump : set.Bumps)
-  {
-    column[bump.Vertex] += bump.Offset;
-  }
+  // Classification on S'(x, t_s).
   for (int v = 0; v < n; ++v)
   {
-    const double value = column[v];
+    const double value = result.AtScale[v];
     result.Score[v] = std::min(value - low, high - value);
     const signed char label = vertexLabels[static_cast<size_t>(v)];
     result.Similar[static_cast<size_t>(v)] = label == SimilarLabel ||

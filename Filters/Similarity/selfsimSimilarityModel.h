@@ -86,6 +86,8 @@ struct SimilarityResult
   /// sign set by the classification (≥ 0 exactly for the vertices classified similar).
   std::vector<unsigned char> Similar;
   Eigen::VectorXd Score;
+  /// S'(x, t_s) of every vertex with the committed sets' and this set's exceptions (MAD units).
+  Eigen::VectorXd AtScale;
   /// Dissimilar vertices pushed out (|Q|) and unlabeled vertices pushed with them.
   int PushedDissimilar = 0, PushedUnlabeled = 0;
   /// Seconds spent in each phase.

@@ -5,6 +5,8 @@
 #include "selfsimMultiScaleArrays.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimSimilarityModel.h"
+#include "selfsimSimilarityModelInternals.h"
+#include "vtkSimilarityModel.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
@@ -24,37 +26,15 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkSimilarityMap);
 
-struct vtkSimilarityMap::Internals
-{
-  struct Region
-  {
-    int Id;
-    int Label;
-    std::vector<vtkIdType> Cells;
-  };
-
-  selfsim::SimilarityModel Model;
-  // What the model's signature was read from.
-  vtkAbstractArray* SourceArray = nullptr;
-  vtkMTimeType SourceTime = 0;
-  vtkIdType SourcePoints = -1;
-
-  std::vector<Region> Regions;
-  int NextRegionId = 0;
-
-  bool HaveResult = false;
-  selfsim::SimilarityResult Result;
-  std::vector<int> CellLabels; // per input cell, as used by the last update
-};
-
 vtkSimilarityMap::vtkSimilarityMap()
-  : Internal(new Internals)
+  : Model(vtkSmartPointer<vtkSimilarityModel>::New())
 {
   this->SetLabelArrayName(selfsim::DefaultLabelArrayName);
 }
@@ -65,56 +45,25 @@ vtkSimilarityMap::~vtkSimilarityMap()
   this->SetLabelArrayName(nullptr);
 }
 
-std::string vtkSimilarityMap::PrepareSignature(vtkPolyData* input, bool& droppedCommitted)
+void vtkSimilarityMap::SetModel(vtkSimilarityModel* model)
 {
-  const char* requested = this->SignatureArrayName;
-  Internals& internal = *this->Internal;
-  droppedCommitted = false;
-  vtkDataArray* array = selfsim::FindMultiScaleArray(input, requested ? requested : "");
-  if (!array)
+  if (model == this->Model.Get() || (!model && this->Model && this->Model->GetReferenceCount() == 1))
   {
-    return requested && *requested
-      ? "the input has no point array '" + std::string(requested) +
-        "' (compute a signature first, e.g. with vtkSmoothShapeDiameterSignature)"
-      : std::string("the input has no multi-scale signature (a point array <Name> with a field "
-                    "array <Name>Scales); compute one first, e.g. with "
-                    "vtkSmoothShapeDiameterSignature or vtkHeatKernelSignature");
+    return;
   }
-  const std::string name = array->GetName();
-  selfsim::MultiScaleArrays arrays;
-  const std::string problem = selfsim::GetMultiScaleArrays(input, name, true, arrays);
-  if (!problem.empty())
-  {
-    return problem;
-  }
-  const vtkMTimeType time = arrays.Time;
-  if (internal.Model.HasSignature() && internal.SourceArray == array &&
-    internal.SourceTime == time && internal.SourcePoints == input->GetNumberOfPoints() &&
-    internal.Model.Signature().Name() == name)
-  {
-    return {};
-  }
-  const selfsim::ScaleKind kind = arrays.Kind;
-  const vtkIdType n = input->GetNumberOfPoints();
-  const Eigen::MatrixXd values = selfsim::MultiScaleValues(arrays);
-  const Eigen::VectorXd scaleValues = selfsim::MultiScaleScales(arrays);
-  const selfsim::MultiScaleSignature& current = internal.Model.Signature();
-  const bool same = internal.Model.HasSignature() && current.Name() == name &&
-    current.NumberOfVertices() == n && current.Checksum() == selfsim::SignatureChecksum(values) &&
-    current.Scales() == scaleValues && current.Kind() == kind;
-  if (!same)
-  {
-    droppedCommitted = !internal.Model.Committed().empty();
-    const std::string error = internal.Model.SetSignature(name, values, scaleValues, kind);
-    if (!error.empty())
-    {
-      return error;
-    }
-  }
-  internal.SourceArray = array;
-  internal.SourceTime = time;
-  internal.SourcePoints = n;
-  return {};
+  this->Model = model ? vtkSmartPointer<vtkSimilarityModel>(model)
+                      : vtkSmartPointer<vtkSimilarityModel>::New();
+  this->Modified();
+}
+
+vtkSimilarityModel* vtkSimilarityMap::GetModel()
+{
+  return this->Model;
+}
+
+vtkMTimeType vtkSimilarityMap::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->Model->GetMTime());
 }
 
 int vtkSimilarityMap::RequestData(
@@ -123,8 +72,8 @@ int vtkSimilarityMap::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->SetErrorCode(vtkErrorCode::NoError);
-  Internals& internal = *this->Internal;
-  internal.HaveResult = false;
+  vtkSimilarityModel::Internals& internal = *this->Model->Internal;
+  internal.HaveRelationSet = false;
   selfsim::TriangleMesh mesh;
   if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
   {
@@ -132,7 +81,8 @@ int vtkSimilarityMap::RequestData(
     return 0;
   }
   bool dropped = false;
-  const std::string signatureError = this->PrepareSignature(input, dropped);
+  const std::string signatureError = internal.PrepareSignature(
+    input, this->SignatureArrayName ? this->SignatureArrayName : "", dropped);
   if (!signatureError.empty())
   {
     vtkErrorMacro(<< "No similarity map: " << signatureError << ".");
@@ -165,7 +115,7 @@ int vtkSimilarityMap::RequestData(
       cellLabels[static_cast<size_t>(c)] = static_cast<int>(label);
     }
   }
-  for (const Internals::Region& region : internal.Regions)
+  for (const vtkSimilarityModel::Internals::Region& region : internal.Regions)
   {
     for (vtkIdType c : region.Cells)
     {
@@ -203,7 +153,7 @@ int vtkSimilarityMap::RequestData(
   selfsim::SimilarityResult result;
   if (error.empty())
   {
-    error = internal.Model.Evaluate(vertexLabels, options, result);
+    error = internal.Kernel.Evaluate(vertexLabels, options, result);
   }
   if (!error.empty())
   {
@@ -231,20 +181,13 @@ int vtkSimilarityMap::RequestData(
   {
     // S'(x, t_s) with the committed sets' and this labeling's exceptions, in signature units:
     // what curve propagation compares along curves.
-    const selfsim::MultiScaleSignature& signature = internal.Model.Signature();
-    Eigen::VectorXd column;
-    signature.Column(result.Set.GridScale, column);
-    for (const selfsim::Bump& bump : result.Set.Bumps)
-    {
-      column[bump.Vertex] +=
-        bump.Offset * selfsim::Falloff(std::abs(result.Set.GridScale - bump.Center) / bump.Width);
-    }
+    const selfsim::MultiScaleSignature& signature = internal.Kernel.Signature();
     vtkNew<vtkDoubleArray> atScale;
-    atScale->SetName((signature.Name() + "AtSimilarityScale").c_str());
+    atScale->SetName(selfsim::AtSimilarityScaleArrayName(signature.Name()).c_str());
     atScale->SetNumberOfValues(n);
     for (vtkIdType v = 0; v < n; ++v)
     {
-      atScale->SetValue(v, column[v] * signature.Unit());
+      atScale->SetValue(v, result.AtScale[v] * signature.Unit());
     }
     output->GetPointData()->AddArray(atScale);
   }
@@ -282,7 +225,7 @@ int vtkSimilarityMap::RequestData(
   }
   output->GetCellData()->AddArray(usedLabels);
 
-  const double unit = internal.Model.Signature().Unit();
+  const double unit = internal.Kernel.Signature().Unit();
   vtkNew<vtkDoubleArray> scale;
   scale->SetName("SimilarityScale");
   scale->InsertNextValue(result.Set.Scale);
@@ -303,165 +246,24 @@ int vtkSimilarityMap::RequestData(
   exceptions->SetName("SimilarityExceptions");
   exceptions->InsertNextValue(result.PushedDissimilar);
   exceptions->InsertNextValue(result.PushedUnlabeled);
+  vtkNew<vtkIntArray> committed;
+  committed->SetName("SimilarityCommittedSets");
+  committed->InsertNextValue(static_cast<int>(internal.Kernel.Committed().size()));
   for (vtkAbstractArray* array :
     { static_cast<vtkAbstractArray*>(scale.Get()), static_cast<vtkAbstractArray*>(interval.Get()),
       static_cast<vtkAbstractArray*>(objective.Get()),
       static_cast<vtkAbstractArray*>(conflictCount.Get()),
-      static_cast<vtkAbstractArray*>(exceptions.Get()) })
+      static_cast<vtkAbstractArray*>(exceptions.Get()),
+      static_cast<vtkAbstractArray*>(committed.Get()) })
   {
     output->GetFieldData()->AddArray(array);
   }
-  internal.Result = std::move(result);
-  internal.CellLabels = std::move(cellLabels);
-  internal.HaveResult = true;
+  // The relation set goes to the model (without modifying it: this update stays current), which
+  // commits or saves it on request.
+  internal.Latest = std::move(result.Set);
+  internal.LatestCellLabels = std::move(cellLabels);
+  internal.HaveRelationSet = true;
   this->UpdateProgress(1.0);
-  return 1;
-}
-
-int vtkSimilarityMap::AddRegion(vtkIdList* cells, int label)
-{
-  if (label != 1 && label != 2)
-  {
-    vtkErrorMacro(<< "A region's label is 1 (similar) or 2 (dissimilar), not " << label << ".");
-    return -1;
-  }
-  Internals::Region region{ this->Internal->NextRegionId++, label, {} };
-  if (cells)
-  {
-    region.Cells.assign(cells->begin(), cells->end());
-  }
-  this->Internal->Regions.push_back(std::move(region));
-  this->Modified();
-  return this->Internal->Regions.back().Id;
-}
-
-bool vtkSimilarityMap::RemoveRegion(int id)
-{
-  auto& regions = this->Internal->Regions;
-  for (auto it = regions.begin(); it != regions.end(); ++it)
-  {
-    if (it->Id == id)
-    {
-      regions.erase(it);
-      this->Modified();
-      return true;
-    }
-  }
-  return false;
-}
-
-void vtkSimilarityMap::ClearRegions()
-{
-  if (!this->Internal->Regions.empty())
-  {
-    this->Internal->Regions.clear();
-    this->Modified();
-  }
-}
-
-int vtkSimilarityMap::GetNumberOfRegions()
-{
-  return static_cast<int>(this->Internal->Regions.size());
-}
-
-int vtkSimilarityMap::Commit()
-{
-  this->Update();
-  if (!this->Internal->HaveResult)
-  {
-    vtkErrorMacro(<< "Nothing to commit: the last update failed (see its error).");
-    return 0;
-  }
-  this->Internal->Model.Commit(this->Internal->Result.Set);
-  this->Internal->Regions.clear();
-  this->Modified();
-  return 1;
-}
-
-void vtkSimilarityMap::ClearCommitted()
-{
-  if (!this->Internal->Model.Committed().empty())
-  {
-    this->Internal->Model.ClearCommitted();
-    this->Modified();
-  }
-}
-
-int vtkSimilarityMap::GetNumberOfCommittedSets()
-{
-  return static_cast<int>(this->Internal->Model.Committed().size());
-}
-
-int vtkSimilarityMap::SaveModel(const char* fileName)
-{
-  if (!fileName || !*fileName)
-  {
-    vtkErrorMacro(<< "SaveModel needs a file name.");
-    return 0;
-  }
-  if (!this->Internal->HaveResult)
-  {
-    vtkErrorMacro(<< "SaveModel needs a successful update first.");
-    return 0;
-  }
-  const std::string error = this->Internal->Model.Save(fileName, this->Internal->CellLabels);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< "The model was not saved: " << error << ".");
-    return 0;
-  }
-  return 1;
-}
-
-int vtkSimilarityMap::LoadModel(const char* fileName)
-{
-  if (!fileName || !*fileName)
-  {
-    vtkErrorMacro(<< "LoadModel needs a file name.");
-    return 0;
-  }
-  if (this->GetNumberOfInputConnections(0) > 0)
-  {
-    this->GetInputAlgorithm()->Update();
-  }
-  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!input)
-  {
-    vtkErrorMacro(<< "LoadModel needs the input mesh (with its signature) connected first.");
-    return 0;
-  }
-  bool dropped = false;
-  const std::string signatureError = this->PrepareSignature(input, dropped);
-  if (!signatureError.empty())
-  {
-    vtkErrorMacro(<< "The model was not loaded: " << signatureError << ".");
-    return 0;
-  }
-  std::vector<int> labels;
-  const std::string error =
-    this->Internal->Model.Load(fileName, static_cast<int>(input->GetNumberOfCells()), labels);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error << ".");
-    return 0;
-  }
-  this->Internal->Regions.clear();
-  for (int label = 1; label <= 2; ++label)
-  {
-    Internals::Region region{ this->Internal->NextRegionId++, label, {} };
-    for (size_t c = 0; c < labels.size(); ++c)
-    {
-      if (labels[c] == label)
-      {
-        region.Cells.push_back(static_cast<vtkIdType>(c));
-      }
-    }
-    if (!region.Cells.empty())
-    {
-      this->Internal->Regions.push_back(std::move(region));
-    }
-  }
-  this->Modified();
   return 1;
 }
 
@@ -481,6 +283,5 @@ void vtkSimilarityMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntervalQuantile: " << this->IntervalQuantile << "\n";
   os << indent << "DissimilarReach: " << this->DissimilarReach << "\n";
   os << indent << "RefineScale: " << (this->RefineScale ? "On" : "Off") << "\n";
-  os << indent << "NumberOfRegions: " << this->Internal->Regions.size() << "\n";
-  os << indent << "NumberOfCommittedSets: " << this->Internal->Model.Committed().size() << "\n";
+  os << indent << "Model: " << this->Model.Get() << "\n";
 }

@@ -8,16 +8,21 @@
  * its median absolute deviation, coarse over the samples then L-BFGS-B), takes the interval of
  * the similar values at t_s, pushes dissimilar values out of it with the exception map (C¹
  * impulse falloff of eq. 5 across scales), and marks every vertex whose perturbed value lies in
- * the interval. Committed relation sets are remembered: later labelings see their exceptions.
- * Graus, Jacobson, Gingold, "Shape Diameter Signature…", CAD 2021, §4. The default Method
- * classifies over the whole signature instead of at t_s alone (see SetMethod).
+ * the interval (Documentation/Algorithms.md §5). Graus, Jacobson, Gingold, "Interacting with
+ * Self-Similarity", CAD 2021, §4. The default Method classifies over the whole signature instead
+ * of at t_s alone (see SetMethod, Algorithms.md §5.6).
+ *
+ * The filter holds no labels and no history: what the user has said lives in its Model (a
+ * vtkSimilarityModel: regions over the label array, committed relation sets, its file), a
+ * parameter like any other. An update hands its relation set to the model, which can then
+ * commit it; later updates see the committed sets' exceptions.
  *
  * Input: a triangle mesh (polygons and strips are triangulated; labels stay per input cell)
- * with a multi-scale point array (ALGORITHMS.md §1: `<Name>`, field `<Name>Scales`, field
+ * with a multi-scale point array (Algorithms.md §1.1: `<Name>`, field `<Name>Scales`, field
  * string `<Name>ScaleKind`; SSDS, HKS, WKS or any array following it) and, optionally, a cell
- * array of labels (`Label` by default: 0 none, 1 similar, 2 dissimilar). Regions added with
- * AddRegion() override the array's labels, later regions over earlier ones. Changing labels
- * re-runs only this cheap step: the signature is read once (keyed on the array's MTime).
+ * array of labels (`Label` by default: 0 none, 1 similar, 2 dissimilar). The model's regions
+ * override the array's labels. Changing labels re-runs only this cheap step: the model reads
+ * the signature once (keyed on the arrays' MTime).
  *
  * Output arrays (the input's arrays are passed through):
  * - `Similar` (point, vtkUnsignedCharArray, 1 component): 1 similar, 0 not; labeled vertices
@@ -34,7 +39,7 @@
  *   dissimilar and at least one is similar (a dissimilar stroke next to a part does not take
  *   the part's rim with it).
  * - `SimilarityLabel` (cell, vtkUnsignedCharArray, 1): the labels this update used (0 none,
- *   1 similar, 2 dissimilar): the label array with the regions applied.
+ *   1 similar, 2 dissimilar): the label array with the model's regions applied.
  * - `SimilarityScale` (field, vtkDoubleArray, 1): t_s in the signature's scale parameter.
  * - `SimilarityInterval` (field, vtkDoubleArray, 2): [I_min, I_max] in signature units.
  * - `ScaleObjective` (field, vtkDoubleArray, one value per scale sample): E_scale at each
@@ -45,13 +50,16 @@
  *   out of the interval at t_s by this labeling's exception map (the paper's classification
  *   uses it; the multi-scale one does not, but a committed set keeps these bumps, so later
  *   queries of either method see them).
+ * - `SimilarityCommittedSets` (field, vtkIntArray, 1): the committed relation sets this update
+ *   saw.
  *
  * @warning The signature needs at least 2 scales; there must be at least one similar label
  * and at least one unlabeled vertex. A vertex of both a similar and a dissimilar face becomes
  * unlabeled with the paper's method and similar with the multi-scale one (counted in
  * `SimilarityConflicts`), which is not an error.
  *
- * @sa vtkSmoothShapeDiameterSignature vtkHeatKernelSignature vtkWaveKernelSignature
+ * @sa vtkSimilarityModel vtkSimilaritySession vtkSmoothShapeDiameterSignature
+ * vtkHeatKernelSignature vtkWaveKernelSignature
  */
 #ifndef vtkSimilarityMap_h
 #define vtkSimilarityMap_h
@@ -60,10 +68,9 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
-#include <memory>
-#include <string>
+#include <vtkSmartPointer.h>
 
-class vtkIdList;
+class vtkSimilarityModel;
 
 class SELFSIMSIMILARITY_EXPORT vtkSimilarityMap : public vtkPolyDataAlgorithm
 {
@@ -80,8 +87,8 @@ public:
   ///@}
 
   ///@{
-  /// The cell array of labels (0 none, 1 similar, 2 dissimilar); absent is allowed when regions
-  /// are added through AddRegion(). Default `Label`.
+  /// The cell array of labels (0 none, 1 similar, 2 dissimilar); absent is allowed when the
+  /// model has regions. Default `Label`.
   vtkSetStringMacro(LabelArrayName);
   vtkGetStringMacro(LabelArrayName);
   ///@}
@@ -92,7 +99,7 @@ public:
     DiscriminativeRule = 1
   };
   ///@{
-  /// The objective when there are no dissimilar labels (ALGORITHMS.md §4): 0 the paper's
+  /// The objective when there are no dissimilar labels (Algorithms.md §5.3): 0 the paper's
   /// (the flattest scale), 1 discriminative (within-P over P-to-unlabeled differences).
   /// Default 0 (chosen by measurement, see Documentation/Architecture.md).
   vtkSetClampMacro(NoDissimilarRule, int, 0, 1);
@@ -160,28 +167,16 @@ public:
   vtkBooleanMacro(RefineScale, bool);
   ///@}
 
-  /// Adds a labeled region (input cell ids, label 1 similar or 2 dissimilar); returns its id,
-  /// or −1 (with an error) for a bad label.
-  int AddRegion(vtkIdList* cells, int label);
-  /// Removes a region: the labels are exactly as if it had never been added. False if unknown.
-  bool RemoveRegion(int id);
-  void ClearRegions();
-  int GetNumberOfRegions();
+  ///@{
+  /// The labels and committed relation sets the map uses (see vtkSimilarityModel). Default: a
+  /// model of its own, empty. Several maps may share one model; setting null restores an empty
+  /// model of its own.
+  void SetModel(vtkSimilarityModel* model);
+  vtkSimilarityModel* GetModel();
+  ///@}
 
-  /// Updates, then remembers the current relation set (scale, interval, exceptions) and clears
-  /// the regions. Returns 1 on success, 0 (with an error) when there is nothing to commit.
-  int Commit();
-  /// Forgets every committed relation set.
-  void ClearCommitted();
-  int GetNumberOfCommittedSets();
-
-  /// Writes the model (signature identity, current labels, committed sets) as JSON, atomically.
-  /// Needs a successful update first. Returns 1 on success.
-  int SaveModel(const char* fileName);
-  /// Reads a model saved for this mesh and signature (updating the input first if needed):
-  /// its labels replace the regions and its committed sets the current ones. On any error
-  /// (another mesh, a changed signature, a corrupt file) nothing changes. Returns 1 on success.
-  int LoadModel(const char* fileName);
+  /// Includes the model's modification time.
+  vtkMTimeType GetMTime() override;
 
 protected:
   vtkSimilarityMap();
@@ -199,14 +194,11 @@ protected:
   double DissimilarReach = 0.25;
   bool RefineScale = true;
 
+  vtkSmartPointer<vtkSimilarityModel> Model;
+
 private:
   vtkSimilarityMap(const vtkSimilarityMap&) = delete;
   void operator=(const vtkSimilarityMap&) = delete;
-
-  struct Internals;
-  std::unique_ptr<Internals> Internal;
-  /// Reads the signature into the model when its source changed; "" on success.
-  std::string PrepareSignature(vtkPolyData* input, bool& droppedCommitted);
 };
 
 #endif

@@ -100,8 +100,8 @@ def main():
     similarity = selfsim.vtkSimilarityMap()
     similarity.SetInputData(out)
     similarity.SetSignatureArrayName(name)
-    similarity.AddRegion(id_list(similar_cells), 1)
-    similarity.AddRegion(id_list(dissimilar_cells), 2)
+    similarity.GetModel().AddRegion(id_list(similar_cells), 1)
+    similarity.GetModel().AddRegion(id_list(dissimilar_cells), 2)
     similarity.Update()
     result = vtk_to_numpy(similarity.GetOutput().GetPointData().GetArray("Similar")) > 0.5
     print(f"{name} {which}: best IoU over scales {best[0]:.3f} (scale {best[1]}); "

@@ -9,6 +9,7 @@
 #include "vtkMinCutSegmentation.h"
 #include "vtkShapeDiameterFunction.h"
 #include "vtkSimilarityMap.h"
+#include "vtkSimilarityModel.h"
 #include "vtkSmoothShapeDiameterSignature.h"
 
 #include <vtkAppendPolyData.h>
@@ -76,10 +77,10 @@ vtkSmartPointer<vtkPolyData> Similarity(vtkPolyData* input, const std::vector<vt
   map->SetInputData(input);
   map->SetNoDissimilarRule(rule);
   map->SetMethod(method);
-  map->AddRegion(IdList(similar), 1);
+  map->GetModel()->AddRegion(IdList(similar), 1);
   if (!dissimilar.empty())
   {
-    map->AddRegion(IdList(dissimilar), 2);
+    map->GetModel()->AddRegion(IdList(dissimilar), 2);
   }
   map->Update();
   EXPECT_EQ(map->GetErrorCode(), 0u);

@@ -5,6 +5,7 @@
 #include "selfsimTestMeshes.h"
 #include "vtkHeatKernelSignature.h"
 #include "vtkSimilarityMap.h"
+#include "vtkSimilarityModel.h"
 #include "vtkShapeDiameterFunction.h"
 #include "vtkSmoothShapeDiameterSignature.h"
 
@@ -129,7 +130,7 @@ TEST_P(Scenario, FingersAndToes)
   map->SetInputData(input);
   map->SetSignatureArrayName(signature.c_str());
   map->SetMethodToPaper(); // the paper's scenario with the paper's classification
-  const int finger = map->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
+  const int finger = map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   auto shares = [&](const char* what)
@@ -145,7 +146,7 @@ TEST_P(Scenario, FingersAndToes)
   shares("one finger");
   const double stepOne = std::max(IoU(map->GetOutput(), creature.Part, Fingers),
     IoU(map->GetOutput(), creature.Part, { 1, 2, 3, 4, 5, 6, 7, 8 }));
-  const int toe = map->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
+  const int toe = map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
   map->Update();
   shares("with a toe");
   const double stepTwo = IoU(map->GetOutput(), creature.Part, Fingers);
@@ -159,10 +160,10 @@ TEST_P(Scenario, FingersAndToes)
   (void)finger;
   (void)toe;
 
-  ASSERT_EQ(map->Commit(), 1);
-  EXPECT_EQ(map->GetNumberOfRegions(), 0);
-  EXPECT_EQ(map->GetNumberOfCommittedSets(), 1);
-  map->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
+  ASSERT_EQ(map->GetModel()->Commit(), 1);
+  EXPECT_EQ(map->GetModel()->GetNumberOfRegions(), 0);
+  EXPECT_EQ(map->GetModel()->GetNumberOfCommittedSets(), 1);
+  map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   const double toesAfter = LargestShare(map->GetOutput(), creature.Part, Toes);
@@ -197,17 +198,17 @@ TEST_P(Scenario, FingersAndToesMultiScale)
   map->SetInputData(input);
   map->SetSignatureArrayName(signature.c_str());
   ASSERT_EQ(map->GetMethod(), vtkSimilarityMap::MultiScaleMethod);
-  map->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
+  map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   const double stepOne = std::max(IoU(map->GetOutput(), creature.Part, Fingers),
     IoU(map->GetOutput(), creature.Part, { 1, 2, 3, 4, 5, 6, 7, 8 }));
-  map->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
+  map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
   map->Update();
   const double stepTwo = IoU(map->GetOutput(), creature.Part, Fingers);
   const double toesSimilar = LargestShare(map->GetOutput(), creature.Part, { 6, 7, 8 });
-  ASSERT_EQ(map->Commit(), 1);
-  map->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
+  ASSERT_EQ(map->GetModel()->Commit(), 1);
+  map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   const double toesAfter = LargestShare(map->GetOutput(), creature.Part, Toes);
@@ -247,7 +248,7 @@ TEST(SimilarityMap, RegionsModelsAndArrays)
   vtkSmartPointer<vtkPolyData> input = WithHKS(creature.Mesh);
   vtkNew<vtkSimilarityMap> map;
   map->SetInputData(input);
-  const int finger = map->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
+  const int finger = map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   vtkPolyData* out = map->GetOutput();
@@ -276,7 +277,7 @@ TEST(SimilarityMap, RegionsModelsAndArrays)
   reference->DeepCopy(out->GetPointData()->GetArray("Similar"));
 
   // Adding and removing a region restores the previous result exactly.
-  const int toe = map->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
+  const int toe = map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
   map->Update();
   {
     // HKSAtSimilarityScale, S'(x, t_s) in HKS units: the finger's values span the interval,
@@ -310,8 +311,8 @@ TEST(SimilarityMap, RegionsModelsAndArrays)
     // Some toe vertices were inside before the exception map pushed them out.
     EXPECT_GT(pushed->GetFieldData()->GetArray("SimilarityExceptions")->GetComponent(0, 0), 0.0);
   }
-  EXPECT_TRUE(map->RemoveRegion(toe));
-  EXPECT_FALSE(map->RemoveRegion(toe));
+  EXPECT_TRUE(map->GetModel()->RemoveRegion(toe));
+  EXPECT_FALSE(map->GetModel()->RemoveRegion(toe));
   map->Update();
   vtkDataArray* again = map->GetOutput()->GetPointData()->GetArray("Similar");
   for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
@@ -356,15 +357,15 @@ TEST(SimilarityMap, RegionsModelsAndArrays)
 
   // Save, then load into a new filter: the same classification bit for bit.
   map->Update();
-  ASSERT_EQ(map->Commit(), 1);
-  map->AddRegion(IdList(CellsOf(input, creature.Part, 2)), 1);
+  ASSERT_EQ(map->GetModel()->Commit(), 1);
+  map->GetModel()->AddRegion(IdList(CellsOf(input, creature.Part, 2)), 1);
   map->Update();
   const std::string path = selfsim::test::ScratchFile("map_model.json");
-  ASSERT_EQ(map->SaveModel(path.c_str()), 1);
+  ASSERT_EQ(map->GetModel()->Save(path.c_str()), 1);
   vtkNew<vtkSimilarityMap> restored;
   restored->SetInputData(input);
-  ASSERT_EQ(restored->LoadModel(path.c_str()), 1);
-  EXPECT_EQ(restored->GetNumberOfCommittedSets(), 1);
+  ASSERT_EQ(restored->GetModel()->Load(path.c_str(), input), 1);
+  EXPECT_EQ(restored->GetModel()->GetNumberOfCommittedSets(), 1);
   restored->Update();
   vtkDataArray* a = map->GetOutput()->GetPointData()->GetArray("SimilarityScore");
   vtkDataArray* b = restored->GetOutput()->GetPointData()->GetArray("SimilarityScore");
@@ -374,12 +375,66 @@ TEST(SimilarityMap, RegionsModelsAndArrays)
   }
   // A model of another mesh is refused and changes nothing.
   vtkNew<vtkSimilarityMap> stranger;
-  stranger->SetInputData(WithHKS(selfsim::test::ToPolyData(selfsim::test::Icosphere(2))));
-  stranger->AddRegion(IdList({ 0, 1, 2 }), 1);
-  EXPECT_EQ(stranger->LoadModel(path.c_str()), 0);
-  EXPECT_EQ(stranger->GetNumberOfCommittedSets(), 0);
-  EXPECT_EQ(stranger->GetNumberOfRegions(), 1);
+  vtkSmartPointer<vtkPolyData> other =
+    WithHKS(selfsim::test::ToPolyData(selfsim::test::Icosphere(2)));
+  stranger->SetInputData(other);
+  stranger->GetModel()->AddRegion(IdList({ 0, 1, 2 }), 1);
+  EXPECT_EQ(stranger->GetModel()->Load(path.c_str(), other), 0);
+  EXPECT_EQ(stranger->GetModel()->GetNumberOfCommittedSets(), 0);
+  EXPECT_EQ(stranger->GetModel()->GetNumberOfRegions(), 1);
   (void)finger;
+}
+
+// The map is stateless: labels and relation sets live in the model it is given, nothing updates
+// by itself, and a model shared by two maps is seen by both.
+TEST(SimilarityModel, ParameterOfStatelessMaps)
+{
+  static const Creature creature = MakeCreature();
+  vtkSmartPointer<vtkPolyData> input = WithHKS(creature.Mesh);
+  vtkNew<vtkSimilarityModel> model;
+  EXPECT_EQ(model->Commit(), 0); // nothing evaluated yet
+  EXPECT_EQ(model->Save(selfsim::test::ScratchFile("never.json").c_str()), 0);
+  vtkNew<vtkSimilarityMap> first, second;
+  for (vtkSimilarityMap* map : { first.Get(), second.Get() })
+  {
+    map->SetInputData(input);
+    map->SetModel(model);
+  }
+  EXPECT_EQ(first->GetModel(), model.Get());
+  model->AddRegion(IdList(CellsOf(input, creature.Part, 1)), 1);
+  EXPECT_FALSE(model->HasRelationSet());
+  first->Update();
+  ASSERT_EQ(first->GetErrorCode(), 0u);
+  EXPECT_TRUE(model->HasRelationSet());
+  const vtkMTimeType before = first->GetMTime();
+  vtkDataArray* used = first->GetOutput()->GetCellData()->GetArray("SimilarityLabel");
+  const double usedBefore = used->GetRange()[1];
+  // A change of the model invalidates what was evaluated; the map does not re-run by itself.
+  const int toe = model->AddRegion(IdList(CellsOf(input, creature.Part, 5)), 2);
+  EXPECT_GT(first->GetMTime(), before);
+  EXPECT_FALSE(model->HasRelationSet());
+  EXPECT_EQ(model->Commit(), 0);
+  EXPECT_EQ(first->GetOutput()->GetCellData()->GetArray("SimilarityLabel")->GetRange()[1],
+    usedBefore);
+  EXPECT_TRUE(model->RemoveRegion(toe));
+  first->Update();
+  ASSERT_EQ(model->Commit(), 1);
+  EXPECT_EQ(model->GetNumberOfRegions(), 0);
+  EXPECT_EQ(model->GetNumberOfCommittedSets(), 1);
+  // The second map sees the committed set.
+  model->AddRegion(IdList(CellsOf(input, creature.Part, 3)), 1);
+  second->Update();
+  ASSERT_EQ(second->GetErrorCode(), 0u);
+  EXPECT_EQ(
+    second->GetOutput()->GetFieldData()->GetArray("SimilarityCommittedSets")->GetComponent(0, 0),
+    1.0);
+  // Null gives the map an empty model of its own again.
+  second->SetModel(nullptr);
+  ASSERT_NE(second->GetModel(), model.Get());
+  EXPECT_EQ(second->GetModel()->GetNumberOfCommittedSets(), 0);
+  std::ostringstream printed;
+  model->Print(printed);
+  EXPECT_NE(printed.str().find("NumberOfCommittedSets: 1"), std::string::npos);
 }
 
 TEST(SimilarityMap, ErrorPaths)
@@ -388,7 +443,7 @@ TEST(SimilarityMap, ErrorPaths)
   vtkNew<vtkSimilarityMap> map;
   // No signature.
   map->SetInputData(sphere);
-  map->AddRegion(IdList({ 0 }), 1);
+  map->GetModel()->AddRegion(IdList({ 0 }), 1);
   map->Update();
   EXPECT_NE(map->GetErrorCode(), 0u);
   EXPECT_EQ(map->GetOutput()->GetNumberOfPoints(), 0); // no half-filled output
@@ -403,26 +458,26 @@ TEST(SimilarityMap, ErrorPaths)
   // No similar label; all vertices labeled; labels out of range.
   vtkSmartPointer<vtkPolyData> hks = WithHKS(sphere);
   map->SetInputData(hks);
-  map->ClearRegions();
-  map->AddRegion(IdList({ 0 }), 2);
+  map->GetModel()->ClearRegions();
+  map->GetModel()->AddRegion(IdList({ 0 }), 2);
   map->Update();
   EXPECT_NE(map->GetErrorCode(), 0u);
-  map->ClearRegions();
+  map->GetModel()->ClearRegions();
   std::vector<vtkIdType> all;
   for (vtkIdType c = 0; c < hks->GetNumberOfCells(); ++c)
   {
     all.push_back(c);
   }
-  map->AddRegion(IdList(all), 1);
+  map->GetModel()->AddRegion(IdList(all), 1);
   map->Update();
   EXPECT_NE(map->GetErrorCode(), 0u);
-  EXPECT_EQ(map->Commit(), 0);
-  map->ClearRegions();
-  EXPECT_EQ(map->AddRegion(IdList({ 0 }), 3), -1);
-  map->AddRegion(IdList({ 100000 }), 1);
+  EXPECT_EQ(map->GetModel()->Commit(), 0);
+  map->GetModel()->ClearRegions();
+  EXPECT_EQ(map->GetModel()->AddRegion(IdList({ 0 }), 3), -1);
+  map->GetModel()->AddRegion(IdList({ 100000 }), 1);
   map->Update();
   EXPECT_NE(map->GetErrorCode(), 0u);
-  map->ClearRegions();
+  map->GetModel()->ClearRegions();
   vtkNew<vtkIntArray> labels;
   labels->SetName("Label");
   labels->SetNumberOfValues(hks->GetNumberOfCells());
@@ -440,12 +495,12 @@ TEST(SimilarityMap, ErrorPaths)
   map->Update();
   ASSERT_EQ(map->GetErrorCode(), 0u);
   const std::string path = selfsim::test::ScratchFile("broken_model.json");
-  ASSERT_EQ(map->SaveModel(path.c_str()), 1);
+  ASSERT_EQ(map->GetModel()->Save(path.c_str()), 1);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
   std::ofstream(path) << text.str().substr(0, 100);
-  EXPECT_EQ(map->LoadModel(path.c_str()), 0);
+  EXPECT_EQ(map->GetModel()->Load(path.c_str(), bad), 0);
   std::ostringstream printed;
   map->Print(printed);
   for (const char* name :
@@ -518,8 +573,8 @@ TEST_P(RealMesh, PSB)
     std::vector<vtkIdType> truthCells;
     if (hand)
     {
-      map->AddRegion(IdList(labels["finger1"]), 1);
-      map->AddRegion(IdList(labels["thumb"]), 2);
+      map->GetModel()->AddRegion(IdList(labels["finger1"]), 1);
+      map->GetModel()->AddRegion(IdList(labels["thumb"]), 2);
       for (const char* f : { "finger1", "finger2", "finger3", "finger4" })
       {
         truthCells.insert(truthCells.end(), labels[f].begin(), labels[f].end());
@@ -527,8 +582,8 @@ TEST_P(RealMesh, PSB)
     }
     else
     {
-      map->AddRegion(IdList(OnePiece(mesh, labels["leg"])), 1);
-      map->AddRegion(IdList(labels["neck"]), 2);
+      map->GetModel()->AddRegion(IdList(OnePiece(mesh, labels["leg"])), 1);
+      map->GetModel()->AddRegion(IdList(labels["neck"]), 2);
       truthCells = labels["leg"];
     }
     map->Update();

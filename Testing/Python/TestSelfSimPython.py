@@ -102,7 +102,7 @@ class SelfSimPythonTest(unittest.TestCase):
         cells = vtkIdList()
         for c in (0, 1, 2, 3):
             cells.InsertNextId(c)
-        similarity.AddRegion(cells, 1)
+        similarity.GetModel().AddRegion(cells, 1)
         segmentation = selfsim.vtkMinCutSegmentation()
         segmentation.SetInputConnection(similarity.GetOutputPort())
         segmentation.GenerateSegmentPiecesOn()
