@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkLabelBrushRepresentation.h"
 
+#include "selfsimLabelHistory.h"
 #include "selfsimSurfacePicker.h"
 
 #include <vtkActor.h>
@@ -8,6 +9,8 @@
 #include <vtkDataArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -16,6 +19,7 @@
 #include <vtkRegularPolygonSource.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <utility>
@@ -31,10 +35,11 @@ struct vtkLabelBrushRepresentation::Internals
   vtkNew<vtkActor> Actor;
   bool CursorVisible = false;
   bool Stroking = false;
-  /// The value each cell had before the current stroke first changed it.
+  /// The strokes: each cell's value before a stroke first changed it.
+  selfsim::LabelHistory History;
+  /// The last finished stroke's changes (for GetLastStroke), in cell order.
+  std::vector<selfsim::LabelHistory::Change> LastStroke;
   std::unordered_map<vtkIdType, double> StrokeOld;
-  std::vector<std::vector<std::pair<vtkIdType, double>>> Undo;
-  vtkIdType LastStrokeCells = 0;
   bool HaveLast = false;
   double LastDisplay[2] = { 0.0, 0.0 };
   double LastWorld[3] = { 0.0, 0.0, 0.0 };
@@ -66,7 +71,8 @@ void vtkLabelBrushRepresentation::SetMesh(vtkPolyData* mesh)
   if (mesh != this->Internal->Picker.GetMesh())
   {
     this->Internal->Picker.SetMesh(mesh);
-    this->Internal->Undo.clear();
+    this->Internal->History.Clear();
+    this->Internal->LastStroke.clear();
     this->Modified();
   }
 }
@@ -149,6 +155,7 @@ bool vtkLabelBrushRepresentation::Dab(double x, double y)
     if (old != this->PaintLabel)
     {
       internal.StrokeOld.emplace(cell, old);
+      internal.History.Record(cell, old);
       labels->SetComponent(cell, 0, this->PaintLabel);
       changed = true;
     }
@@ -172,6 +179,7 @@ void vtkLabelBrushRepresentation::StartWidgetInteraction(double eventPos[2])
   Internals& internal = *this->Internal;
   internal.Stroking = true;
   internal.StrokeOld.clear();
+  internal.History.Begin();
   internal.HaveLast = false;
   this->Dab(eventPos[0], eventPos[1]);
   this->InteractionState = Painting;
@@ -215,15 +223,9 @@ void vtkLabelBrushRepresentation::EndWidgetInteraction(double[2])
     return;
   }
   internal.Stroking = false;
-  internal.LastStrokeCells = static_cast<vtkIdType>(internal.StrokeOld.size());
-  if (!internal.StrokeOld.empty())
-  {
-    internal.Undo.emplace_back(internal.StrokeOld.begin(), internal.StrokeOld.end());
-    if (internal.Undo.size() > 100)
-    {
-      internal.Undo.erase(internal.Undo.begin());
-    }
-  }
+  internal.History.End();
+  internal.LastStroke.assign(internal.StrokeOld.begin(), internal.StrokeOld.end());
+  std::sort(internal.LastStroke.begin(), internal.LastStroke.end());
   internal.StrokeOld.clear();
   this->InteractionState = internal.CursorVisible ? OnSurface : Outside;
 }
@@ -232,28 +234,27 @@ bool vtkLabelBrushRepresentation::Undo()
 {
   Internals& internal = *this->Internal;
   vtkDataArray* labels = LabelsOf(internal.Picker.GetMesh(), this->LabelArrayName);
-  if (internal.Undo.empty() || !labels)
+  if (internal.History.NumberOfSteps() == 0 || !labels)
   {
     return false;
   }
-  for (const auto& [cell, old] : internal.Undo.back())
+  for (const auto& [cell, old] : internal.History.Undo())
   {
-    labels->SetComponent(cell, 0, old);
+    labels->SetComponent(static_cast<vtkIdType>(cell), 0, old);
   }
-  internal.Undo.pop_back();
   labels->Modified();
   return true;
 }
 
 int vtkLabelBrushRepresentation::GetNumberOfUndoSteps()
 {
-  return static_cast<int>(this->Internal->Undo.size());
+  return this->Internal->History.NumberOfSteps();
 }
 
 vtkIdType vtkLabelBrushRepresentation::GetNumberOfCellsChangedByStroke()
 {
   const Internals& internal = *this->Internal;
-  return internal.Stroking ? static_cast<vtkIdType>(internal.StrokeOld.size()) : internal.LastStrokeCells;
+  return static_cast<vtkIdType>(internal.History.CellsInStep());
 }
 
 void vtkLabelBrushRepresentation::ClearLabels()
@@ -264,19 +265,57 @@ void vtkLabelBrushRepresentation::ClearLabels()
   {
     return;
   }
-  std::vector<std::pair<vtkIdType, double>> step;
+  internal.History.Begin();
   for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
   {
     if (labels->GetComponent(c, 0) != 0.0)
     {
-      step.emplace_back(c, labels->GetComponent(c, 0));
+      internal.History.Record(c, labels->GetComponent(c, 0));
       labels->SetComponent(c, 0, 0.0);
     }
   }
-  if (!step.empty())
+  if (internal.History.End() > 0)
   {
-    internal.Undo.push_back(std::move(step));
     labels->Modified();
+  }
+}
+
+void vtkLabelBrushRepresentation::SetMaximumUndoSteps(int steps)
+{
+  steps = std::max(0, std::min(steps, 100000));
+  if (steps != this->Internal->History.MaximumSteps())
+  {
+    this->Internal->History.SetMaximumSteps(steps);
+    this->Modified();
+  }
+}
+
+int vtkLabelBrushRepresentation::GetMaximumUndoSteps()
+{
+  return this->Internal->History.MaximumSteps();
+}
+
+void vtkLabelBrushRepresentation::GetLastStroke(vtkIdList* cells, vtkDoubleArray* before)
+{
+  if (cells)
+  {
+    cells->Reset();
+  }
+  if (before)
+  {
+    before->Reset();
+    before->SetNumberOfComponents(1);
+  }
+  for (const auto& [cell, old] : this->Internal->LastStroke)
+  {
+    if (cells)
+    {
+      cells->InsertNextId(static_cast<vtkIdType>(cell));
+    }
+    if (before)
+    {
+      before->InsertNextValue(old);
+    }
   }
 }
 
@@ -322,5 +361,6 @@ void vtkLabelBrushRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BrushRadiusFraction: " << this->BrushRadiusFraction << "\n";
   os << indent << "Reach: " << (this->Reach == Geodesic ? "Geodesic" : "Euclidean") << "\n";
   os << indent << "PaintLabel: " << this->PaintLabel << "\n";
-  os << indent << "NumberOfUndoSteps: " << this->Internal->Undo.size() << "\n";
+  os << indent << "NumberOfUndoSteps: " << this->Internal->History.NumberOfSteps() << "\n";
+  os << indent << "MaximumUndoSteps: " << this->Internal->History.MaximumSteps() << "\n";
 }

@@ -31,6 +31,8 @@
 #include <memory>
 
 class vtkActor;
+class vtkDoubleArray;
+class vtkIdList;
 class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkRegularPolygonSource;
@@ -114,6 +116,17 @@ public:
   vtkIdType GetNumberOfCellsChangedByStroke();
   /// Sets every cell's label to 0 as one undoable step.
   void ClearLabels();
+
+  ///@{
+  /// Strokes kept for Undo(); 0 keeps none (when a vtkSimilaritySession keeps the history:
+  /// hand it each stroke with GetLastStroke). Default 100, range [0, 100000].
+  void SetMaximumUndoSteps(int steps);
+  int GetMaximumUndoSteps();
+  ///@}
+
+  /// The cells the last finished stroke changed (in increasing order) and the label each had
+  /// before it (either argument may be null).
+  void GetLastStroke(vtkIdList* cells, vtkDoubleArray* before);
 
   ///@{
   /// Rendering (VTK's representation API).

@@ -13,7 +13,8 @@ add_executable(selfsim
   selfsimCommandSimilar.cxx
   selfsimCommandStudy.cxx)
 target_link_libraries(selfsim PRIVATE
-  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves
+  SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
+  SelfSim::Curves SelfSim::Session
   VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType

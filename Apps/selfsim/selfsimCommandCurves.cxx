@@ -9,9 +9,12 @@
 #include "vtkMeshWriter.h"
 #include "vtkSimilarityMap.h"
 #include "vtkSimilarityModel.h"
+#include "vtkSimilaritySession.h"
 #include "vtkSurfaceCurveReader.h"
 #include "vtkSurfaceCurveWriter.h"
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -155,16 +158,17 @@ Runner AddCurvesCommand(CLI::App& parent)
       reader->SetFileName(options->Curve.c_str());
       curve = reader;
     }
-    vtkNew<vtkCurvePropagation> propagation;
-    propagation->SetCurveConnection(curve->GetOutputPort());
-    if (!options->Signature.empty())
+    // The workflow is vtkSimilaritySession's: the same labels, feedback and model as the studio.
+    if (!Run(mesh) || !Run(curve))
     {
-      propagation->SetSignatureArrayName(options->Signature.c_str());
+      return 1;
     }
-    if (options->Suggestions > 0)
-    {
-      propagation->SetNumberOfSuggestions(options->Suggestions);
-    }
+    vtkNew<vtkPolyData> working;
+    working->DeepCopy(mesh->GetOutput()); // the session writes its Label array
+    vtkNew<vtkSimilaritySession> session;
+    session->SetMesh(working);
+    vtkCurvePropagation* propagation = session->GetPropagation();
+    session->SetSignatureArrayName(options->Signature.empty() ? "SSDS" : options->Signature.c_str());
     if (options->Seeds > 0)
     {
       propagation->SetNumberOfSeeds(options->Seeds);
@@ -172,125 +176,107 @@ Runner AddCurvesCommand(CLI::App& parent)
     propagation->SetRandomSeed(options->Seed);
     propagation->SetScale(options->Scale);
     propagation->SetClosed(options->Closed);
+    vtkNew<vtkPolyData> source;
+    source->ShallowCopy(curve->GetOutputDataObject(0));
+    session->SetCurve(source);
+    const int suggestions =
+      options->Suggestions > 0 ? options->Suggestions : propagation->GetNumberOfSuggestions();
 
-    // With a model: the similarity map between the mesh and the propagation.
-    vtkNew<vtkSimilarityMap> map;
+    // A model that exists gives φ (its scale and exceptions) and the places to avoid; the
+    // source's faces are similar in it. Without one the first round reads the signature as the
+    // filter does (a model of the source alone would only pick the flattest scale).
+    const bool haveModel =
+      !options->Model.empty() && vtksys::SystemTools::FileExists(options->Model, true);
     vtkNew<vtkIdList> sourceCells;
     if (!options->Model.empty())
     {
       // The source curve's faces first (no suggestions: only its place on the surface).
-      vtkNew<vtkCurvePropagation> place;
-      place->SetInputConnection(0, mesh->GetOutputPort());
-      place->SetCurveConnection(curve->GetOutputPort());
-      place->SetSignatureArrayName(propagation->GetSignatureArrayName());
-      place->SetClosed(options->Closed);
-      place->SetNumberOfSuggestions(0);
-      place->SetScale(options->Scale);
-      if (!Run(place))
+      propagation->SetNumberOfSuggestions(0);
+      if (session->Suggest() < 0)
       {
         return 1;
       }
-      place->GetCoverFaces(-1, sourceCells);
-      map->SetInputConnection(mesh->GetOutputPort());
-      map->SetSignatureArrayName(propagation->GetSignatureArrayName());
-      map->SetLabelArrayName(nullptr);
-      map->GetModel()->AddRegion(sourceCells, 1);
+      vtkCurvePropagation::CoverFaces(propagation->GetOutput(2), -1, sourceCells);
     }
-    // A model that exists gives φ (its scale and exceptions) and the places to avoid; without
-    // one the first round reads the signature as the filter does (a model of the source alone
-    // would only pick the flattest scale).
-    auto useModel = [&]()
+    propagation->SetNumberOfSuggestions(suggestions);
+    if (haveModel)
     {
-      propagation->SetInputConnection(0, map->GetOutputPort());
-      propagation->SetAvoidLabelArrayName("SimilarityLabel");
-    };
-    if (!options->Model.empty() && vtksys::SystemTools::FileExists(options->Model, true))
-    {
-      if (!Run(mesh) ||
-        !map->GetModel()->Load(
-          options->Model.c_str(), mesh->GetOutput(), propagation->GetSignatureArrayName()))
+      if (!session->LoadModel(options->Model.c_str()) || session->Label(sourceCells, 1) < 0 ||
+        !session->Query())
       {
         return 1;
       }
-      map->GetModel()->AddRegion(sourceCells, 1);
-      useModel();
-    }
-    else
-    {
-      propagation->SetInputConnection(0, mesh->GetOutputPort());
     }
     ShowProgress(propagation, "curves", options->Quiet);
-    if (!Run(propagation))
+    if (session->Suggest() < 0)
     {
       return 1;
     }
     vtkSmartPointer<vtkPolyData> accepted;
-    if (feedback)
+    if (feedback || options->Commit)
     {
-      accepted = vtkSmartPointer<vtkPolyData>::New();
-      vtkNew<vtkPolyData> rejected;
-      if (!propagation->GetSuggestions(ToIdList(options->Accept), accepted) ||
-        !propagation->GetSuggestions(ToIdList(options->Reject), rejected))
+      if (feedback)
       {
-        return 2;
-      }
-      std::vector<std::pair<vtkSmartPointer<vtkIdList>, int>> regions;
-      for (const auto& [which, label] : { std::make_pair(&options->Accept, 1), std::make_pair(&options->Reject, 2) })
-      {
-        for (int i : *which)
+        accepted = vtkSmartPointer<vtkPolyData>::New();
+        vtkNew<vtkPolyData> rejected;
+        if (!propagation->GetSuggestions(ToIdList(options->Accept), accepted) ||
+          !propagation->GetSuggestions(ToIdList(options->Reject), rejected))
         {
-          vtkNew<vtkIdList> cells;
-          propagation->GetCoverFaces(i, cells);
-          regions.emplace_back(cells.Get(), label);
+          return 2;
+        }
+        for (int i : options->Accept)
+        {
+          session->Accept(i);
+        }
+        for (int i : options->Reject)
+        {
+          session->Reject(i);
         }
       }
-      for (const auto& [cells, label] : regions)
+      else if (session->Label(sourceCells, 1) < 0)
       {
-        map->GetModel()->AddRegion(cells, label);
+        return 1;
       }
-      if (!Run(map))
+      if (!session->Query())
       {
         return 1;
       }
       if (options->Commit)
       {
         // The set is remembered; its labels stay so that later rounds avoid those places.
-        if (!map->GetModel()->Commit())
+        vtkNew<vtkIdList> similar, dissimilar;
+        vtkDataArray* labels = working->GetCellData()->GetArray("Label");
+        for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
         {
-          return 1;
+          const double label = labels->GetComponent(c, 0);
+          if (label == 1.0 || label == 2.0)
+          {
+            (label == 1.0 ? similar : dissimilar)->InsertNextId(c);
+          }
         }
-        map->GetModel()->AddRegion(sourceCells, 1);
-        for (const auto& [cells, label] : regions)
-        {
-          map->GetModel()->AddRegion(cells, label);
-        }
-        if (!Run(map))
+        if (!session->Commit() || session->Label(similar, 1) < 0 ||
+          session->Label(dissimilar, 2) < 0 || !session->Query())
         {
           return 1;
         }
       }
-      if (!map->GetModel()->Save(options->Model.c_str()))
+      if (!session->SaveModel(options->Model.c_str()))
       {
         return 1;
       }
-      if (!options->Quiet)
+      if (!options->Quiet && feedback)
       {
         std::cerr << "selfsim: labeled " << options->Accept.size() << " accepted and "
                   << options->Reject.size() << " rejected suggestions in " << options->Model
                   << (options->Commit ? " (committed)" : "") << "; the next suggestions follow\n";
       }
-      // The next round sees the new labels.
-      useModel();
-      if (!Run(propagation))
+      if (feedback)
       {
-        return 1;
-      }
-    }
-    else if (options->Commit)
-    {
-      if (!Run(map) || !map->GetModel()->Commit() || !map->GetModel()->Save(options->Model.c_str()))
-      {
-        return 1;
+        // The next round sees the new labels.
+        if (session->Suggest() < 0)
+        {
+          return 1;
+        }
       }
     }
     if (!options->Source.empty() && !WriteCurves(propagation->GetOutput(1), options->Source))

@@ -3,6 +3,7 @@
 set(classes
   selfsimDualGraph
   selfsimFiles
+  selfsimLabelHistory
   selfsimMeshOperators
   selfsimMeshTopology
   selfsimMultiScaleSignature

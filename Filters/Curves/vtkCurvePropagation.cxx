@@ -110,7 +110,7 @@ std::string ReadSignature(vtkPolyData* input, const std::string& name, double sc
 vtkCurvePropagation::vtkCurvePropagation()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   this->SetSignatureArrayName("SSDS");
 }
 
@@ -127,19 +127,28 @@ void vtkCurvePropagation::SetCurveData(vtkPolyData* curve)
 
 bool vtkCurvePropagation::GetCoverFaces(int suggestion, vtkIdList* cells)
 {
+  return vtkCurvePropagation::CoverFaces(this->GetOutput(2), suggestion, cells);
+}
+
+bool vtkCurvePropagation::CoverFaces(vtkPolyData* covers, int suggestion, vtkIdList* cells)
+{
   if (!cells)
   {
     return false;
   }
   cells->Reset();
-  const size_t index = static_cast<size_t>(suggestion + 1);
-  if (suggestion < -1 || index >= this->Covers.size())
+  vtkDataArray* cover = covers ? covers->GetCellData()->GetArray("CurveCover") : nullptr;
+  vtkDataArray* count = covers ? covers->GetFieldData()->GetArray("CurveCoverCount") : nullptr;
+  if (!cover || !count || suggestion < -1 || suggestion + 1 >= count->GetComponent(0, 0))
   {
     return false;
   }
-  for (vtkIdType cell : this->Covers[index])
+  for (vtkIdType c = 0; c < cover->GetNumberOfTuples(); ++c)
   {
-    cells->InsertNextId(cell);
+    if (static_cast<int>(cover->GetComponent(c, 0)) == suggestion)
+    {
+      cells->InsertNextId(c);
+    }
   }
   return true;
 }
@@ -180,8 +189,8 @@ int vtkCurvePropagation::RequestData(
   vtkPolyData* curveInput = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* sourceOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* coverOutput = vtkPolyData::GetData(outputVector, 2);
   this->SetErrorCode(vtkErrorCode::NoError);
-  this->Covers.clear();
   auto fail = [this](const std::string& message)
   {
     vtkErrorMacro(<< message);
@@ -304,7 +313,25 @@ int vtkCurvePropagation::RequestData(
   vtkSmartPointer<vtkPolyData> onSurface = selfsim::NewCurvePolyData();
   selfsim::AppendSurfaceCurve(surface, mesh, vertexNormals, source, onSurface);
   sourceOutput->ShallowCopy(onSurface);
-  this->Covers = std::move(covers);
+  // The covers on the mesh: −1 the source's, k the k-th suggestion's (the first cover listing a
+  // cell keeps it), −2 elsewhere.
+  vtkNew<vtkIntArray> cover;
+  cover->SetName("CurveCover");
+  cover->SetNumberOfValues(input->GetNumberOfCells());
+  cover->Fill(-2);
+  for (size_t k = covers.size(); k-- > 0;)
+  {
+    for (vtkIdType cell : covers[k])
+    {
+      cover->SetValue(cell, static_cast<int>(k) - 1);
+    }
+  }
+  vtkNew<vtkIntArray> coverCount;
+  coverCount->SetName("CurveCoverCount");
+  coverCount->InsertNextValue(static_cast<int>(covers.size()));
+  coverOutput->CopyStructure(input);
+  coverOutput->GetCellData()->AddArray(cover);
+  coverOutput->GetFieldData()->AddArray(coverCount);
   this->UpdateProgress(1.0);
   return 1;
 }

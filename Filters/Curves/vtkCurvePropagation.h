@@ -21,8 +21,9 @@
  * L-BFGS on the rigid motion (x, y, θ) with the analytic gradient of E = Σ (φ(P_i) − φ(Q_i))²,
  * and kept in order of energy when they share no face with the source, an earlier suggestion or
  * a labeled face (AvoidLabelArrayName, e.g. the covers of accepted and rejected suggestions);
- * see selfsimCurvePropagation.h. GetCoverFaces() gives each suggestion's faces afterwards, to
- * label them (vtkSimilarityMap::AddRegion) when the user accepts or rejects it.
+ * see selfsimCurvePropagation.h (Documentation/Algorithms.md §7.6). Output 2 marks the faces
+ * each placement covers, to label them when the user accepts or rejects it (vtkSimilaritySession
+ * does, Algorithms.md §7.7).
  *
  * Output 0, one polyline per suggestion, best first:
  * - points on the surface; point arrays `FaceId` (vtkIdTypeArray, 1, input cell id),
@@ -33,6 +34,11 @@
  *   `PropagationScale` (vtkDoubleArray, 1: the scale φ was read at, −1 for a one-component
  *   array).
  * Output 1: the source curve on the surface, with the same point arrays.
+ * Output 2: the covers: the input's points and cells (no input arrays) with the cell array
+ * `CurveCover` (vtkIntArray, 1): −1 for the faces the source curve crosses, k for those of the
+ * suggestion of rank k, −2 elsewhere (covers share no face on triangle meshes; where a polygon
+ * cell holds triangles of two covers the source, then the lower rank, keeps it); field array
+ * `CurveCoverCount` (vtkIntArray, 1): the number of covers, source included.
  *
  * @warning The curve needs at least 2 points on one connected component. Placements that
  * would cross the mesh boundary are dropped, never clipped; fewer suggestions than asked come
@@ -48,7 +54,6 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
-#include <vector>
 
 class vtkIdList;
 
@@ -73,8 +78,8 @@ public:
   ///@}
 
   ///@{
-  /// k, the number of suggestions; 0 only puts the source curve on the surface (output 1,
-  /// GetCoverFaces(−1)). Default 5, range [0, 1000].
+  /// k, the number of suggestions; 0 only puts the source curve on the surface (outputs 1 and
+  /// 2). Default 5, range [0, 1000].
   vtkSetClampMacro(NumberOfSuggestions, int, 0, 1000);
   vtkGetMacro(NumberOfSuggestions, int);
   ///@}
@@ -114,15 +119,18 @@ public:
   ///@}
 
   /**
-   * After an update: the input cell ids covered by suggestion i (−1: the source curve), the
-   * faces to label when the user accepts or rejects it. False (list emptied) for a bad index.
+   * The input cell ids that suggestion i (−1: the source curve) covers in covers (output 2 of
+   * an update), the faces to label when the user accepts or rejects it. False (list emptied)
+   * for a bad index or an input that is not such an output.
    */
+  static bool CoverFaces(vtkPolyData* covers, int suggestion, vtkIdList* cells);
+  /// CoverFaces of this filter's output 2.
   bool GetCoverFaces(int suggestion, vtkIdList* cells);
 
   /**
-   * After an update: the suggestions with the given ranks (e.g. the accepted ones), in that
-   * order, as polylines with all their arrays, into out. False (with an error, out unchanged)
-   * for a rank that is not in the output.
+   * The suggestions of output 0 with the given ranks (e.g. the accepted ones), in that order, as
+   * polylines with all their arrays, into out. False (with an error, out unchanged) for a rank
+   * that is not in the output.
    */
   bool GetSuggestions(vtkIdList* ranks, vtkPolyData* out);
 
@@ -149,9 +157,6 @@ protected:
 private:
   vtkCurvePropagation(const vtkCurvePropagation&) = delete;
   void operator=(const vtkCurvePropagation&) = delete;
-
-  /// Cover cells of the source (first) and of each suggestion, from the last update.
-  std::vector<std::vector<vtkIdType>> Covers;
 };
 
 #endif

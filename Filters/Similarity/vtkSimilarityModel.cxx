@@ -9,6 +9,8 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <map>
+
 vtkStandardNewMacro(vtkSimilarityModel);
 
 std::string vtkSimilarityModel::Internals::PrepareSignature(
@@ -116,6 +118,30 @@ void vtkSimilarityModel::ClearRegions()
 int vtkSimilarityModel::GetNumberOfRegions()
 {
   return static_cast<int>(this->Internal->Regions.size());
+}
+
+void vtkSimilarityModel::GetRegionCells(int label, vtkIdList* cells)
+{
+  if (!cells)
+  {
+    return;
+  }
+  cells->Reset();
+  std::map<vtkIdType, int> labels;
+  for (const Internals::Region& region : this->Internal->Regions)
+  {
+    for (vtkIdType c : region.Cells)
+    {
+      labels[c] = region.Label;
+    }
+  }
+  for (const auto& [cell, value] : labels)
+  {
+    if (value == label)
+    {
+      cells->InsertNextId(cell);
+    }
+  }
 }
 
 bool vtkSimilarityModel::HasRelationSet()

@@ -48,6 +48,8 @@ public:
   bool RemoveRegion(int id);
   void ClearRegions();
   int GetNumberOfRegions();
+  /// The cells the regions label `label` (later regions over earlier ones), in increasing order.
+  void GetRegionCells(int label, vtkIdList* cells);
 
   /// Remembers the relation set of the last successful update of a map that used this model,
   /// then clears the regions. Returns 1, or 0 (with an error) when there is none.

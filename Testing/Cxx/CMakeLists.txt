@@ -10,7 +10,7 @@ target_include_directories(selfsimImageCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
 target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Core SelfSim::Mesh SelfSim::Signatures
-  SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+  SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves SelfSim::Session Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
   VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral)
 target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
@@ -35,6 +35,7 @@ set(selfsim_tests
   TestShapeDiameter
   TestSimilarityModel
   TestSimilarityMap
+  TestSimilaritySession
   TestSmoothShapeDiameter
   TestSurfaceCurve
   TestSpectralSignatures)

@@ -266,6 +266,22 @@ TEST(CurvePropagation, AvoidsLabeledSuggestions)
   EXPECT_GT(cells->GetNumberOfIds(), 10);
   EXPECT_FALSE(first->GetCoverFaces(5, cells));
   EXPECT_EQ(cells->GetNumberOfIds(), 0);
+  // The covers are an output (port 2): the mesh's cells marked by the cover holding them.
+  vtkPolyData* covers = first->GetOutput(2);
+  ASSERT_EQ(covers->GetNumberOfCells(), mesh->GetNumberOfCells());
+  vtkDataArray* cover = covers->GetCellData()->GetArray("CurveCover");
+  ASSERT_NE(cover, nullptr);
+  EXPECT_EQ(covers->GetFieldData()->GetArray("CurveCoverCount")->GetComponent(0, 0), 6.0);
+  vtkIdType sourceCells = 0;
+  for (vtkIdType c = 0; c < cover->GetNumberOfTuples(); ++c)
+  {
+    sourceCells += cover->GetComponent(c, 0) == -1.0;
+    EXPECT_GE(cover->GetComponent(c, 0), -2.0);
+    EXPECT_LE(cover->GetComponent(c, 0), 4.0);
+  }
+  ASSERT_TRUE(vtkCurvePropagation::CoverFaces(covers, -1, cells));
+  EXPECT_EQ(cells->GetNumberOfIds(), sourceCells);
+  EXPECT_FALSE(vtkCurvePropagation::CoverFaces(mesh, 0, cells)); // not a covers output
 
   vtkNew<vtkUnsignedCharArray> labels;
   labels->SetName("SimilarityLabel");

@@ -45,28 +45,10 @@ namespace
 {
 using selfsim::test::CellsOf;
 using selfsim::test::IdList;
+using selfsim::test::WithHKS;
+using selfsim::test::WithSSDS;
 
 constexpr double Pi = 3.141592653589793;
-
-vtkSmartPointer<vtkPolyData> WithHKS(vtkPolyData* mesh)
-{
-  vtkNew<vtkHeatKernelSignature> hks;
-  hks->SetInputData(mesh);
-  hks->Update();
-  vtkSmartPointer<vtkPolyData> out = hks->GetOutput();
-  return out;
-}
-
-vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh)
-{
-  vtkNew<vtkSmoothShapeDiameterSignature> ssds;
-  ssds->SetInputData(mesh);
-  ssds->GetShapeDiameterFunction()->SetNumberOfRays(64);
-  ssds->SetNumberOfScales(30);
-  ssds->Update();
-  vtkSmartPointer<vtkPolyData> out = ssds->GetOutput();
-  return out;
-}
 
 /// The similarity map of a signed mesh with the given similar and dissimilar cells.
 vtkSmartPointer<vtkPolyData> Similarity(vtkPolyData* input, const std::vector<vtkIdType>& similar,

@@ -41,72 +41,11 @@ using selfsim::test::IdList;
 using selfsim::test::LoadPSB;
 using selfsim::test::OnePiece;
 using selfsim::test::MakeCreature;
-
-/// Intersection over union of the similar points with the points whose part is in `truth`.
-double IoU(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& truth)
-{
-  vtkDataArray* similar = output->GetPointData()->GetArray("Similar");
-  if (!similar)
-  {
-    return -1.0;
-  }
-  int both = 0, either = 0;
-  for (vtkIdType v = 0; v < output->GetNumberOfPoints(); ++v)
-  {
-    const bool s = similar->GetComponent(v, 0) > 0.5;
-    const bool t =
-      std::find(truth.begin(), truth.end(), part[static_cast<size_t>(v)]) != truth.end();
-    both += s && t;
-    either += s || t;
-  }
-  return either ? static_cast<double>(both) / either : 0.0;
-}
-
-double FractionSimilar(vtkPolyData* output, const std::vector<int>& part, int which)
-{
-  vtkDataArray* similar = output->GetPointData()->GetArray("Similar");
-  int count = 0, yes = 0;
-  for (vtkIdType v = 0; v < output->GetNumberOfPoints(); ++v)
-  {
-    if (part[static_cast<size_t>(v)] == which)
-    {
-      ++count;
-      yes += similar->GetComponent(v, 0) > 0.5;
-    }
-  }
-  return count ? static_cast<double>(yes) / count : 0.0;
-}
-
-/// The largest share of similar vertices among the given parts.
-double LargestShare(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts)
-{
-  double largest = 0.0;
-  for (int which : parts)
-  {
-    largest = std::max(largest, FractionSimilar(output, part, which));
-  }
-  return largest;
-}
-
-vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh)
-{
-  vtkNew<vtkSmoothShapeDiameterSignature> ssds;
-  ssds->SetInputData(mesh);
-  ssds->GetShapeDiameterFunction()->SetNumberOfRays(64); // less sampling noise between copies
-  ssds->SetNumberOfScales(30);                            // keeps the suite fast under ASan
-  ssds->Update();
-  vtkSmartPointer<vtkPolyData> out = ssds->GetOutput();
-  return out;
-}
-
-vtkSmartPointer<vtkPolyData> WithHKS(vtkPolyData* mesh)
-{
-  vtkNew<vtkHeatKernelSignature> hks;
-  hks->SetInputData(mesh);
-  hks->Update();
-  vtkSmartPointer<vtkPolyData> out = hks->GetOutput();
-  return out;
-}
+using selfsim::test::IoU;
+using selfsim::test::LargestShare;
+using selfsim::test::FractionSimilar;
+using selfsim::test::WithSSDS;
+using selfsim::test::WithHKS;
 
 const std::vector<int> Fingers = { 1, 2, 3, 4 }, Toes = { 5, 6, 7, 8 };
 } // namespace

@@ -77,6 +77,18 @@ vtkSmartPointer<vtkPolyData> JackRingPolyline(bool repeatFirst);
 /// Cells whose points all have the given part.
 std::vector<vtkIdType> CellsOf(vtkPolyData* mesh, const std::vector<int>& part, int which);
 
+/// Intersection over union of a map's similar points (`Similar` > 0.5) with the points whose
+/// part is in truth.
+double IoU(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& truth);
+/// The share of part `which`'s points that a map calls similar.
+double FractionSimilar(vtkPolyData* output, const std::vector<int>& part, int which);
+/// The largest share of similar points among the given parts.
+double LargestShare(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts);
+/// mesh with an SSDS of 30 scales from 64 rays (fast, little sampling noise between copies).
+vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh);
+/// mesh with the default HKS.
+vtkSmartPointer<vtkPolyData> WithHKS(vtkPolyData* mesh);
+
 /// A vtkIdList holding ids.
 vtkSmartPointer<vtkIdList> IdList(const std::vector<vtkIdType>& ids);
 

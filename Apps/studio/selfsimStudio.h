@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// selfsim-studio: a thin view of vtkSimilaritySession (Documentation/Algorithms.md §5–§7): the
+// mesh, a status line, a Figure-4 chart and a help overlay in a plain VTK render window. The
+// workflow (labels with undo, queries, commits, segments, suggestions, export) is the
+// session's; the studio only turns keys and strokes into session calls and draws the results.
+// Files by concern: selfsimStudio.cxx (scene, colours, status, run), selfsimStudioChart.cxx
+// (the chart), selfsimStudioKeys.cxx (keys and the actions they start), selfsimStudioCache.cxx
+// (the signature, computed with progress or read from its cache), selfsimStudioMain.cxx
+// (options).
+#ifndef selfsimStudio_h
+#define selfsimStudio_h
+
+#include "vtkLabelBrushWidget.h"
+#include "vtkSimilaritySession.h"
+#include "vtkSurfaceCurveWidget.h"
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkChartXY.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkContextActor.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+
+#include <string>
+
+namespace selfsim
+{
+namespace studio
+{
+struct Options
+{
+  std::string Mesh, Signature = "ssds", Model, Template, Play, Screenshot, Save, OutputDirectory;
+  int Width = 1000, Height = 750, Suggestions = 4, Scales = 0;
+  bool NoCache = false;
+};
+
+class Studio
+{
+public:
+  explicit Studio(const Options& options)
+    : Opts(options)
+  {
+  }
+
+  int Run();
+
+private:
+  // selfsimStudioCache.cxx
+  bool LoadMesh();
+  // selfsimStudio.cxx
+  void BuildScene();
+  void Recolour();
+  void UpdateLabelsOverlay();
+  void SetStatus(const std::string& extra = "");
+  void Screenshot(const std::string& path);
+  std::string Base() const;
+  /// Where exports and screenshots go: --output-dir, else next to the mesh.
+  std::string OutputBase() const;
+  std::string ArrayName() const;
+  void Render() { this->Window->Render(); }
+  // selfsimStudioChart.cxx
+  void UpdateChart();
+  // selfsimStudioKeys.cxx
+  void OnKey(const std::string& key);
+  void OnStroke();
+  void Segment();
+  void Propose();
+  void DrawSuggestions();
+  void Decide(bool accept);
+  void Transfer();
+  void Export();
+
+  Options Opts;
+  vtkNew<vtkPolyData> Mesh; // the signature and the session's Label array live here
+  vtkNew<vtkSimilaritySession> Session;
+  bool Segmented = false, CurveMode = false, Help = false, Cancelled = false;
+  double LastUpdateMs = 0.0, LastStrokeMs = 0.0;
+  int Screenshots = 0;
+  int Picked = -1;
+
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<vtkRenderer> Renderer, ChartRenderer;
+  vtkNew<vtkPolyDataMapper> MeshMapper, LabelMapper, SuggestionMapper, CopyMapper;
+  vtkNew<vtkActor> MeshActor, LabelActor, SuggestionActor, CopyActor;
+  vtkNew<vtkPolyData> LabelOverlay, SuggestionTubes;
+  vtkNew<vtkTextActor> Status, HelpOverlay;
+  vtkNew<vtkColorTransferFunction> ScoreColours;
+  vtkNew<vtkLookupTable> SegmentColours, SimilarColours;
+  bool ShowScores = false;
+  vtkNew<vtkChartXY> Chart;
+  vtkNew<vtkContextActor> ChartActor;
+  vtkNew<vtkLabelBrushWidget> Brush;
+  vtkNew<vtkSurfaceCurveWidget> CurveWidget;
+  vtkNew<vtkCallbackCommand> StrokeDone, KeyPressed, Progress;
+};
+} // namespace studio
+} // namespace selfsim
+
+#endif
