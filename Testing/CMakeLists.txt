@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The image regression tests use VTK's own machinery (vtkTesting).
+find_package(VTK REQUIRED COMPONENTS TestingRendering)
 add_subdirectory(Cxx)
 add_subdirectory(Apps)
 if (SELFSIM_BUILD_BENCHMARKS)
@@ -51,8 +53,10 @@ add_test(NAME examples.widgets_demo
     --play "${demo_events}" --screenshot "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo.png" --size 400)
 set_tests_properties(examples.widgets_demo PROPERTIES LABELS "example;render"
   PASS_REGULAR_EXPRESSION "${demo_regex}" FIXTURES_SETUP widgets.demo)
-add_test(NAME examples.widgets_demo.image COMMAND selfsimImageCompare
-  "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/widgets_demo.png" "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo.png")
+add_test(NAME examples.widgets_demo.image COMMAND selfsimImageRegression
+    "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo.png"
+    -V "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/widgets_demo.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(examples.widgets_demo.image PROPERTIES LABELS "example;image"
   FIXTURES_REQUIRED widgets.demo)
 if (SELFSIM_WRAP_PYTHON)
@@ -63,8 +67,10 @@ if (SELFSIM_WRAP_PYTHON)
   set_tests_properties(examples.widgets_demo.py PROPERTIES LABELS "example;python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
     PASS_REGULAR_EXPRESSION "${demo_regex}" FIXTURES_SETUP widgets.demo.py)
-  add_test(NAME examples.widgets_demo.py.image COMMAND selfsimImageCompare
-    "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/widgets_demo.png" "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo_py.png")
+  add_test(NAME examples.widgets_demo.py.image COMMAND selfsimImageRegression
+    "${CMAKE_CURRENT_BINARY_DIR}/widgets_demo_py.png"
+    -V "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/widgets_demo.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(examples.widgets_demo.py.image PROPERTIES LABELS "example;python;image"
     FIXTURES_REQUIRED widgets.demo.py)
 endif ()

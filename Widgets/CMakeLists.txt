@@ -1,4 +1,4 @@
-# Interactor widgets (paper 000 §3 scenarios A and B, §4, §5).
+# Interactor widgets (Documentation/Algorithms.md §5.1 scenarios A and B, §5, §7, §9).
 set(classes
   vtkLabelBrushRepresentation
   vtkLabelBrushWidget

@@ -23,7 +23,8 @@ namespace
 {
 double Distance(const double a[3], const double b[3])
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 } // namespace
 
@@ -124,14 +125,16 @@ void SurfacePicker::UpdateNeighbourhoods()
     for (vtkIdType i = 0; i < count; ++i)
     {
       const vtkIdType a = ids[i], b = ids[(i + 1) % count];
-      for (vtkIdType k = linkStart[static_cast<size_t>(a)]; k < linkStart[static_cast<size_t>(a + 1)]; ++k)
+      for (vtkIdType k = linkStart[static_cast<size_t>(a)];
+           k < linkStart[static_cast<size_t>(a + 1)]; ++k)
       {
         const vtkIdType other = links[static_cast<size_t>(k)];
         if (other == c)
         {
           continue;
         }
-        for (vtkIdType j = linkStart[static_cast<size_t>(b)]; j < linkStart[static_cast<size_t>(b + 1)]; ++j)
+        for (vtkIdType j = linkStart[static_cast<size_t>(b)];
+             j < linkStart[static_cast<size_t>(b + 1)]; ++j)
         {
           if (links[static_cast<size_t>(j)] == other)
           {
@@ -146,11 +149,12 @@ void SurfacePicker::UpdateNeighbourhoods()
   this->CellLengths.resize(graph.Neighbours.size());
   for (vtkIdType c = 0; c < n; ++c)
   {
-    for (int k = graph.Offsets[static_cast<size_t>(c)]; k < graph.Offsets[static_cast<size_t>(c) + 1];
-         ++k)
+    for (int k = graph.Offsets[static_cast<size_t>(c)];
+         k < graph.Offsets[static_cast<size_t>(c) + 1]; ++k)
     {
-      this->CellLengths[static_cast<size_t>(k)] = Distance(&this->Centroids[static_cast<size_t>(3 * c)],
-        &this->Centroids[static_cast<size_t>(3 * graph.Neighbours[static_cast<size_t>(k)])]);
+      this->CellLengths[static_cast<size_t>(k)] =
+        Distance(&this->Centroids[static_cast<size_t>(3 * c)],
+          &this->Centroids[static_cast<size_t>(3 * graph.Neighbours[static_cast<size_t>(k)])]);
     }
   }
 
@@ -191,7 +195,8 @@ void SurfacePicker::CellNormal(vtkIdType cell, double normal[3])
   this->Mesh->GetPoint(ids->GetId(2), c);
   const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
   const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (length > 0.0)
   {
@@ -228,7 +233,8 @@ bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick&
   double t = 0.0, pcoords[3];
   int subId = 0;
   vtkIdType cell = -1;
-  if (!this->Locator->IntersectWithLine(ends[0], ends[1], 0.0, t, pick.Position, pcoords, subId, cell) ||
+  if (!this->Locator->IntersectWithLine(
+        ends[0], ends[1], 0.0, t, pick.Position, pcoords, subId, cell) ||
     cell < 0)
   {
     return false;
@@ -261,8 +267,8 @@ bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick&
     }
     const Eigen::Vector3d a(p[0]), b(p[1]), q(p[2]), x(pick.Position);
     pick.Barycentric = ClosestBarycentric(x, a, b, q);
-    const Eigen::Vector3d on = pick.Barycentric[0] * a + pick.Barycentric[1] * b +
-      pick.Barycentric[2] * q;
+    const Eigen::Vector3d on =
+      pick.Barycentric[0] * a + pick.Barycentric[1] * b + pick.Barycentric[2] * q;
     for (int d = 0; d < 3; ++d)
     {
       pick.Position[d] = on[d];
@@ -291,8 +297,8 @@ std::vector<vtkIdType> SurfacePicker::CellsWithin(
   {
     // Dijkstra over edge-adjacent cells' centroids, cut at radius.
     const double first = Distance(centre, &this->Centroids[static_cast<size_t>(3 * start)]);
-    this->Search.Run(this->CellGraph, this->CellLengths, { { static_cast<int>(start), first } },
-      radius);
+    this->Search.Run(
+      this->CellGraph, this->CellLengths, { { static_cast<int>(start), first } }, radius);
     cells.assign(this->Search.Settled().begin(), this->Search.Settled().end());
   }
   std::sort(cells.begin(), cells.end());

@@ -56,7 +56,8 @@ public:
   /// Cells whose centroids lie within radius of centre (Euclidean reach), or whose shortest
   /// path from start through edge-adjacent cells' centroids is within radius (geodesic
   /// reach; start's own distance is that of its centroid from centre). Sorted.
-  std::vector<vtkIdType> CellsWithin(const double centre[3], vtkIdType start, double radius, bool geodesic);
+  std::vector<vtkIdType> CellsWithin(
+    const double centre[3], vtkIdType start, double radius, bool geodesic);
 
   /// Unit normal of a cell.
   void CellNormal(vtkIdType cell, double normal[3]);
@@ -74,8 +75,8 @@ private:
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   vtkSmartPointer<vtkStaticPointLocator> CentroidLocator;
   vtkSmartPointer<vtkPolyData> CentroidCloud;
-  std::vector<double> Centroids; // 3 per cell
-  DualGraph CellGraph;           // cells sharing an edge
+  std::vector<double> Centroids;   // 3 per cell
+  DualGraph CellGraph;             // cells sharing an edge
   std::vector<double> CellLengths; // per CellGraph entry: the distance between the centroids
   GraphDijkstra Search;
   GeometryKey CachedGeometry;

@@ -149,7 +149,8 @@ bool vtkLabelBrushRepresentation::Dab(double x, double y)
   vtkDataArray* labels = LabelsOf(internal.Picker.GetMesh(), this->LabelArrayName);
   const double radius = this->GetEffectiveBrushRadius();
   bool changed = false;
-  for (vtkIdType cell : internal.Picker.CellsWithin(pick.Position, pick.Face, radius, this->Reach == Geodesic))
+  for (vtkIdType cell :
+    internal.Picker.CellsWithin(pick.Position, pick.Face, radius, this->Reach == Geodesic))
   {
     const double old = labels->GetComponent(cell, 0);
     if (old != this->PaintLabel)
@@ -194,16 +195,17 @@ void vtkLabelBrushRepresentation::WidgetInteraction(double eventPos[2])
     return;
   }
   selfsim::SurfacePick pick;
-  if (internal.HaveLast &&
-    internal.Picker.Pick(this->Renderer, eventPos[0], eventPos[1], pick))
+  if (internal.HaveLast && internal.Picker.Pick(this->Renderer, eventPos[0], eventPos[1], pick))
   {
     // Fill in dabs at most half a radius apart between the last dab and this one.
     double gap = 0.0;
     for (int d = 0; d < 3; ++d)
     {
-      gap += (pick.Position[d] - internal.LastWorld[d]) * (pick.Position[d] - internal.LastWorld[d]);
+      gap +=
+        (pick.Position[d] - internal.LastWorld[d]) * (pick.Position[d] - internal.LastWorld[d]);
     }
-    const int steps = static_cast<int>(std::ceil(std::sqrt(gap) / (0.5 * this->GetEffectiveBrushRadius())));
+    const int steps =
+      static_cast<int>(std::ceil(std::sqrt(gap) / (0.5 * this->GetEffectiveBrushRadius())));
     const double from[2] = { internal.LastDisplay[0], internal.LastDisplay[1] };
     for (int k = 1; k < std::min(steps, 1000); ++k)
     {
@@ -230,20 +232,20 @@ void vtkLabelBrushRepresentation::EndWidgetInteraction(double[2])
   this->InteractionState = internal.CursorVisible ? OnSurface : Outside;
 }
 
-bool vtkLabelBrushRepresentation::Undo()
+int vtkLabelBrushRepresentation::Undo()
 {
   Internals& internal = *this->Internal;
   vtkDataArray* labels = LabelsOf(internal.Picker.GetMesh(), this->LabelArrayName);
   if (internal.History.NumberOfSteps() == 0 || !labels)
   {
-    return false;
+    return 0;
   }
   for (const auto& [cell, old] : internal.History.Undo())
   {
     labels->SetComponent(static_cast<vtkIdType>(cell), 0, old);
   }
   labels->Modified();
-  return true;
+  return 1;
 }
 
 int vtkLabelBrushRepresentation::GetNumberOfUndoSteps()
@@ -356,7 +358,8 @@ void vtkLabelBrushRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mesh: " << this->GetMesh() << "\n";
-  os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)") << "\n";
+  os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
+     << "\n";
   os << indent << "BrushRadius: " << this->BrushRadius << "\n";
   os << indent << "BrushRadiusFraction: " << this->BrushRadiusFraction << "\n";
   os << indent << "Reach: " << (this->Reach == Geodesic ? "Geodesic" : "Euclidean") << "\n";

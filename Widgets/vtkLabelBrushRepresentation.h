@@ -2,7 +2,7 @@
 /**
  * @class   vtkLabelBrushRepresentation
  * @brief   The label brush's geometry and painting: a cursor on the surface and the cell label
- *          array it writes (paper 000 §4: similar and dissimilar regions).
+ *          array it writes (Algorithms.md §5.1: similar and dissimilar regions).
  *
  * The representation paints the cell array LabelArrayName (`Label` by default, created as a
  * vtkIntArray of zeros when the mesh has none; any numeric array is written in place) of the
@@ -108,8 +108,9 @@ public:
   void EndWidgetInteraction(double eventPos[2]) override;
   ///@}
 
-  /// Undoes the last stroke (exactly the values before it). False when there is nothing to undo.
-  bool Undo();
+  /// Undoes the last stroke (exactly the values before it). Returns 1, or 0 when there is nothing
+  /// to undo.
+  int Undo();
   /// Strokes that can be undone (at most 100 are kept).
   int GetNumberOfUndoSteps();
   /// Cells the current or last stroke changed.

@@ -21,15 +21,15 @@ vtkLabelBrushWidget::vtkLabelBrushWidget()
     vtkWidgetEvent::Select, this, PaintSimilarAction);
   map->SetCallbackMethod(vtkCommand::LeftButtonPressEvent, vtkEvent::ShiftModifier, 0, 0, nullptr,
     vtkWidgetEvent::Rotate, this, PaintDissimilarAction);
-  map->SetCallbackMethod(vtkCommand::RightButtonPressEvent, vtkWidgetEvent::Rotate, this,
-    PaintDissimilarAction);
+  map->SetCallbackMethod(
+    vtkCommand::RightButtonPressEvent, vtkWidgetEvent::Rotate, this, PaintDissimilarAction);
   map->SetCallbackMethod(vtkCommand::LeftButtonPressEvent, vtkEvent::ControlModifier, 0, 0, nullptr,
     vtkWidgetEvent::Delete, this, EraseAction);
   map->SetCallbackMethod(vtkCommand::MouseMoveEvent, vtkWidgetEvent::Move, this, MoveAction);
-  map->SetCallbackMethod(vtkCommand::LeftButtonReleaseEvent, vtkWidgetEvent::EndSelect, this,
-    EndStrokeAction);
-  map->SetCallbackMethod(vtkCommand::RightButtonReleaseEvent, vtkWidgetEvent::EndSelect, this,
-    EndStrokeAction);
+  map->SetCallbackMethod(
+    vtkCommand::LeftButtonReleaseEvent, vtkWidgetEvent::EndSelect, this, EndStrokeAction);
+  map->SetCallbackMethod(
+    vtkCommand::RightButtonReleaseEvent, vtkWidgetEvent::EndSelect, this, EndStrokeAction);
   map->SetCallbackMethod(vtkCommand::KeyPressEvent, vtkEvent::AnyModifier, 'u', 1, "u",
     vtkWidgetEvent::Reset, this, UndoAction);
 }
@@ -60,7 +60,8 @@ void vtkLabelBrushWidget::BeginStroke(int label)
     return;
   }
   const int* position = this->Interactor->GetEventPosition();
-  if (rep->ComputeInteractionState(position[0], position[1]) == vtkLabelBrushRepresentation::Outside)
+  if (rep->ComputeInteractionState(position[0], position[1]) ==
+    vtkLabelBrushRepresentation::Outside)
   {
     return; // off the mesh: the interactor style gets the press
   }
@@ -102,7 +103,8 @@ void vtkLabelBrushWidget::MoveAction(vtkAbstractWidget* widget)
   const int* position = self->Interactor->GetEventPosition();
   if (self->Stroking)
   {
-    double eventPosition[2] = { static_cast<double>(position[0]), static_cast<double>(position[1]) };
+    double eventPosition[2] = { static_cast<double>(position[0]),
+      static_cast<double>(position[1]) };
     rep->WidgetInteraction(eventPosition);
     self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
     self->EventCallbackCommand->SetAbortFlag(1);

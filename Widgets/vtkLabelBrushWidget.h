@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkLabelBrushWidget
- * @brief   Paints faces similar or dissimilar on a surface (paper 000 §3 scenario A, §4): the
- *          input of vtkSimilarityMap, by hand.
+ * @brief   Paints faces similar or dissimilar on a surface (Algorithms.md §5.1 scenario A, §9.2):
+ *          the input of vtkSimilarityMap, by hand.
  *
  * Bindings: left button drag paints similar (label 1); Shift + left or the right button paints
  * dissimilar (2); Control + left erases (0); `u` undoes the last stroke. A press off the mesh is

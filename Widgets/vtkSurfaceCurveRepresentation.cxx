@@ -206,48 +206,50 @@ int vtkSurfaceCurveRepresentation::GetNumberOfCurvePoints()
 
 vtkIdType vtkSurfaceCurveRepresentation::GetCurvePointCell(int i)
 {
-  return i >= 0 && i < this->GetNumberOfCurvePoints() ? this->Internal->Points[static_cast<size_t>(i)].Face : -1;
+  return i >= 0 && i < this->GetNumberOfCurvePoints()
+    ? this->Internal->Points[static_cast<size_t>(i)].Face
+    : -1;
 }
 
-bool vtkSurfaceCurveRepresentation::GetCurvePointBarycentric(int i, double weights[3])
+int vtkSurfaceCurveRepresentation::GetCurvePointBarycentric(int i, double weights[3])
 {
   if (i < 0 || i >= this->GetNumberOfCurvePoints())
   {
-    return false;
+    return 0;
   }
   for (int k = 0; k < 3; ++k)
   {
     weights[k] = this->Internal->Points[static_cast<size_t>(i)].Barycentric[k];
   }
-  return true;
+  return 1;
 }
 
-bool vtkSurfaceCurveRepresentation::GetCurvePointPosition(int i, double position[3])
+int vtkSurfaceCurveRepresentation::GetCurvePointPosition(int i, double position[3])
 {
   if (i < 0 || i >= this->GetNumberOfCurvePoints())
   {
-    return false;
+    return 0;
   }
   for (int k = 0; k < 3; ++k)
   {
     position[k] = this->Internal->Points[static_cast<size_t>(i)].Position[k];
   }
-  return true;
+  return 1;
 }
 
-bool vtkSurfaceCurveRepresentation::AddCurvePoint(vtkIdType cell, const double weights[3])
+int vtkSurfaceCurveRepresentation::AddCurvePoint(vtkIdType cell, const double weights[3])
 {
   Internals& internal = *this->Internal;
   vtkPolyData* mesh = internal.Picker.GetMesh();
   if (!mesh || cell < 0 || cell >= mesh->GetNumberOfCells())
   {
-    return false;
+    return 0;
   }
   vtkNew<vtkIdList> ids;
   mesh->GetCellPoints(cell, ids);
   if (ids->GetNumberOfIds() < 3)
   {
-    return false;
+    return 0;
   }
   selfsim::SurfacePick pick;
   pick.Face = static_cast<int>(cell);
@@ -268,18 +270,18 @@ bool vtkSurfaceCurveRepresentation::AddCurvePoint(vtkIdType cell, const double w
   internal.Picker.CellNormal(cell, pick.Normal);
   internal.Points.push_back(pick);
   this->Modified();
-  return true;
+  return 1;
 }
 
-bool vtkSurfaceCurveRepresentation::RemoveLastCurvePoint()
+int vtkSurfaceCurveRepresentation::RemoveLastCurvePoint()
 {
   if (this->Internal->Points.empty())
   {
-    return false;
+    return 0;
   }
   this->Internal->Points.pop_back();
   this->Modified();
-  return true;
+  return 1;
 }
 
 void vtkSurfaceCurveRepresentation::ClearCurve()

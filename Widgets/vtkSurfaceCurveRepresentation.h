@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkSurfaceCurveRepresentation
- * @brief   A curve drawn on a surface, kept as face ids and barycentric coordinates (paper 000
- *          §5: the source curve of vtkCurvePropagation).
+ * @brief   A curve drawn on a surface, kept as face ids and barycentric coordinates (Algorithms.md
+ *          §7.1: the source curve of vtkCurvePropagation).
  *
  * In FreeHand mode a drag samples the surface under the mouse every SampleSpacing pixels; in
  * Points mode each click adds a point at the end, and dragging a point moves it. Every point is
@@ -101,16 +101,16 @@ public:
   int GetNumberOfCurvePoints();
   /// The input cell id of point i (−1 for a bad index).
   vtkIdType GetCurvePointCell(int i);
-  /// Barycentric weights of point i; false for a bad index.
-  bool GetCurvePointBarycentric(int i, double weights[3]);
-  /// Position of point i on the surface; false for a bad index.
-  bool GetCurvePointPosition(int i, double position[3]);
+  /// Barycentric weights of point i; 0 for a bad index (1 on success).
+  int GetCurvePointBarycentric(int i, double weights[3]);
+  /// Position of point i on the surface; 0 for a bad index (1 on success).
+  int GetCurvePointPosition(int i, double position[3]);
   ///@}
 
-  /// Appends a point (cell, weights of its points 0, 1, 2); false when the cell is not in the mesh.
-  bool AddCurvePoint(vtkIdType cell, const double weights[3]);
-  /// Removes the last point; false when the curve is empty.
-  bool RemoveLastCurvePoint();
+  /// Appends a point (cell, weights of its points 0, 1, 2); 0 when the cell is not in the mesh.
+  int AddCurvePoint(vtkIdType cell, const double weights[3]);
+  /// Removes the last point; 0 when the curve is empty.
+  int RemoveLastCurvePoint();
   void ClearCurve();
 
   /// The curve as one polyline with `FaceId` and `Barycentric` point arrays (empty without

@@ -16,10 +16,11 @@ vtkStandardNewMacro(vtkSurfaceCurveWidget);
 vtkSurfaceCurveWidget::vtkSurfaceCurveWidget()
 {
   vtkWidgetCallbackMapper* map = this->CallbackMapper;
-  map->SetCallbackMethod(vtkCommand::LeftButtonPressEvent, vtkWidgetEvent::Select, this, SelectAction);
+  map->SetCallbackMethod(
+    vtkCommand::LeftButtonPressEvent, vtkWidgetEvent::Select, this, SelectAction);
   map->SetCallbackMethod(vtkCommand::MouseMoveEvent, vtkWidgetEvent::Move, this, MoveAction);
-  map->SetCallbackMethod(vtkCommand::LeftButtonReleaseEvent, vtkWidgetEvent::EndSelect, this,
-    EndSelectAction);
+  map->SetCallbackMethod(
+    vtkCommand::LeftButtonReleaseEvent, vtkWidgetEvent::EndSelect, this, EndSelectAction);
   map->SetCallbackMethod(vtkCommand::KeyPressEvent, vtkEvent::AnyModifier, 'c', 1, "c",
     vtkWidgetEvent::ModifyEvent, this, ToggleClosedAction);
   map->SetCallbackMethod(vtkCommand::KeyPressEvent, vtkEvent::AnyModifier, 8, 1, "BackSpace",
@@ -62,7 +63,8 @@ void vtkSurfaceCurveWidget::SelectAction(vtkAbstractWidget* widget)
     return;
   }
   const int* position = self->Interactor->GetEventPosition();
-  if (rep->ComputeInteractionState(position[0], position[1]) == vtkSurfaceCurveRepresentation::Outside)
+  if (rep->ComputeInteractionState(position[0], position[1]) ==
+    vtkSurfaceCurveRepresentation::Outside)
   {
     return;
   }

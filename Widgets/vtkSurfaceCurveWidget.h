@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkSurfaceCurveWidget
- * @brief   Draws a curve on a surface, free-hand or point by point (paper 000 §5): the source
+ * @brief   Draws a curve on a surface, free-hand or point by point (Algorithms.md §7.1): the source
  *          curve of vtkCurvePropagation, by hand.
  *
  * Bindings: in FreeHand mode a left-button drag on the mesh draws a new curve; in Points mode a

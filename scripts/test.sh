@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Builds what is needed and runs every test: the release build (C++, command line, Python,
-# installed package) and the AddressSanitizer + UndefinedBehaviorSanitizer build. Tests run
-# under xvfb-run so that rendering tests have a display.
+# Checks the formatting, builds what is needed and runs every test: the release build (C++,
+# command line, Python, installed package) and the AddressSanitizer + UndefinedBehaviorSanitizer
+# build. Tests run under xvfb-run so that rendering tests have a display.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 scripts/install-packages.sh
+scripts/check-format.sh
 
 display=()
 if command -v xvfb-run >/dev/null; then

@@ -41,7 +41,8 @@ struct SimilarityInput
   std::string Mesh, Labels, Signature, Model, Rule, Method;
 };
 
-/// Registers MESH, --labels, --signature, --rule and --method (each command adds its own --model help).
+/// Registers MESH, --labels, --signature, --rule and --method (each command adds its own --model
+/// help).
 void AddSimilarityOptions(CLI::App* command, SimilarityInput& input);
 
 /// Sets up reader (MESH) and map (signature, rule, the model if its file exists, the labels

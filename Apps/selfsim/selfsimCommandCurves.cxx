@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// selfsim curves: the k most similar placements of a curve on the surface (paper 000 §5), with
-// accept/reject feedback into a similarity model (§6.2 step 5) and geometry transfer.
+// selfsim curves: the k most similar placements of a curve on the surface (Algorithms.md §7), with
+// accept/reject feedback into a similarity model (§7.7) and geometry transfer.
 #include "selfsimApp.h"
 
 #include "vtkCurveGeometryTransfer.h"
@@ -31,7 +31,8 @@ namespace
 {
 struct CurvesOptions
 {
-  std::string Mesh, Curve, Output, Signature, Source, Model, Accepted, Template, Transfer, Alignment;
+  std::string Mesh, Curve, Output, Signature, Source, Model, Accepted, Template, Transfer,
+    Alignment;
   std::vector<int> Accept, Reject;
   int Suggestions = 0, Seeds = 0, Seed = 1;
   double Scale = -1.0;
@@ -80,42 +81,53 @@ bool CheckCurveOutput(const std::string& path)
 Runner AddCurvesCommand(CLI::App& parent)
 {
   auto options = std::make_shared<CurvesOptions>();
-  CLI::App* command = parent.add_subcommand(
-    "curves", "Suggest where else a curve fits the surface (paper 000 §5: unrolling, seeds, L-BFGS)");
+  CLI::App* command = parent.add_subcommand("curves",
+    "Suggest where else a curve fits the surface (Algorithms.md §7: unrolling, seeds, L-BFGS)");
   command->add_option("MESH", options->Mesh, "Mesh with a signature (e.g. from ssds)")->required();
-  command->add_option("--curve", options->Curve,
-    "The source curve: curve JSON or OBJ (.json, .obj, from selfsim curves -o) or a polyline "
-    "(.vtp, .vtk) near the surface, projected onto it; FaceId and Barycentric point arrays are "
-    "used when present")->required();
-  command->add_option("-o,--output", options->Output,
-    "Suggestions: .json or .obj (curve files), or a polydata (.vtp keeps the arrays)")->required();
+  command
+    ->add_option("--curve", options->Curve,
+      "The source curve: curve JSON or OBJ (.json, .obj, from selfsim curves -o) or a polyline "
+      "(.vtp, .vtk) near the surface, projected onto it; FaceId and Barycentric point arrays are "
+      "used when present")
+    ->required();
+  command
+    ->add_option("-o,--output", options->Output,
+      "Suggestions: .json or .obj (curve files), or a polydata (.vtp keeps the arrays)")
+    ->required();
   command->add_option("-k,--suggestions", options->Suggestions, "How many (filter default 5)")
     ->check(CLI::Range(1, 1000));
   command->add_option("--seeds", options->Seeds, "Random faces to start from (filter default 500)")
     ->check(CLI::Range(1, 1000000));
   command->add_option("--seed", options->Seed, "Random seed (default 1)");
-  command->add_option("--signature", options->Signature, "Signature point array (filter default SSDS)");
+  command->add_option(
+    "--signature", options->Signature, "Signature point array (filter default SSDS)");
   command->add_option("--scale", options->Scale,
     "Scale to read a multi-scale signature at (default: the model's scale with its exceptions, "
     "else the mesh's SimilarityScale, else the middle sample)");
-  command->add_flag("--closed", options->Closed, "The curve is closed (also when its polyline repeats its first point)");
+  command->add_flag("--closed", options->Closed,
+    "The curve is closed (also when its polyline repeats its first point)");
   command->add_option("--source", options->Source, "Also write the source curve on the surface");
   command->add_option("--model", options->Model,
     "Similarity model (JSON): if it exists, suggestions follow its scale and exceptions and "
     "avoid its labeled faces; --accept/--reject write into it (the source's faces as similar)");
-  command->add_option("--accept", options->Accept,
-    "Suggestions (from 0, as this command gives them without --accept/--reject) to label similar")
+  command
+    ->add_option("--accept", options->Accept,
+      "Suggestions (from 0, as this command gives them without --accept/--reject) to label similar")
     ->delimiter(',');
-  command->add_option("--reject", options->Reject, "Suggestions to label dissimilar")->delimiter(',');
+  command->add_option("--reject", options->Reject, "Suggestions to label dissimilar")
+    ->delimiter(',');
   command->add_flag("--commit", options->Commit,
     "Also remember this relation set (scale, interval, exceptions) in the model");
-  command->add_option("--accepted", options->Accepted, "Write the accepted curves (.json, .obj, .vtp)");
+  command->add_option(
+    "--accepted", options->Accepted, "Write the accepted curves (.json, .obj, .vtp)");
   command->add_option("--template", options->Template,
-    "Geometry authored around the source curve, copied onto the accepted curves (or all suggestions)");
+    "Geometry authored around the source curve, copied onto the accepted curves (or all "
+    "suggestions)");
   command->add_option("--transfer", options->Transfer, "Where to write the copies of --template");
-  command->add_option("--alignment", options->Alignment,
-    "How copies follow their curves: best-fit (all points, filter default) or first-point "
-    "(the frame at the curve's start)")
+  command
+    ->add_option("--alignment", options->Alignment,
+      "How copies follow their curves: best-fit (all points, filter default) or first-point "
+      "(the frame at the curve's start)")
     ->check(CLI::IsMember({ "best-fit", "first-point" }));
   command->add_flag("--scale-by-length", options->ScaleByLength,
     "Scale each copy by its curve's length over the source's");
@@ -168,7 +180,8 @@ Runner AddCurvesCommand(CLI::App& parent)
     vtkNew<vtkSimilaritySession> session;
     session->SetMesh(working);
     vtkCurvePropagation* propagation = session->GetPropagation();
-    session->SetSignatureArrayName(options->Signature.empty() ? "SSDS" : options->Signature.c_str());
+    session->SetSignatureArrayName(
+      options->Signature.empty() ? "SSDS" : options->Signature.c_str());
     if (options->Seeds > 0)
     {
       propagation->SetNumberOfSeeds(options->Seeds);

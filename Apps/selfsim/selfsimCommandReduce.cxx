@@ -34,14 +34,18 @@ Runner AddReduceCommand(CLI::App& parent)
     ->required();
   command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)")
     ->required();
-  auto* fit = command->add_option("--fit", options->Fit, "Fit on this mesh, save the transform here");
+  auto* fit =
+    command->add_option("--fit", options->Fit, "Fit on this mesh, save the transform here");
   auto* apply =
     command->add_option("--apply", options->Apply, "Apply the transform saved in this file");
   fit->excludes(apply);
-  command->add_option("--components", options->Components,
-    "Keep this many components (filter default: by --keep-fraction)")->check(CLI::Range(1, 10000));
-  command->add_option("--keep-fraction", options->KeepFraction,
-    "Keep components with eigenvalue >= this fraction of the first (filter default 0.1)")
+  command
+    ->add_option("--components", options->Components,
+      "Keep this many components (filter default: by --keep-fraction)")
+    ->check(CLI::Range(1, 10000));
+  command
+    ->add_option("--keep-fraction", options->KeepFraction,
+      "Keep components with eigenvalue >= this fraction of the first (filter default 0.1)")
     ->check(CLI::Range(0.0, 1.0));
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()

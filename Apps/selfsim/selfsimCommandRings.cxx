@@ -40,12 +40,17 @@ Runner AddRingsCommand(CLI::App& parent)
   command->add_flag("--list", options->List, "Print the catalogue and exit");
   command->add_option("--rings", options->Rings, "Number of rings R (filter default 5)")
     ->check(CLI::Range(1, 50));
-  command->add_option("--spacing", options->Spacing,
-    "Ring spacing r in mesh units (filter default 0.0375*B/R)")->check(CLI::PositiveNumber);
-  command->add_option("--samples", options->Samples,
-    "Samples per 2*pi*r of ring length (filter default 20)")->check(CLI::Range(3, 1000));
-  command->add_option("--sampler", options->Sampler,
-    "How rings are found: sphere (Euclidean), geodesic, expmap (filter default sphere)")
+  command
+    ->add_option(
+      "--spacing", options->Spacing, "Ring spacing r in mesh units (filter default 0.0375*B/R)")
+    ->check(CLI::PositiveNumber);
+  command
+    ->add_option(
+      "--samples", options->Samples, "Samples per 2*pi*r of ring length (filter default 20)")
+    ->check(CLI::Range(3, 1000));
+  command
+    ->add_option("--sampler", options->Sampler,
+      "How rings are found: sphere (Euclidean), geodesic, expmap (filter default sphere)")
     ->check(CLI::IsMember({ "sphere", "geodesic", "expmap" }));
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
@@ -76,9 +81,9 @@ Runner AddRingsCommand(CLI::App& parent)
     }
     if (!options->Sampler.empty())
     {
-      rings->SetRingSampler(options->Sampler == "sphere" ? vtkRingDescriptors::SPHERE
-          : options->Sampler == "geodesic"               ? vtkRingDescriptors::GEODESIC
-                                                         : vtkRingDescriptors::EXPONENTIAL_MAP);
+      rings->SetRingSampler(options->Sampler == "sphere" ? vtkRingDescriptors::SphereSampler
+          : options->Sampler == "geodesic"               ? vtkRingDescriptors::GeodesicSampler
+                                           : vtkRingDescriptors::ExponentialMapSampler);
     }
     if (options->Rings > 0)
     {

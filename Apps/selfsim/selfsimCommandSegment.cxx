@@ -53,8 +53,10 @@ Runner AddSegmentCommand(CLI::App& parent)
   CLI::App* command = parent.add_subcommand(
     "segment", "Min-cut segmentation: one segment per part similar to the labeled faces");
   AddSimilarityOptions(command, options->Input);
-  command->add_option("-o,--output", options->Output,
-    "Output mesh with SegmentId (.vtp keeps all arrays)")->required();
+  command
+    ->add_option(
+      "-o,--output", options->Output, "Output mesh with SegmentId (.vtp keeps all arrays)")
+    ->required();
   command->add_option("--model", options->Input.Model,
     "Similarity model (JSON) read if it exists: its committed sets act on this query");
   command->add_flag("--pieces", options->Pieces,

@@ -170,7 +170,8 @@ int ConfigureSimilarity(const SimilarityInput& input, vtkMeshReader* reader, vtk
   if (!input.Model.empty() && vtksys::SystemTools::FileExists(input.Model, true))
   {
     if (!Run(reader) ||
-      !map->GetModel()->Load(input.Model.c_str(), reader->GetOutput(), map->GetSignatureArrayName()))
+      !map->GetModel()->Load(
+        input.Model.c_str(), reader->GetOutput(), map->GetSignatureArrayName()))
     {
       return 1;
     }
@@ -272,8 +273,8 @@ Runner AddSimilarCommand(CLI::App& parent)
       std::cerr << "selfsim: wrote " << options->Output;
       if (options->Commit)
       {
-        std::cerr << " and " << options->Input.Model << " (" << map->GetModel()->GetNumberOfCommittedSets()
-                  << " committed sets)";
+        std::cerr << " and " << options->Input.Model << " ("
+                  << map->GetModel()->GetNumberOfCommittedSets() << " committed sets)";
       }
       std::cerr << "\n";
     }

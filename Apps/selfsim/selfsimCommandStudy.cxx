@@ -66,7 +66,8 @@ std::string BaseName(const std::string& path)
  * index into meshes or one of them by path or file name, set any label. Fills the table's
  * Mesh, Vertex, Set columns; "" or why not.
  */
-std::string ReadPoints(const std::string& path, const std::vector<std::string>& meshes, vtkTable* table)
+std::string ReadPoints(
+  const std::string& path, const std::vector<std::string>& meshes, vtkTable* table)
 {
   std::ifstream in(path);
   if (!in)
@@ -122,7 +123,8 @@ std::string ReadPoints(const std::string& path, const std::vector<std::string>& 
     }
     if (mesh < 0)
     {
-      return where + ": '" + fields[0] + "' is none of the meshes given (by path, file name or index)";
+      return where + ": '" + fields[0] +
+        "' is none of the meshes given (by path, file name or index)";
     }
     const auto set = setIds.emplace(fields[2], static_cast<int>(setIds.size())).first->second;
     meshColumn->InsertNextValue(mesh);
@@ -139,7 +141,8 @@ std::string ReadPoints(const std::string& path, const std::vector<std::string>& 
 Runner AddStudyCommand(CLI::App& parent)
 {
   auto options = std::make_shared<StudyOptions>();
-  CLI::App* study = parent.add_subcommand("study", "Descriptor studies of the survey (paper 003)");
+  CLI::App* study =
+    parent.add_subcommand("study", "Descriptor studies of the survey (Heider et al. 2011)");
   study->require_subcommand(1);
   CLI::App* command = study->add_subcommand("stability",
     "How much descriptors change under decimation, noise and smoothing (CSV: mesh, descriptor, "
@@ -161,8 +164,10 @@ Runner AddStudyCommand(CLI::App& parent)
     "How well descriptors tell sets of corresponding points apart (CSV: descriptor, spread, "
     "rank, each also relative to the mean over descriptors)");
   sensitive->add_option("MESHES", sensitivity->Meshes, "Meshes holding the points")->required();
-  sensitive->add_option("--points", sensitivity->Points,
-    "CSV of mesh,vertex,set (mesh: a MESHES path, its file name or index from 0)")->required();
+  sensitive
+    ->add_option("--points", sensitivity->Points,
+      "CSV of mesh,vertex,set (mesh: a MESHES path, its file name or index from 0)")
+    ->required();
   sensitive->add_option("-o,--output", sensitivity->Output, "Output CSV")->required();
   sensitive->add_option("--descriptors", sensitivity->Descriptors,
     "Comma-separated descriptors (filter default: ND, DP and the curvatures, HIST and VERT)");
@@ -198,9 +203,9 @@ Runner AddStudyCommand(CLI::App& parent)
       }
       if (!sensitivity->Sampler.empty())
       {
-        filter->SetRingSampler(sensitivity->Sampler == "sphere" ? vtkRingDescriptors::SPHERE
-            : sensitivity->Sampler == "geodesic"               ? vtkRingDescriptors::GEODESIC
-                                                               : vtkRingDescriptors::EXPONENTIAL_MAP);
+        filter->SetRingSampler(sensitivity->Sampler == "sphere" ? vtkRingDescriptors::SphereSampler
+            : sensitivity->Sampler == "geodesic" ? vtkRingDescriptors::GeodesicSampler
+                                                 : vtkRingDescriptors::ExponentialMapSampler);
       }
       ShowProgress(filter, "sensitivity", sensitivity->Quiet);
       if (!Run(filter))
@@ -211,15 +216,16 @@ Runner AddStudyCommand(CLI::App& parent)
       std::ostringstream csv;
       csv << "descriptor,spread,rank,spread_relative,rank_relative\n";
       BarChart chart;
-      chart.Title = "Sensitivity (paper 003 §5): smaller is better";
+      chart.Title = "Sensitivity (Heider et al. 2011, §5): smaller is better";
       chart.ValueTitle = "relative to the mean over descriptors";
       chart.Series = { "Spread", "Rank" };
       chart.Values.assign(2, {});
       for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
       {
         csv << table->GetValue(row, 0).ToString() << "," << table->GetValue(row, 1).ToDouble()
-            << "," << table->GetValue(row, 2).ToDouble() << "," << table->GetValue(row, 3).ToDouble()
-            << "," << table->GetValue(row, 4).ToDouble() << "\n";
+            << "," << table->GetValue(row, 2).ToDouble() << ","
+            << table->GetValue(row, 3).ToDouble() << "," << table->GetValue(row, 4).ToDouble()
+            << "\n";
         chart.Categories.push_back(table->GetValue(row, 0).ToString());
         chart.Values[0].push_back(table->GetValue(row, 3).ToDouble());
         chart.Values[1].push_back(table->GetValue(row, 4).ToDouble());
@@ -254,7 +260,8 @@ Runner AddStudyCommand(CLI::App& parent)
     }
     csv << "mesh,descriptor,variant,mean_difference,max_difference\n";
     BarChart chart;
-    chart.Title = "Stability (paper 003 §4): mean difference after each change, smaller is better";
+    chart.Title =
+      "Stability (Heider et al. 2011, §4): mean difference after each change, smaller is better";
     chart.ValueTitle = "mean difference of the normalised descriptor";
     std::map<std::pair<std::string, std::string>, double> sums;
     for (const std::string& mesh : options->Meshes)
@@ -282,9 +289,11 @@ Runner AddStudyCommand(CLI::App& parent)
       {
         const std::string descriptor = table->GetValue(row, 0).ToString();
         const std::string variant = table->GetValue(row, 1).ToString();
-        csv << mesh << "," << descriptor << "," << variant << "," << table->GetValue(row, 2).ToDouble()
-            << "," << table->GetValue(row, 3).ToDouble() << "\n";
-        if (std::find(chart.Categories.begin(), chart.Categories.end(), descriptor) == chart.Categories.end())
+        csv << mesh << "," << descriptor << "," << variant << ","
+            << table->GetValue(row, 2).ToDouble() << "," << table->GetValue(row, 3).ToDouble()
+            << "\n";
+        if (std::find(chart.Categories.begin(), chart.Categories.end(), descriptor) ==
+          chart.Categories.end())
         {
           chart.Categories.push_back(descriptor);
         }
@@ -292,7 +301,8 @@ Runner AddStudyCommand(CLI::App& parent)
         {
           chart.Series.push_back(variant);
         }
-        sums[{ variant, descriptor }] += table->GetValue(row, 2).ToDouble() / options->Meshes.size();
+        sums[{ variant, descriptor }] +=
+          table->GetValue(row, 2).ToDouble() / options->Meshes.size();
       }
     }
     for (const std::string& variant : chart.Series)

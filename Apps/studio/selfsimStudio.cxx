@@ -198,8 +198,8 @@ void Studio::BuildScene()
   this->CurveWidget->CreateDefaultRepresentation();
   this->CurveWidget->GetSurfaceCurveRepresentation()->SetMesh(this->Mesh);
   this->StrokeDone->SetClientData(this);
-  this->StrokeDone->SetCallback(
-    [](vtkObject*, unsigned long, void* client, void*) { static_cast<Studio*>(client)->OnStroke(); });
+  this->StrokeDone->SetCallback([](vtkObject*, unsigned long, void* client, void*)
+    { static_cast<Studio*>(client)->OnStroke(); });
   this->Brush->AddObserver(vtkCommand::EndInteractionEvent, this->StrokeDone);
   // The session keeps the one undo history (strokes, decisions, clearing): the brush keeps none.
   this->Brush->GetLabelBrushRepresentation()->SetMaximumUndoSteps(0);

@@ -45,9 +45,10 @@ bool Studio::LoadMesh()
     reader->SetFileName(cache.c_str());
     reader->Update();
     vtkPolyData* cached = reader->GetOutput();
-    auto* source = vtkStringArray::SafeDownCast(cached->GetFieldData()->GetAbstractArray("StudioSourceSize"));
-    if (cached->GetPointData()->GetArray(name.c_str()) && source && source->GetNumberOfValues() == 1 &&
-      source->GetValue(0) == size)
+    auto* source =
+      vtkStringArray::SafeDownCast(cached->GetFieldData()->GetAbstractArray("StudioSourceSize"));
+    if (cached->GetPointData()->GetArray(name.c_str()) && source &&
+      source->GetNumberOfValues() == 1 && source->GetValue(0) == size)
     {
       this->Mesh->ShallowCopy(cached);
       std::cerr << "selfsim-studio: " << name << " from " << cache << "\n";
@@ -104,7 +105,8 @@ bool Studio::LoadMesh()
       auto* algorithm = static_cast<vtkAlgorithm*>(caller);
       const double fraction = *static_cast<double*>(data);
       const int done = static_cast<int>(std::lround(30.0 * std::min(std::max(fraction, 0.0), 1.0)));
-      const std::string bar = std::string(static_cast<size_t>(done), '#') + std::string(static_cast<size_t>(30 - done), '.');
+      const std::string bar = std::string(static_cast<size_t>(done), '#') +
+        std::string(static_cast<size_t>(30 - done), '.');
       char text[200];
       std::snprintf(text, sizeof(text), "computing %s [%s] %3.0f%%   (Escape cancels)",
         self->ArrayName().c_str(), bar.c_str(), 100.0 * fraction);
@@ -121,7 +123,8 @@ bool Studio::LoadMesh()
     });
   signature->AddObserver(vtkCommand::ProgressEvent, this->Progress);
   signature->Update();
-  if (this->Cancelled || signature->GetErrorCode() != 0 || !signature->GetOutput()->GetPointData()->GetArray(name.c_str()))
+  if (this->Cancelled || signature->GetErrorCode() != 0 ||
+    !signature->GetOutput()->GetPointData()->GetArray(name.c_str()))
   {
     std::cerr << "selfsim-studio: " << (this->Cancelled ? "cancelled" : "no signature") << "\n";
     return false;

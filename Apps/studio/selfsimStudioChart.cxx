@@ -113,7 +113,8 @@ void Studio::UpdateChart()
   energy->GetPen()->SetLineType(vtkPen::DASH_LINE);
   this->Chart->SetPlotCorner(energy, 1);
   // t_s and the interval.
-  const double ts = std::log10(std::max(out->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0), 1e-300));
+  const double ts = std::log10(
+    std::max(out->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0), 1e-300));
   vtkDataArray* interval = out->GetFieldData()->GetArray("SimilarityInterval");
   vtkNew<vtkTable> marks;
   vtkNew<vtkDoubleArray> mx, low, high;

@@ -194,8 +194,8 @@ void Studio::OnKey(const std::string& key)
                                : this->Session->LoadModel(model.c_str()) == 1;
     this->SetStatus(
       (ok ? (key == "s" ? "saved " : "loaded ") : std::string("could not use ")) + model);
-    std::printf("%s model %s\n", ok ? (key == "s" ? "saved" : "loaded") : "could not use",
-      model.c_str());
+    std::printf(
+      "%s model %s\n", ok ? (key == "s" ? "saved" : "loaded") : "could not use", model.c_str());
     std::fflush(stdout);
     if (ok && key == "l")
     {
@@ -217,9 +217,8 @@ void Studio::OnKey(const std::string& key)
     this->CurveMode = !this->CurveMode;
     this->Brush->SetEnabled(!this->CurveMode);
     this->CurveWidget->SetEnabled(this->CurveMode);
-    this->SetStatus(this->CurveMode
-        ? "drag on the surface to draw a curve (c closes it), p suggests"
-        : "");
+    this->SetStatus(
+      this->CurveMode ? "drag on the surface to draw a curve (c closes it), p suggests" : "");
     this->Render();
   }
   else if (key == "p")

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Rings on fingers (paper 000 Figure 2): a ring drawn around one finger, its k most similar
-placements elsewhere, and a ring geometry copied onto each.
+"""Rings on fingers (Graus et al. 2021, Figure 2; Documentation/Algorithms.md §7.8): a ring drawn
+around one finger, its k most similar placements elsewhere, and a ring geometry copied onto each.
 
     python3 curves_hand.py ../shared/data/psb/off/181.off \
         --labels ../shared/data/psb/labels_kalogerakis2010/Hand/181_labels.txt -o hand_rings.png

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Paint similar/dissimilar faces and draw a curve on a mesh; the similarity map recolours after
-// every stroke (paper 000 §3 scenario A, §4, §5). The C++ twin of widgets_demo.py:
+// every stroke (Documentation/Algorithms.md §5.1 scenario A, §5, §7). The C++ twin of
+// widgets_demo.py:
 //
 //   selfsimWidgetsDemo MESH [--play EVENTS] [--screenshot OUT.png] [--size N]
 //
@@ -62,7 +63,8 @@ struct Demo
     }
     const auto start = std::chrono::steady_clock::now();
     this->Map->Update();
-    const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkPolyData* out = this->Map->GetOutput();
     vtkDataArray* similar = out->GetPointData()->GetArray("Similar");
     if (!similar)
@@ -113,7 +115,8 @@ int main(int argc, char* argv[])
   }
   if (mesh.empty())
   {
-    std::fprintf(stderr, "usage: %s MESH [--play EVENTS] [--screenshot OUT.png] [--size N]\n", argv[0]);
+    std::fprintf(
+      stderr, "usage: %s MESH [--play EVENTS] [--screenshot OUT.png] [--size N]\n", argv[0]);
     return 2;
   }
   Demo demo;
@@ -161,16 +164,18 @@ int main(int argc, char* argv[])
   demo.Curve->GetSurfaceCurveRepresentation()->SetMesh(demo.Mesh);
   vtkNew<vtkCallbackCommand> keys;
   keys->SetClientData(&demo);
-  keys->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    Demo* self = static_cast<Demo*>(client);
-    const char* symbol = self->Interactor->GetKeySym();
-    if (symbol && std::string(symbol) == "m")
+  keys->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*)
     {
-      const bool brush = self->Brush->GetEnabled() != 0;
-      self->Brush->SetEnabled(!brush);
-      self->Curve->SetEnabled(brush);
-    }
-  });
+      Demo* self = static_cast<Demo*>(client);
+      const char* symbol = self->Interactor->GetKeySym();
+      if (symbol && std::string(symbol) == "m")
+      {
+        const bool brush = self->Brush->GetEnabled() != 0;
+        self->Brush->SetEnabled(!brush);
+        self->Curve->SetEnabled(brush);
+      }
+    });
   demo.Interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
   demo.Interactor->Initialize();
   demo.Brush->On();

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Paint similar/dissimilar faces and draw a curve on a mesh; the similarity map recolours
-after every stroke (paper 000 §3 scenario A, §4, §5).
+after every stroke (Documentation/Algorithms.md §5.1 scenario A, §5, §7).
 
     python3 widgets_demo.py Data/human_man.obj
 

@@ -74,8 +74,7 @@ public:
    * further than radius, and stopping once target (≥ 0) is settled.
    */
   void Run(const DualGraph& graph, const std::vector<double>& lengths,
-    const std::vector<std::pair<int, double>>& sources, double radius = Infinity,
-    int target = -1);
+    const std::vector<std::pair<int, double>>& sources, double radius = Infinity, int target = -1);
 
   /// Nodes in the order they were settled (nondecreasing distance).
   const std::vector<int>& Settled() const { return this->SettledNodes; }

@@ -15,7 +15,8 @@ namespace selfsim
 
 /// Writes text to path atomically: a temporary file next to it (PATH.tmp.<pid>), then a
 /// rename over it, so a reader never sees half a file. Returns "" or a message for the user.
-SELFSIMCORE_EXPORT std::string WriteTextAtomically(const std::string& path, const std::string& text);
+SELFSIMCORE_EXPORT std::string WriteTextAtomically(
+  const std::string& path, const std::string& text);
 
 } // namespace selfsim
 

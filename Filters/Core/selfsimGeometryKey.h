@@ -28,9 +28,8 @@ struct GeometryKey
 
   bool operator==(const GeometryKey& other) const
   {
-    return this->Points == other.Points && this->Cells == other.Cells &&
-      this->Time == other.Time && this->NumberOfPoints == other.NumberOfPoints &&
-      this->NumberOfCells == other.NumberOfCells;
+    return this->Points == other.Points && this->Cells == other.Cells && this->Time == other.Time &&
+      this->NumberOfPoints == other.NumberOfPoints && this->NumberOfCells == other.NumberOfCells;
   }
   bool operator!=(const GeometryKey& other) const { return !(*this == other); }
   /// A key that matches no mesh (what an empty cache holds).

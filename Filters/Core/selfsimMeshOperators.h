@@ -2,7 +2,7 @@
 /**
  * @file selfsimMeshOperators.h
  * @brief Discrete differential operators on triangle meshes (Eigen sparse), following the
- * conventions of ALGORITHMS.md §1.
+ * conventions of Algorithms.md §2.
  *
  * All functions take the #V×3 vertex matrix V and the #F×3 face matrix F first. Degenerate
  * faces (zero area) contribute nothing to any operator: no infinite cotangents, zero gradients.

@@ -103,7 +103,8 @@ EdgeTopology ComputeEdgeTopology(const FaceMatrix& faces)
     for (int i = start[static_cast<size_t>(v)]; i < start[static_cast<size_t>(v) + 1]; ++i)
     {
       const HalfEdge& h = halfEdges[static_cast<size_t>(i)];
-      if (i == start[static_cast<size_t>(v)] || h.Other != halfEdges[static_cast<size_t>(i) - 1].Other)
+      if (i == start[static_cast<size_t>(v)] ||
+        h.Other != halfEdges[static_cast<size_t>(i) - 1].Other)
       {
         offsets.push_back(i);
         lows.push_back(v);

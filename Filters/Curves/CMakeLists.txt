@@ -1,4 +1,4 @@
-# Surface curves (paper 000 §5).
+# Surface curves (Documentation/Algorithms.md §7).
 set(classes
   vtkCurveGeometryTransfer
   vtkCurveImprint

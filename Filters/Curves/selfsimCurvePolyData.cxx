@@ -143,8 +143,8 @@ std::string ToSurfaceCurve(vtkPolyData* curves, const CurveLine& line, const Cur
       if (!(cell >= 0.0 && cell < static_cast<double>(triangleOfCell.size())) ||
         triangleOfCell[static_cast<size_t>(cell)] < 0)
       {
-        return "point " + std::to_string(id) + " names face " + std::to_string(static_cast<long long>(cell)) +
-          ", which is not a triangle of the mesh";
+        return "point " + std::to_string(id) + " names face " +
+          std::to_string(static_cast<long long>(cell)) + ", which is not a triangle of the mesh";
       }
       point.Face = triangleOfCell[static_cast<size_t>(cell)];
       for (int c = 0; c < 3; ++c)
@@ -182,8 +182,8 @@ vtkSmartPointer<vtkPolyData> ExtractCurves(
   vtkNew<vtkCellArray> cells;
   out->SetLines(cells);
   out->GetPointData()->CopyAllocate(curves->GetPointData());
-  const bool cellsAreLines = curves->GetNumberOfLines() > 0 &&
-    curves->GetNumberOfCells() == curves->GetNumberOfLines();
+  const bool cellsAreLines =
+    curves->GetNumberOfLines() > 0 && curves->GetNumberOfCells() == curves->GetNumberOfLines();
   if (cellsAreLines)
   {
     out->GetCellData()->CopyAllocate(curves->GetCellData());

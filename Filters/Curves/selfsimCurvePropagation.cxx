@@ -27,15 +27,17 @@ struct Placement
 class PlacedShape
 {
 public:
-  PlacedShape(const CurveSurface& surface, const Eigen::VectorXd& phi, const std::vector<double>& source,
-    const std::vector<Eigen::Vector2d>& shape, bool closed, int face)
+  PlacedShape(const CurveSurface& surface, const Eigen::VectorXd& phi,
+    const std::vector<double>& source, const std::vector<Eigen::Vector2d>& shape, bool closed,
+    int face)
     : Surface(surface)
     , Phi(phi)
     , Source(source)
     , Closed(closed)
     , Start(surface.FirstFace(face))
   {
-    const Eigen::Vector2d centre = (this->Start.Corner[0] + this->Start.Corner[1] + this->Start.Corner[2]) / 3.0;
+    const Eigen::Vector2d centre =
+      (this->Start.Corner[0] + this->Start.Corner[1] + this->Start.Corner[2]) / 3.0;
     for (const Eigen::Vector2d& d : shape)
     {
       this->Unmoved.push_back(centre + d);
@@ -74,7 +76,8 @@ public:
       }
       this->Evaluate(motion, nullptr); // leave Curve and Cover at x
     }
-    gradient = std::isfinite(energy) && g.allFinite() ? Eigen::VectorXd(g) : Eigen::VectorXd::Zero(3);
+    gradient =
+      std::isfinite(energy) && g.allFinite() ? Eigen::VectorXd(g) : Eigen::VectorXd::Zero(3);
     return energy;
   }
 

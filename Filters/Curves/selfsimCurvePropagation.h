@@ -2,7 +2,7 @@
 /**
  * @file selfsimCurvePropagation.h
  * @brief The k placements of a curve's shape elsewhere on the surface where the signature along
- * it matches the source best (paper 000 §5.2, ALGORITHMS.md §5): random seeds, L-BFGS on the
+ * it matches the source best (Algorithms.md §7.6): random seeds, L-BFGS on the
  * rigid motion (x, y, θ), non-maximum suppression.
  *
  * No VTK inside. The source curve is unrolled once; its shape is the unrolled points relative to
@@ -54,8 +54,8 @@ struct CurveSuggestion
 
 struct PropagationStatistics
 {
-  int ValidSeeds = 0;        ///< seeded placements that stayed on the surface
-  int Optimised = 0;         ///< placements refined by L-BFGS
+  int ValidSeeds = 0; ///< seeded placements that stayed on the surface
+  int Optimised = 0;  ///< placements refined by L-BFGS
   int LineSearchFailures = 0;
   double SeedSeconds = 0.0, OptimiseSeconds = 0.0;
 };
@@ -65,7 +65,8 @@ struct PropagationStatistics
  * fewer non-overlapping placements exist. Deterministic; seeds are optimised in parallel.
  */
 std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface, const Eigen::VectorXd& phi,
-  const SurfaceCurve& source, const PropagationOptions& options, PropagationStatistics* statistics = nullptr);
+  const SurfaceCurve& source, const PropagationOptions& options,
+  PropagationStatistics* statistics = nullptr);
 
 } // namespace selfsim
 

@@ -15,8 +15,8 @@ namespace selfsim
 namespace
 {
 /// Barycentric coordinates of p in the 2-D triangle (a, b, c); not clamped.
-Eigen::Vector3d Barycentric2D(
-  const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& p)
+Eigen::Vector3d Barycentric2D(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+  const Eigen::Vector2d& c, const Eigen::Vector2d& p)
 {
   const Eigen::Vector2d e1 = b - a, e2 = c - a, q = p - a;
   const double det = e1.x() * e2.y() - e1.y() * e2.x();
@@ -92,13 +92,14 @@ std::string CurveSurface::Check(const SurfaceCurve& curve) const
     const SurfacePoint& p = curve.Points[i];
     if (p.Face < 0 || p.Face >= this->NumberOfFaces())
     {
-      return "point " + std::to_string(i) + " names face " + std::to_string(p.Face) + ", not a face of the mesh (" +
-        std::to_string(this->NumberOfFaces()) + " faces)";
+      return "point " + std::to_string(i) + " names face " + std::to_string(p.Face) +
+        ", not a face of the mesh (" + std::to_string(this->NumberOfFaces()) + " faces)";
     }
     if (!p.Barycentric.allFinite() || p.Barycentric.minCoeff() < -1e-9 ||
       std::abs(p.Barycentric.sum() - 1.0) > 1e-9)
     {
-      return "point " + std::to_string(i) + " has barycentric coordinates that are not a point of its face";
+      return "point " + std::to_string(i) +
+        " has barycentric coordinates that are not a point of its face";
     }
   }
   return {};
@@ -112,7 +113,8 @@ UnrolledFace CurveSurface::FirstFace(int face) const
   const Eigen::Vector3d b = this->Vertices.row(this->Faces(face, 1)).transpose();
   const Eigen::Vector3d c = this->Vertices.row(this->Faces(face, 2)).transpose();
   const double length = (b - a).norm();
-  const Eigen::Vector3d axis = length > 0.0 ? Eigen::Vector3d((b - a) / length) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d axis =
+    length > 0.0 ? Eigen::Vector3d((b - a) / length) : Eigen::Vector3d::UnitX();
   const double along = (c - a).dot(axis);
   out.Corner[0] = Eigen::Vector2d::Zero();
   out.Corner[1] = Eigen::Vector2d(length, 0.0);
@@ -212,7 +214,8 @@ CurveCover CurveSurface::Unroll(const SurfaceCurve& curve) const
   return cover;
 }
 
-std::vector<Eigen::Vector2d> MovedPoints(const std::vector<Eigen::Vector2d>& points, const PlaneMotion& motion)
+std::vector<Eigen::Vector2d> MovedPoints(
+  const std::vector<Eigen::Vector2d>& points, const PlaneMotion& motion)
 {
   std::vector<Eigen::Vector2d> moved;
   if (points.empty())
@@ -224,17 +227,18 @@ std::vector<Eigen::Vector2d> MovedPoints(const std::vector<Eigen::Vector2d>& poi
   for (const Eigen::Vector2d& p : points)
   {
     const Eigen::Vector2d q = p - origin;
-    moved.emplace_back(origin + Eigen::Vector2d(c * q.x() - s * q.y(), s * q.x() + c * q.y()) +
-      motion.Translation);
+    moved.emplace_back(
+      origin + Eigen::Vector2d(c * q.x() - s * q.y(), s * q.x() + c * q.y()) + motion.Translation);
   }
   return moved;
 }
 
-bool CurveSurface::Move(const SurfaceCurve& curve, const CurveCover& cover, const PlaneMotion& motion,
-  SurfaceCurve& moved, CurveCover& movedCover, std::string* why) const
+bool CurveSurface::Move(const SurfaceCurve& curve, const CurveCover& cover,
+  const PlaneMotion& motion, SurfaceCurve& moved, CurveCover& movedCover, std::string* why) const
 {
-  return this->Walk(cover.Faces[static_cast<size_t>(cover.PointFace.front())], cover.Point2D.front(),
-    MovedPoints(cover.Point2D, motion), curve.Closed, moved, movedCover, why);
+  return this->Walk(cover.Faces[static_cast<size_t>(cover.PointFace.front())],
+    cover.Point2D.front(), MovedPoints(cover.Point2D, motion), curve.Closed, moved, movedCover,
+    why);
 }
 
 bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& start,
@@ -255,12 +259,14 @@ bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& st
     long long steps = 0;
     while (true)
     {
-      const Eigen::Vector3d lt = Barycentric2D(current.Corner[0], current.Corner[1], current.Corner[2], target);
+      const Eigen::Vector3d lt =
+        Barycentric2D(current.Corner[0], current.Corner[1], current.Corner[2], target);
       if (lt.minCoeff() >= -1e-12)
       {
         break;
       }
-      const Eigen::Vector3d ls = Barycentric2D(current.Corner[0], current.Corner[1], current.Corner[2], at);
+      const Eigen::Vector3d ls =
+        Barycentric2D(current.Corner[0], current.Corner[1], current.Corner[2], at);
       int exit = -1;
       double first = std::numeric_limits<double>::infinity();
       for (int j = 0; j < 3; ++j)
@@ -279,7 +285,8 @@ bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& st
       {
         if (why)
         {
-          *why = "the walk to point " + std::to_string(i) + " lost its way in face " + std::to_string(current.Face);
+          *why = "the walk to point " + std::to_string(i) + " lost its way in face " +
+            std::to_string(current.Face);
         }
         return false;
       }
@@ -288,7 +295,8 @@ bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& st
       {
         if (why)
         {
-          *why = "point " + std::to_string(i) + " would leave the surface through a boundary edge of face " +
+          *why = "point " + std::to_string(i) +
+            " would leave the surface through a boundary edge of face " +
             std::to_string(current.Face);
         }
         return false;
@@ -310,7 +318,8 @@ bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& st
       }
       movedCover.Faces.push_back(current);
     }
-    Eigen::Vector3d w = Barycentric2D(current.Corner[0], current.Corner[1], current.Corner[2], target);
+    Eigen::Vector3d w =
+      Barycentric2D(current.Corner[0], current.Corner[1], current.Corner[2], target);
     w = w.cwiseMax(0.0);
     w /= w.sum();
     moved.Points.push_back({ current.Face, w });
@@ -322,7 +331,8 @@ bool CurveSurface::Walk(const UnrolledFace& startFace, const Eigen::Vector2d& st
   return true;
 }
 
-std::vector<double> CurveValues(const FaceMatrix& F, const Eigen::VectorXd& phi, const SurfaceCurve& curve)
+std::vector<double> CurveValues(
+  const FaceMatrix& F, const Eigen::VectorXd& phi, const SurfaceCurve& curve)
 {
   std::vector<double> values;
   for (const SurfacePoint& p : curve.Points)
@@ -335,7 +345,8 @@ std::vector<double> CurveValues(const FaceMatrix& F, const Eigen::VectorXd& phi,
 
 double CurveEnergy(const FaceMatrix& F, const Eigen::VectorXd& phi,
   const std::vector<double>& sourceValues, const SurfaceCurve& moved, const CurveCover& movedCover,
-  const std::vector<Eigen::Vector2d>& unmovedPoints, const PlaneMotion& motion, Eigen::Vector3d* gradient)
+  const std::vector<Eigen::Vector2d>& unmovedPoints, const PlaneMotion& motion,
+  Eigen::Vector3d* gradient)
 {
   const std::vector<double> values = CurveValues(F, phi, moved);
   double energy = 0.0;

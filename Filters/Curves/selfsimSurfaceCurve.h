@@ -3,7 +3,7 @@
  * @file selfsimSurfaceCurve.h
  * @brief Curves on triangle meshes as surface points, their unrolling into a tangent plane, rigid
  * motions that keep them on the surface, and the curve energy with its analytic gradient
- * (paper 000 §5, ALGORITHMS.md §5).
+ * (Algorithms.md §7.1–7.4).
  *
  * No VTK inside. A curve is a list of surface points (face, barycentric coordinates), open or
  * closed. Unrolling lays the face of the first point into the plane (corner 0 at the origin,
@@ -120,7 +120,8 @@ private:
 };
 
 /// The moved points' 2-D positions: R(θ)(p − p₀) + p₀ + t.
-std::vector<Eigen::Vector2d> MovedPoints(const std::vector<Eigen::Vector2d>& points, const PlaneMotion& motion);
+std::vector<Eigen::Vector2d> MovedPoints(
+  const std::vector<Eigen::Vector2d>& points, const PlaneMotion& motion);
 
 /**
  * E(P, Q) = Σ_i (φ(P_i) − φ(Q_i))² for the source values sourceValues (one per point) and the
@@ -133,7 +134,8 @@ double CurveEnergy(const FaceMatrix& F, const Eigen::VectorXd& phi,
   Eigen::Vector3d* gradient = nullptr);
 
 /// φ at every point of curve.
-std::vector<double> CurveValues(const FaceMatrix& F, const Eigen::VectorXd& phi, const SurfaceCurve& curve);
+std::vector<double> CurveValues(
+  const FaceMatrix& F, const Eigen::VectorXd& phi, const SurfaceCurve& curve);
 
 } // namespace selfsim
 

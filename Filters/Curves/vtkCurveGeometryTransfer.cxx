@@ -43,7 +43,8 @@ Eigen::Vector3d Point(vtkPolyData* curves, vtkIdType id)
 }
 
 /// The line's length and, when withAxes, the frame at its first point; "" or why not.
-std::string FrameOf(vtkPolyData* curves, const selfsim::CurveLine& line, bool withAxes, CurveFrame& frame)
+std::string FrameOf(
+  vtkPolyData* curves, const selfsim::CurveLine& line, bool withAxes, CurveFrame& frame)
 {
   if (line.Points.size() < 2)
   {
@@ -130,7 +131,8 @@ int vtkCurveGeometryTransfer::RequestData(
   };
   if (!shape || !source || !targets)
   {
-    return fail("Connect the template (port 0), the source curve (port 1) and the target curves (port 2).");
+    return fail(
+      "Connect the template (port 0), the source curve (port 1) and the target curves (port 2).");
   }
   const std::vector<selfsim::CurveLine> sourceLines = selfsim::CurveLines(source);
   if (sourceLines.empty())
@@ -144,8 +146,9 @@ int vtkCurveGeometryTransfer::RequestData(
   {
     return fail("The source curve " + problem + ".");
   }
-  const std::vector<selfsim::CurveLine> targetLines =
-    targets->GetNumberOfLines() > 0 ? selfsim::CurveLines(targets) : std::vector<selfsim::CurveLine>();
+  const std::vector<selfsim::CurveLine> targetLines = targets->GetNumberOfLines() > 0
+    ? selfsim::CurveLines(targets)
+    : std::vector<selfsim::CurveLine>();
   if (targetLines.empty() || shape->GetNumberOfPoints() == 0)
   {
     vtkWarningMacro(<< (targetLines.empty() ? "No target curves" : "An empty template")
@@ -170,7 +173,8 @@ int vtkCurveGeometryTransfer::RequestData(
   Eigen::MatrixXd sourcePoints(static_cast<Eigen::Index>(sourceLine.Points.size()), 3);
   for (size_t k = 0; k < sourceLine.Points.size(); ++k)
   {
-    sourcePoints.row(static_cast<Eigen::Index>(k)) = Point(source, sourceLine.Points[k]).transpose();
+    sourcePoints.row(static_cast<Eigen::Index>(k)) =
+      Point(source, sourceLine.Points[k]).transpose();
   }
   const Eigen::RowVector3d sourceCentre = sourcePoints.colwise().mean();
   vtkNew<vtkAppendPolyData> append;
@@ -186,8 +190,9 @@ int vtkCurveGeometryTransfer::RequestData(
       const selfsim::CurveLine& line = targetLines[i];
       if (line.Points.size() != sourceLine.Points.size() || line.Points.size() < 3)
       {
-        return fail("Target curve " + std::to_string(i) + " has " + std::to_string(line.Points.size()) +
-          " points and the source " + std::to_string(sourceLine.Points.size()) +
+        return fail("Target curve " + std::to_string(i) + " has " +
+          std::to_string(line.Points.size()) + " points and the source " +
+          std::to_string(sourceLine.Points.size()) +
           ": BestFit pairs them point by point (use FirstPointFrame).");
       }
       Eigen::MatrixXd targetPoints(sourcePoints.rows(), 3);
@@ -196,8 +201,8 @@ int vtkCurveGeometryTransfer::RequestData(
         targetPoints.row(static_cast<Eigen::Index>(k)) = Point(targets, line.Points[k]).transpose();
       }
       const Eigen::RowVector3d targetCentre = targetPoints.colwise().mean();
-      const Eigen::Matrix3d covariance =
-        (targetPoints.rowwise() - targetCentre).transpose() * (sourcePoints.rowwise() - sourceCentre);
+      const Eigen::Matrix3d covariance = (targetPoints.rowwise() - targetCentre).transpose() *
+        (sourcePoints.rowwise() - sourceCentre);
       Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
       if (svd.singularValues()[1] <= 1e-12 * std::max(1.0, svd.singularValues()[0]))
       {
@@ -247,5 +252,6 @@ void vtkCurveGeometryTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ScaleByLength: " << (this->ScaleByLength ? "On" : "Off") << "\n";
-  os << indent << "Alignment: " << (this->Alignment == BestFit ? "BestFit" : "FirstPointFrame") << "\n";
+  os << indent << "Alignment: " << (this->Alignment == BestFit ? "BestFit" : "FirstPointFrame")
+     << "\n";
 }

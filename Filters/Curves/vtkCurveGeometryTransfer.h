@@ -2,7 +2,7 @@
 /**
  * @class   vtkCurveGeometryTransfer
  * @brief   Places a copy of a template geometry on every target curve, as it sits on the source
- *          curve (paper 000 §6.2, Figure 2's rings on fingers).
+ *          curve (Algorithms.md §7.8; the rings on fingers of Graus et al. 2021, Figure 2).
  *
  * Input 0: the template, any polydata authored in place relative to the source curve (e.g. a
  * ring modelled around the finger the source curve circles). Input 1: the source curve, and
@@ -66,7 +66,10 @@ public:
   /// The template (port 0), the source curve (port 1) and the target curves (port 2).
   void SetTemplateConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
   void SetSourceCurveConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-  void SetTargetCurvesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetTargetCurvesConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
   void SetTemplateData(vtkPolyData* data) { this->SetInputData(0, data); }
   void SetSourceCurveData(vtkPolyData* data) { this->SetInputData(1, data); }
   void SetTargetCurvesData(vtkPolyData* data) { this->SetInputData(2, data); }

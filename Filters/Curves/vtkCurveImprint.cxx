@@ -123,7 +123,8 @@ int vtkCurveImprint::RequestData(
     }
     auto toCurve = [&x](const Eigen::Vector3d& point)
     {
-      double best = x.size() == 1 ? (point - x.front()).norm() : std::numeric_limits<double>::infinity();
+      double best =
+        x.size() == 1 ? (point - x.front()).norm() : std::numeric_limits<double>::infinity();
       for (size_t s = 0; s + 1 < x.size(); ++s)
       {
         best = std::min(best, SegmentDistance(point, x[s], x[s + 1]));

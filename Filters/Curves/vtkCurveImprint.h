@@ -2,7 +2,7 @@
 /**
  * @class   vtkCurveImprint
  * @brief   Imprints curves into a surface: a band around each curve, as a point array and,
- *          optionally, embossed or engraved into the geometry (paper 000 §6.3, pattern
+ *          optionally, embossed or engraved into the geometry (Algorithms.md §7.9, pattern
  *          duplication).
  *
  * Input 0: the mesh (polygons and strips are triangulated for the neighbourhoods; the output

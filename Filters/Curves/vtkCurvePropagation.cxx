@@ -42,7 +42,8 @@ std::string ReadSignature(vtkPolyData* input, const std::string& name, double sc
   if (!signature)
   {
     return "the mesh has no point array '" + name +
-      "': compute a signature first (e.g. vtkSmoothShapeDiameterSignature) or set SignatureArrayName";
+      "': compute a signature first (e.g. vtkSmoothShapeDiameterSignature) or set "
+      "SignatureArrayName";
   }
   const vtkIdType n = input->GetNumberOfPoints();
   phi.assign(static_cast<size_t>(n), 0.0);
@@ -125,23 +126,23 @@ void vtkCurvePropagation::SetCurveData(vtkPolyData* curve)
   this->SetInputData(1, curve);
 }
 
-bool vtkCurvePropagation::GetCoverFaces(int suggestion, vtkIdList* cells)
+int vtkCurvePropagation::GetCoverFaces(int suggestion, vtkIdList* cells)
 {
   return vtkCurvePropagation::CoverFaces(this->GetOutput(2), suggestion, cells);
 }
 
-bool vtkCurvePropagation::CoverFaces(vtkPolyData* covers, int suggestion, vtkIdList* cells)
+int vtkCurvePropagation::CoverFaces(vtkPolyData* covers, int suggestion, vtkIdList* cells)
 {
   if (!cells)
   {
-    return false;
+    return 0;
   }
   cells->Reset();
   vtkDataArray* cover = covers ? covers->GetCellData()->GetArray("CurveCover") : nullptr;
   vtkDataArray* count = covers ? covers->GetFieldData()->GetArray("CurveCoverCount") : nullptr;
   if (!cover || !count || suggestion < -1 || suggestion + 1 >= count->GetComponent(0, 0))
   {
-    return false;
+    return 0;
   }
   for (vtkIdType c = 0; c < cover->GetNumberOfTuples(); ++c)
   {
@@ -150,15 +151,15 @@ bool vtkCurvePropagation::CoverFaces(vtkPolyData* covers, int suggestion, vtkIdL
       cells->InsertNextId(c);
     }
   }
-  return true;
+  return 1;
 }
 
-bool vtkCurvePropagation::GetSuggestions(vtkIdList* ranks, vtkPolyData* out)
+int vtkCurvePropagation::GetSuggestions(vtkIdList* ranks, vtkPolyData* out)
 {
   if (!ranks || !out)
   {
     vtkErrorMacro(<< "GetSuggestions needs a list of ranks and an output polydata.");
-    return false;
+    return 0;
   }
   std::vector<int> which;
   for (vtkIdType i = 0; i < ranks->GetNumberOfIds(); ++i)
@@ -170,10 +171,10 @@ bool vtkCurvePropagation::GetSuggestions(vtkIdList* ranks, vtkPolyData* out)
   if (!picked)
   {
     vtkErrorMacro(<< "No such suggestion: " << why << ".");
-    return false;
+    return 0;
   }
   out->ShallowCopy(picked);
-  return true;
+  return 1;
 }
 
 int vtkCurvePropagation::FillInputPortInformation(int, vtkInformation* info)
@@ -230,7 +231,8 @@ int vtkCurvePropagation::RequestData(
   std::vector<selfsim::CurveLine> lines = selfsim::CurveLines(curveInput);
   if (lines.size() > 1)
   {
-    vtkWarningMacro(<< "The curve input has " << lines.size() << " polylines; the first is the source.");
+    vtkWarningMacro(<< "The curve input has " << lines.size()
+                    << " polylines; the first is the source.");
   }
   selfsim::CurveLine line = lines.front();
   line.Closed = line.Closed || this->Closed;
@@ -244,8 +246,8 @@ int vtkCurvePropagation::RequestData(
   const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
     std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
   selfsim::SurfaceCurve source;
-  problem = selfsim::ToSurfaceCurve(curveInput, line, surface, triangleOfCell,
-    this->ProjectionTolerance * diagonal, source);
+  problem = selfsim::ToSurfaceCurve(
+    curveInput, line, surface, triangleOfCell, this->ProjectionTolerance * diagonal, source);
   if (!problem.empty())
   {
     return fail("The source curve is not on the surface: " + problem + ".");
@@ -263,7 +265,8 @@ int vtkCurvePropagation::RequestData(
       options.Blocked.assign(static_cast<size_t>(mesh.NumberOfFaces()), 0);
       for (int f = 0; f < mesh.NumberOfFaces(); ++f)
       {
-        options.Blocked[static_cast<size_t>(f)] = labels->GetComponent(mesh.InputCellIds[f], 0) != 0.0;
+        options.Blocked[static_cast<size_t>(f)] =
+          labels->GetComponent(mesh.InputCellIds[f], 0) != 0.0;
       }
     }
   }
@@ -284,7 +287,8 @@ int vtkCurvePropagation::RequestData(
   this->UpdateProgress(0.9);
   if (static_cast<int>(suggestions.size()) < this->NumberOfSuggestions)
   {
-    vtkWarningMacro(<< "Found " << suggestions.size() << " placements that do not overlap the source, "
+    vtkWarningMacro(<< "Found " << suggestions.size()
+                    << " placements that do not overlap the source, "
                     << "each other or labeled faces, fewer than the " << this->NumberOfSuggestions
                     << " asked.");
   }
@@ -339,7 +343,8 @@ int vtkCurvePropagation::RequestData(
 void vtkCurvePropagation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SignatureArrayName: " << (this->SignatureArrayName ? this->SignatureArrayName : "(none)")
+  os << indent
+     << "SignatureArrayName: " << (this->SignatureArrayName ? this->SignatureArrayName : "(none)")
      << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "NumberOfSuggestions: " << this->NumberOfSuggestions << "\n";

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkCurvePropagation
- * @brief   The k most similar placements of a curve elsewhere on the surface (paper 000 §5).
+ * @brief   The k most similar placements of a curve elsewhere on the surface (Algorithms.md §7.6).
  *
  * Input 0: the mesh with a point signature φ (SignatureArrayName), read as
  * - the array itself when it has one component;
  * - at Scale, when Scale ≥ 0: linear in the scale grid's own variable (`<Name>ScaleKind`:
  *   linear, log or log-length) between the samples of `<Name>Scales`;
  * - else `<Name>AtSimilarityScale` when the input has it (vtkSimilarityMap's output: the
- *   perturbed signature at the model's scale, exceptions included, paper §5.2);
+ *   perturbed signature at the model's scale, exceptions included, Algorithms.md §7.5);
  * - else at the input's `SimilarityScale` field value; else at its middle sample.
  * Input 1: the source curve, one polyline (or the points in order) on or near the surface:
  * each point is projected to its closest surface point (refused farther than
@@ -53,7 +53,6 @@
 #include "SelfSimCurvesModule.h"
 
 #include <vtkPolyDataAlgorithm.h>
-
 
 class vtkIdList;
 
@@ -120,19 +119,19 @@ public:
 
   /**
    * The input cell ids that suggestion i (−1: the source curve) covers in covers (output 2 of
-   * an update), the faces to label when the user accepts or rejects it. False (list emptied)
-   * for a bad index or an input that is not such an output.
+   * an update), the faces to label when the user accepts or rejects it. Returns 1, or 0 (list
+   * emptied) for a bad index or an input that is not such an output.
    */
-  static bool CoverFaces(vtkPolyData* covers, int suggestion, vtkIdList* cells);
+  static int CoverFaces(vtkPolyData* covers, int suggestion, vtkIdList* cells);
   /// CoverFaces of this filter's output 2.
-  bool GetCoverFaces(int suggestion, vtkIdList* cells);
+  int GetCoverFaces(int suggestion, vtkIdList* cells);
 
   /**
    * The suggestions of output 0 with the given ranks (e.g. the accepted ones), in that order, as
-   * polylines with all their arrays, into out. False (with an error, out unchanged) for a rank
-   * that is not in the output.
+   * polylines with all their arrays, into out. Returns 1, or 0 (with an error, out unchanged) for a
+   * rank that is not in the output.
    */
-  bool GetSuggestions(vtkIdList* ranks, vtkPolyData* out);
+  int GetSuggestions(vtkIdList* ranks, vtkPolyData* out);
 
   /// The source curve (port 1).
   void SetCurveData(vtkPolyData* curve);

@@ -144,7 +144,8 @@ void ReadJson(const std::string& text, vtkPolyData* out)
     }
     out->GetLines()->InsertNextCell(line);
     allEnergies = allEnergies && curve.contains("energy");
-    energy->InsertNextValue(curve.contains("energy") ? Finite(curve["energy"], where + " energy") : 0.0);
+    energy->InsertNextValue(
+      curve.contains("energy") ? Finite(curve["energy"], where + " energy") : 0.0);
     allRanks = allRanks && curve.contains("rank") && curve["rank"].is_number_integer();
     rank->InsertNextValue(allRanks ? curve["rank"].get<int>() : 0);
   }
@@ -208,7 +209,8 @@ void ReadObj(std::istream& in, vtkPolyData* out)
         }
         catch (const std::exception&)
         {
-          throw std::runtime_error("line " + std::to_string(number) + " has the index '" + word + "'");
+          throw std::runtime_error(
+            "line " + std::to_string(number) + " has the index '" + word + "'");
         }
         // Negative indices count back from the vertices read so far.
         ids.push_back(id < 0 ? out->GetNumberOfPoints() + id : id - 1);
@@ -217,8 +219,8 @@ void ReadObj(std::istream& in, vtkPolyData* out)
     }
     else if (key == "f")
     {
-      throw std::runtime_error("it has faces (line " + std::to_string(number) +
-        "): it is a mesh, not curves");
+      throw std::runtime_error(
+        "it has faces (line " + std::to_string(number) + "): it is a mesh, not curves");
     }
   }
   for (size_t i = 0; i < lines.size(); ++i)
@@ -252,7 +254,8 @@ vtkSurfaceCurveReader::~vtkSurfaceCurveReader()
   this->SetFileName(nullptr);
 }
 
-int vtkSurfaceCurveReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSurfaceCurveReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->SetErrorCode(vtkErrorCode::NoError);

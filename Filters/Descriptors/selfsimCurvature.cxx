@@ -154,7 +154,8 @@ Curvatures EstimateCurvatures(
     for (int v = 0; v < n; ++v)
     {
       const Eigen::Vector3d normal = N.row(v).transpose();
-      if (normal.squaredNorm() < 0.5 || offsets[static_cast<size_t>(v) + 1] == offsets[static_cast<size_t>(v)])
+      if (normal.squaredNorm() < 0.5 ||
+        offsets[static_cast<size_t>(v) + 1] == offsets[static_cast<size_t>(v)])
       {
         continue;
       }
@@ -167,7 +168,8 @@ Curvatures EstimateCurvatures(
         next.clear();
         for (int w : ring)
         {
-          for (int k = offsets[static_cast<size_t>(w)]; k < offsets[static_cast<size_t>(w) + 1]; ++k)
+          for (int k = offsets[static_cast<size_t>(w)]; k < offsets[static_cast<size_t>(w) + 1];
+               ++k)
           {
             const int x = neighbours[static_cast<size_t>(k)];
             if (stamp[static_cast<size_t>(x)] != v)

@@ -2,7 +2,7 @@
 /**
  * @file selfsimCurvature.h
  * @brief Per-vertex curvatures by a local quadric fit, and Koenderink's shape index and
- * curvedness (paper 003 §3.1).
+ * curvedness (Algorithms.md §8.1).
  *
  * No VTK inside. At every vertex the neighbours within a few edge rings are written in the
  * frame of the vertex normal and h(u, v) = a u² + b uv + c v² + d u + e v is fitted by least

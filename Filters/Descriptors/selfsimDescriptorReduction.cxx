@@ -49,9 +49,11 @@ double PercentileMap::Apply(double value) const
   const double low = this->Edges[static_cast<size_t>(bin)];
   const double high = this->Edges[static_cast<size_t>(bin) + 1];
   const double x = high > low ? (value - low) / (high - low) : 0.5;
-  const double y = Bend(this->Function[static_cast<size_t>(bin)], this->Count[static_cast<size_t>(bin)], x);
+  const double y =
+    Bend(this->Function[static_cast<size_t>(bin)], this->Count[static_cast<size_t>(bin)], x);
   return PercentileBounds[static_cast<size_t>(bin)] +
-    (PercentileBounds[static_cast<size_t>(bin) + 1] - PercentileBounds[static_cast<size_t>(bin)]) * y;
+    (PercentileBounds[static_cast<size_t>(bin) + 1] - PercentileBounds[static_cast<size_t>(bin)]) *
+    y;
 }
 
 PercentileMap FitPercentileMap(std::vector<double> values)
@@ -113,14 +115,16 @@ Eigen::MatrixXd DescriptorTransform::Divergences(const Eigen::MatrixXd& X) const
   const Eigen::Index n = X.rows(), L = this->Landmarks.rows();
   // Row-major copies: each row's pairs contiguous.
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = X;
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> marks = this->Landmarks;
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> marks =
+    this->Landmarks;
   Eigen::MatrixXd delta(n, L);
 #pragma omp parallel for schedule(static)
   for (Eigen::Index v = 0; v < n; ++v)
   {
     for (Eigen::Index l = 0; l < L; ++l)
     {
-      delta(v, l) = SymmetricDivergence(rows.row(v).data(), marks.row(l).data(), this->VarianceFloors);
+      delta(v, l) =
+        SymmetricDivergence(rows.row(v).data(), marks.row(l).data(), this->VarianceFloors);
     }
   }
   return delta;
@@ -191,7 +195,8 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
     if (c == 0 && orientation.size() == n)
     {
       const Eigen::VectorXd scores = centred * transform.Components.col(0);
-      sign = scores.dot(orientation.array().matrix() - Eigen::VectorXd::Constant(n, orientation.mean()));
+      sign =
+        scores.dot(orientation.array().matrix() - Eigen::VectorXd::Constant(n, orientation.mean()));
     }
     if (sign == 0.0)
     {
@@ -212,7 +217,6 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
   }
   return transform;
 }
-
 
 DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
   const Eigen::VectorXd& orientation, int landmarks, const ReductionOptions& options)
@@ -239,8 +243,8 @@ DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const 
     double floor = 1e-12;
     if (!variances.empty())
     {
-      std::nth_element(variances.begin(), variances.begin() + static_cast<long>(variances.size() / 2),
-        variances.end());
+      std::nth_element(variances.begin(),
+        variances.begin() + static_cast<long>(variances.size() / 2), variances.end());
       floor = std::max(floor, 0.01 * variances[variances.size() / 2]);
     }
     transform.VarianceFloors[i] = floor;
@@ -302,8 +306,9 @@ DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const 
     double sign = 0.0;
     if (c == 0 && orientation.size() == n)
     {
-      sign = (scores.col(0).array() - scores.col(0).mean()).matrix().dot(
-        (orientation.array() - orientation.mean()).matrix());
+      sign = (scores.col(0).array() - scores.col(0).mean())
+               .matrix()
+               .dot((orientation.array() - orientation.mean()).matrix());
     }
     if (sign == 0.0)
     {
@@ -397,7 +402,8 @@ std::string SaveDescriptorTransform(const std::string& path, const DescriptorTra
   Json maps = Json::array();
   for (const PercentileMap& map : transform.Maps)
   {
-    maps.push_back({ { "edges", map.Edges }, { "functions", map.Function }, { "counts", map.Count } });
+    maps.push_back(
+      { { "edges", map.Edges }, { "functions", map.Function }, { "counts", map.Count } });
   }
   Json file = { { "format", "selfsim-descriptor-transform" }, { "version", 2 },
     { "method", transform.Method }, { "descriptor", transform.Descriptor },

@@ -2,7 +2,7 @@
 /**
  * @file selfsimDescriptorReduction.h
  * @brief PCA reduction and the survey's percentile normalisation of per-vertex descriptors
- * (paper 003 §3.2, ALGORITHMS.md §7), as a transform that can be fitted on one mesh, saved as
+ * (Algorithms.md §8.6–8.8), as a transform that can be fitted on one mesh, saved as
  * JSON and applied to others.
  *
  * No VTK inside. PCA over all vertices; components are kept while their eigenvalue is at least

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimDescriptorStudy.h
- * @brief The survey's sensitivity measures (paper 003 §5): how tightly hand-picked sets of
+ * @brief The survey's sensitivity measures (Algorithms.md §8.10): how tightly hand-picked sets of
  * corresponding points cluster in a descriptor's normalised space, and how distinctive they are.
  *
  * No VTK inside.
@@ -26,15 +26,16 @@ struct SensitivityScores
 {
   double Spread = 0.0;
   double Rank = 0.0;
-  int Sets = 0;          ///< distinct sets
-  int RankedPoints = 0;  ///< points whose set has another point (the rank's average)
+  int Sets = 0;         ///< distinct sets
+  int RankedPoints = 0; ///< points whose set has another point (the rank's average)
 };
 
 /**
  * features: m×k, one row per point; sets: m set ids (any integers). Points with a non-finite
  * feature are not allowed (the caller validates).
  */
-SensitivityScores SensitivityMeasures(const Eigen::MatrixXd& features, const std::vector<int>& sets);
+SensitivityScores SensitivityMeasures(
+  const Eigen::MatrixXd& features, const std::vector<int>& sets);
 
 } // namespace selfsim
 

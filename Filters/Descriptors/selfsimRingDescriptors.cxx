@@ -4,6 +4,7 @@
 #include "selfsimCurvature.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimRings.h"
+#include "selfsimSurfacePoint.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -52,8 +53,8 @@ std::vector<std::pair<std::string, double>> Statistics(const std::string& sampli
 }
 
 /// Writes the statistics of values (sorted in place) to out.
-void Summarise(std::vector<double>& values, const std::vector<std::pair<std::string, double>>& stats,
-  double* out)
+void Summarise(std::vector<double>& values,
+  const std::vector<std::pair<std::string, double>>& stats, double* out)
 {
   std::sort(values.begin(), values.end());
   double mean = 0.0;
@@ -151,8 +152,11 @@ public:
     int low[3], high[3];
     for (int a = 0; a < 3; ++a)
     {
-      low[a] = std::clamp(static_cast<int>(std::floor((p[a] - radius - this->Low[a]) / this->Cell)), 0, this->Size[a] - 1);
-      high[a] = std::clamp(static_cast<int>(std::floor((p[a] + radius - this->Low[a]) / this->Cell)), 0, this->Size[a] - 1);
+      low[a] = std::clamp(static_cast<int>(std::floor((p[a] - radius - this->Low[a]) / this->Cell)),
+        0, this->Size[a] - 1);
+      high[a] =
+        std::clamp(static_cast<int>(std::floor((p[a] + radius - this->Low[a]) / this->Cell)), 0,
+          this->Size[a] - 1);
     }
     const double limit = radius * radius;
     for (int z = low[2]; z <= high[2]; ++z)
@@ -178,7 +182,8 @@ private:
     int index[3];
     for (int a = 0; a < 3; ++a)
     {
-      index[a] = std::clamp(static_cast<int>((x[a] - this->Low[a]) / this->Cell), 0, this->Size[a] - 1);
+      index[a] =
+        std::clamp(static_cast<int>((x[a] - this->Low[a]) / this->Cell), 0, this->Size[a] - 1);
     }
     return (index[2] * this->Size[1] + index[1]) * this->Size[0] + index[0];
   }
@@ -361,10 +366,328 @@ std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& 
   return names;
 }
 
+namespace
+{
+/// What every vertex of one ComputeRingDescriptors call reads (the phases' shared inputs).
+struct RingContext
+{
+  const VertexMatrix& V;
+  const FaceMatrix& F;
+  const Eigen::MatrixXd& N;
+  const std::map<std::string, Eigen::VectorXd>& Fields;
+  const std::vector<RingDescriptorSpec>& Specs;
+  const RingDescriptorOptions& Options;
+  std::vector<std::vector<std::pair<std::string, double>>> Stats;
+  // SAL: the fields, their slots, and the scales m·r (m ≤ 2R) with their 1/m².
+  std::unique_ptr<PointGrid> Grid;
+  std::vector<const Eigen::VectorXd*> SalientFields;
+  std::vector<int> SalientSlot, ScaleSlot, ScaleMultiple;
+  std::vector<double> InverseSquare;
+  bool Saliency = false, NeedArea = false, Fitting = false;
+  // MOV: the distance each vertex moved after ring k's smoothing, over the ring spacing.
+  Eigen::MatrixXd Movement;
+};
+
+/// One thread's buffers.
+struct RingWorkspace
+{
+  std::vector<Ring> Rings;
+  std::vector<double> Samples, Second, Weights;
+  std::vector<Eigen::Vector3d> Normals, Points;
+  std::vector<std::pair<int, double>> Near;
+  std::vector<int> Region;
+  std::vector<unsigned char> RegionLevel;
+  std::vector<double> GaussianSum, GaussianWeight;
+};
+
+/// SAL (Lee et al.): Gaussian-weighted means of the fields at σ = ρ_k and 2σ, each over the
+/// vertices within 2σ; the scales are multiples m·r, m ≤ 2R.
+void PlanSaliency(RingContext& context)
+{
+  const int R = context.Options.NumberOfRings;
+  const std::vector<RingDescriptorSpec>& specs = context.Specs;
+  context.Saliency = std::any_of(specs.begin(), specs.end(),
+    [](const RingDescriptorSpec& spec) { return spec.Sampling == "SAL"; });
+  // Euclidean rings: SAL sums over the vertices within the distance, as Lee et al. do (a grid
+  // is several times faster than searching the mesh for so large a neighbourhood); geodesic
+  // rings keep the sampler's own neighbourhood.
+  if (context.Saliency && context.Options.Sampler == RingSampler::Sphere)
+  {
+    // Cells of an eighth of the query radius (4R·r): about 17×17 rows of cells per query.
+    context.Grid =
+      std::make_unique<PointGrid>(context.V, std::max(0.5 * R * context.Options.Spacing, 1e-300));
+  }
+  context.SalientSlot.assign(specs.size(), -1);
+  for (size_t d = 0; d < specs.size(); ++d)
+  {
+    if (specs[d].Sampling == "SAL")
+    {
+      context.SalientSlot[d] = static_cast<int>(context.SalientFields.size());
+      context.SalientFields.push_back(&context.Fields.at(specs[d].Metric));
+    }
+  }
+  context.ScaleSlot.assign(static_cast<size_t>(2 * R + 1), -1);
+  for (int k = 1; k <= R; ++k)
+  {
+    for (int m : { k, 2 * k })
+    {
+      if (context.ScaleSlot[static_cast<size_t>(m)] < 0)
+      {
+        context.ScaleSlot[static_cast<size_t>(m)] = static_cast<int>(context.ScaleMultiple.size());
+        context.ScaleMultiple.push_back(m);
+        context.InverseSquare.push_back(1.0 / (static_cast<double>(m) * m));
+      }
+    }
+  }
+}
+
+/// SAL at vertex v: every scale and every SAL field at once, in one pass over the largest
+/// neighbourhood (the surround's 2σ cut-off at the last ring, 4R·r).
+void SaliencySums(const RingContext& context, const SurfaceRings& sampler,
+  SurfaceRings::Scratch& scratch, int v, RingWorkspace& work)
+{
+  const RingDescriptorOptions& options = context.Options;
+  const double reach = 4.0 * options.NumberOfRings * options.Spacing;
+  if (context.Grid)
+  {
+    context.Grid->Near(context.V.row(v).transpose(), reach, work.Near);
+  }
+  else
+  {
+    sampler.Neighbourhood(v, reach, scratch, work.Near);
+  }
+  const size_t scales = context.ScaleMultiple.size();
+  work.GaussianSum.assign(context.SalientFields.size() * scales, 0.0);
+  work.GaussianWeight.assign(scales, 0.0);
+  for (const auto& [x, distance] : work.Near)
+  {
+    const double q = distance * distance / (2.0 * options.Spacing * options.Spacing);
+    for (size_t j = 0; j < scales; ++j)
+    {
+      // exp(−d²/2σ²) for σ = m·r, cut off at d = 2σ (t < 2), from a table.
+      const double t = q * context.InverseSquare[j];
+      if (t < 2.0)
+      {
+        const double w = GaussianWeight(t);
+        work.GaussianWeight[j] += w;
+        for (size_t i = 0; i < context.SalientFields.size(); ++i)
+        {
+          work.GaussianSum[i * scales + j] += w * (*context.SalientFields[i])[x];
+        }
+      }
+    }
+  }
+}
+
+/// MOV: umbrella smoothing, 3 iterations per ring, step 1/3; the distance each vertex moved
+/// after ring k's iterations, over the ring spacing (#V×R).
+Eigen::MatrixXd RingMovement(const VertexMatrix& V, const FaceMatrix& F, int R, double spacing)
+{
+  const int n = static_cast<int>(V.rows());
+  std::vector<int> offsets, neighbours;
+  VertexNeighbours(F, n, offsets, neighbours);
+  Eigen::MatrixXd movement(n, R);
+  Eigen::MatrixXd X = V;
+  for (int k = 0; k < R; ++k)
+  {
+    for (int iteration = 0; iteration < 3; ++iteration)
+    {
+      X = UmbrellaSmoothingStep(X, offsets, neighbours, 1.0 / 3.0);
+    }
+    movement.col(k) = (X - V).rowwise().norm() / spacing;
+  }
+  return movement;
+}
+
+/// FIT (the vertices inside ring k and its samples, weighted by exp(−(d/ρ)²), a quadratic
+/// patch) or ANCE (the vertex and ring k's samples with their normals, a cubic patch): H, K.
+void PatchCurvatures(const RingContext& context, RingWorkspace& work, int v, const Ring& ring,
+  int k, double radius, bool fit, double* row)
+{
+  const Eigen::Vector3d p = context.V.row(v).transpose();
+  const Eigen::Vector3d normal = context.N.row(v).transpose();
+  work.Points.clear();
+  work.Weights.clear();
+  work.Normals.clear();
+  if (fit)
+  {
+    for (size_t i = 0; i < work.Region.size(); ++i)
+    {
+      if (work.RegionLevel[i] <= k && work.Region[i] != v)
+      {
+        work.Points.push_back(context.V.row(work.Region[i]).transpose());
+      }
+    }
+  }
+  for (const RingSample& s : ring.Samples)
+  {
+    work.Points.push_back(s.Point);
+    if (!fit)
+    {
+      work.Normals.push_back(SampleNormal(context.F, context.N, s));
+    }
+  }
+  for (const Eigen::Vector3d& q : work.Points)
+  {
+    const double d = (q - p).norm() / radius;
+    work.Weights.push_back(std::exp(-d * d));
+  }
+  double H = 0.0, K = 0.0;
+  if (fit)
+  {
+    FitQuadraticPatch(p, normal, work.Points, work.Weights, H, K);
+  }
+  else
+  {
+    FitCubicPatch(p, normal, work.Points, work.Normals, H, K);
+  }
+  row[0] = H;
+  row[1] = K;
+}
+
+/// ND: the angles between the normal at v and the normals along the ring, and between
+/// consecutive ring normals (two summaries, one after the other in row).
+void NormalDifferences(const RingContext& context, RingWorkspace& work, int v, const Ring& ring,
+  const std::vector<std::pair<std::string, double>>& stats, double* row)
+{
+  const Eigen::Vector3d p = context.V.row(v).transpose();
+  const Eigen::Vector3d normal = context.N.row(v).transpose();
+  work.Normals.clear();
+  work.Samples.clear();
+  work.Second.clear();
+  for (const RingSample& s : ring.Samples)
+  {
+    work.Normals.push_back(SampleNormal(context.F, context.N, s));
+    work.Samples.push_back(SignedAngle(normal, work.Normals.back(), s.Point - p));
+  }
+  for (size_t loop = 0; loop + 1 < ring.LoopStart.size(); ++loop)
+  {
+    const int a = ring.LoopStart[loop], b = ring.LoopStart[loop + 1];
+    for (int i = a; i < b; ++i)
+    {
+      int j = i + 1;
+      if (j == b)
+      {
+        if (!ring.LoopClosed[loop] || b - a < 2)
+        {
+          break;
+        }
+        j = a;
+      }
+      work.Second.push_back(
+        SignedAngle(work.Normals[static_cast<size_t>(i)], work.Normals[static_cast<size_t>(j)],
+          ring.Samples[static_cast<size_t>(j)].Point - ring.Samples[static_cast<size_t>(i)].Point));
+    }
+  }
+  if (work.Second.empty())
+  {
+    work.Second.push_back(0.0);
+  }
+  Summarise(work.Samples, stats, row);
+  Summarise(work.Second, stats, row + stats.size());
+}
+
+/// DP: the signed distances of the ring's samples to their least-squares plane (oriented by the
+/// normal at v).
+void PlaneDistances(const RingContext& context, const Ring& ring, int v, std::vector<double>& out)
+{
+  const Eigen::Vector3d normal = context.N.row(v).transpose();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const RingSample& s : ring.Samples)
+  {
+    centroid += s.Point;
+  }
+  centroid /= static_cast<double>(ring.Samples.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const RingSample& s : ring.Samples)
+  {
+    covariance += (s.Point - centroid) * (s.Point - centroid).transpose();
+  }
+  Eigen::Vector3d plane = normal;
+  if (ring.Samples.size() >= 3)
+  {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    plane = eigen.eigenvectors().col(0);
+    if (plane.dot(normal) < 0.0)
+    {
+      plane = -plane;
+    }
+  }
+  for (const RingSample& s : ring.Samples)
+  {
+    out.push_back((s.Point - centroid).dot(plane));
+  }
+}
+
+/// Descriptor d's values at ring k of vertex v (ComponentsPerRing of them) into row.
+void RingValues(
+  const RingContext& context, RingWorkspace& work, int v, size_t d, int k, double* row)
+{
+  const RingDescriptorSpec& spec = context.Specs[d];
+  const Ring& ring = work.Rings[static_cast<size_t>(k)];
+  const double radius = (k + 1) * context.Options.Spacing;
+  const auto field = context.Fields.find(spec.Metric);
+  const double own = field != context.Fields.end() ? field->second[v] : 0.0;
+  const int per = spec.ComponentsPerRing();
+  if (spec.Sampling == "MOV")
+  {
+    row[0] = context.Movement(v, k);
+  }
+  else if (spec.Sampling == "LEN")
+  {
+    row[0] = ring.Length / radius;
+  }
+  else if (spec.Sampling == "AREA")
+  {
+    row[0] = ring.Area / (radius * radius);
+  }
+  else if (spec.Sampling == "SAL")
+  {
+    const size_t slot = static_cast<size_t>(context.SalientSlot[d]) * context.ScaleMultiple.size();
+    auto mean = [&](int m)
+    {
+      const size_t j = static_cast<size_t>(context.ScaleSlot[static_cast<size_t>(m)]);
+      return work.GaussianWeight[j] > 0.0 ? work.GaussianSum[slot + j] / work.GaussianWeight[j]
+                                          : own;
+    };
+    row[0] = std::abs(mean(k + 1) - mean(2 * (k + 1)));
+  }
+  else if (spec.Sampling == "FIT" || spec.Sampling == "ANCE")
+  {
+    PatchCurvatures(context, work, v, ring, k, radius, spec.Sampling == "FIT", row);
+  }
+  else if (ring.Empty())
+  {
+    std::fill(row, row + per, spec.Metric == "DP" || spec.Metric == "ND" ? 0.0 : own);
+  }
+  else if (spec.Metric == "ND")
+  {
+    NormalDifferences(context, work, v, ring, context.Stats[d], row);
+  }
+  else
+  {
+    work.Samples.clear();
+    if (spec.Metric == "DP")
+    {
+      PlaneDistances(context, ring, v, work.Samples);
+    }
+    else
+    {
+      for (const RingSample& s : ring.Samples)
+      {
+        work.Samples.push_back(InterpolateAt(context.F, field->second, s));
+      }
+    }
+    Summarise(work.Samples, context.Stats[d], row);
+  }
+}
+} // namespace
+
 bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N,
-  const std::map<std::string, Eigen::VectorXd>& fields, const std::vector<RingDescriptorSpec>& specs,
-  const RingDescriptorOptions& options, std::vector<Eigen::MatrixXd>& values,
-  RingDescriptorStatistics& statistics, const ProgressCallback& progress)
+  const std::map<std::string, Eigen::VectorXd>& fields,
+  const std::vector<RingDescriptorSpec>& specs, const RingDescriptorOptions& options,
+  std::vector<Eigen::MatrixXd>& values, RingDescriptorStatistics& statistics,
+  const ProgressCallback& progress)
 {
   const int n = static_cast<int>(V.rows());
   const int R = options.NumberOfRings;
@@ -376,76 +699,30 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
       throw std::invalid_argument("no vertex field for the metric " + spec.Metric);
     }
   }
+  // Phase 1: what every vertex reads (statistics, SAL tables, MOV smoothing).
+  RingContext context{ V, F, N, fields, specs, options, {}, nullptr, {}, {}, {}, {}, {}, false,
+    false, false, Eigen::MatrixXd() };
   values.clear();
-  std::vector<std::vector<std::pair<std::string, double>>> stats;
   for (const RingDescriptorSpec& spec : specs)
   {
     values.emplace_back(n, spec.PerRing() ? R * spec.ComponentsPerRing() : 1);
-    stats.push_back(Statistics(spec.Sampling));
+    context.Stats.push_back(Statistics(spec.Sampling));
   }
-  const SurfaceRings sampler(V, F, options.Sampler, N);
   auto uses = [&](const char* sampling)
   {
     return std::any_of(specs.begin(), specs.end(),
       [&](const RingDescriptorSpec& spec) { return spec.Sampling == sampling; });
   };
-  // SAL: Gaussian-weighted means of the field at σ = ρ_k and 2σ (Lee et al.), each over the
-  // vertices within 2σ; the scales are multiples m·r, m ≤ 2R.
-  const bool saliency = uses("SAL");
-  std::vector<double> inverseSquare;
-  // Euclidean rings: SAL sums over the vertices within the distance, as Lee et al. do (a grid
-  // is several times faster than searching the mesh for so large a neighbourhood); geodesic
-  // rings keep the sampler's own neighbourhood.
-  std::unique_ptr<PointGrid> grid;
-  if (saliency && options.Sampler == RingSampler::Sphere)
+  PlanSaliency(context);
+  context.NeedArea = uses("AREA");
+  context.Fitting = uses("FIT");
+  if (uses("MOV"))
   {
-    // Cells of an eighth of the query radius (4R·r): about 17×17 rows of cells per query.
-    grid = std::make_unique<PointGrid>(V, std::max(0.5 * R * options.Spacing, 1e-300));
+    context.Movement = RingMovement(V, F, R, options.Spacing);
   }
-  std::vector<const Eigen::VectorXd*> salientFields;
-  std::vector<int> salientSlot(specs.size(), -1);
-  for (size_t d = 0; d < specs.size(); ++d)
-  {
-    if (specs[d].Sampling == "SAL")
-    {
-      salientSlot[d] = static_cast<int>(salientFields.size());
-      salientFields.push_back(&fields.at(specs[d].Metric));
-    }
-  }
-  std::vector<int> scaleSlot(static_cast<size_t>(2 * R + 1), -1), scaleMultiple;
-  for (int k = 1; k <= R; ++k)
-  {
-    for (int m : { k, 2 * k })
-    {
-      if (scaleSlot[static_cast<size_t>(m)] < 0)
-      {
-        scaleSlot[static_cast<size_t>(m)] = static_cast<int>(scaleMultiple.size());
-        scaleMultiple.push_back(m);
-        inverseSquare.push_back(1.0 / (static_cast<double>(m) * m));
-      }
-    }
-  }
-  const bool needArea = uses("AREA");
-  const bool fitting = uses("FIT");
-  // MOV: umbrella smoothing, 3 iterations per ring, step 1/3; the distance each vertex moved
-  // after ring k's iterations, over the ring spacing.
-  Eigen::MatrixXd movement;
-  if (std::any_of(specs.begin(), specs.end(),
-        [](const RingDescriptorSpec& spec) { return spec.Sampling == "MOV"; }))
-  {
-    std::vector<int> offsets, neighbours;
-    VertexNeighbours(F, n, offsets, neighbours);
-    movement.resize(n, R);
-    Eigen::MatrixXd X = V;
-    for (int k = 0; k < R; ++k)
-    {
-      for (int iteration = 0; iteration < 3; ++iteration)
-      {
-        X = UmbrellaSmoothingStep(X, offsets, neighbours, 1.0 / 3.0);
-      }
-      movement.col(k) = (X - V).rowwise().norm() / options.Spacing;
-    }
-  }
+  const SurfaceRings sampler(V, F, options.Sampler, N);
+
+  // Phase 2: per vertex, its rings (sampler), then every descriptor's values per ring.
   const int threads = std::max(1, omp_get_max_threads());
   std::vector<std::unique_ptr<SurfaceRings::Scratch>> scratches(static_cast<size_t>(threads));
   std::vector<int> partial(static_cast<size_t>(n), 0), empty(static_cast<size_t>(n), 0);
@@ -462,229 +739,41 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
           std::make_unique<SurfaceRings::Scratch>(sampler.MakeScratch());
       }
       SurfaceRings::Scratch& scratch = *scratches[static_cast<size_t>(thread)];
-      std::vector<Ring> rings;
-      std::vector<double> samples, second, weights;
-      std::vector<Eigen::Vector3d> normals, points;
-      std::vector<std::pair<int, double>> near;
-      std::vector<int> region;
-      std::vector<unsigned char> regionLevel;
-      std::vector<double> gaussianSum, gaussianWeight;
+      RingWorkspace work;
 #pragma omp for schedule(dynamic, 16)
       for (int v = start; v < stop; ++v)
       {
-        sampler.Compute(v, R, options.Spacing, options.SampleSpacing, scratch, rings, needArea);
-        const Eigen::Vector3d p = V.row(v).transpose(), normal = N.row(v).transpose();
-        for (const Ring& ring : rings)
+        sampler.Compute(
+          v, R, options.Spacing, options.SampleSpacing, scratch, work.Rings, context.NeedArea);
+        for (const Ring& ring : work.Rings)
         {
           partial[static_cast<size_t>(v)] += ring.Partial;
           empty[static_cast<size_t>(v)] += ring.Empty();
         }
         // The region inside the rings (with levels), before another search reuses the scratch.
-        if (fitting)
+        if (context.Fitting)
         {
-          sampler.RegionOf(scratch, region, regionLevel);
+          sampler.RegionOf(scratch, work.Region, work.RegionLevel);
         }
-        if (saliency)
+        if (context.Saliency)
         {
-          // Every scale and every SAL field at once: one pass over the largest neighbourhood
-          // (the surround's 2σ cut-off at the last ring, 4R·r).
-          if (grid)
-          {
-            grid->Near(V.row(v).transpose(), 4.0 * R * options.Spacing, near);
-          }
-          else
-          {
-            sampler.Neighbourhood(v, 4.0 * R * options.Spacing, scratch, near);
-          }
-          const size_t scales = scaleMultiple.size();
-          gaussianSum.assign(salientFields.size() * scales, 0.0);
-          gaussianWeight.assign(scales, 0.0);
-          for (const auto& [x, distance] : near)
-          {
-            const double q = distance * distance / (2.0 * options.Spacing * options.Spacing);
-            for (size_t j = 0; j < scales; ++j)
-            {
-              // exp(−d²/2σ²) for σ = m·r, cut off at d = 2σ (t < 2), from a table.
-              const double t = q * inverseSquare[j];
-              if (t < 2.0)
-              {
-                const double w = GaussianWeight(t);
-                gaussianWeight[j] += w;
-                for (size_t i = 0; i < salientFields.size(); ++i)
-                {
-                  gaussianSum[i * scales + j] += w * (*salientFields[i])[x];
-                }
-              }
-            }
-          }
+          SaliencySums(context, sampler, scratch, v, work);
         }
         for (size_t d = 0; d < specs.size(); ++d)
         {
           const RingDescriptorSpec& spec = specs[d];
-          double* row = nullptr;
           Eigen::MatrixXd& out = values[d];
-          const auto field = fields.find(spec.Metric);
-          const double own = field != fields.end() ? field->second[v] : 0.0;
           if (!spec.PerRing())
           {
-            out(v, 0) = own;
+            const auto field = fields.find(spec.Metric);
+            out(v, 0) = field != fields.end() ? field->second[v] : 0.0;
             continue;
           }
           const int per = spec.ComponentsPerRing();
           std::vector<double> ringValues(static_cast<size_t>(per));
           for (int k = 0; k < R; ++k)
           {
-            const Ring& ring = rings[static_cast<size_t>(k)];
-            const double radius = (k + 1) * options.Spacing;
-            row = ringValues.data();
-            if (spec.Sampling == "MOV")
-            {
-              row[0] = movement(v, k);
-            }
-            else if (spec.Sampling == "LEN")
-            {
-              row[0] = ring.Length / radius;
-            }
-            else if (spec.Sampling == "AREA")
-            {
-              row[0] = ring.Area / (radius * radius);
-            }
-            else if (spec.Sampling == "SAL")
-            {
-              const size_t slot = static_cast<size_t>(salientSlot[d]) * scaleMultiple.size();
-              auto mean = [&](int m)
-              {
-                const size_t j = static_cast<size_t>(scaleSlot[static_cast<size_t>(m)]);
-                return gaussianWeight[j] > 0.0 ? gaussianSum[slot + j] / gaussianWeight[j] : own;
-              };
-              row[0] = std::abs(mean(k + 1) - mean(2 * (k + 1)));
-            }
-            else if (spec.Sampling == "FIT" || spec.Sampling == "ANCE")
-            {
-              // FIT: the vertices inside ring k and its samples, weighted by
-              // exp(−(d/ρ)²); ANCE: the vertex and ring k's samples with their normals.
-              points.clear();
-              weights.clear();
-              normals.clear();
-              const bool fit = spec.Sampling == "FIT";
-              if (fit)
-              {
-                for (size_t i = 0; i < region.size(); ++i)
-                {
-                  if (regionLevel[i] <= k && region[i] != v)
-                  {
-                    points.push_back(V.row(region[i]).transpose());
-                  }
-                }
-              }
-              for (const RingSample& s : ring.Samples)
-              {
-                points.push_back(s.Point);
-                if (!fit)
-                {
-                  normals.push_back(SampleNormal(F, N, s));
-                }
-              }
-              for (const Eigen::Vector3d& q : points)
-              {
-                const double d = (q - p).norm() / radius;
-                weights.push_back(std::exp(-d * d));
-              }
-              double H = 0.0, K = 0.0;
-              if (fit)
-              {
-                FitQuadraticPatch(p, normal, points, weights, H, K);
-              }
-              else
-              {
-                FitCubicPatch(p, normal, points, normals, H, K);
-              }
-              row[0] = H;
-              row[1] = K;
-            }
-            else if (ring.Empty())
-            {
-              std::fill(row, row + per, spec.Metric == "DP" || spec.Metric == "ND" ? 0.0 : own);
-            }
-            else if (spec.Metric == "ND")
-            {
-              normals.clear();
-              samples.clear();
-              second.clear();
-              for (const RingSample& s : ring.Samples)
-              {
-                normals.push_back(SampleNormal(F, N, s));
-                samples.push_back(SignedAngle(normal, normals.back(), s.Point - p));
-              }
-              for (size_t loop = 0; loop + 1 < ring.LoopStart.size(); ++loop)
-              {
-                const int a = ring.LoopStart[loop], b = ring.LoopStart[loop + 1];
-                for (int i = a; i < b; ++i)
-                {
-                  int j = i + 1;
-                  if (j == b)
-                  {
-                    if (!ring.LoopClosed[loop] || b - a < 2)
-                    {
-                      break;
-                    }
-                    j = a;
-                  }
-                  second.push_back(SignedAngle(normals[static_cast<size_t>(i)],
-                    normals[static_cast<size_t>(j)],
-                    ring.Samples[static_cast<size_t>(j)].Point - ring.Samples[static_cast<size_t>(i)].Point));
-                }
-              }
-              if (second.empty())
-              {
-                second.push_back(0.0);
-              }
-              const size_t half = stats[d].size();
-              Summarise(samples, stats[d], row);
-              Summarise(second, stats[d], row + half);
-            }
-            else
-            {
-              samples.clear();
-              if (spec.Metric == "DP")
-              {
-                Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-                for (const RingSample& s : ring.Samples)
-                {
-                  centroid += s.Point;
-                }
-                centroid /= static_cast<double>(ring.Samples.size());
-                Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-                for (const RingSample& s : ring.Samples)
-                {
-                  covariance += (s.Point - centroid) * (s.Point - centroid).transpose();
-                }
-                Eigen::Vector3d plane = normal;
-                if (ring.Samples.size() >= 3)
-                {
-                  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-                  plane = eigen.eigenvectors().col(0);
-                  if (plane.dot(normal) < 0.0)
-                  {
-                    plane = -plane;
-                  }
-                }
-                for (const RingSample& s : ring.Samples)
-                {
-                  samples.push_back((s.Point - centroid).dot(plane));
-                }
-              }
-              else
-              {
-                const Eigen::VectorXd& f = field->second;
-                for (const RingSample& s : ring.Samples)
-                {
-                  samples.push_back(s.Barycentric[0] * f[F(s.Face, 0)] +
-                    s.Barycentric[1] * f[F(s.Face, 1)] + s.Barycentric[2] * f[F(s.Face, 2)]);
-                }
-              }
-              Summarise(samples, stats[d], row);
-            }
+            RingValues(context, work, v, d, k, ringValues.data());
             for (int c = 0; c < per; ++c)
             {
               out(v, k * per + c) = ringValues[static_cast<size_t>(c)];

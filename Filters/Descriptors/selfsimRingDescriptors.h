@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimRingDescriptors.h
- * @brief The survey's ring-based and expanding local descriptors (paper 003 §3.1) on rings from
- * any of the three samplers (selfsimRings.h): a catalogue of `<Metric>-<Sampling>` names and
- * one pass over the rings computing any subset of it.
+ * @brief The survey's ring-based and expanding local descriptors (Algorithms.md §8.3–8.5) on
+ * rings from any of the three samplers (selfsimRings.h): a catalogue of `<Metric>-<Sampling>`
+ * names and one pass over the rings computing any subset of it.
  *
  * No VTK inside. Metrics: DP (signed distance of the ring samples to the plane fitted to the
- * ring, oriented by the vertex normal), ND (two angles per sample, §3.1: the sample's normal
- * against the vertex normal in the plane of the normal and the sample; the next sample's normal
- * against this sample's in the plane of its normal and the step along the ring; both signed,
+ * ring, oriented by the vertex normal), ND (two angles per sample, Algorithms.md §8.3: the sample's
+ * normal against the vertex normal in the plane of the normal and the sample; the next sample's
+ * normal against this sample's in the plane of its normal and the step along the ring; both signed,
  * positive where the normals open up as on a convex surface), and vertex fields interpolated
  * barycentrically at the samples: Mean, Gauss, SI, CI, SDF. Samplings per ring: MIN, MAX, AVG,
  * MMA (min, max, average), DIST (0/10/50/90/100 %), HIST (0/10/30/50/70/90/100 %), AS (mean,
@@ -16,14 +16,15 @@
  * saliency (SIGGRAPH 2005) |G(σ) − G(2σ)| with σ the ring's radius, G(σ) the field's mean over
  * the vertices within 2σ weighted by exp(−d²/2σ²) — with spheres every vertex within the
  * Euclidean distance, as Lee et al. (connected or not), with geodesic disks and exponential
- * maps the sampler's neighbourhood (vertex fields only: DP and ND have no vertex value). Expanding: LEN (ring length over its radius, 2π on a
- * plane), AREA (surface area inside the ring over the radius squared, π on a plane), FIT (mean
- * and Gaussian curvature of the quadratic height field over the vertex's tangent plane fitted
- * to the vertices inside the ring and the ring's samples, weighted by exp(−(d/ρ)²)) and ANCE
- * (the same two from Goldfeather and Interrante's cubic fit to the vertex and the ring's samples
- * with their interpolated normals); iterative: MOV (the distance a vertex has moved after 3k
- * iterations of umbrella smoothing with step 1/3, over the ring spacing r, for ring k). HEAT is
- * not in the catalogue: the HKS (vtkHeatKernelSignature) is its multi-scale form.
+ * maps the sampler's neighbourhood (vertex fields only: DP and ND have no vertex value). Expanding:
+ * LEN (ring length over its radius, 2π on a plane), AREA (surface area inside the ring over the
+ * radius squared, π on a plane), FIT (mean and Gaussian curvature of the quadratic height field
+ * over the vertex's tangent plane fitted to the vertices inside the ring and the ring's samples,
+ * weighted by exp(−(d/ρ)²)) and ANCE (the same two from Goldfeather and Interrante's cubic fit to
+ * the vertex and the ring's samples with their interpolated normals); iterative: MOV (the distance
+ * a vertex has moved after 3k iterations of umbrella smoothing with step 1/3, over the ring spacing
+ * r, for ring k). HEAT is not in the catalogue: the HKS (vtkHeatKernelSignature) is its multi-scale
+ * form.
  */
 #ifndef selfsimRingDescriptors_h
 #define selfsimRingDescriptors_h
@@ -42,8 +43,9 @@ namespace selfsim
 
 struct RingDescriptorSpec
 {
-  std::string Metric;   ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for the expanding ones
-  std::string Sampling; ///< VERT, SAL, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA / FIT / ANCE / MOV
+  std::string Metric; ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for the expanding ones
+  std::string
+    Sampling; ///< VERT, SAL, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA / FIT / ANCE / MOV
   /// The array name: `<Metric>_<Sampling>` or `LEN`, `AREA`, `FIT`, `ANCE`, `MOV`.
   std::string ArrayName() const;
   /// Values per ring (per vertex for VERT), times 2 for ND.
@@ -102,9 +104,10 @@ struct RingDescriptorStatistics
  * the calling thread and may stop the computation (returns false then).
  */
 bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N,
-  const std::map<std::string, Eigen::VectorXd>& fields, const std::vector<RingDescriptorSpec>& specs,
-  const RingDescriptorOptions& options, std::vector<Eigen::MatrixXd>& values,
-  RingDescriptorStatistics& statistics, const ProgressCallback& progress = nullptr);
+  const std::map<std::string, Eigen::VectorXd>& fields,
+  const std::vector<RingDescriptorSpec>& specs, const RingDescriptorOptions& options,
+  std::vector<Eigen::MatrixXd>& values, RingDescriptorStatistics& statistics,
+  const ProgressCallback& progress = nullptr);
 
 } // namespace selfsim
 

@@ -61,13 +61,15 @@ SurfaceRings::SurfaceRings(const VertexMatrix& inputVertices, const FaceMatrix& 
   std::vector<int> firstCorner(static_cast<size_t>(m));
   for (int f = 0; f < m; ++f)
   {
-    firstCorner[static_cast<size_t>(f)] = std::min({ this->VertexRank[static_cast<size_t>(inputFaces(f, 0))],
-      this->VertexRank[static_cast<size_t>(inputFaces(f, 1))],
-      this->VertexRank[static_cast<size_t>(inputFaces(f, 2))] });
+    firstCorner[static_cast<size_t>(f)] =
+      std::min({ this->VertexRank[static_cast<size_t>(inputFaces(f, 0))],
+        this->VertexRank[static_cast<size_t>(inputFaces(f, 1))],
+        this->VertexRank[static_cast<size_t>(inputFaces(f, 2))] });
   }
   this->FaceOrder.resize(static_cast<size_t>(m));
   std::iota(this->FaceOrder.begin(), this->FaceOrder.end(), 0);
-  std::stable_sort(this->FaceOrder.begin(), this->FaceOrder.end(), [&](int a, int b)
+  std::stable_sort(this->FaceOrder.begin(), this->FaceOrder.end(),
+    [&](int a, int b)
     { return firstCorner[static_cast<size_t>(a)] < firstCorner[static_cast<size_t>(b)]; });
   VertexMatrix vertices(n, 3);
   Eigen::MatrixXd normals(inputNormals.rows() == n ? n : 0, 3);
@@ -84,7 +86,9 @@ SurfaceRings::SurfaceRings(const VertexMatrix& inputVertices, const FaceMatrix& 
   {
     for (int c = 0; c < 3; ++c)
     {
-      faces(f, c) = this->VertexRank[static_cast<size_t>(inputFaces(this->FaceOrder[static_cast<size_t>(f)], c))];
+      faces(f, c) =
+        this
+          ->VertexRank[static_cast<size_t>(inputFaces(this->FaceOrder[static_cast<size_t>(f)], c))];
     }
   }
   const EdgeTopology topology = ComputeEdgeTopology(faces);
@@ -290,7 +294,8 @@ void SurfaceRings::March(int center, int count, double spacing, Scratch& scratch
   auto carry = [&](int x, int y) -> Eigen::Vector2d
   {
     const Eigen::Vector3d& nx = this->Normals[static_cast<size_t>(x)];
-    const Eigen::Vector3d edge = this->Points[static_cast<size_t>(y)] - this->Points[static_cast<size_t>(x)];
+    const Eigen::Vector3d edge =
+      this->Points[static_cast<size_t>(y)] - this->Points[static_cast<size_t>(x)];
     Eigen::Vector3d t = edge - edge.dot(nx) * nx;
     const double length = t.norm();
     t = length > 0.0 ? Eigen::Vector3d(t * (edge.norm() / length)) : edge;
@@ -348,9 +353,11 @@ void SurfaceRings::March(int center, int count, double spacing, Scratch& scratch
         }
         // Upwind averaging (Schmidt et al. §3): the mean of the estimates through every
         // accepted neighbour, weighted by 1/|x − y|², so that no single zig-zag path decides.
-        const Eigen::Vector2d through = x == center ? carry(center, y) : Eigen::Vector2d(ux + carry(x, y));
-        const double w = 1.0 / std::max((this->Points[static_cast<size_t>(y)] - px).squaredNorm(),
-                                  std::numeric_limits<double>::min());
+        const Eigen::Vector2d through =
+          x == center ? carry(center, y) : Eigen::Vector2d(ux + carry(x, y));
+        const double w = 1.0 /
+          std::max((this->Points[static_cast<size_t>(y)] - px).squaredNorm(),
+            std::numeric_limits<double>::min());
         scratch.Weight[static_cast<size_t>(y)] += w;
         scratch.Tangent[static_cast<size_t>(y)] += w * through;
         const double estimate =
@@ -365,7 +372,8 @@ void SurfaceRings::March(int center, int count, double spacing, Scratch& scratch
     for (int i = this->FaceOffsets[static_cast<size_t>(x)];
          i < this->FaceOffsets[static_cast<size_t>(x) + 1]; ++i)
     {
-      const std::array<int, 3>& corner = this->Corners[static_cast<size_t>(this->Faces[static_cast<size_t>(i)])];
+      const std::array<int, 3>& corner =
+        this->Corners[static_cast<size_t>(this->Faces[static_cast<size_t>(i)])];
       const int own = corner[0] == x ? 0 : corner[1] == x ? 1 : 2;
       for (int c = 0; c < 3; ++c)
       {
@@ -421,8 +429,8 @@ void SurfaceRings::March(int center, int count, double spacing, Scratch& scratch
   }
 }
 
-void SurfaceRings::Neighbourhood(int center, double radius, Scratch& scratch,
-  std::vector<std::pair<int, double>>& vertices) const
+void SurfaceRings::Neighbourhood(
+  int center, double radius, Scratch& scratch, std::vector<std::pair<int, double>>& vertices) const
 {
   vertices.clear();
   ++scratch.Run;
@@ -443,8 +451,8 @@ void SurfaceRings::Neighbourhood(int center, double radius, Scratch& scratch,
   }
 }
 
-void SurfaceRings::RegionOf(const Scratch& scratch, std::vector<int>& vertices,
-  std::vector<unsigned char>& levels) const
+void SurfaceRings::RegionOf(
+  const Scratch& scratch, std::vector<int>& vertices, std::vector<unsigned char>& levels) const
 {
   vertices.resize(scratch.Region.size());
   levels.resize(scratch.Region.size());
@@ -569,8 +577,9 @@ void SurfaceRings::Compute(int center, int count, double spacing, double sampleS
           {
             const double din = scratch.Distance[static_cast<size_t>(in)];
             const double dout = scratch.Distance[static_cast<size_t>(out)];
-            t = std::isfinite(dout) && dout > din ? std::clamp((radius - din) / (dout - din), 0.0, 1.0)
-                                                 : 1.0;
+            t = std::isfinite(dout) && dout > din
+              ? std::clamp((radius - din) / (dout - din), 0.0, 1.0)
+              : 1.0;
           }
           segment.Edge[found] = this->Edges[static_cast<size_t>(f)][static_cast<size_t>(c)];
           segment.End[found] = this->Points[static_cast<size_t>(in)] + t * e;
@@ -581,7 +590,8 @@ void SurfaceRings::Compute(int center, int count, double spacing, double sampleS
           continue;
         }
         // The inside part of the face: the lone corner's triangle, or the rest of the face.
-        const Eigen::Vector3d& apex = this->Points[static_cast<size_t>(corner[static_cast<size_t>(lone)])];
+        const Eigen::Vector3d& apex =
+          this->Points[static_cast<size_t>(corner[static_cast<size_t>(lone)])];
         const double cornerTriangle =
           0.5 * (segment.End[0] - apex).cross(segment.End[1] - apex).norm();
         rings[static_cast<size_t>(k)].Area += inside[lone]
@@ -596,7 +606,8 @@ void SurfaceRings::Compute(int center, int count, double spacing, double sampleS
   {
     whole += wholeArea[static_cast<size_t>(k)];
     rings[static_cast<size_t>(k)].Area += whole;
-    this->Chain(segments[static_cast<size_t>(k)], sampleSpacing, scratch, rings[static_cast<size_t>(k)]);
+    this->Chain(
+      segments[static_cast<size_t>(k)], sampleSpacing, scratch, rings[static_cast<size_t>(k)]);
   }
 }
 

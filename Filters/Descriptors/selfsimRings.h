@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimRings.h
- * @brief Concentric rings around a vertex (paper 003 §2, "determining a local neighborhood"):
- * by intersecting spheres, by geodesic disks, or by discrete exponential maps, resampled evenly
- * by arc length.
+ * @brief Concentric rings around a vertex (Algorithms.md §8.2; Heider et al. 2011, §2, "determining
+ * a local neighborhood"): by intersecting spheres, by geodesic disks, or by discrete exponential
+ * maps, resampled evenly by arc length.
  *
  * No VTK inside. Three samplers, one distance d(x) from the centre p each; ring k is the contour
  * d = (k + 1)·r of the region {d < (k + 1)·r} connected to p:
@@ -71,8 +71,8 @@ class SurfaceRings
 public:
   /// V #V×3, F #F×3 (copied); N #V×3 unit vertex normals, used by ExponentialMap (computed
   /// from the faces when empty).
-  SurfaceRings(const VertexMatrix& V, const FaceMatrix& F, RingSampler sampler = RingSampler::Sphere,
-    const Eigen::MatrixXd& N = Eigen::MatrixXd());
+  SurfaceRings(const VertexMatrix& V, const FaceMatrix& F,
+    RingSampler sampler = RingSampler::Sphere, const Eigen::MatrixXd& N = Eigen::MatrixXd());
 
   /// Per-thread work space (marks sized to the mesh).
   struct Scratch
@@ -82,7 +82,8 @@ public:
     std::vector<unsigned char> Level;
     std::vector<int> Region, Blocked, Frontier;
     std::vector<std::pair<double, int>> Heap;
-    std::vector<Eigen::Vector2d> Tangent; ///< exponential map: u, or its weighted sum until accepted
+    std::vector<Eigen::Vector2d>
+      Tangent; ///< exponential map: u, or its weighted sum until accepted
     std::vector<double> Weight;
     int Run = 0;
   };
@@ -108,8 +109,8 @@ public:
 
   /// After Compute: the vertices inside the largest ring (input ids) and the first ring whose
   /// region holds each (0-based).
-  void RegionOf(const Scratch& scratch, std::vector<int>& vertices,
-    std::vector<unsigned char>& levels) const;
+  void RegionOf(
+    const Scratch& scratch, std::vector<int>& vertices, std::vector<unsigned char>& levels) const;
 
 private:
   /// Fills scratch.Region (in order of discovery) and the levels: the first ring whose region
@@ -124,8 +125,8 @@ private:
     Eigen::Vector3d End[2];
   };
   /// Chains the cut segments of one ring into loops and resamples them.
-  void Chain(const std::vector<Segment>& segments, double sampleSpacing, Scratch& scratch,
-    Ring& ring) const;
+  void Chain(
+    const std::vector<Segment>& segments, double sampleSpacing, Scratch& scratch, Ring& ring) const;
 
   RingSampler Kind = RingSampler::Sphere;
   /// Internal vertex v is input vertex VertexOrder[v]; input vertex u is internal VertexRank[u];

@@ -46,9 +46,9 @@ int vtkDescriptorReduction::RequestData(
   vtkDataArray* array = name.empty() ? nullptr : input->GetPointData()->GetArray(name.c_str());
   if (!array)
   {
-    return fail(name.empty() ? std::string("No descriptor: set DescriptorArrayName (e.g. ND_HIST).")
-                             : "The input has no point array '" + name +
-          "': compute it first with vtkRingDescriptors.");
+    return fail(name.empty()
+        ? std::string("No descriptor: set DescriptorArrayName (e.g. ND_HIST).")
+        : "The input has no point array '" + name + "': compute it first with vtkRingDescriptors.");
   }
   const bool divergence = selfsim::IsDivergenceDescriptor(name);
   const vtkIdType n = input->GetNumberOfPoints();
@@ -159,8 +159,9 @@ void vtkDescriptorReduction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DescriptorArrayName: "
      << (this->DescriptorArrayName ? this->DescriptorArrayName : "(none)") << "\n";
   os << indent << "Mode: " << (this->Mode == Fit ? "Fit" : "Apply") << "\n";
-  os << indent << "TransformFileName: "
-     << (this->TransformFileName ? this->TransformFileName : "(none)") << "\n";
+  os << indent
+     << "TransformFileName: " << (this->TransformFileName ? this->TransformFileName : "(none)")
+     << "\n";
   os << indent << "KeepFraction: " << this->KeepFraction << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
 }

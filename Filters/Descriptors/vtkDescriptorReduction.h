@@ -3,7 +3,7 @@
  * @class   vtkDescriptorReduction
  * @brief   PCA reduction and percentile normalisation of a descriptor array, fitted or applied.
  *
- * The survey's step 2–3 (paper 003 §3.2, ALGORITHMS.md §7): PCA over all vertices of a
+ * The survey's step 2–3 (Algorithms.md §8.6–8.8): PCA over all vertices of a
  * descriptor point array (e.g. `ND_HIST` from vtkRingDescriptors), keeping components while
  * their eigenvalue is at least KeepFraction of the first (or NumberOfComponents), the first
  * signed to correlate positively with the mean curvature (Gaussian curvature for `Gauss_*`
@@ -56,6 +56,8 @@ public:
   /// Fit (0) a transform to this mesh or Apply (1) the one in TransformFileName. Default Fit.
   vtkSetClampMacro(Mode, int, Fit, Apply);
   vtkGetMacro(Mode, int);
+  void SetModeToFit() { this->SetMode(Fit); }
+  void SetModeToApply() { this->SetMode(Apply); }
   ///@}
 
   ///@{

@@ -196,7 +196,8 @@ int vtkDescriptorSensitivity::RequestData(
     rings->Update();
     if (rings->GetErrorCode() != 0)
     {
-      return fail("The descriptors of mesh " + std::to_string(i) + " failed (see the error above).");
+      return fail(
+        "The descriptors of mesh " + std::to_string(i) + " failed (see the error above).");
     }
     described.push_back(rings->GetOutput());
     selfsim::FaceMatrix oriented;

@@ -3,7 +3,7 @@
  * @class   vtkDescriptorSensitivity
  * @brief   The survey's sensitivity study: spread and rank of hand-picked corresponding points.
  *
- * Heider et al., paper 003 §5 ("Sensitivity"): on several meshes of one kind (mandibles, ears)
+ * Heider et al. 2011, §5 (Algorithms.md §8.10): on several meshes of one kind (mandibles, ears)
  * sets of corresponding points are picked; a good descriptor gives the points of a set close
  * values and the points of different sets distant ones. Every mesh (the repeatable input port
  * 0) gets each descriptor (vtkRingDescriptors), by default after scaling every mesh to unit
@@ -66,9 +66,13 @@ public:
   ///@}
 
   ///@{
-  /// The ring sampler (vtkRingDescriptors::SPHERE, GEODESIC, EXPONENTIAL_MAP). Default SPHERE.
+  /// The ring sampler: vtkRingDescriptors::SphereSampler (default), GeodesicSampler or
+  /// ExponentialMapSampler.
   vtkSetClampMacro(RingSampler, int, 0, 2);
   vtkGetMacro(RingSampler, int);
+  void SetRingSamplerToSphere() { this->SetRingSampler(0); }
+  void SetRingSamplerToGeodesic() { this->SetRingSampler(1); }
+  void SetRingSamplerToExponentialMap() { this->SetRingSampler(2); }
   ///@}
 
   /// The points table (port 1).

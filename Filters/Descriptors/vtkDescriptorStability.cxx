@@ -76,8 +76,10 @@ int vtkDescriptorStability::RequestData(
     this->SetErrorCode(vtkErrorCode::UserError);
     return 0;
   };
-  const std::vector<std::string> descriptors = selfsim::SplitList(this->Descriptors ? this->Descriptors : "");
-  const std::vector<std::string> variants = selfsim::SplitList(this->Variants ? this->Variants : "");
+  const std::vector<std::string> descriptors =
+    selfsim::SplitList(this->Descriptors ? this->Descriptors : "");
+  const std::vector<std::string> variants =
+    selfsim::SplitList(this->Variants ? this->Variants : "");
   if (descriptors.empty() || variants.empty())
   {
     return fail("Set Descriptors and Variants (e.g. \"ND-HIST\" and \"decimate30,noise0.001\").");
@@ -152,7 +154,8 @@ int vtkDescriptorStability::RequestData(
   {
     return fail("The descriptors of the original failed (see the error above).");
   }
-  const double spacing = rings->GetOutput()->GetFieldData()->GetArray("RingSpacing")->GetComponent(0, 0);
+  const double spacing =
+    rings->GetOutput()->GetFieldData()->GetArray("RingSpacing")->GetComponent(0, 0);
   const selfsim::Curvatures curvatures =
     selfsim::EstimateCurvatures(mesh.Vertices, oriented, normals);
   std::vector<std::string> arrays;
@@ -162,10 +165,11 @@ int vtkDescriptorStability::RequestData(
   {
     std::string array = name;
     std::replace(array.begin(), array.end(), '-', '_');
-    const Eigen::MatrixXd X = selfsim::DataArrayToMatrix(rings->GetOutput()->GetPointData()->GetArray(array.c_str()));
+    const Eigen::MatrixXd X =
+      selfsim::DataArrayToMatrix(rings->GetOutput()->GetPointData()->GetArray(array.c_str()));
     selfsim::ReductionOptions options; // the survey's keep rule: λ ≥ 0.1 λ₁
-    transforms.push_back(selfsim::FitSurveyTransform(array, X,
-      name.rfind("Gauss", 0) == 0 ? curvatures.Gaussian : curvatures.Mean, options));
+    transforms.push_back(selfsim::FitSurveyTransform(
+      array, X, name.rfind("Gauss", 0) == 0 ? curvatures.Gaussian : curvatures.Mean, options));
     reference.push_back(transforms.back().Apply(X));
     arrays.push_back(array);
   }
@@ -256,8 +260,8 @@ int vtkDescriptorStability::RequestData(
         described->GetPoint(points->GetId(c), y);
         p[c] = Eigen::Vector3d(y[0], y[1], y[2]);
       }
-      weights[static_cast<size_t>(v)] =
-        selfsim::BarycentricCoordinates(p[0], p[1], p[2], Eigen::Vector3d(closest[0], closest[1], closest[2]));
+      weights[static_cast<size_t>(v)] = selfsim::BarycentricCoordinates(
+        p[0], p[1], p[2], Eigen::Vector3d(closest[0], closest[1], closest[2]));
     }
     for (size_t d = 0; d < descriptors.size(); ++d)
     {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkDescriptorStability
- * @brief   The survey's stability study: how much descriptors change under decimation, noise
- *          and smoothing.
+ * @brief   The survey's stability study (Heider et al. 2011, §4; Algorithms.md §8.9): how much
+ *          descriptors change under decimation, noise and smoothing.
  *
- * Paper 003 §4. From the input mesh the filter makes variants — `decimate<P>` (vtkQuadricDecimation
+ * From the input mesh the filter makes variants — `decimate<P>` (vtkQuadricDecimation
  * removing P % of the faces), `noise<D>` (every vertex moved along its normal by D·B times a
  * standard normal sample clamped to [−2, 2] and halved, B the bounding-box diagonal, seeded by
  * RandomSeed) and `smooth<N>` (N iterations moving each vertex a third of the way to its

@@ -57,7 +57,7 @@ int vtkRingDescriptors::GetNumberOfCatalogueEntries()
 const char* vtkRingDescriptors::GetCatalogueEntry(int i)
 {
   return i >= 0 && i < GetNumberOfCatalogueEntries() ? Catalogue()[static_cast<size_t>(i)].c_str()
-                                                    : nullptr;
+                                                     : nullptr;
 }
 
 int vtkRingDescriptors::RequestData(
@@ -196,8 +196,7 @@ int vtkRingDescriptors::RequestData(
     array->SetName(specs[d].ArrayName().c_str());
     const int components = static_cast<int>(values[d].cols());
     array->SetNumberOfComponents(components);
-    const std::vector<std::string> names =
-      selfsim::RingDescriptorComponentNames(specs[d], R);
+    const std::vector<std::string> names = selfsim::RingDescriptorComponentNames(specs[d], R);
     for (int c = 0; c < components && c < static_cast<int>(names.size()); ++c)
     {
       array->SetComponentName(c, names[static_cast<size_t>(c)].c_str());
@@ -237,8 +236,9 @@ void vtkRingDescriptors::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SamplesPerRing: " << this->SamplesPerRing << "\n";
   os << indent << "CurvatureRings: " << this->CurvatureRings << "\n";
   os << indent << "RingSampler: "
-     << (this->RingSampler == SPHERE ? "Sphere"
-           : this->RingSampler == GEODESIC ? "Geodesic" : "ExponentialMap")
+     << (this->RingSampler == SphereSampler        ? "Sphere"
+            : this->RingSampler == GeodesicSampler ? "Geodesic"
+                                                   : "ExponentialMap")
      << "\n";
   os << indent << "ShapeDiameterArrayName: "
      << (this->ShapeDiameterArrayName ? this->ShapeDiameterArrayName : "(none)") << "\n";

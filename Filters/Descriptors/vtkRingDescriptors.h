@@ -4,10 +4,10 @@
  * @brief   The survey's ring-based and expanding local shape descriptors, any subset in one pass.
  *
  * Heider, Pierre-Pierre, Li, Grimm, "Local shape descriptors, a survey and evaluation", 3DOR
- * 2011 (paper 003, §2–3): around every vertex p, R concentric rings (default 5) at radii r, 2r,
- * …, Rr (r = 0.0375·B/R by default, B the diagonal of the bounding box in the mesh's principal
- * axes, so that r does not change when the mesh turns), resampled evenly every 2πr/20, and a
- * metric sampled on them is summarised per ring. Rings come from one of three samplers
+ * 2011, §2–3 (Algorithms.md §8.2–8.5): around every vertex p, R concentric rings (default 5) at
+ * radii r, 2r, …, Rr (r = 0.0375·B/R by default, B the diagonal of the bounding box in the mesh's
+ * principal axes, so that r does not change when the mesh turns), resampled evenly every 2πr/20,
+ * and a metric sampled on them is summarised per ring. Rings come from one of three samplers
  * (RingSampler): intersecting spheres on the part of the surface connected to p inside each
  * sphere (far-away pieces ignored; exact sphere–edge crossings), isolines of the geodesic
  * distance (fast marching from p), or isolines of the radius of the discrete exponential map
@@ -100,21 +100,21 @@ public:
 
   enum RingSamplers
   {
-    SPHERE = 0,
-    GEODESIC = 1,
-    EXPONENTIAL_MAP = 2
+    SphereSampler = 0,
+    GeodesicSampler = 1,
+    ExponentialMapSampler = 2
   };
 
   ///@{
-  /// How rings are found (paper 003 §2): SPHERE intersects spheres |x − p| = ρ (Euclidean);
-  /// GEODESIC takes isolines of the geodesic distance from p (fast marching); EXPONENTIAL_MAP
-  /// isolines of |u| for the discrete exponential map u (Schmidt et al. 2006). Default SPHERE,
-  /// range [0, 2]. The same distance bounds the SAL neighbourhoods.
-  vtkSetClampMacro(RingSampler, int, SPHERE, EXPONENTIAL_MAP);
+  /// How rings are found (Algorithms.md §8.2): SphereSampler intersects spheres |x − p| = ρ
+  /// (Euclidean); GeodesicSampler takes isolines of the geodesic distance from p (fast marching);
+  /// ExponentialMapSampler isolines of |u| for the discrete exponential map u (Schmidt et al.
+  /// 2006). Default SphereSampler, range [0, 2]. The same distance bounds the SAL neighbourhoods.
+  vtkSetClampMacro(RingSampler, int, SphereSampler, ExponentialMapSampler);
   vtkGetMacro(RingSampler, int);
-  void SetRingSamplerToSphere() { this->SetRingSampler(SPHERE); }
-  void SetRingSamplerToGeodesic() { this->SetRingSampler(GEODESIC); }
-  void SetRingSamplerToExponentialMap() { this->SetRingSampler(EXPONENTIAL_MAP); }
+  void SetRingSamplerToSphere() { this->SetRingSampler(SphereSampler); }
+  void SetRingSamplerToGeodesic() { this->SetRingSampler(GeodesicSampler); }
+  void SetRingSamplerToExponentialMap() { this->SetRingSampler(ExponentialMapSampler); }
   ///@}
 
   ///@{
@@ -144,7 +144,7 @@ protected:
   double RingSpacing = 0.0;
   int SamplesPerRing = 20;
   int CurvatureRings = 2;
-  int RingSampler = SPHERE;
+  int RingSampler = SphereSampler;
   char* ShapeDiameterArrayName = nullptr;
 
 private:

@@ -106,8 +106,8 @@ std::string GetMultiScaleArrays(
   if (kindStrings && kindStrings->GetNumberOfValues() > 0 &&
     !ParseScaleKind(kindStrings->GetValue(0), arrays.Kind))
   {
-    return "the signature '" + found + "' has the unknown scale kind '" +
-      kindStrings->GetValue(0) + "' (linear, log or log-length)";
+    return "the signature '" + found + "' has the unknown scale kind '" + kindStrings->GetValue(0) +
+      "' (linear, log or log-length)";
   }
   const vtkIdType scaleCount =
     arrays.Scales->GetNumberOfTuples() * arrays.Scales->GetNumberOfComponents();

@@ -66,8 +66,8 @@ SELFSIMMESH_EXPORT Eigen::MatrixXd MultiScaleValues(const MultiScaleArrays& arra
  * clamped at the ends): #V values, and the scale actually used. Returns "" or why not (no or
  * bad scales).
  */
-SELFSIMMESH_EXPORT std::string MultiScaleColumnAt(const MultiScaleArrays& arrays, double scale,
-  Eigen::VectorXd& column, double& usedScale);
+SELFSIMMESH_EXPORT std::string MultiScaleColumnAt(
+  const MultiScaleArrays& arrays, double scale, Eigen::VectorXd& column, double& usedScale);
 } // namespace selfsim
 
 #endif

@@ -297,8 +297,8 @@ GeometryKey GeometryKeyOf(vtkPolyData* mesh)
   key.Points = reinterpret_cast<std::uintptr_t>(points);
   key.Cells = reinterpret_cast<std::uintptr_t>(mesh->GetPolys());
   vtkMTimeType time = points ? points->GetMTime() : 0;
-  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(),
-         mesh->GetStrips() })
+  for (vtkCellArray* cells :
+    { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
   {
     if (cells)
     {

@@ -96,8 +96,8 @@ int vtkHeatGeodesicDistance::RequestData(
 
   Cache& cache = *this->SolverCache;
   const selfsim::GeometryKey geometry = selfsim::GeometryKeyOf(input);
-  const bool stale = !cache.Solver.IsReady() || cache.Geometry != geometry ||
-    cache.TimeFactor != this->TimeFactor;
+  const bool stale =
+    !cache.Solver.IsReady() || cache.Geometry != geometry || cache.TimeFactor != this->TimeFactor;
   if (stale)
   {
     selfsim::TriangleMesh mesh;

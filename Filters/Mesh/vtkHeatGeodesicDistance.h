@@ -8,8 +8,8 @@
  * 2013): a short heat flow from all sources at once (time TimeFactor·h², h the mean edge
  * length; Neumann and Dirichlet solutions averaged on meshes with boundary), its normalised
  * gradient, and a Poisson solve. The three factorisations are cached and reused as long as the
- * input's geometry (its points and cells) and TimeFactor do not change, so changing only the sources costs three
- * back-substitutions.
+ * input's geometry (its points and cells) and TimeFactor do not change, so changing only the
+ * sources costs three back-substitutions.
  *
  * Output arrays:
  * - `GeodesicDistance` (point data, vtkDoubleArray, 1 component, mesh units): 0 at the

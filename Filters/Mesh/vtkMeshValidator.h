@@ -91,30 +91,30 @@ public:
 
   ///@{
   /// Repair: remove points used by no face. Default off.
-  vtkSetMacro(RemoveUnreferencedPoints, bool);
-  vtkGetMacro(RemoveUnreferencedPoints, bool);
-  vtkBooleanMacro(RemoveUnreferencedPoints, bool);
+  vtkSetMacro(RemoveUnreferencedPoints, vtkTypeBool);
+  vtkGetMacro(RemoveUnreferencedPoints, vtkTypeBool);
+  vtkBooleanMacro(RemoveUnreferencedPoints, vtkTypeBool);
   ///@}
 
   ///@{
   /// Repair: merge points within DuplicateTolerance. Default off.
-  vtkSetMacro(MergeDuplicatePoints, bool);
-  vtkGetMacro(MergeDuplicatePoints, bool);
-  vtkBooleanMacro(MergeDuplicatePoints, bool);
+  vtkSetMacro(MergeDuplicatePoints, vtkTypeBool);
+  vtkGetMacro(MergeDuplicatePoints, vtkTypeBool);
+  vtkBooleanMacro(MergeDuplicatePoints, vtkTypeBool);
   ///@}
 
   ///@{
   /// Repair: remove degenerate faces and polygons that repeat a point id. Default off.
-  vtkSetMacro(RemoveDegenerateFaces, bool);
-  vtkGetMacro(RemoveDegenerateFaces, bool);
-  vtkBooleanMacro(RemoveDegenerateFaces, bool);
+  vtkSetMacro(RemoveDegenerateFaces, vtkTypeBool);
+  vtkGetMacro(RemoveDegenerateFaces, vtkTypeBool);
+  vtkBooleanMacro(RemoveDegenerateFaces, vtkTypeBool);
   ///@}
 
   ///@{
   /// Repair: make orientation consistent per patch, and outward on closed patches. Default off.
-  vtkSetMacro(MakeOrientationConsistent, bool);
-  vtkGetMacro(MakeOrientationConsistent, bool);
-  vtkBooleanMacro(MakeOrientationConsistent, bool);
+  vtkSetMacro(MakeOrientationConsistent, vtkTypeBool);
+  vtkGetMacro(MakeOrientationConsistent, vtkTypeBool);
+  vtkBooleanMacro(MakeOrientationConsistent, vtkTypeBool);
   ///@}
 
   /// Turns all four repair options on or off at once.
@@ -122,9 +122,9 @@ public:
 
   ///@{
   /// Add `InputPointIds` and `InputCellIds` to the output. Default off.
-  vtkSetMacro(PassInputIds, bool);
-  vtkGetMacro(PassInputIds, bool);
-  vtkBooleanMacro(PassInputIds, bool);
+  vtkSetMacro(PassInputIds, vtkTypeBool);
+  vtkGetMacro(PassInputIds, vtkTypeBool);
+  vtkBooleanMacro(PassInputIds, vtkTypeBool);
   ///@}
 
   /// The human-readable report of the last update (empty before the first or after an error).
@@ -140,11 +140,11 @@ protected:
 
   double DegenerateAreaTolerance = 1e-12;
   double DuplicateTolerance = 1e-6;
-  bool RemoveUnreferencedPoints = false;
-  bool MergeDuplicatePoints = false;
-  bool RemoveDegenerateFaces = false;
-  bool MakeOrientationConsistent = false;
-  bool PassInputIds = false;
+  vtkTypeBool RemoveUnreferencedPoints = false;
+  vtkTypeBool MergeDuplicatePoints = false;
+  vtkTypeBool RemoveDegenerateFaces = false;
+  vtkTypeBool MakeOrientationConsistent = false;
+  vtkTypeBool PassInputIds = false;
   std::string ReportText;
 
 private:

@@ -35,9 +35,9 @@ public:
 
   ///@{
   /// Binary output for formats that offer both (.vtp, .vtk, .ply, .stl). Default on.
-  vtkSetMacro(Binary, bool);
-  vtkGetMacro(Binary, bool);
-  vtkBooleanMacro(Binary, bool);
+  vtkSetMacro(Binary, vtkTypeBool);
+  vtkGetMacro(Binary, vtkTypeBool);
+  vtkBooleanMacro(Binary, vtkTypeBool);
   ///@}
 
   /// True when the file name ends in an extension this writer handles.
@@ -53,7 +53,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   char* FileName = nullptr;
-  bool Binary = true;
+  vtkTypeBool Binary = true;
 
 private:
   vtkMeshWriter(const vtkMeshWriter&) = delete;

@@ -124,7 +124,8 @@ InstanceSplitResult SplitInstances(const CutGraph& graph, const Eigen::MatrixXd&
   }
   std::vector<int> component;
   const int cores = CoreComponents(graph, segment, core, component);
-  std::vector<int> coreSize(static_cast<size_t>(cores), 0), coreSegment(static_cast<size_t>(cores), -1);
+  std::vector<int> coreSize(static_cast<size_t>(cores), 0),
+    coreSegment(static_cast<size_t>(cores), -1);
   for (int i = 0; i < n; ++i)
   {
     const int c = component[static_cast<size_t>(i)];

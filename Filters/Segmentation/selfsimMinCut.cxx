@@ -148,15 +148,14 @@ double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& termin
   {
     used += needed(e);
   }
-  MaxflowGraph cut(std::max(n, 1), static_cast<int>(std::max<Eigen::Index>(used, 1)),
-    &ThrowMaxflowError);
+  MaxflowGraph cut(
+    std::max(n, 1), static_cast<int>(std::max<Eigen::Index>(used, 1)), &ThrowMaxflowError);
   cut.add_node(n);
   for (Eigen::Index e = 0; e < numberOfEdges; ++e)
   {
     if (needed(e))
     {
-      cut.add_edge(
-        graph.Edges(e, 0), graph.Edges(e, 1), graph.Capacities[e], graph.Capacities[e]);
+      cut.add_edge(graph.Edges(e, 0), graph.Edges(e, 1), graph.Capacities[e], graph.Capacities[e]);
     }
   }
   for (int i = 0; i < n; ++i)
@@ -181,7 +180,8 @@ double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& termin
   sourceSide.assign(static_cast<size_t>(n), 0);
   for (int i = 0; i < n; ++i)
   {
-    sourceSide[static_cast<size_t>(i)] = cut.what_segment(i, MaxflowGraph::SINK) == MaxflowGraph::SOURCE;
+    sourceSide[static_cast<size_t>(i)] =
+      cut.what_segment(i, MaxflowGraph::SINK) == MaxflowGraph::SOURCE;
   }
   return flow;
 }
@@ -189,8 +189,8 @@ double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& termin
 void ReserveMaxflowGraph(long long numberOfNodes, long long numberOfEdges)
 {
   CheckMaxflowSize(numberOfNodes, numberOfEdges);
-  MaxflowGraph graph(static_cast<int>(numberOfNodes), static_cast<int>(numberOfEdges),
-    &ThrowMaxflowError);
+  MaxflowGraph graph(
+    static_cast<int>(numberOfNodes), static_cast<int>(numberOfEdges), &ThrowMaxflowError);
 }
 
 } // namespace selfsim

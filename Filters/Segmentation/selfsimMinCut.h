@@ -2,8 +2,8 @@
 /**
  * @file selfsimMinCut.h
  * @brief Min-cut segmentation kernel: the dual graph of a triangle mesh, its capacities
- * (Zelinka & Garland's "Surfacing by Numbers", paper 000 eq. 13), the BK maxflow, and the
- * connected segments of the source side (ALGORITHMS.md §6).
+ * (Zelinka & Garland's "Surfacing by Numbers", Graus et al. 2021 eq. 13), the BK maxflow, and the
+ * connected segments of the source side (Algorithms.md §6).
  *
  * No VTK inside. Nodes are groups of faces (one per input cell: a polygon's triangles stay
  * together); an edge joins two nodes across every interior mesh edge between them.
@@ -31,7 +31,7 @@ namespace selfsim
 double InteriorDihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   const Eigen::Vector3d& c, const Eigen::Vector3d& d);
 
-/// e = η(2π − θ)/(2π) + γ·d/d̄ (paper 000 eq. 13).
+/// e = η(2π − θ)/(2π) + γ·d/d̄ (Graus et al. 2021 eq. 13; Algorithms.md §6.1).
 inline double CutCapacity(double dihedralWeight, double lengthWeight, double interiorAngle,
   double edgeLength, double meanEdgeLength)
 {

@@ -41,9 +41,9 @@ struct vtkMinCutSegmentation::Internals
   selfsim::GeometryKey Geometry;
   double Eta = -1.0, Gamma = -1.0;
   selfsim::CutGraph Graph;
-  std::vector<int> CellNode;        // per input cell: its node, −1 for cells without triangles
-  std::vector<vtkIdType> NodeCell;  // per node: its input cell
-  Eigen::MatrixXd NodeCentroids;    // per node: the mean centroid of its triangles
+  std::vector<int> CellNode;       // per input cell: its node, −1 for cells without triangles
+  std::vector<vtkIdType> NodeCell; // per node: its input cell
+  Eigen::MatrixXd NodeCentroids;   // per node: the mean centroid of its triangles
 };
 
 namespace
@@ -175,9 +175,9 @@ int vtkMinCutSegmentation::RequestData(
     for (int f = 0; f < mesh.NumberOfFaces(); ++f)
     {
       const int node = faceNode[f];
-      internal.NodeCentroids.row(node) += (mesh.Vertices.row(mesh.Faces(f, 0)) +
-                                            mesh.Vertices.row(mesh.Faces(f, 1)) +
-                                            mesh.Vertices.row(mesh.Faces(f, 2))) /
+      internal.NodeCentroids.row(node) +=
+        (mesh.Vertices.row(mesh.Faces(f, 0)) + mesh.Vertices.row(mesh.Faces(f, 1)) +
+          mesh.Vertices.row(mesh.Faces(f, 2))) /
         3.0;
       triangles[node] += 1.0;
     }
@@ -214,7 +214,8 @@ int vtkMinCutSegmentation::RequestData(
 
   const selfsim::CutGraph& graph = internal.Graph;
   const int nodes = graph.NumberOfNodes;
-  std::vector<int> nodeSegment(static_cast<size_t>(nodes), -1), nodeFamily(static_cast<size_t>(nodes), -1);
+  std::vector<int> nodeSegment(static_cast<size_t>(nodes), -1),
+    nodeFamily(static_cast<size_t>(nodes), -1);
   std::vector<double> cutCosts;
   std::vector<int> splitCounts;
   int segmentCount = 0;
@@ -237,12 +238,10 @@ int vtkMinCutSegmentation::RequestData(
       this->SetErrorCode(vtkErrorCode::UserError);
       return 0;
     }
-    vtkDataArray* labels = this->LabelArrayName
-      ? family->GetCellData()->GetArray(this->LabelArrayName)
-      : nullptr;
-    vtkDataArray* scores = this->ScoreArrayName
-      ? family->GetPointData()->GetArray(this->ScoreArrayName)
-      : nullptr;
+    vtkDataArray* labels =
+      this->LabelArrayName ? family->GetCellData()->GetArray(this->LabelArrayName) : nullptr;
+    vtkDataArray* scores =
+      this->ScoreArrayName ? family->GetPointData()->GetArray(this->ScoreArrayName) : nullptr;
     if (this->OutsideWeight > 0.0 && !scores)
     {
       vtkErrorMacro(<< "Input connection " << k << " has no point array '"
@@ -260,8 +259,8 @@ int vtkMinCutSegmentation::RequestData(
     {
       const vtkIdType c = internal.NodeCell[static_cast<size_t>(i)];
       const long label = labels ? std::lround(labels->GetComponent(c, 0)) : 0;
-      nodeLabel[static_cast<size_t>(i)] = label == selfsim::SimilarLabel ||
-          label == selfsim::DissimilarLabel
+      nodeLabel[static_cast<size_t>(i)] =
+        label == selfsim::SimilarLabel || label == selfsim::DissimilarLabel
         ? static_cast<signed char>(label)
         : selfsim::Unlabeled;
       nodeSimilar[static_cast<size_t>(i)] = similar->GetComponent(c, 0) != 0.0;
@@ -418,7 +417,8 @@ void vtkMinCutSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LengthWeight: " << this->LengthWeight << "\n";
   os << indent << "OutsideWeight: " << this->OutsideWeight << "\n";
   os << indent << "SimilarWeight: " << this->SimilarWeight << "\n";
-  os << indent << "SimilarArrayName: " << (this->SimilarArrayName ? this->SimilarArrayName : "(none)")
+  os << indent
+     << "SimilarArrayName: " << (this->SimilarArrayName ? this->SimilarArrayName : "(none)")
      << "\n";
   os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
      << "\n";

@@ -3,8 +3,8 @@
  * @class   vtkMinCutSegmentation
  * @brief   Segments a mesh into the parts a similarity map found, by a minimum cut.
  *
- * "Surfacing by Numbers" (Zelinka & Garland 2004) as paper 000 §6.1 uses it, on the dual
- * graph (ALGORITHMS.md §6): a node per input cell, an edge per interior mesh edge with
+ * "Surfacing by Numbers" (Zelinka & Garland 2004) as Graus et al. 2021 use it, on the dual
+ * graph (Algorithms.md §6): a node per input cell, an edge per interior mesh edge with
  * capacity e_ij = η(2π − θ_ij)/(2π) + γ·d_ij/d̄ (θ_ij the interior dihedral angle, π flat,
  * above π concave, so concave creases are cheap to cut; d_ij the edge length, d̄ the mean edge
  * length). Cells the similarity map classified similar (cell array `Similar`) or labeled
@@ -23,7 +23,7 @@
  * CoreFraction times the labeled part's depth form one core per copy, and each core is cut
  * from the other cores on the component's own graph (the cheapest closed cut, at a crease);
  * the joining cells no cut gives to a core become background.
- * Graus, Jacobson, Gingold, "Shape Diameter Signature…", CAD 2021, §6.1.
+ * Graus, Jacobson, Gingold, "Interacting with Self-Similarity", CAD 2021, §6.1.
  *
  * Input: one or more connections on port 0, each the output of a vtkSimilarityMap on the same
  * mesh (same points and cells): each is one *family* of segments (the paper's deer: legs and
@@ -126,9 +126,9 @@ public:
   /// One segment per similar part: a connected piece of the source side that holds several
   /// copies of the labeled part (joined through a few similar cells) is cut into one segment
   /// per copy (Documentation/Architecture.md, "Segmentation"). Default on.
-  vtkSetMacro(SplitInstances, bool);
-  vtkGetMacro(SplitInstances, bool);
-  vtkBooleanMacro(SplitInstances, bool);
+  vtkSetMacro(SplitInstances, vtkTypeBool);
+  vtkGetMacro(SplitInstances, vtkTypeBool);
+  vtkBooleanMacro(SplitInstances, vtkTypeBool);
   ///@}
 
   ///@{
@@ -141,9 +141,9 @@ public:
 
   ///@{
   /// Also output every segment as its own polydata on port 1. Default off.
-  vtkSetMacro(GenerateSegmentPieces, bool);
-  vtkGetMacro(GenerateSegmentPieces, bool);
-  vtkBooleanMacro(GenerateSegmentPieces, bool);
+  vtkSetMacro(GenerateSegmentPieces, vtkTypeBool);
+  vtkGetMacro(GenerateSegmentPieces, vtkTypeBool);
+  vtkBooleanMacro(GenerateSegmentPieces, vtkTypeBool);
   ///@}
 
   /// The segment pieces (port 1).
@@ -164,8 +164,8 @@ protected:
   char* SimilarArrayName = nullptr;
   char* LabelArrayName = nullptr;
   char* ScoreArrayName = nullptr;
-  bool GenerateSegmentPieces = false;
-  bool SplitInstances = true;
+  vtkTypeBool GenerateSegmentPieces = false;
+  vtkTypeBool SplitInstances = true;
   double CoreFraction = 0.4;
 
 private:

@@ -217,19 +217,19 @@ void vtkSimilaritySession::AdoptLabelChange(vtkIdList* cells, vtkDataArray* befo
   }
 }
 
-bool vtkSimilaritySession::Undo()
+int vtkSimilaritySession::Undo()
 {
   vtkDataArray* labels = this->Labels(false);
   if (!labels || this->Internal->History.NumberOfSteps() == 0)
   {
-    return false;
+    return 0;
   }
   for (const auto& [cell, before] : this->Internal->History.Undo())
   {
     labels->SetComponent(static_cast<vtkIdType>(cell), 0, before);
   }
   this->LabelsChanged();
-  return true;
+  return 1;
 }
 
 int vtkSimilaritySession::GetNumberOfUndoSteps()
@@ -480,8 +480,8 @@ int vtkSimilaritySession::Decide(int i, int decision)
   selfsim::LabelHistory& history = internal.History;
   history.Begin();
   const int label = decision == Accepted ? selfsim::SimilarLabel : selfsim::DissimilarLabel;
-  for (const auto& [cells, value] :
-    { std::make_pair(source.Get(), int(selfsim::SimilarLabel)), std::make_pair(cover.Get(), label) })
+  for (const auto& [cells, value] : { std::make_pair(source.Get(), int(selfsim::SimilarLabel)),
+         std::make_pair(cover.Get(), label) })
   {
     for (vtkIdType c : *cells)
     {
@@ -499,7 +499,7 @@ int vtkSimilaritySession::Decide(int i, int decision)
   return 1;
 }
 
-bool vtkSimilaritySession::GetAcceptedCurves(vtkPolyData* out)
+int vtkSimilaritySession::GetAcceptedCurves(vtkPolyData* out)
 {
   vtkNew<vtkIdList> ranks;
   for (size_t i = 0; i < this->Internal->Decisions.size(); ++i)
@@ -509,7 +509,8 @@ bool vtkSimilaritySession::GetAcceptedCurves(vtkPolyData* out)
       ranks->InsertNextId(static_cast<vtkIdType>(i));
     }
   }
-  return out && ranks->GetNumberOfIds() > 0 && this->Internal->Propagation->GetSuggestions(ranks, out);
+  return out && ranks->GetNumberOfIds() > 0 &&
+    this->Internal->Propagation->GetSuggestions(ranks, out);
 }
 
 int vtkSimilaritySession::Export(const char* base, vtkStringArray* written)

@@ -95,8 +95,9 @@ public:
    * their labels before it, vtkLabelBrushRepresentation::GetLastStroke) as one undoable step.
    */
   void AdoptLabelChange(vtkIdList* cells, vtkDataArray* before);
-  /// Undoes the last step (exactly the labels before it). False when there is nothing to undo.
-  bool Undo();
+  /// Undoes the last step (exactly the labels before it). Returns 1, or 0 when there is nothing to
+  /// undo.
+  int Undo();
   int GetNumberOfUndoSteps();
   /// Cells with the given label.
   vtkIdType GetNumberOfLabeledCells(int label);
@@ -159,8 +160,9 @@ public:
   /// faces similar, as one undoable step. Returns 1, or 0 (with an error) for a bad index.
   int Accept(int i);
   int Reject(int i);
-  /// The accepted suggestions, in rank order, into out (with their arrays). False when none.
-  bool GetAcceptedCurves(vtkPolyData* out);
+  /// The accepted suggestions, in rank order, into out (with their arrays). Returns 1, or 0 when
+  /// none.
+  int GetAcceptedCurves(vtkPolyData* out);
 
   // --- Export -----------------------------------------------------------------------------
 

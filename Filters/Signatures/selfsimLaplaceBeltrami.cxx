@@ -195,9 +195,9 @@ void SolveSlice(const SparseMatrix& K, const Eigen::VectorXd& mass, const Sparse
     if (solver.info() != Spectra::CompInfo::Successful)
     {
       slice.Failure = "the eigensolver did not converge for " + std::to_string(slice.Count) +
-        " eigenpairs near " + Short(slice.Shift) + " (tolerance " +
-        Short(options.Tolerance) + ", " + std::to_string(solver.num_iterations()) +
-        " of " + std::to_string(options.MaximumIterations) +
+        " eigenpairs near " + Short(slice.Shift) + " (tolerance " + Short(options.Tolerance) +
+        ", " + std::to_string(solver.num_iterations()) + " of " +
+        std::to_string(options.MaximumIterations) +
         " iterations); raise MaximumIterations or the tolerance, or ask for fewer eigenpairs";
       return;
     }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimLaplaceBeltrami.h
- * @brief The smallest eigenpairs of the Laplace–Beltrami operator, −L φ = λ M φ (ALGORITHMS.md
- * §1, §3), with Spectra's shift-invert Lanczos and one sparse LDLT factorisation.
+ * @brief The smallest eigenpairs of the Laplace–Beltrami operator, −L φ = λ M φ (Algorithms.md
+ * §4.1–4.2), with Spectra's shift-invert Lanczos and one sparse LDLT factorisation.
  *
  * Computed on a unit-area copy of the mesh (the shift is in those units, as in pyFM), then
  * returned in the mesh's units: λ scales like size⁻², φ like size⁻¹ so that φᵀMφ = 1.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimShapeDiameter.h
- * @brief Shape diameter function (Shapira, Shamir, Cohen-Or 2008; paper 000 §3.1): the mean
+ * @brief Shape diameter function (Shapira, Shamir, Cohen-Or 2008; Algorithms.md §3.1–3.7): the mean
  * length of rays cast from a surface point into the inward cone around its normal.
  *
  * Ray directions are deterministic (golden-angle spirals), so results repeat exactly and do

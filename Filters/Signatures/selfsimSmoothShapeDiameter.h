@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimSmoothShapeDiameter.h
- * @brief The smoothed shape diameter signature (paper 000 §3.1, Algorithm 1): for every scale
+ * @brief The smoothed shape diameter signature (Algorithms.md §3.8–3.13): for every scale
  * t, f_t minimises (1−t)∫(f − s)² + t∫‖Hess f‖², i.e. ((1−t)M + tQ) f = (1−t) M s.
  *
  * The mesh is scaled to unit area first (Q ∝ size⁻², M ∝ size², so without it the same t

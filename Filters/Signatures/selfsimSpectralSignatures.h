@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimSpectralSignatures.h
- * @brief Heat and wave kernel signatures from Laplace–Beltrami eigenpairs (paper 000 eqs.
- * 1–3; ALGORITHMS.md §3).
+ * @brief Heat and wave kernel signatures from Laplace–Beltrami eigenpairs (Algorithms.md §4.3–4.4).
  *
  * Inputs: k eigenvalues (ascending) and the #V×k M-orthonormal eigenvectors. Eigenvalues
  * below ZeroEigenvalue(λ) (the constants of each component) are skipped where the formulas

@@ -4,7 +4,7 @@
  * @brief   Heat kernel signature HKS(x, t) = Σ_k exp(−λ_k t) φ_k(x)² at many times.
  *
  * Sun, Ovsjanikov and Guibas, "A concise and provably informative multi-scale signature
- * based on heat diffusion" (SGP 2009); paper 000 eq. 1. The eigenpairs are read from the input
+ * based on heat diffusion" (SGP 2009); Algorithms.md §4.3. The eigenpairs are read from the input
  * (the output of vtkLaplaceBeltramiEigenpairs: field `Eigenvalues`, point `Eigenvectors`) or
  * computed with GetEigenpairs() (set its parameters there). Default times: NumberOfScales
  * log-spaced in [4 ln 10/λ_max, 4 ln 10/λ₂], λ₂ the first non-zero eigenvalue; SetScales()
@@ -35,9 +35,9 @@ public:
 
   ///@{
   /// Divide by the heat trace (times the area). Default off.
-  vtkSetMacro(HeatTraceScaling, bool);
-  vtkGetMacro(HeatTraceScaling, bool);
-  vtkBooleanMacro(HeatTraceScaling, bool);
+  vtkSetMacro(HeatTraceScaling, vtkTypeBool);
+  vtkGetMacro(HeatTraceScaling, vtkTypeBool);
+  vtkBooleanMacro(HeatTraceScaling, vtkTypeBool);
   ///@}
 
 protected:
@@ -46,7 +46,7 @@ protected:
 
   void ComputeSignature(const Spectrum& spectrum, vtkPolyData* output) override;
 
-  bool HeatTraceScaling = false;
+  vtkTypeBool HeatTraceScaling = false;
 
 private:
   vtkHeatKernelSignature(const vtkHeatKernelSignature&) = delete;

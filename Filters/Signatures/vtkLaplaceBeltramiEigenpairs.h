@@ -76,10 +76,17 @@ public:
   vtkGetMacro(NumberOfSlices, int);
   ///@}
 
+  enum MassMatrices
+  {
+    VoronoiMass = 0,
+    BarycentricMass = 1
+  };
   ///@{
-  /// 0: Voronoi mass matrix (default); 1: barycentric.
-  vtkSetClampMacro(MassMatrix, int, 0, 1);
+  /// The mass matrix: VoronoiMass (mixed Voronoi areas, default) or BarycentricMass.
+  vtkSetClampMacro(MassMatrix, int, VoronoiMass, BarycentricMass);
   vtkGetMacro(MassMatrix, int);
+  void SetMassMatrixToVoronoi() { this->SetMassMatrix(VoronoiMass); }
+  void SetMassMatrixToBarycentric() { this->SetMassMatrix(BarycentricMass); }
   ///@}
 
 protected:

@@ -26,23 +26,23 @@ vtkShapeDiameterFunction::~vtkShapeDiameterFunction() = default;
 
 void vtkShapeDiameterFunction::SetPresetToPaper()
 {
-  this->SetSampleLocation(POINTS);
+  this->SetSampleLocation(AtPoints);
   this->SetConeAngle(180.0);
   this->SetNumberOfRays(1000);
-  this->SetSampler(SOLID_ANGLE);
+  this->SetSampler(SolidAngleSampler);
   this->SetRejectOutliers(false);
   this->SetUseWeights(false);
-  this->SetNormalWeighting(AREA_WEIGHTED);
+  this->SetNormalWeighting(AreaWeighted);
 }
 
 void vtkShapeDiameterFunction::SetPresetToDefault()
 {
   this->SetConeAngle(120.0);
   this->SetNumberOfRays(64);
-  this->SetSampler(BIASED);
+  this->SetSampler(BiasedSampler);
   this->SetRejectOutliers(true);
   this->SetUseWeights(true);
-  this->SetNormalWeighting(ANGLE_WEIGHTED);
+  this->SetNormalWeighting(AngleWeighted);
 }
 
 int vtkShapeDiameterFunction::RequestData(
@@ -74,7 +74,7 @@ int vtkShapeDiameterFunction::RequestData(
     this->UpdateProgress(0.05 + 0.9 * fraction);
     return !this->GetAbortExecute();
   };
-  const bool perCell = this->SampleLocation == CELLS;
+  const bool perCell = this->SampleLocation == AtCells;
   const selfsim::ShapeDiameterResult result = perCell
     ? selfsim::ShapeDiameterPerFace(mesh.Vertices, mesh.Faces, options, progress)
     : selfsim::ShapeDiameterPerVertex(mesh.Vertices, mesh.Faces, options, progress);
@@ -156,7 +156,7 @@ int vtkShapeDiameterFunction::RequestData(
 void vtkShapeDiameterFunction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SampleLocation: " << (this->SampleLocation == CELLS ? "Cells" : "Points")
+  os << indent << "SampleLocation: " << (this->SampleLocation == AtCells ? "Cells" : "Points")
      << "\n";
   os << indent << "ConeAngle: " << this->ConeAngle << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";

@@ -47,28 +47,28 @@ public:
 
   enum SampleLocations
   {
-    POINTS = 0,
-    CELLS = 1
+    AtPoints = 0,
+    AtCells = 1
   };
   enum Samplers
   {
-    BIASED = 0,
-    UNIFORM = 1,
-    SOLID_ANGLE = 2
+    BiasedSampler = 0,
+    UniformSampler = 1,
+    SolidAngleSampler = 2
   };
   enum NormalWeightings
   {
-    ANGLE_WEIGHTED = 0,
-    AREA_WEIGHTED = 1,
-    UNWEIGHTED = 2
+    AngleWeighted = 0,
+    AreaWeighted = 1,
+    Unweighted = 2
   };
 
   ///@{
   /// Sample at points (default) or cells.
-  vtkSetClampMacro(SampleLocation, int, POINTS, CELLS);
+  vtkSetClampMacro(SampleLocation, int, AtPoints, AtCells);
   vtkGetMacro(SampleLocation, int);
-  void SetSampleLocationToPoints() { this->SetSampleLocation(POINTS); }
-  void SetSampleLocationToCells() { this->SetSampleLocation(CELLS); }
+  void SetSampleLocationToPoints() { this->SetSampleLocation(AtPoints); }
+  void SetSampleLocationToCells() { this->SetSampleLocation(AtCells); }
   ///@}
 
   ///@{
@@ -86,32 +86,38 @@ public:
 
   ///@{
   /**
-   * Direction sampler: BIASED (default; CGAL's default, golden-angle disk at radius i/N),
-   * UNIFORM (CGAL's uniform variant, radius √(i/N) with Gaussian weights) or SOLID_ANGLE
-   * (uniform in solid angle; reaches the full hemisphere).
+   * Direction sampler: BiasedSampler (default; CGAL's default, golden-angle disk at radius i/N),
+   * UniformSampler (CGAL's uniform variant, radius √(i/N) with Gaussian weights) or
+   * SolidAngleSampler (uniform in solid angle; reaches the full hemisphere).
    */
-  vtkSetClampMacro(Sampler, int, BIASED, SOLID_ANGLE);
+  vtkSetClampMacro(Sampler, int, BiasedSampler, SolidAngleSampler);
   vtkGetMacro(Sampler, int);
+  void SetSamplerToBiased() { this->SetSampler(BiasedSampler); }
+  void SetSamplerToUniform() { this->SetSampler(UniformSampler); }
+  void SetSamplerToSolidAngle() { this->SetSampler(SolidAngleSampler); }
   ///@}
 
   ///@{
   /// Average only rays within 1.5 MAD of the median (CGAL's rule). Default on.
-  vtkSetMacro(RejectOutliers, bool);
-  vtkGetMacro(RejectOutliers, bool);
-  vtkBooleanMacro(RejectOutliers, bool);
+  vtkSetMacro(RejectOutliers, vtkTypeBool);
+  vtkGetMacro(RejectOutliers, vtkTypeBool);
+  vtkBooleanMacro(RejectOutliers, vtkTypeBool);
   ///@}
 
   ///@{
-  /// Use the sampler's weights in the mean (only UNIFORM has non-unit ones). Default on.
-  vtkSetMacro(UseWeights, bool);
-  vtkGetMacro(UseWeights, bool);
-  vtkBooleanMacro(UseWeights, bool);
+  /// Use the sampler's weights in the mean (only UniformSampler has non-unit ones). Default on.
+  vtkSetMacro(UseWeights, vtkTypeBool);
+  vtkGetMacro(UseWeights, vtkTypeBool);
+  vtkBooleanMacro(UseWeights, vtkTypeBool);
   ///@}
 
   ///@{
-  /// Vertex normal weighting: ANGLE_WEIGHTED (default), AREA_WEIGHTED, UNWEIGHTED.
-  vtkSetClampMacro(NormalWeighting, int, ANGLE_WEIGHTED, UNWEIGHTED);
+  /// Vertex normal weighting: AngleWeighted (default), AreaWeighted, Unweighted.
+  vtkSetClampMacro(NormalWeighting, int, AngleWeighted, Unweighted);
   vtkGetMacro(NormalWeighting, int);
+  void SetNormalWeightingToAngleWeighted() { this->SetNormalWeighting(AngleWeighted); }
+  void SetNormalWeightingToAreaWeighted() { this->SetNormalWeighting(AreaWeighted); }
+  void SetNormalWeightingToUnweighted() { this->SetNormalWeighting(Unweighted); }
   ///@}
 
   ///@{
@@ -122,14 +128,14 @@ public:
 
   ///@{
   /// Also output `ShapeDiameterNormalized` and `ShapeDiameterLog`. Default off.
-  vtkSetMacro(ComputeNormalizedValues, bool);
-  vtkGetMacro(ComputeNormalizedValues, bool);
-  vtkBooleanMacro(ComputeNormalizedValues, bool);
+  vtkSetMacro(ComputeNormalizedValues, vtkTypeBool);
+  vtkGetMacro(ComputeNormalizedValues, vtkTypeBool);
+  vtkBooleanMacro(ComputeNormalizedValues, vtkTypeBool);
   ///@}
 
   /// The published code's choices (see the class description).
   void SetPresetToPaper();
-  /// The defaults: 120°, 64 rays, BIASED, outlier rejection, angle-weighted normals.
+  /// The defaults: 120°, 64 rays, BiasedSampler, outlier rejection, angle-weighted normals.
   void SetPresetToDefault();
 
   /// Rays cast by the last update.
@@ -141,15 +147,15 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SampleLocation = POINTS;
+  int SampleLocation = AtPoints;
   double ConeAngle = 120.0;
   int NumberOfRays = 64;
-  int Sampler = BIASED;
-  bool RejectOutliers = true;
-  bool UseWeights = true;
-  int NormalWeighting = ANGLE_WEIGHTED;
+  int Sampler = BiasedSampler;
+  vtkTypeBool RejectOutliers = true;
+  vtkTypeBool UseWeights = true;
+  int NormalWeighting = AngleWeighted;
   double RelativeRayOffset = 1e-6;
-  bool ComputeNormalizedValues = false;
+  vtkTypeBool ComputeNormalizedValues = false;
   vtkIdType NumberOfRaysCast = 0;
 
 private:

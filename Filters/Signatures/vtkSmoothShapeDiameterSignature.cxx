@@ -77,9 +77,9 @@ vtkDoubleArray* vtkSmoothShapeDiameterSignature::GetScales()
 
 void vtkSmoothShapeDiameterSignature::SetPresetToPaper()
 {
-  this->SetScaleGrid(PAPER_GRID);
+  this->SetScaleGrid(PaperGrid);
   this->SetNumberOfScales(100);
-  this->SetMassMatrix(BARYCENTRIC_MASS);
+  this->SetMassMatrix(BarycentricMass);
   this->ShapeDiameter->SetPresetToPaper();
 }
 
@@ -179,7 +179,7 @@ int vtkSmoothShapeDiameterSignature::RequestData(
       scales[j] = std::min(1.0, std::max(0.0, this->Scales->GetValue(j)));
     }
   }
-  else if (this->ScaleGrid == PAPER_GRID)
+  else if (this->ScaleGrid == PaperGrid)
   {
     scales = selfsim::PaperScaleGrid(this->NumberOfScales);
   }
@@ -189,10 +189,10 @@ int vtkSmoothShapeDiameterSignature::RequestData(
   }
 
   selfsim::SmoothShapeDiameterOptions options;
-  options.Mass = this->MassMatrix == BARYCENTRIC_MASS ? selfsim::MassMatrixType::Barycentric
-                                                      : selfsim::MassMatrixType::Voronoi;
-  options.Solver = this->Solver == DIRECT_SOLVER ? selfsim::SmoothingSolver::Direct
-                                                 : selfsim::SmoothingSolver::Anchored;
+  options.Mass = this->MassMatrix == BarycentricMass ? selfsim::MassMatrixType::Barycentric
+                                                     : selfsim::MassMatrixType::Voronoi;
+  options.Solver = this->Solver == DirectSolver ? selfsim::SmoothingSolver::Direct
+                                                : selfsim::SmoothingSolver::Anchored;
   selfsim::SmoothShapeDiameterStatistics statistics;
   const Eigen::MatrixXd ssds =
     selfsim::SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, scales, options, &statistics,
@@ -211,7 +211,7 @@ int vtkSmoothShapeDiameterSignature::RequestData(
   selfsim::PassInputToOutput(input, output);
 
   selfsim::AttachMultiScaleArrays(output, "SSDS", ssds, scales,
-    this->ScaleGrid == PAPER_GRID ? selfsim::ScaleKind::Linear : selfsim::ScaleKind::LogLength,
+    this->ScaleGrid == PaperGrid ? selfsim::ScaleKind::Linear : selfsim::ScaleKind::LogLength,
     this->OutputPrecision == DOUBLE_PRECISION);
   if (internal)
   {
@@ -228,13 +228,12 @@ void vtkSmoothShapeDiameterSignature::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfScales: " << this->NumberOfScales << "\n";
-  os << indent << "ScaleGrid: " << (this->ScaleGrid == PAPER_GRID ? "Paper" : "LogLength") << "\n";
+  os << indent << "ScaleGrid: " << (this->ScaleGrid == PaperGrid ? "Paper" : "LogLength") << "\n";
   os << indent << "Scales: " << (this->Scales ? this->Scales->GetNumberOfTuples() : 0)
      << " explicit values\n";
   os << indent
-     << "MassMatrix: " << (this->MassMatrix == BARYCENTRIC_MASS ? "Barycentric" : "Voronoi")
-     << "\n";
-  os << indent << "Solver: " << (this->Solver == DIRECT_SOLVER ? "Direct" : "Anchored") << "\n";
+     << "MassMatrix: " << (this->MassMatrix == BarycentricMass ? "Barycentric" : "Voronoi") << "\n";
+  os << indent << "Solver: " << (this->Solver == DirectSolver ? "Direct" : "Anchored") << "\n";
   os << indent
      << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
      << "\n";

@@ -55,18 +55,18 @@ public:
 
   enum ScaleGrids
   {
-    PAPER_GRID = 0,
-    LOG_LENGTH_GRID = 1
+    PaperGrid = 0,
+    LogLengthGrid = 1
   };
   enum MassMatrices
   {
-    VORONOI_MASS = 0,
-    BARYCENTRIC_MASS = 1
+    VoronoiMass = 0,
+    BarycentricMass = 1
   };
   enum Solvers
   {
-    DIRECT_SOLVER = 0,
-    ANCHORED_SOLVER = 1
+    DirectSolver = 0,
+    AnchoredSolver = 1
   };
 
   ///@{
@@ -76,11 +76,11 @@ public:
   ///@}
 
   ///@{
-  /// LOG_LENGTH_GRID (default) or PAPER_GRID (t = i/N).
-  vtkSetClampMacro(ScaleGrid, int, PAPER_GRID, LOG_LENGTH_GRID);
+  /// LogLengthGrid (default) or PaperGrid (t = i/N).
+  vtkSetClampMacro(ScaleGrid, int, PaperGrid, LogLengthGrid);
   vtkGetMacro(ScaleGrid, int);
-  void SetScaleGridToPaper() { this->SetScaleGrid(PAPER_GRID); }
-  void SetScaleGridToLogLength() { this->SetScaleGrid(LOG_LENGTH_GRID); }
+  void SetScaleGridToPaper() { this->SetScaleGrid(PaperGrid); }
+  void SetScaleGridToLogLength() { this->SetScaleGrid(LogLengthGrid); }
   ///@}
 
   ///@{
@@ -93,21 +93,27 @@ public:
   ///@}
 
   ///@{
-  /// VORONOI_MASS (default) or BARYCENTRIC_MASS (the published code's data term).
-  vtkSetClampMacro(MassMatrix, int, VORONOI_MASS, BARYCENTRIC_MASS);
+  /// VoronoiMass (default) or BarycentricMass (the published code's data term).
+  vtkSetClampMacro(MassMatrix, int, VoronoiMass, BarycentricMass);
   vtkGetMacro(MassMatrix, int);
+  void SetMassMatrixToVoronoi() { this->SetMassMatrix(VoronoiMass); }
+  void SetMassMatrixToBarycentric() { this->SetMassMatrix(BarycentricMass); }
   ///@}
 
   ///@{
-  /// ANCHORED_SOLVER (default, fast) or DIRECT_SOLVER (one factorisation per scale).
-  vtkSetClampMacro(Solver, int, DIRECT_SOLVER, ANCHORED_SOLVER);
+  /// AnchoredSolver (default, fast) or DirectSolver (one factorisation per scale).
+  vtkSetClampMacro(Solver, int, DirectSolver, AnchoredSolver);
   vtkGetMacro(Solver, int);
+  void SetSolverToDirect() { this->SetSolver(DirectSolver); }
+  void SetSolverToAnchored() { this->SetSolver(AnchoredSolver); }
   ///@}
 
   ///@{
   /// Storage of `SSDS`: vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION.
   vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
   vtkGetMacro(OutputPrecision, int);
+  void SetOutputPrecisionToSingle() { this->SetOutputPrecision(SINGLE_PRECISION); }
+  void SetOutputPrecisionToDouble() { this->SetOutputPrecision(DOUBLE_PRECISION); }
   ///@}
 
   ///@{
@@ -135,9 +141,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfScales = 100;
-  int ScaleGrid = LOG_LENGTH_GRID;
-  int MassMatrix = VORONOI_MASS;
-  int Solver = ANCHORED_SOLVER;
+  int ScaleGrid = LogLengthGrid;
+  int MassMatrix = VoronoiMass;
+  int Solver = AnchoredSolver;
   int OutputPrecision = SINGLE_PRECISION;
   char* ShapeDiameterArrayName = nullptr;
   int NumberOfFactorizations = 0;

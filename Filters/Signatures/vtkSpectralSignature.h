@@ -43,6 +43,8 @@ public:
   /// vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION storage of the signature.
   vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
   vtkGetMacro(OutputPrecision, int);
+  void SetOutputPrecisionToSingle() { this->SetOutputPrecision(SINGLE_PRECISION); }
+  void SetOutputPrecisionToDouble() { this->SetOutputPrecision(DOUBLE_PRECISION); }
   ///@}
 
   /// The internal eigenpair filter, used when the input carries no eigenpairs.

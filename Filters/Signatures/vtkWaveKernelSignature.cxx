@@ -17,8 +17,9 @@ vtkWaveKernelSignature::~vtkWaveKernelSignature() = default;
 
 void vtkWaveKernelSignature::ComputeSignature(const Spectrum& spectrum, vtkPolyData* output)
 {
-  const selfsim::WaveKernelVariant variant =
-    this->Variant == PYFM ? selfsim::WaveKernelVariant::PyFM : selfsim::WaveKernelVariant::Aubry;
+  const selfsim::WaveKernelVariant variant = this->Variant == PyFMVariant
+    ? selfsim::WaveKernelVariant::PyFM
+    : selfsim::WaveKernelVariant::Aubry;
   double sigma = 1.0;
   Eigen::VectorXd energies =
     selfsim::WaveKernelEnergies(spectrum.Eigenvalues, this->NumberOfScales, variant, sigma);
@@ -28,8 +29,8 @@ void vtkWaveKernelSignature::ComputeSignature(const Spectrum& spectrum, vtkPolyD
   }
   const Eigen::MatrixXd wks =
     selfsim::WaveKernelSignature(spectrum.Eigenvalues, spectrum.Eigenvectors, energies, sigma);
-  selfsim::AttachMultiScaleArrays(
-    output, "WKS", wks, energies, selfsim::ScaleKind::Linear, this->OutputPrecision == DOUBLE_PRECISION);
+  selfsim::AttachMultiScaleArrays(output, "WKS", wks, energies, selfsim::ScaleKind::Linear,
+    this->OutputPrecision == DOUBLE_PRECISION);
   vtkNew<vtkDoubleArray> sigmaArray;
   sigmaArray->SetName("WKSSigma");
   sigmaArray->InsertNextValue(sigma);
@@ -39,5 +40,5 @@ void vtkWaveKernelSignature::ComputeSignature(const Spectrum& spectrum, vtkPolyD
 void vtkWaveKernelSignature::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Variant: " << (this->Variant == PYFM ? "pyFM" : "Aubry") << "\n";
+  os << indent << "Variant: " << (this->Variant == PyFMVariant ? "pyFM" : "Aubry") << "\n";
 }

@@ -3,11 +3,11 @@
  * @class   vtkWaveKernelSignature
  * @brief   Wave kernel signature WKS(x, e) = C_e Σ_k φ_k(x)² exp(−(e − log λ_k)²/(2σ²)).
  *
- * Aubry, Schlickewei and Cremers, "The wave kernel signature" (ICCV workshops 2011); paper
- * 000 eq. 3 (printed with φ_k² twice: a typo). C_e = 1/Σ_k exp(…) over the non-zero
+ * Aubry, Schlickewei and Cremers, "The wave kernel signature" (ICCV workshops 2011); Algorithms.md
+ * §4.4 (Graus et al. 2021 eq. 3 prints φ_k² twice: a typo). C_e = 1/Σ_k exp(…) over the non-zero
  * eigenvalues, so WKS is a weighted mean of φ_k² and Σ_x M_xx WKS(x, e) = 1. Eigenpairs as for
- * vtkWaveKernelSignature. Energies (log-eigenvalue units): AUBRY (default) NumberOfScales
- * linearly spaced in [log λ₂, log λ_max/1.02] with σ = 6·(e₂ − e₁); PYFM σ = 7·(log λ_max −
+ * vtkWaveKernelSignature. Energies (log-eigenvalue units): AubryVariant (default) NumberOfScales
+ * linearly spaced in [log λ₂, log λ_max/1.02] with σ = 6·(e₂ − e₁); PyFMVariant σ = 7·(log λ_max −
  * log λ₂)/N in [log λ₂ + 2σ, log λ_max − 2σ]. With explicit energies σ comes from the variant's
  * default grid.
  *
@@ -35,14 +35,16 @@ public:
 
   enum Variants
   {
-    AUBRY = 0,
-    PYFM = 1
+    AubryVariant = 0,
+    PyFMVariant = 1
   };
 
   ///@{
-  /// Energy grid and σ: AUBRY (default) or PYFM.
-  vtkSetClampMacro(Variant, int, AUBRY, PYFM);
+  /// Energy grid and σ: AubryVariant (default) or PyFMVariant.
+  vtkSetClampMacro(Variant, int, AubryVariant, PyFMVariant);
   vtkGetMacro(Variant, int);
+  void SetVariantToAubry() { this->SetVariant(AubryVariant); }
+  void SetVariantToPyFM() { this->SetVariant(PyFMVariant); }
   ///@}
 
 protected:
@@ -51,7 +53,7 @@ protected:
 
   void ComputeSignature(const Spectrum& spectrum, vtkPolyData* output) override;
 
-  int Variant = AUBRY;
+  int Variant = AubryVariant;
 
 private:
   vtkWaveKernelSignature(const vtkWaveKernelSignature&) = delete;

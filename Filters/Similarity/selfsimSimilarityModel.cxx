@@ -125,7 +125,7 @@ void CrossSum(const SortedSample& x, const SortedSample& y, double& sum, double&
   }
 }
 
-/// The objective of ALGORITHMS.md §4 on sorted samples of P, N and (discriminative) U.
+/// The objective of Algorithms.md §5.3 on sorted samples of P, N and (discriminative) U.
 double Objective(const SortedSample& P, const SortedSample& N, const SortedSample& U,
   NoDissimilarRule rule, double* derivative)
 {
@@ -329,6 +329,27 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   {
     return "every vertex is labeled: nothing is left to classify";
   }
+  const double chosen = this->SearchScale(similar, dissimilar, unlabeled, options, result);
+  this->IntervalAndExceptions(similar, dissimilar, unlabeled, chosen, result);
+  const double start = Now();
+  result.Similar.assign(static_cast<size_t>(n), 0);
+  result.Score.resize(n);
+  if (options.Method == ClassificationMethod::MultiScale)
+  {
+    this->ClassifyOverScales(vertexLabels, similar, options, result);
+  }
+  else
+  {
+    ClassifyAtScale(vertexLabels, result);
+  }
+  result.ClassifySeconds = Now() - start;
+  return {};
+}
+
+double SimilarityModel::SearchScale(const std::vector<int>& similar,
+  const std::vector<int>& dissimilar, const std::vector<int>& unlabeled,
+  const SimilarityOptions& options, SimilarityResult& result) const
+{
   // The multi-scale classification needs t_s only for its outputs at one scale: its search
   // reads at most SearchSamples evenly spaced vertices of each label and of the unlabeled
   // sample (the paper's reads all labeled vertices and UnlabeledSample unlabeled ones).
@@ -338,8 +359,9 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
     multiScale ? Spaced(dissimilar, SearchSamples) : dissimilar;
   // The multi-scale classification reads t_s only for the exception map and the outputs at
   // t_s; the flattest scale (the paper's m = 0 rule) would be a poor one for them.
-  const NoDissimilarRule rule =
-    options.Method == ClassificationMethod::MultiScale ? NoDissimilarRule::Discriminative : options.Rule;
+  const NoDissimilarRule rule = options.Method == ClassificationMethod::MultiScale
+    ? NoDissimilarRule::Discriminative
+    : options.Rule;
   std::vector<int> sample;
   if (dissimilar.empty() && rule == NoDissimilarRule::Discriminative)
   {
@@ -352,6 +374,7 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   }
 
   // Coarse search over the samples (each independent, so any thread count gives the same).
+  const MultiScaleSignature& S = this->Perturbed;
   double start = Now();
   const int a = S.NumberOfScales();
   const Eigen::VectorXd& grid = S.Grid();
@@ -412,8 +435,18 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
   }
   result.RefineSeconds = Now() - start;
 
+  return chosen;
+}
+
+void SimilarityModel::IntervalAndExceptions(const std::vector<int>& similar,
+  const std::vector<int>& dissimilar, const std::vector<int>& unlabeled, double chosen,
+  SimilarityResult& result) const
+{
   // Interval at t_s.
-  start = Now();
+  const MultiScaleSignature& S = this->Perturbed;
+  const Eigen::VectorXd& grid = S.Grid();
+  const int a = S.NumberOfScales();
+  const double start = Now();
   RelationSet& set = result.Set;
   set = RelationSet();
   set.GridScale = chosen;
@@ -600,18 +633,13 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
     result.AtScale[bump.Vertex] += bump.Offset;
   }
   result.ExceptionSeconds = Now() - start;
+}
 
-  start = Now();
-  result.Similar.assign(static_cast<size_t>(n), 0);
-  result.Score.resize(n);
-  if (options.Method == ClassificationMethod::MultiScale)
-  {
-    this->ClassifyOverScales(vertexLabels, similar, options, result);
-    result.ClassifySeconds = Now() - start;
-    return {};
-  }
-  // Classification on S'(x, t_s).
-  for (int v = 0; v < n; ++v)
+void SimilarityModel::ClassifyAtScale(
+  const std::vector<signed char>& vertexLabels, SimilarityResult& result)
+{
+  const double low = result.Set.IntervalMin, high = result.Set.IntervalMax;
+  for (Eigen::Index v = 0; v < result.AtScale.size(); ++v)
   {
     const double value = result.AtScale[v];
     result.Score[v] = std::min(value - low, high - value);
@@ -619,13 +647,10 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
     result.Similar[static_cast<size_t>(v)] = label == SimilarLabel ||
       (label == Unlabeled && value >= low - IntervalTolerance && value <= high + IntervalTolerance);
   }
-  result.ClassifySeconds = Now() - start;
-  return {};
 }
 
 void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexLabels,
-  const std::vector<int>& similar, const SimilarityOptions& options,
-  SimilarityResult& result) const
+  const std::vector<int>& similar, const SimilarityOptions& options, SimilarityResult& result) const
 {
   const MultiScaleSignature& S = this->Perturbed;
   const int n = S.NumberOfVertices(), a = S.NumberOfScales();
@@ -669,8 +694,7 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
   // read), with its sign set by the classification: the exact k-th largest of all a is a
   // selection per vertex that cost more than the rest of the update at 100k vertices, and the
   // thinned one differs from it only near the interval's ends.
-  const int k = std::clamp(
-    static_cast<int>(std::ceil(options.ScaleFraction * a - 1e-9)), 1, a);
+  const int k = std::clamp(static_cast<int>(std::ceil(options.ScaleFraction * a - 1e-9)), 1, a);
   // Blocks of vertices: each sample's column is read contiguously, every block independently
   // (the same result for any thread count).
   constexpr int Block = 256;
@@ -678,7 +702,8 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
   const bool bumps = !S.Bumps().empty();
   const int stride = (a + ScoreScales - 1) / ScoreScales;
   const int m = (a + stride - 1) / stride;
-  const int kScore = std::clamp(static_cast<int>(std::ceil(options.ScaleFraction * m - 1e-9)), 1, m);
+  const int kScore =
+    std::clamp(static_cast<int>(std::ceil(options.ScaleFraction * m - 1e-9)), 1, m);
 #pragma omp parallel
   {
     std::vector<int> vertices;
@@ -723,8 +748,7 @@ void SimilarityModel::ClassifyOverScales(const std::vector<signed char>& vertexL
         // Labels win over the intervals, and the score's sign follows the result.
         const bool isSimilar = label == SimilarLabel || (label == Unlabeled && isInside);
         result.Similar[static_cast<size_t>(v)] = isSimilar;
-        result.Score[v] =
-          isSimilar ? std::max(score, 0.0) : std::min(score, -IntervalTolerance);
+        result.Score[v] = isSimilar ? std::max(score, 0.0) : std::min(score, -IntervalTolerance);
       }
     }
   }
@@ -779,8 +803,8 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
   }
   auto curves = [&](const std::vector<int>& vertices)
   {
-    Eigen::MatrixXd out(static_cast<Eigen::Index>(columns.size()),
-      static_cast<Eigen::Index>(vertices.size()));
+    Eigen::MatrixXd out(
+      static_cast<Eigen::Index>(columns.size()), static_cast<Eigen::Index>(vertices.size()));
     Eigen::VectorXd values;
     for (size_t c = 0; c < columns.size(); ++c)
     {
@@ -799,12 +823,14 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
       return all;
     }
     Eigen::MatrixXd some(all.rows(), CurveSamples);
-    Eigen::VectorXd distance = Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
+    Eigen::VectorXd distance =
+      Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
     Eigen::Index next = 0;
     for (int i = 0; i < CurveSamples; ++i)
     {
       some.col(i) = all.col(next);
-      distance = distance.cwiseMin((all.colwise() - all.col(next)).colwise().squaredNorm().transpose());
+      distance =
+        distance.cwiseMin((all.colwise() - all.col(next)).colwise().squaredNorm().transpose());
       distance.maxCoeff(&next); // the first of equal maxima: deterministic
     }
     return some;
@@ -826,8 +852,8 @@ void SimilarityModel::RemoveNearDissimilar(const std::vector<signed char>& verte
       const Eigen::MatrixXd cross = X.middleCols(first, count).transpose() * Y;
       for (Eigen::Index i = 0; i < count; ++i)
       {
-        best[first + i] = std::max(
-          0.0, (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(first + i).squaredNorm());
+        best[first + i] =
+          std::max(0.0, (y2 - 2.0 * cross.row(i)).minCoeff() + X.col(first + i).squaredNorm());
       }
     }
     return best;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimSimilarityModel.h
- * @brief The self-similarity model of paper 000 §4 (ALGORITHMS.md §4): labels, scale search,
+ * @brief The self-similarity model of Graus et al. 2021 (Algorithms.md §5): labels, scale search,
  * interval, exception map, classification, committed relation sets, persistence.
  *
  * Everything is in MAD units of the signature (see selfsimMultiScaleSignature.h) and in the
@@ -23,7 +23,7 @@
 
 namespace selfsim
 {
-/// The objective when there are no dissimilar labels (ALGORITHMS.md §4, m = 0).
+/// The objective when there are no dissimilar labels (Algorithms.md §5.3, m = 0).
 enum class NoDissimilarRule
 {
   /// E = 1 + Σ_P |S(x) − S(y)| as printed (the flattest scale).
@@ -138,6 +138,17 @@ public:
 
 private:
   void ApplyCommittedBumps();
+  // The phases of Evaluate (Documentation/Algorithms.md §5.3–5.6), on the labeled vertices.
+  /// The scale search: the coarse objective over the samples, then L-BFGS-B; returns u_s.
+  double SearchScale(const std::vector<int>& similar, const std::vector<int>& dissimilar,
+    const std::vector<int>& unlabeled, const SimilarityOptions& options,
+    SimilarityResult& result) const;
+  /// The interval at u_s, this set's exception map and S'(x, t_s) (result.Set, AtScale).
+  void IntervalAndExceptions(const std::vector<int>& similar, const std::vector<int>& dissimilar,
+    const std::vector<int>& unlabeled, double chosen, SimilarityResult& result) const;
+  /// ClassificationMethod::Paper: Similar and Score from S'(x, t_s) and the interval.
+  static void ClassifyAtScale(
+    const std::vector<signed char>& vertexLabels, SimilarityResult& result);
   /// ClassificationMethod::MultiScale: Similar and Score of result from every sample.
   void ClassifyOverScales(const std::vector<signed char>& vertexLabels,
     const std::vector<int>& similar, const SimilarityOptions& options,

@@ -47,12 +47,13 @@ vtkSimilarityMap::~vtkSimilarityMap()
 
 void vtkSimilarityMap::SetModel(vtkSimilarityModel* model)
 {
-  if (model == this->Model.Get() || (!model && this->Model && this->Model->GetReferenceCount() == 1))
+  if (model == this->Model.Get() ||
+    (!model && this->Model && this->Model->GetReferenceCount() == 1))
   {
     return;
   }
-  this->Model = model ? vtkSmartPointer<vtkSimilarityModel>(model)
-                      : vtkSmartPointer<vtkSimilarityModel>::New();
+  this->Model =
+    model ? vtkSmartPointer<vtkSimilarityModel>(model) : vtkSmartPointer<vtkSimilarityModel>::New();
   this->Modified();
 }
 
@@ -144,8 +145,8 @@ int vtkSimilarityMap::RequestData(
     ? selfsim::NoDissimilarRule::Discriminative
     : selfsim::NoDissimilarRule::Paper;
   options.Refine = this->RefineScale;
-  options.Method = multiScale ? selfsim::ClassificationMethod::MultiScale
-                              : selfsim::ClassificationMethod::Paper;
+  options.Method =
+    multiScale ? selfsim::ClassificationMethod::MultiScale : selfsim::ClassificationMethod::Paper;
   options.ScaleFraction = this->ScaleFraction;
   options.IntervalMargin = this->IntervalMargin;
   options.IntervalQuantile = this->IntervalQuantile;
@@ -276,8 +277,7 @@ void vtkSimilarityMap::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NoDissimilarRule: "
      << (this->NoDissimilarRule == DiscriminativeRule ? "Discriminative" : "Paper") << "\n";
-  os << indent << "Method: " << (this->Method == MultiScaleMethod ? "MultiScale" : "Paper")
-     << "\n";
+  os << indent << "Method: " << (this->Method == MultiScaleMethod ? "MultiScale" : "Paper") << "\n";
   os << indent << "ScaleFraction: " << this->ScaleFraction << "\n";
   os << indent << "IntervalMargin: " << this->IntervalMargin << "\n";
   os << indent << "IntervalQuantile: " << this->IntervalQuantile << "\n";

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkSimilarityMap
- * @brief   Classifies every vertex as similar or not to a few labeled regions (paper 000 §4).
+ * @brief   Classifies every vertex as similar or not to a few labeled regions (Algorithms.md §5).
  *
  * The user labels faces similar or dissimilar; the filter finds the scale t_s of a multi-scale
- * signature that best separates them (E_scale of ALGORITHMS.md §4 on the signature divided by
+ * signature that best separates them (E_scale of Algorithms.md §5.2–5.3 on the signature divided by
  * its median absolute deviation, coarse over the samples then L-BFGS-B), takes the interval of
  * the similar values at t_s, pushes dissimilar values out of it with the exception map (C¹
  * impulse falloff of eq. 5 across scales), and marks every vertex whose perturbed value lies in
@@ -102,8 +102,10 @@ public:
   /// The objective when there are no dissimilar labels (Algorithms.md §5.3): 0 the paper's
   /// (the flattest scale), 1 discriminative (within-P over P-to-unlabeled differences).
   /// Default 0 (chosen by measurement, see Documentation/Architecture.md).
-  vtkSetClampMacro(NoDissimilarRule, int, 0, 1);
+  vtkSetClampMacro(NoDissimilarRule, int, PaperRule, DiscriminativeRule);
   vtkGetMacro(NoDissimilarRule, int);
+  void SetNoDissimilarRuleToPaper() { this->SetNoDissimilarRule(PaperRule); }
+  void SetNoDissimilarRuleToDiscriminative() { this->SetNoDissimilarRule(DiscriminativeRule); }
   ///@}
 
   enum
@@ -121,7 +123,7 @@ public:
   /// workflow benchmark (Documentation/Performance.md). With 1, t_s (for the outputs at the
   /// similarity scale and the exception map) uses the discriminative objective when there are
   /// no dissimilar labels, whatever NoDissimilarRule says.
-  vtkSetClampMacro(Method, int, 0, 1);
+  vtkSetClampMacro(Method, int, PaperMethod, MultiScaleMethod);
   vtkGetMacro(Method, int);
   void SetMethodToPaper() { this->SetMethod(PaperMethod); }
   void SetMethodToMultiScale() { this->SetMethod(MultiScaleMethod); }
@@ -162,9 +164,9 @@ public:
 
   ///@{
   /// Refine the best scale sample with L-BFGS-B. Default on.
-  vtkSetMacro(RefineScale, bool);
-  vtkGetMacro(RefineScale, bool);
-  vtkBooleanMacro(RefineScale, bool);
+  vtkSetMacro(RefineScale, vtkTypeBool);
+  vtkGetMacro(RefineScale, vtkTypeBool);
+  vtkBooleanMacro(RefineScale, vtkTypeBool);
   ///@}
 
   ///@{
@@ -192,7 +194,7 @@ protected:
   double IntervalMargin = 0.1;
   double IntervalQuantile = 0.0;
   double DissimilarReach = 0.25;
-  bool RefineScale = true;
+  vtkTypeBool RefineScale = true;
 
   vtkSmartPointer<vtkSimilarityModel> Model;
 

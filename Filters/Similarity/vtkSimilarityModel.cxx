@@ -89,7 +89,7 @@ int vtkSimilarityModel::AddRegion(vtkIdList* cells, int label)
   return this->Internal->Regions.back().Id;
 }
 
-bool vtkSimilarityModel::RemoveRegion(int id)
+int vtkSimilarityModel::RemoveRegion(int id)
 {
   auto& regions = this->Internal->Regions;
   for (auto it = regions.begin(); it != regions.end(); ++it)
@@ -99,10 +99,10 @@ bool vtkSimilarityModel::RemoveRegion(int id)
       regions.erase(it);
       this->Internal->HaveRelationSet = false;
       this->Modified();
-      return true;
+      return 1;
     }
   }
-  return false;
+  return 0;
 }
 
 void vtkSimilarityModel::ClearRegions()
@@ -260,6 +260,6 @@ void vtkSimilarityModel::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelationSet: " << (this->Internal->HaveRelationSet ? "ready" : "none") << "\n";
   os << indent << "Signature: "
      << (this->Internal->Kernel.HasSignature() ? this->Internal->Kernel.Signature().Name()
-                                                : std::string("(none)"))
+                                               : std::string("(none)"))
      << "\n";
 }

@@ -44,8 +44,9 @@ public:
   /// array, later regions over earlier ones; returns its id, or −1 (with an error) for a bad
   /// label.
   int AddRegion(vtkIdList* cells, int label);
-  /// Removes a region: the labels are exactly as if it had never been added. False if unknown.
-  bool RemoveRegion(int id);
+  /// Removes a region: the labels are exactly as if it had never been added. Returns 1, or 0 if
+  /// unknown.
+  int RemoveRegion(int id);
   void ClearRegions();
   int GetNumberOfRegions();
   /// The cells the regions label `label` (later regions over earlier ones), in increasing order.

@@ -193,8 +193,10 @@ selfsim_app_test(study.stability.chart COMMAND study stability "${data}/joint.of
   -o "${scratch}/chart_stability.csv" --chart "${scratch}/stability_chart.png"
   --descriptors ND-HIST,DP-HIST,Mean-HIST,Gauss-HIST,Mean-VERT,Gauss-VERT
   --variants decimate60,noise0.001,smooth3 -q FIXTURES_SETUP stability.chart)
-add_test(NAME selfsim.study.stability.chart.image COMMAND selfsimImageCompare
-  "${baselines}/stability_chart.png" "${scratch}/stability_chart.png")
+add_test(NAME selfsim.study.stability.chart.image COMMAND selfsimImageRegression
+    "${scratch}/stability_chart.png"
+    -V "${baselines}/stability_chart.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(selfsim.study.stability.chart.image PROPERTIES LABELS "app;image"
   FIXTURES_REQUIRED stability.chart)
 add_test(NAME selfsim.study.chart.nodisplay COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
@@ -228,8 +230,10 @@ selfsim_app_test(study.sensitivity.chart COMMAND study sensitivity "${data}/hand
 "
   CHECK_FILE "${scratch}/hand_neighbours.csv.out" CHECK_REGEX "ND-HIST,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+\nDP-HIST"
   FIXTURES_SETUP sensitivity.chart)
-add_test(NAME selfsim.study.sensitivity.chart.image COMMAND selfsimImageCompare
-  "${baselines}/sensitivity_chart.png" "${scratch}/sensitivity_chart.png")
+add_test(NAME selfsim.study.sensitivity.chart.image COMMAND selfsimImageRegression
+    "${scratch}/sensitivity_chart.png"
+    -V "${baselines}/sensitivity_chart.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(selfsim.study.sensitivity.chart.image PROPERTIES LABELS "app;image"
   FIXTURES_REQUIRED sensitivity.chart)
 selfsim_app_test(study.sensitivity.badmesh FAIL COMMAND study sensitivity "${data}/hand_lowres.obj"
@@ -314,8 +318,10 @@ if (SELFSIM_WRAP_PYTHON)
   set_tests_properties(studio.scenario_a.classification PROPERTIES LABELS "app"
     FIXTURES_REQUIRED studio.scenario_a)
 endif ()
-add_test(NAME studio.scenario_a.image COMMAND selfsimImageCompare
-  "${baselines}/studio_scenario_a.png" "${scratch}/studio_scenario_a.png")
+add_test(NAME studio.scenario_a.image COMMAND selfsimImageRegression
+    "${scratch}/studio_scenario_a.png"
+    -V "${baselines}/studio_scenario_a.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(studio.scenario_a.image PROPERTIES LABELS "app;image"
   FIXTURES_REQUIRED studio.scenario_a)
 # The other tools, headless: segment and back, save the model, commit, a curve along a finger,

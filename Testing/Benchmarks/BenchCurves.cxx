@@ -46,7 +46,8 @@ void Report(const char* name, const selfsim::TriangleMesh& mesh, int repetitions
   for (int i = 0; i < 50; ++i)
   {
     const double t = 2 * M_PI * i / 50;
-    curve.Points.push_back(surface.Project(p + 0.02 * diagonal * (std::cos(t) * u + std::sin(t) * w)));
+    curve.Points.push_back(
+      surface.Project(p + 0.02 * diagonal * (std::cos(t) * u + std::sin(t) * w)));
   }
   // Analytic gradient (eqs. 8–12) against central differences (the reference code's choice),
   // interleaved in the same run.
@@ -65,7 +66,8 @@ void Report(const char* name, const selfsim::TriangleMesh& mesh, int repetitions
       const auto start = std::chrono::steady_clock::now();
       const std::vector<selfsim::CurveSuggestion> suggestions =
         selfsim::PropagateCurve(surface, phi, curve, options, &statistics);
-      total[fd].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      total[fd].push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       seeding[fd].push_back(statistics.SeedSeconds);
       optimising[fd].push_back(statistics.OptimiseSeconds);
       found[fd] = suggestions.size();
@@ -74,10 +76,12 @@ void Report(const char* name, const selfsim::TriangleMesh& mesh, int repetitions
   }
   for (int fd = 0; fd < 2; ++fd)
   {
-    std::printf("%s%s: %lld vertices, %zu suggestions (best energy %.3g): %.1f ms (seeding %.1f ms, "
-                "optimising %.1f ms)\n",
-      name, fd ? " [finite differences]" : "", static_cast<long long>(mesh.Vertices.rows()), found[fd],
-      best[fd], 1e3 * Median(total[fd]), 1e3 * Median(seeding[fd]), 1e3 * Median(optimising[fd]));
+    std::printf(
+      "%s%s: %lld vertices, %zu suggestions (best energy %.3g): %.1f ms (seeding %.1f ms, "
+      "optimising %.1f ms)\n",
+      name, fd ? " [finite differences]" : "", static_cast<long long>(mesh.Vertices.rows()),
+      found[fd], best[fd], 1e3 * Median(total[fd]), 1e3 * Median(seeding[fd]),
+      1e3 * Median(optimising[fd]));
   }
   std::printf("%s: optimisation with finite differences / analytic = %.2f\n", name,
     Median(optimising[1]) / Median(optimising[0]));

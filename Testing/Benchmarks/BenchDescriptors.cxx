@@ -3,8 +3,8 @@
 // on the turbine blade (99,519 vertices), the goal being under 3 s on 2 cores, and the whole
 // catalogue on the horse (48,485) and the blade (the goal: under 60 s at 70k vertices); how the
 // time grows with the ring radius (0.5, 1, 2 × the survey's spacing) and the vertex count.
-// The survey (paper 003) reports 2–10 s per descriptor below 30k vertices and up to an hour at
-// 70k; its code is not packaged, so there is no peer in the same run. vtkCurvatures (VTK's
+// The survey (Heider et al. 2011) reports 2–10 s per descriptor below 30k vertices and up to an
+// hour at 70k; its code is not packaged, so there is no peer in the same run. vtkCurvatures (VTK's
 // curvature filter) is timed next to our quadric fit.
 //
 // Usage: BenchDescriptors [--quick]   (without ../shared/data: the quick sphere only)
@@ -32,8 +32,8 @@ namespace
 {
 using selfsim::bench::Median;
 
-double Time(vtkPolyData* mesh, const std::string& descriptors, double spacingFactor, int repetitions,
-  int sampler = vtkRingDescriptors::SPHERE)
+double Time(vtkPolyData* mesh, const std::string& descriptors, double spacingFactor,
+  int repetitions, int sampler = vtkRingDescriptors::SphereSampler)
 {
   std::vector<double> times;
   for (int r = 0; r < repetitions; ++r)
@@ -84,12 +84,13 @@ void Report(const char* name, vtkPolyData* mesh, bool catalogue)
   std::printf("%s: %lld vertices\n", name, static_cast<long long>(mesh->GetNumberOfPoints()));
   for (double factor : { 0.5, 1.0, 2.0 })
   {
-    std::printf("  ND-HIST, spacing %.1f x survey: %.3f s\n", factor, Time(mesh, "ND-HIST", factor, 3));
+    std::printf(
+      "  ND-HIST, spacing %.1f x survey: %.3f s\n", factor, Time(mesh, "ND-HIST", factor, 3));
   }
   std::printf("  ND-HIST, geodesic rings: %.3f s\n",
-    Time(mesh, "ND-HIST", 1.0, 1, vtkRingDescriptors::GEODESIC));
+    Time(mesh, "ND-HIST", 1.0, 1, vtkRingDescriptors::GeodesicSampler));
   std::printf("  ND-HIST, exponential-map rings: %.3f s\n",
-    Time(mesh, "ND-HIST", 1.0, 1, vtkRingDescriptors::EXPONENTIAL_MAP));
+    Time(mesh, "ND-HIST", 1.0, 1, vtkRingDescriptors::ExponentialMapSampler));
   std::printf("  Mean-HIST: %.3f s\n", Time(mesh, "Mean-HIST", 1.0, 3));
   for (const char* one : { "Mean-SAL", "FIT", "ANCE" })
   {

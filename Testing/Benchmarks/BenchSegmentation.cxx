@@ -181,8 +181,8 @@ void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
     segments = static_cast<int>(
       segmentation->GetOutput()->GetFieldData()->GetArray("SegmentCount")->GetComponent(0, 0));
 
-    Eigen::VectorXi faceNode = Eigen::VectorXi::LinSpaced(mesh.NumberOfFaces(), 0,
-      mesh.NumberOfFaces() - 1);
+    Eigen::VectorXi faceNode =
+      Eigen::VectorXi::LinSpaced(mesh.NumberOfFaces(), 0, mesh.NumberOfFaces() - 1);
     start = std::chrono::steady_clock::now();
     const selfsim::EdgeTopology topology = selfsim::ComputeEdgeTopology(mesh.Faces);
     topologyTimes.push_back(Seconds(start));
@@ -214,15 +214,17 @@ void Run(const char* name, const selfsim::TriangleMesh& mesh, int repetitions)
     vtkDataArray* labels = poly->GetCellData()->GetArray("SimilarityLabel");
     for (int f = 0; f < mesh.NumberOfFaces(); ++f)
     {
-      centroids.row(f) = (mesh.Vertices.row(mesh.Faces(f, 0)) + mesh.Vertices.row(mesh.Faces(f, 1)) +
-                           mesh.Vertices.row(mesh.Faces(f, 2))) /
+      centroids.row(f) =
+        (mesh.Vertices.row(mesh.Faces(f, 0)) + mesh.Vertices.row(mesh.Faces(f, 1)) +
+          mesh.Vertices.row(mesh.Faces(f, 2))) /
         3.0;
-      reference[static_cast<size_t>(f)] = labels->GetComponent(f, 0) == 1.0 && side[static_cast<size_t>(f)];
+      reference[static_cast<size_t>(f)] =
+        labels->GetComponent(f, 0) == 1.0 && side[static_cast<size_t>(f)];
     }
     Eigen::VectorXi split;
     start = std::chrono::steady_clock::now();
-    selfsim::SplitInstances(graph, centroids, segment, pieces, reference,
-      selfsim::InstanceSplitOptions(), split);
+    selfsim::SplitInstances(
+      graph, centroids, segment, pieces, reference, selfsim::InstanceSplitOptions(), split);
     splitTimes.push_back(Seconds(start));
 
     std::vector<std::pair<vtkIdType, vtkIdType>> edges;

@@ -36,7 +36,8 @@ using selfsim::bench::Seconds;
 int main(int argc, char** argv)
 {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(selfsim::test::Icosphere(quick ? 5 : 8));
+  vtkSmartPointer<vtkPolyData> mesh =
+    selfsim::test::ToPolyData(selfsim::test::Icosphere(quick ? 5 : 8));
   std::printf("mesh: %lld faces\n", static_cast<long long>(mesh->GetNumberOfCells()));
   // A renderer and camera give the rays; nothing is rendered.
   vtkNew<vtkPolyDataMapper> mapper;
@@ -111,12 +112,14 @@ int main(int argc, char** argv)
   }
   std::printf("first pick: brush %.1f ms (locator), vtkCellPicker %.1f ms (locator)\n",
     1e3 * brushFirst, 1e3 * peerFirst);
-  std::printf("pick: brush %.1f us, vtkCellPicker + vtkStaticCellLocator %.1f us (hits %d, %d of %zu); "
-              "ratio peer/brush %.2f\n",
+  std::printf(
+    "pick: brush %.1f us, vtkCellPicker + vtkStaticCellLocator %.1f us (hits %d, %d of %zu); "
+    "ratio peer/brush %.2f\n",
     1e6 * Median(brushPick), 1e6 * Median(peerPick), hits, peerHits, positions.size(),
     Median(peerPick) / Median(brushPick));
-  std::printf("dab (geodesic, radius 3%% of the diagonal, %lld cells painted by the first): first %.1f ms "
-              "(centroids, adjacency), then %.2f ms\n",
+  std::printf(
+    "dab (geodesic, radius 3%% of the diagonal, %lld cells painted by the first): first %.1f ms "
+    "(centroids, adjacency), then %.2f ms\n",
     static_cast<long long>(firstCells), 1e3 * firstDab, 1e3 * Median(brushDab));
   return 0;
 }

@@ -4,9 +4,10 @@ include(GoogleTest)
 set(selfsim_scratch_dir "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 file(MAKE_DIRECTORY "${selfsim_scratch_dir}")
 
-add_library(selfsimImageCheck STATIC selfsimImageCheck.cxx)
-target_link_libraries(selfsimImageCheck PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
-target_include_directories(selfsimImageCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# Image regression tests with VTK's machinery (vtkTesting, VTK::TestingRendering).
+add_library(selfsimRegressionImage STATIC selfsimRegressionImage.cxx)
+target_link_libraries(selfsimRegressionImage PUBLIC VTK::CommonCore VTK::IOImage VTK::TestingRendering)
+target_include_directories(selfsimRegressionImage PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
 target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Core SelfSim::Mesh SelfSim::Signatures
@@ -51,14 +52,21 @@ add_executable(TestShapeDiameterCGAL TestShapeDiameterCGAL.cxx)
 target_link_libraries(TestShapeDiameterCGAL PRIVATE selfsimTestSupport GTest::gtest_main CGAL::CGAL)
 gtest_discover_tests(TestShapeDiameterCGAL DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 
-# The image regression check used by the rendering tests (Testing/Apps).
-add_executable(selfsimImageCompare selfsimImageCompare.cxx)
-target_link_libraries(selfsimImageCompare PRIVATE selfsimImageCheck)
+add_executable(TestRegressionImage TestRegressionImage.cxx)
+target_link_libraries(TestRegressionImage PRIVATE selfsimTestSupport selfsimRegressionImage
+  GTest::gtest_main VTK::IOImage)
+target_compile_definitions(TestRegressionImage PRIVATE
+  SELFSIM_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+gtest_discover_tests(TestRegressionImage DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx;image")
+
+# The image regression test of the rendering tests that write a PNG (Testing/Apps, examples).
+add_executable(selfsimImageRegression selfsimImageRegression.cxx)
+target_link_libraries(selfsimImageRegression PRIVATE selfsimRegressionImage)
 
 # The interactor widgets: recorded event streams replayed under a display (xvfb-run), an image
 # baseline.
 add_executable(TestWidgets TestWidgets.cxx)
-target_link_libraries(TestWidgets PRIVATE selfsimTestSupport selfsimImageCheck SelfSim::Widgets
+target_link_libraries(TestWidgets PRIVATE selfsimTestSupport selfsimRegressionImage SelfSim::Widgets
   GTest::gtest_main VTK::InteractionStyle VTK::RenderingOpenGL2 VTK::RenderingCore
   VTK::InteractionWidgets)
 target_compile_definitions(TestWidgets PRIVATE

@@ -155,9 +155,11 @@ TEST(CurveFiles, JsonAndObjRoundTrip)
   const std::map<std::string, std::string> bad = {
     { "wrongformat.json", R"({"format": "something-else", "version": 1, "curves": []})" },
     { "newer.json", R"({"format": "selfsim-surface-curves", "version": 99, "curves": []})" },
-    { "nopoints.json", R"({"format": "selfsim-surface-curves", "version": 1, "curves": [{"closed": false}]})" },
+    { "nopoints.json",
+      R"({"format": "selfsim-surface-curves", "version": 1, "curves": [{"closed": false}]})" },
     { "badnumber.json",
-      R"({"format": "selfsim-surface-curves", "version": 1, "curves": [{"points": [{"position": [0, "x", 0]}]}]})" },
+      R"({"format": "selfsim-surface-curves", "version": 1, "curves": )"
+      R"([{"points": [{"position": [0, "x", 0]}]}]})" },
     { "notjson.json", "{ curves" },
     { "mesh.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" },
     { "badindex.obj", "v 0 0 0\nv 1 0 0\nl 1 2 3\n" },
@@ -229,14 +231,17 @@ TEST(CurvePropagation, ReadsTheSignatureAtAScale)
   vtkSmartPointer<vtkCurvePropagation> atSample = run(multi, "Sig", 2.0);
   vtkSmartPointer<vtkCurvePropagation> single = run(withColumns({ 2.0 }, "Sig"), "Sig", -1.0);
   ASSERT_EQ(atSample->GetErrorCode(), 0u);
-  EXPECT_EQ(atSample->GetOutput()->GetFieldData()->GetArray("PropagationScale")->GetComponent(0, 0), 2.0);
-  EXPECT_EQ(single->GetOutput()->GetFieldData()->GetArray("PropagationScale")->GetComponent(0, 0), -1.0);
+  EXPECT_EQ(
+    atSample->GetOutput()->GetFieldData()->GetArray("PropagationScale")->GetComponent(0, 0), 2.0);
+  EXPECT_EQ(
+    single->GetOutput()->GetFieldData()->GetArray("PropagationScale")->GetComponent(0, 0), -1.0);
   ExpectSameCurves(atSample->GetOutput(), single->GetOutput(), 0.0);
 
   // Half-way in log t between 1 and 2: φ = 1.5 · radius.
   vtkSmartPointer<vtkCurvePropagation> between = run(multi, "Sig", std::sqrt(2.0));
   vtkSmartPointer<vtkCurvePropagation> half = run(withColumns({ 1.5 }, "Sig"), "Sig", -1.0);
-  EXPECT_NEAR(between->GetOutput()->GetFieldData()->GetArray("PropagationScale")->GetComponent(0, 0),
+  EXPECT_NEAR(
+    between->GetOutput()->GetFieldData()->GetArray("PropagationScale")->GetComponent(0, 0),
     std::sqrt(2.0), 1e-12);
   ExpectSameCurves(between->GetOutput(), half->GetOutput(), 1e-6);
 
@@ -244,7 +249,8 @@ TEST(CurvePropagation, ReadsTheSignatureAtAScale)
   vtkNew<vtkPolyData> modelled;
   modelled->ShallowCopy(multi);
   vtkNew<vtkDoubleArray> perturbed;
-  perturbed->DeepCopy(withColumns({ 1.5 }, "SigAtSimilarityScale")->GetPointData()->GetArray("SigAtSimilarityScale"));
+  perturbed->DeepCopy(
+    withColumns({ 1.5 }, "SigAtSimilarityScale")->GetPointData()->GetArray("SigAtSimilarityScale"));
   modelled->GetPointData()->AddArray(perturbed);
   ExpectSameCurves(run(modelled, "Sig", -1.0)->GetOutput(), half->GetOutput(), 0.0);
 
@@ -330,7 +336,8 @@ TEST(CurvePropagation, AvoidsLabeledSuggestions)
     {
       EXPECT_EQ(labeled.count(c), 0u);
     }
-    const int part = Protrusion(PointOf(next->GetOutput(), Lines(next->GetOutput())[static_cast<size_t>(i)].front()));
+    const int part = Protrusion(
+      PointOf(next->GetOutput(), Lines(next->GetOutput())[static_cast<size_t>(i)].front()));
     EXPECT_EQ(decided.count(part), 0u) << part;
     EXPECT_NE(part, 0); // the source's
     fresh.insert(part);
@@ -399,7 +406,8 @@ TEST(CurvePropagation, BadInput)
 
   // An open plane: a long stripe; every suggestion keeps the stripe's shape (no clipping at
   // the boundary): its consecutive distances equal the source's.
-  vtkSmartPointer<vtkPolyData> plane = selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.05));
+  vtkSmartPointer<vtkPolyData> plane =
+    selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.05));
   vtkNew<vtkDoubleArray> field;
   field->SetName("X");
   for (vtkIdType v = 0; v < plane->GetNumberOfPoints(); ++v)
@@ -451,115 +459,123 @@ TEST(CurveGeometryTransfer, RingsOnTheJack)
     torus.Vertices.row(v) << x.z() + 1.0, x.x(), x.y();
   }
   vtkSmartPointer<vtkPolyData> ring = selfsim::test::ToPolyData(torus);
-  for (const int alignment : { vtkCurveGeometryTransfer::FirstPointFrame, vtkCurveGeometryTransfer::BestFit })
+  for (const int alignment :
+    { vtkCurveGeometryTransfer::FirstPointFrame, vtkCurveGeometryTransfer::BestFit })
   {
-  SCOPED_TRACE(alignment == vtkCurveGeometryTransfer::BestFit ? "best fit" : "first-point frame");
-  auto transfer = [&](vtkPolyData* targets, bool scale)
-  {
-    vtkNew<vtkCurveGeometryTransfer> filter;
-    filter->SetTemplateData(ring);
-    filter->SetSourceCurveData(source);
-    filter->SetTargetCurvesData(targets);
-    filter->SetScaleByLength(scale);
-    filter->SetAlignment(alignment);
-    filter->Update();
-    return vtkSmartPointer<vtkCurveGeometryTransfer>(filter);
-  };
-  vtkSmartPointer<vtkCurveGeometryTransfer> same = transfer(source, true);
-  ASSERT_EQ(same->GetErrorCode(), 0u);
-  ASSERT_EQ(same->GetOutput()->GetNumberOfPoints(), ring->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < ring->GetNumberOfPoints(); ++p)
-  {
-    EXPECT_LE((PointOf(same->GetOutput(), p) - PointOf(ring, p)).norm(), 1e-12);
-  }
-  // Rigidly moved (and, second, scaled ×2 about the origin) copies of the source.
-  const Eigen::Matrix3d R =
-    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  const Eigen::Vector3d t(0.3, -1.0, 2.0);
-  for (const bool scaled : { false, true })
-  {
-    vtkNew<vtkPolyData> moved;
-    moved->DeepCopy(source);
-    for (vtkIdType p = 0; p < moved->GetNumberOfPoints(); ++p)
+    SCOPED_TRACE(alignment == vtkCurveGeometryTransfer::BestFit ? "best fit" : "first-point frame");
+    auto transfer = [&](vtkPolyData* targets, bool scale)
     {
-      const Eigen::Vector3d x = scaled ? Eigen::Vector3d(2.0 * PointOf(source, p)) : Eigen::Vector3d(R * PointOf(source, p) + t);
-      moved->GetPoints()->SetPoint(p, x.data());
-      for (const char* name : { "Tangent", "Normal" })
+      vtkNew<vtkCurveGeometryTransfer> filter;
+      filter->SetTemplateData(ring);
+      filter->SetSourceCurveData(source);
+      filter->SetTargetCurvesData(targets);
+      filter->SetScaleByLength(scale);
+      filter->SetAlignment(alignment);
+      filter->Update();
+      return vtkSmartPointer<vtkCurveGeometryTransfer>(filter);
+    };
+    vtkSmartPointer<vtkCurveGeometryTransfer> same = transfer(source, true);
+    ASSERT_EQ(same->GetErrorCode(), 0u);
+    ASSERT_EQ(same->GetOutput()->GetNumberOfPoints(), ring->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < ring->GetNumberOfPoints(); ++p)
+    {
+      EXPECT_LE((PointOf(same->GetOutput(), p) - PointOf(ring, p)).norm(), 1e-12);
+    }
+    // Rigidly moved (and, second, scaled ×2 about the origin) copies of the source.
+    const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const Eigen::Vector3d t(0.3, -1.0, 2.0);
+    for (const bool scaled : { false, true })
+    {
+      vtkNew<vtkPolyData> moved;
+      moved->DeepCopy(source);
+      for (vtkIdType p = 0; p < moved->GetNumberOfPoints(); ++p)
       {
-        double v[3];
-        source->GetPointData()->GetArray(name)->GetTuple(p, v);
-        const Eigen::Vector3d turned = scaled ? Eigen::Vector3d(v[0], v[1], v[2]) : Eigen::Vector3d(R * Eigen::Vector3d(v[0], v[1], v[2]));
-        moved->GetPointData()->GetArray(name)->SetTuple(p, turned.data());
+        const Eigen::Vector3d x = scaled ? Eigen::Vector3d(2.0 * PointOf(source, p))
+                                         : Eigen::Vector3d(R * PointOf(source, p) + t);
+        moved->GetPoints()->SetPoint(p, x.data());
+        for (const char* name : { "Tangent", "Normal" })
+        {
+          double v[3];
+          source->GetPointData()->GetArray(name)->GetTuple(p, v);
+          const Eigen::Vector3d turned = scaled
+            ? Eigen::Vector3d(v[0], v[1], v[2])
+            : Eigen::Vector3d(R * Eigen::Vector3d(v[0], v[1], v[2]));
+          moved->GetPointData()->GetArray(name)->SetTuple(p, turned.data());
+        }
+      }
+      vtkSmartPointer<vtkCurveGeometryTransfer> copy = transfer(moved, scaled);
+      ASSERT_EQ(copy->GetErrorCode(), 0u);
+      EXPECT_NEAR(copy->GetOutput()->GetFieldData()->GetArray("CurveScales")->GetComponent(0, 0),
+        scaled ? 2.0 : 1.0, 1e-12);
+      for (vtkIdType p = 0; p < ring->GetNumberOfPoints(); ++p)
+      {
+        const Eigen::Vector3d expected = scaled ? Eigen::Vector3d(2.0 * PointOf(ring, p))
+                                                : Eigen::Vector3d(R * PointOf(ring, p) + t);
+        EXPECT_LE((PointOf(copy->GetOutput(), p) - expected).norm(), 1e-9);
       }
     }
-    vtkSmartPointer<vtkCurveGeometryTransfer> copy = transfer(moved, scaled);
-    ASSERT_EQ(copy->GetErrorCode(), 0u);
-    EXPECT_NEAR(copy->GetOutput()->GetFieldData()->GetArray("CurveScales")->GetComponent(0, 0),
-      scaled ? 2.0 : 1.0, 1e-12);
-    for (vtkIdType p = 0; p < ring->GetNumberOfPoints(); ++p)
+    // On the suggestions: each copy circles its protrusion's axis near height 1.
+    vtkSmartPointer<vtkCurveGeometryTransfer> rings = transfer(propagation->GetOutput(), false);
+    ASSERT_EQ(rings->GetErrorCode(), 0u);
+    vtkPolyData* out = rings->GetOutput();
+    ASSERT_EQ(out->GetNumberOfPoints(), 5 * ring->GetNumberOfPoints());
+    vtkDataArray* index = out->GetCellData()->GetArray("CurveIndex");
+    ASSERT_NE(index, nullptr);
+    EXPECT_EQ(index->GetComponent(out->GetNumberOfCells() - 1, 0), 4);
+    const std::vector<std::vector<vtkIdType>> targets = Lines(propagation->GetOutput());
+    for (vtkIdType i = 0; i < 5; ++i)
     {
-      const Eigen::Vector3d expected = scaled ? Eigen::Vector3d(2.0 * PointOf(ring, p)) : Eigen::Vector3d(R * PointOf(ring, p) + t);
-      EXPECT_LE((PointOf(copy->GetOutput(), p) - expected).norm(), 1e-9);
+      Eigen::MatrixXd X(ring->GetNumberOfPoints(), 3);
+      for (vtkIdType p = 0; p < ring->GetNumberOfPoints(); ++p)
+      {
+        X.row(p) = PointOf(out, i * ring->GetNumberOfPoints() + p).transpose();
+      }
+      const Eigen::RowVector3d centre = X.colwise().mean();
+      const int part =
+        Protrusion(PointOf(propagation->GetOutput(), targets[static_cast<size_t>(i)].front()));
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      axis[part / 2] = part % 2 ? -1.0 : 1.0;
+      const double along = centre.dot(axis.transpose());
+      EXPECT_NEAR(along, 1.0, 0.08) << i;
+      EXPECT_LE((centre.transpose() - along * axis).norm(), 0.03) << i;
+      // The ring's plane is perpendicular to the axis: its smallest principal direction is the
+      // axis.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(
+        (X.rowwise() - centre).transpose() * (X.rowwise() - centre));
+      EXPECT_GE(std::abs(pca.eigenvectors().col(0).dot(axis)), 0.98) << i;
     }
-  }
-  // On the suggestions: each copy circles its protrusion's axis near height 1.
-  vtkSmartPointer<vtkCurveGeometryTransfer> rings = transfer(propagation->GetOutput(), false);
-  ASSERT_EQ(rings->GetErrorCode(), 0u);
-  vtkPolyData* out = rings->GetOutput();
-  ASSERT_EQ(out->GetNumberOfPoints(), 5 * ring->GetNumberOfPoints());
-  vtkDataArray* index = out->GetCellData()->GetArray("CurveIndex");
-  ASSERT_NE(index, nullptr);
-  EXPECT_EQ(index->GetComponent(out->GetNumberOfCells() - 1, 0), 4);
-  const std::vector<std::vector<vtkIdType>> targets = Lines(propagation->GetOutput());
-  for (vtkIdType i = 0; i < 5; ++i)
-  {
-    Eigen::MatrixXd X(ring->GetNumberOfPoints(), 3);
-    for (vtkIdType p = 0; p < ring->GetNumberOfPoints(); ++p)
+    // No normals on the targets: refused by the first-point frame, not needed by the best fit.
+    vtkNew<vtkPolyData> bare;
+    bare->DeepCopy(propagation->GetOutput());
+    bare->GetPointData()->RemoveArray("Normal");
+    vtkSmartPointer<vtkCurveGeometryTransfer> withoutNormals = transfer(bare, false);
+    if (alignment == vtkCurveGeometryTransfer::FirstPointFrame)
     {
-      X.row(p) = PointOf(out, i * ring->GetNumberOfPoints() + p).transpose();
+      EXPECT_NE(withoutNormals->GetErrorCode(), 0u);
+      EXPECT_EQ(withoutNormals->GetOutput()->GetNumberOfPoints(), 0);
     }
-    const Eigen::RowVector3d centre = X.colwise().mean();
-    const int part = Protrusion(PointOf(propagation->GetOutput(), targets[static_cast<size_t>(i)].front()));
-    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-    axis[part / 2] = part % 2 ? -1.0 : 1.0;
-    const double along = centre.dot(axis.transpose());
-    EXPECT_NEAR(along, 1.0, 0.08) << i;
-    EXPECT_LE((centre.transpose() - along * axis).norm(), 0.03) << i;
-    // The ring's plane is perpendicular to the axis: its smallest principal direction is the axis.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca((X.rowwise() - centre).transpose() * (X.rowwise() - centre));
-    EXPECT_GE(std::abs(pca.eigenvectors().col(0).dot(axis)), 0.98) << i;
-  }
-  // No normals on the targets: refused by the first-point frame, not needed by the best fit.
-  vtkNew<vtkPolyData> bare;
-  bare->DeepCopy(propagation->GetOutput());
-  bare->GetPointData()->RemoveArray("Normal");
-  vtkSmartPointer<vtkCurveGeometryTransfer> withoutNormals = transfer(bare, false);
-  if (alignment == vtkCurveGeometryTransfer::FirstPointFrame)
-  {
-    EXPECT_NE(withoutNormals->GetErrorCode(), 0u);
-    EXPECT_EQ(withoutNormals->GetOutput()->GetNumberOfPoints(), 0);
-  }
-  else
-  {
-    ASSERT_EQ(withoutNormals->GetErrorCode(), 0u);
-    ASSERT_EQ(withoutNormals->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    else
     {
-      EXPECT_EQ(PointOf(withoutNormals->GetOutput(), p), PointOf(out, p));
+      ASSERT_EQ(withoutNormals->GetErrorCode(), 0u);
+      ASSERT_EQ(withoutNormals->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
+      for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+      {
+        EXPECT_EQ(PointOf(withoutNormals->GetOutput(), p), PointOf(out, p));
+      }
+      // A target with another number of points cannot be paired.
+      vtkNew<vtkPolyData> shorter;
+      shorter->DeepCopy(source);
+      vtkNew<vtkIdList> part;
+      for (vtkIdType p = 0; p < 10; ++p)
+      {
+        part->InsertNextId(p);
+      }
+      vtkNew<vtkCellArray> partLines;
+      partLines->InsertNextCell(part);
+      shorter->SetLines(partLines);
+      EXPECT_NE(transfer(shorter, false)->GetErrorCode(), 0u);
     }
-    // A target with another number of points cannot be paired.
-    vtkNew<vtkPolyData> shorter;
-    shorter->DeepCopy(source);
-    vtkNew<vtkIdList> part;
-    for (vtkIdType p = 0; p < 10; ++p)
-    {
-      part->InsertNextId(p);
-    }
-    vtkNew<vtkCellArray> partLines;
-    partLines->InsertNextCell(part);
-    shorter->SetLines(partLines);
-    EXPECT_NE(transfer(shorter, false)->GetErrorCode(), 0u);
-  }
   }
 }
 
@@ -704,7 +720,8 @@ TEST(CurvePropagation, RingAroundAPSBFinger)
     hand->GetCellPoints(c, ids);
     for (vtkIdType k = 0; k < 3; ++k)
     {
-      const Eigen::Vector3d a = PointOf(hand, ids->GetId(k)), b = PointOf(hand, ids->GetId((k + 1) % 3));
+      const Eigen::Vector3d a = PointOf(hand, ids->GetId(k)),
+                            b = PointOf(hand, ids->GetId((k + 1) % 3));
       const double da = (a - centre).dot(axis), db = (b - centre).dot(axis);
       if ((da < 0) != (db < 0))
       {
@@ -751,11 +768,12 @@ TEST(CurvePropagation, RingAroundAPSBFinger)
     {
       ++count[partOfCell[static_cast<size_t>(faces->GetComponent(curve[i], 0))]];
     }
-    const auto best = std::max_element(count.begin(), count.end(),
-      [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto best = std::max_element(
+      count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     const double share = best->second / static_cast<double>(curve.size() - 1);
     std::printf("  %s: %.0f%% of the points\n", best->first.c_str(), 100 * share);
-    if (share >= 0.8 && best->first != "finger1" && best->first != "hand" && landed.insert(best->first).second)
+    if (share >= 0.8 && best->first != "finger1" && best->first != "hand" &&
+      landed.insert(best->first).second)
     {
       ++good;
     }
@@ -784,7 +802,8 @@ TEST(CurvePropagation, RingAroundAPSBFinger)
     radius += (PointOf(source, id) - ringCentre).norm() / static_cast<double>(sourceIds.size());
   }
   selfsim::TriangleMesh torus = selfsim::test::Torus(24, 8, 1.15 * radius, 0.25 * radius);
-  const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  const Eigen::Matrix3d turn =
+    Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
   for (Eigen::Index v = 0; v < torus.Vertices.rows(); ++v)
   {
     torus.Vertices.row(v) = (turn * torus.Vertices.row(v).transpose() + ringCentre).transpose();

@@ -75,7 +75,8 @@ TEST(DescriptorTransform, PrincipalAxesSignAndKeepRule)
 {
   std::mt19937 random(3);
   std::normal_distribution<double> normal(0.0, 1.0);
-  const Eigen::Matrix3d axes = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d axes =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const int n = 5000;
   Eigen::MatrixXd X(n, 3);
   Eigen::VectorXd orientation(n);
@@ -130,7 +131,8 @@ TEST(DescriptorReduction, FitSaveApply)
   ASSERT_NE(reduced, nullptr);
   EXPECT_GE(reduced->GetNumberOfComponents(), 1);
   EXPECT_STREQ(reduced->GetComponentName(0), "C1");
-  EXPECT_EQ(fit->GetOutput()->GetFieldData()->GetArray("Mean_DIST_Eigenvalues")->GetNumberOfTuples(), 25);
+  EXPECT_EQ(
+    fit->GetOutput()->GetFieldData()->GetArray("Mean_DIST_Eigenvalues")->GetNumberOfTuples(), 25);
   const Eigen::MatrixXd reference = [&]
   {
     Eigen::MatrixXd values(reduced->GetNumberOfTuples(), reduced->GetNumberOfComponents());
@@ -231,12 +233,15 @@ TEST(DescriptorReduction, DivergenceMDSRecoversALine)
   ASSERT_EQ(transform.Projection.rows(), 1); // the second eigenvalue is ≈ 0
   EXPECT_LT(transform.Eigenvalues[1], 1e-9 * transform.Eigenvalues[0]);
   // Raw coordinates: exactly affine in t, and decreasing (oriented by −t).
-  const Eigen::MatrixXd raw = (transform.Divergences(X).rowwise() - transform.LandmarkMean.transpose()) *
+  const Eigen::MatrixXd raw =
+    (transform.Divergences(X).rowwise() - transform.LandmarkMean.transpose()) *
     transform.Projection.transpose();
   const Eigen::VectorXd t = X.col(0);
-  const double ct = (t.array() - t.mean()).matrix().dot((raw.col(0).array() - raw.col(0).mean()).matrix());
-  const double r = ct / ((t.array() - t.mean()).matrix().norm() *
-                          (raw.col(0).array() - raw.col(0).mean()).matrix().norm());
+  const double ct =
+    (t.array() - t.mean()).matrix().dot((raw.col(0).array() - raw.col(0).mean()).matrix());
+  const double r = ct /
+    ((t.array() - t.mean()).matrix().norm() *
+      (raw.col(0).array() - raw.col(0).mean()).matrix().norm());
   EXPECT_LT(r, -1.0 + 1e-9);
   // Landmark MDS reproduces the landmarks' classical MDS distances: |y_a − y_b|² = KL(a, b).
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = X;
@@ -244,8 +249,8 @@ TEST(DescriptorReduction, DivergenceMDSRecoversALine)
   {
     for (int b = a + 1; b < n; b += 53)
     {
-      const double kl =
-        selfsim::SymmetricDivergence(rows.row(a).data(), rows.row(b).data(), transform.VarianceFloors);
+      const double kl = selfsim::SymmetricDivergence(
+        rows.row(a).data(), rows.row(b).data(), transform.VarianceFloors);
       EXPECT_NEAR(std::pow(raw(a, 0) - raw(b, 0), 2), kl, 1e-9 * std::max(1.0, kl));
     }
   }
@@ -263,7 +268,9 @@ TEST(DescriptorReduction, DivergenceMDSRecoversALine)
   Eigen::MatrixXd flat = X;
   flat.col(1).setZero();
   flat.col(3).setZero();
-  EXPECT_TRUE(selfsim::FitDivergenceTransform("X_AS", flat, orientation, 10, options).Apply(flat).allFinite());
+  EXPECT_TRUE(selfsim::FitDivergenceTransform("X_AS", flat, orientation, 10, options)
+                .Apply(flat)
+                .allFinite());
 }
 
 // AS through the filter: 5R landmarks, eigenvalues of the landmark matrix, fit/save/apply equal,
@@ -280,7 +287,8 @@ TEST(DescriptorReduction, ASThroughTheFilter)
   ASSERT_EQ(fit->GetErrorCode(), 0u);
   vtkDataArray* reduced = fit->GetOutput()->GetPointData()->GetArray("Mean_AS_Reduced");
   ASSERT_NE(reduced, nullptr);
-  EXPECT_EQ(fit->GetOutput()->GetFieldData()->GetArray("Mean_AS_Eigenvalues")->GetNumberOfTuples(), 25);
+  EXPECT_EQ(
+    fit->GetOutput()->GetFieldData()->GetArray("Mean_AS_Eigenvalues")->GetNumberOfTuples(), 25);
   vtkDataArray* mean = mesh->GetPointData()->GetArray("Mean_AS");
   double sx = 0, sy = 0, sxy = 0;
   const vtkIdType n = mean->GetNumberOfTuples();
@@ -338,10 +346,11 @@ std::map<std::string, double> Stability(
   vtkTable* table = study->GetOutput();
   for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
   {
-    const std::string key = table->GetValue(row, 0).ToString() + " " + table->GetValue(row, 1).ToString();
+    const std::string key =
+      table->GetValue(row, 0).ToString() + " " + table->GetValue(row, 1).ToString();
     result[key] = table->GetValue(row, 2).ToDouble();
-    std::printf("  %-24s mean %.5f max %.4f\n", key.c_str(), result[key],
-      table->GetValue(row, 3).ToDouble());
+    std::printf(
+      "  %-24s mean %.5f max %.4f\n", key.c_str(), result[key], table->GetValue(row, 3).ToDouble());
   }
   return result;
 }

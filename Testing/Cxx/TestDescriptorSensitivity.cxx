@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// vtkDescriptorSensitivity and the spread/rank measures (paper 003 §5).
+// vtkDescriptorSensitivity and the spread/rank measures (Algorithms.md §8.10).
 #include "selfsimDescriptorStudy.h"
 #include "selfsimTestMeshes.h"
 #include "vtkDescriptorSensitivity.h"
@@ -148,11 +148,12 @@ std::map<std::string, std::pair<double, double>> RunStudy(const JackStudy& input
       result->GetValueByName(row, "Rank").ToDouble() };
     relative += result->GetValueByName(row, "RankRelative").ToDouble() +
       result->GetValueByName(row, "SpreadRelative").ToDouble();
-    std::printf("  %-10s spread %.5f rank %.3f\n", name.c_str(), scores[name].first,
-      scores[name].second);
+    std::printf(
+      "  %-10s spread %.5f rank %.3f\n", name.c_str(), scores[name].first, scores[name].second);
   }
   EXPECT_EQ(scores.size(), 2u);
-  EXPECT_NEAR(relative, scores["ND-HIST"].second + scores["Mean-HIST"].second > 0 ? 4.0 : 2.0, 1e-9);
+  EXPECT_NEAR(
+    relative, scores["ND-HIST"].second + scores["Mean-HIST"].second > 0 ? 4.0 : 2.0, 1e-9);
   return scores;
 }
 } // namespace

@@ -33,7 +33,7 @@ double MaxAbsDifference(const SparseMatrix& A, const SparseMatrix& B)
   return MaxAbs(SparseMatrix(A - B));
 }
 
-/// The Hessian energy exactly as ALGORITHMS.md §1 writes it: GG = [Gx Gy Gz],
+/// The Hessian energy exactly as Algorithms.md §2.2 writes it: GG = [Gx Gy Gz],
 /// D = blockdiag(GG, GG, GG), H = Dᵀ Af G, Q = Hᵀ S H. Slow; the reference for the fast one.
 SparseMatrix ReferenceHessianEnergy(const VertexMatrix& V, const FaceMatrix& F)
 {

@@ -81,8 +81,7 @@ vtkSmartPointer<vtkPolyData> Segment(vtkPolyData* similarity, vtkMinCutSegmentat
 
 int SegmentCount(vtkPolyData* segmented)
 {
-  return static_cast<int>(
-    segmented->GetFieldData()->GetArray("SegmentCount")->GetComponent(0, 0));
+  return static_cast<int>(segmented->GetFieldData()->GetArray("SegmentCount")->GetComponent(0, 0));
 }
 
 /// Cells of every segment.
@@ -157,8 +156,8 @@ selfsim::CutGraph GraphOf(const selfsim::TriangleMesh& mesh, double eta = 1.0, d
   selfsim::DualGraphOptions options;
   options.DihedralWeight = eta;
   options.LengthWeight = gamma;
-  return selfsim::BuildCutGraph(mesh.Vertices, mesh.Faces,
-    selfsim::ComputeEdgeTopology(mesh.Faces), faceNode, mesh.NumberOfFaces(), options);
+  return selfsim::BuildCutGraph(mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces),
+    faceNode, mesh.NumberOfFaces(), options);
 }
 } // namespace
 
@@ -227,22 +226,22 @@ TEST(MinCut, FourTriangleCapacities)
     const Eigen::Vector3d apex(0.5, 0.5, height);
     const Eigen::Vector3d n0 =
       (Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(0, 0, 0)).cross(apex).normalized();
-    const Eigen::Vector3d n1 =
-      (Eigen::Vector3d(1, 1, 0) - Eigen::Vector3d(1, 0, 0)).cross(apex - Eigen::Vector3d(1, 0, 0))
-        .normalized();
+    const Eigen::Vector3d n1 = (Eigen::Vector3d(1, 1, 0) - Eigen::Vector3d(1, 0, 0))
+                                 .cross(apex - Eigen::Vector3d(1, 0, 0))
+                                 .normalized();
     const double bend = std::acos(std::clamp(n0.dot(n1), -1.0, 1.0));
     const double theta = height > 0 ? Pi - bend : Pi + bend;
     const double slant = std::sqrt(0.5 + height * height);
     const double mean = (4.0 + 4.0 * slant) / 8.0;
     for (int e = 0; e < 4; ++e)
     {
-      EXPECT_NEAR(graph.Capacities[e], (2 * Pi - theta) / (2 * Pi) + slant / mean, 1e-12)
-        << height;
+      EXPECT_NEAR(graph.Capacities[e], (2 * Pi - theta) / (2 * Pi) + slant / mean, 1e-12) << height;
     }
     // Every face has two neighbours.
     for (int f = 0; f < 4; ++f)
     {
-      EXPECT_EQ(graph.Offsets[static_cast<size_t>(f) + 1] - graph.Offsets[static_cast<size_t>(f)], 2);
+      EXPECT_EQ(
+        graph.Offsets[static_cast<size_t>(f) + 1] - graph.Offsets[static_cast<size_t>(f)], 2);
     }
   }
 }
@@ -264,17 +263,21 @@ TEST(MinCut, CutAndComponents)
   std::vector<TerminalLink> terminal = { TerminalLink::Source, TerminalLink::None,
     TerminalLink::None, TerminalLink::Sink, TerminalLink::None };
   std::vector<unsigned char> side;
-  EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(5), side), 1.0);
+  EXPECT_DOUBLE_EQ(
+    selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(5), side),
+    1.0);
   EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 1, 0, 0, 0 })); // the free node 4: sink side
   // Without the sink at node 3, a soft link of 0.5 on node 1 leaves 1 and 2 to the source...
   terminal[3] = TerminalLink::None;
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(5);
   weights[1] = 0.5;
-  EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), weights, side), 0.5);
+  EXPECT_DOUBLE_EQ(
+    selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), weights, side), 0.5);
   EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 1, 1, 1, 0 }));
   // ... and one of 4 on node 1 cuts it off (at the cheaper of the edges around it).
   weights[1] = 4.0;
-  EXPECT_DOUBLE_EQ(selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), weights, side), 3.0);
+  EXPECT_DOUBLE_EQ(
+    selfsim::MinimumCut(graph, terminal, Eigen::VectorXd::Zero(5), weights, side), 3.0);
   EXPECT_EQ(side, (std::vector<unsigned char>{ 1, 0, 0, 0, 0 }));
   Eigen::VectorXi segment;
   EXPECT_EQ(selfsim::ConnectedNodes(graph, { 1, 0, 1, 1, 1 }, segment), 3);
@@ -418,9 +421,8 @@ TEST_P(Protrusions, OneSegmentEach)
   const int method = GetParam();
   static const selfsim::test::Creature creature = selfsim::test::MakeJack();
   vtkPolyData* mesh = creature.Mesh;
-  vtkSmartPointer<vtkPolyData> similarity =
-    Similarity(WithSSDS(mesh), CellsOf(mesh, creature.Part, 1), {}, vtkSimilarityMap::PaperRule,
-      method);
+  vtkSmartPointer<vtkPolyData> similarity = Similarity(
+    WithSSDS(mesh), CellsOf(mesh, creature.Part, 1), {}, vtkSimilarityMap::PaperRule, method);
   vtkNew<vtkMinCutSegmentation> segmentation;
   vtkSmartPointer<vtkPolyData> out = Segment(similarity, segmentation);
   const std::vector<std::vector<vtkIdType>> segments = SegmentCells(out);
@@ -478,7 +480,8 @@ TEST_P(Protrusions, OneSegmentEach)
       mesh->GetCellPoints(c, points);
       for (vtkIdType i = 0; i < 3; ++i)
       {
-        (inSegment[static_cast<size_t>(c)] ? inside : outside)[static_cast<size_t>(points->GetId(i))] = 1;
+        (inSegment[static_cast<size_t>(c)] ? inside
+                                           : outside)[static_cast<size_t>(points->GetId(i))] = 1;
       }
     }
     int farthest = 0;
@@ -580,32 +583,34 @@ TEST(MinCutSegmentation, CutFollowsCreases)
   vtkSmartPointer<vtkPolyData> input = WithClassification(mesh, tip, far);
   auto boundaryRings = [&](double eta, vtkIdType& size)
   {
-  vtkNew<vtkMinCutSegmentation> segmentation;
-  segmentation->SetOutsideWeight(0.0);
-  segmentation->SetDihedralWeight(eta);
-  vtkSmartPointer<vtkPolyData> out = Segment(input, segmentation);
-  EXPECT_EQ(SegmentCount(out), 1);
-  vtkDataArray* segment = out->GetCellData()->GetArray("SegmentId");
-  size = static_cast<vtkIdType>(out->GetFieldData()->GetArray("SegmentCellCount")->GetComponent(0, 0));
-  std::vector<char> inside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0),
-    outside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    mesh->GetCellPoints(c, points);
-    for (vtkIdType i = 0; i < 3; ++i)
+    vtkNew<vtkMinCutSegmentation> segmentation;
+    segmentation->SetOutsideWeight(0.0);
+    segmentation->SetDihedralWeight(eta);
+    vtkSmartPointer<vtkPolyData> out = Segment(input, segmentation);
+    EXPECT_EQ(SegmentCount(out), 1);
+    vtkDataArray* segment = out->GetCellData()->GetArray("SegmentId");
+    size =
+      static_cast<vtkIdType>(out->GetFieldData()->GetArray("SegmentCellCount")->GetComponent(0, 0));
+    std::vector<char> inside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0),
+      outside(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
     {
-      (segment->GetComponent(c, 0) >= 0 ? inside : outside)[static_cast<size_t>(points->GetId(i))] = 1;
+      mesh->GetCellPoints(c, points);
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        (segment->GetComponent(c, 0) >= 0 ? inside
+                                          : outside)[static_cast<size_t>(points->GetId(i))] = 1;
+      }
     }
-  }
-  int farthest = 0;
-  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-  {
-    if (inside[static_cast<size_t>(v)] && outside[static_cast<size_t>(v)])
+    int farthest = 0;
+    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
     {
-      farthest = std::max(farthest, rings[static_cast<size_t>(v)]);
+      if (inside[static_cast<size_t>(v)] && outside[static_cast<size_t>(v)])
+      {
+        farthest = std::max(farthest, rings[static_cast<size_t>(v)]);
+      }
     }
-  }
-  return farthest;
+    return farthest;
   };
   vtkIdType size = 0, flatSize = 0;
   const int withCrease = boundaryRings(1.0, size), lengthOnly = boundaryRings(0.0, flatSize);
@@ -663,8 +668,8 @@ TEST_P(RealMeshSegmentation, PSB)
       vtkSmartPointer<vtkPolyData> out = Segment(similarity, segmentation);
       const std::vector<std::vector<vtkIdType>> segments = SegmentCells(out);
       int recovered = 0;
-      std::printf("%s PSB %s (%s rule): %zu segments for %zu parts, IoU", signature.c_str(),
-        which, rule == vtkSimilarityMap::PaperRule ? "paper" : "discriminative", segments.size(),
+      std::printf("%s PSB %s (%s rule): %zu segments for %zu parts, IoU", signature.c_str(), which,
+        rule == vtkSimilarityMap::PaperRule ? "paper" : "discriminative", segments.size(),
         parts.size());
       for (const auto& part : parts)
       {
@@ -691,7 +696,8 @@ TEST_P(RealMeshSegmentation, PSB)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(MinCutSegmentation, RealMeshSegmentation, ::testing::Values("SSDS", "HKS"));
+INSTANTIATE_TEST_SUITE_P(
+  MinCutSegmentation, RealMeshSegmentation, ::testing::Values("SSDS", "HKS"));
 
 // Two similarity maps on one mesh (the paper's deer: legs and antlers): two families, each
 // with its own segments, numbered family by family.
@@ -701,10 +707,10 @@ TEST(MinCutSegmentation, FamiliesAndPieces)
   vtkPolyData* mesh = jack.Mesh;
   // Family 0: the +x protrusion's tip similar, the far side dissimilar; family 1: the +y one.
   const std::vector<vtkIdType> far = CellsWhere(mesh, [](const double* x) { return x[2] < -0.2; });
-  vtkSmartPointer<vtkPolyData> first = WithClassification(
-    mesh, CellsWhere(mesh, [](const double* x) { return x[0] > 1.1; }), far);
-  vtkSmartPointer<vtkPolyData> second = WithClassification(
-    mesh, CellsWhere(mesh, [](const double* x) { return x[1] > 1.1; }), far);
+  vtkSmartPointer<vtkPolyData> first =
+    WithClassification(mesh, CellsWhere(mesh, [](const double* x) { return x[0] > 1.1; }), far);
+  vtkSmartPointer<vtkPolyData> second =
+    WithClassification(mesh, CellsWhere(mesh, [](const double* x) { return x[1] > 1.1; }), far);
   vtkNew<vtkMinCutSegmentation> segmentation;
   segmentation->SetOutsideWeight(0.0);
   segmentation->GenerateSegmentPiecesOn();
@@ -763,7 +769,8 @@ TEST(MinCutSegmentation, OrientationComponentsBoundary)
   const std::vector<vtkIdType> far = CellsWhere(mesh, [](const double* x) { return x[0] < 0.0; });
   vtkNew<vtkMinCutSegmentation> segmentation;
   segmentation->SetOutsideWeight(0.0);
-  vtkSmartPointer<vtkPolyData> reference = Segment(WithClassification(mesh, tip, far), segmentation);
+  vtkSmartPointer<vtkPolyData> reference =
+    Segment(WithClassification(mesh, tip, far), segmentation);
   const std::vector<std::vector<vtkIdType>> expected = SegmentCells(reference);
 
   // Every face reversed: the same cut (faces are oriented outward first).
@@ -773,8 +780,8 @@ TEST(MinCutSegmentation, OrientationComponentsBoundary)
   reverse->Update();
   vtkNew<vtkMinCutSegmentation> flipped;
   flipped->SetOutsideWeight(0.0);
-  EXPECT_EQ(SegmentCells(Segment(WithClassification(reverse->GetOutput(), tip, far), flipped)),
-    expected);
+  EXPECT_EQ(
+    SegmentCells(Segment(WithClassification(reverse->GetOutput(), tip, far), flipped)), expected);
 
   // Two copies side by side, only the first labeled: the second has no segment and no effect;
   // labeling the second's tip too gives its own segment.
@@ -801,7 +808,8 @@ TEST(MinCutSegmentation, OrientationComponentsBoundary)
   {
     fars.push_back(c + offset);
   }
-  vtkSmartPointer<vtkPolyData> pair = Segment(WithClassification(both->GetOutput(), tips, fars), two);
+  vtkSmartPointer<vtkPolyData> pair =
+    Segment(WithClassification(both->GetOutput(), tips, fars), two);
   const std::vector<std::vector<vtkIdType>> segments = SegmentCells(pair);
   ASSERT_EQ(segments.size(), 2u);
   EXPECT_EQ(segments[0], expected[0]);
@@ -813,7 +821,8 @@ TEST(MinCutSegmentation, OrientationComponentsBoundary)
   vtkSmartPointer<vtkPolyData> tube =
     selfsim::test::ToPolyData(selfsim::test::Cylinder(40, 40, 0.5, 4.0));
   const std::vector<vtkIdType> top = CellsWhere(tube, [](const double* x) { return x[2] > 3.5; });
-  const std::vector<vtkIdType> bottom = CellsWhere(tube, [](const double* x) { return x[2] < 0.5; });
+  const std::vector<vtkIdType> bottom =
+    CellsWhere(tube, [](const double* x) { return x[2] < 0.5; });
   vtkNew<vtkMinCutSegmentation> open;
   open->SetOutsideWeight(0.0);
   const std::vector<std::vector<vtkIdType>> tubeSegments =
@@ -850,8 +859,8 @@ TEST(MinCutSegmentation, BadInput)
   vtkNew<vtkMinCutSegmentation> mixed;
   mixed->SetOutsideWeight(0.0);
   mixed->AddInputData(WithClassification(mesh, { 0 }, {}));
-  mixed->AddInputData(WithClassification(
-    selfsim::test::ToPolyData(selfsim::test::Icosphere(1)), { 0 }, {}));
+  mixed->AddInputData(
+    WithClassification(selfsim::test::ToPolyData(selfsim::test::Icosphere(1)), { 0 }, {}));
   mixed->Update();
   EXPECT_NE(mixed->GetErrorCode(), 0u);
   EXPECT_EQ(mixed->GetOutput()->GetNumberOfCells(), 0);

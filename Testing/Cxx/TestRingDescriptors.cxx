@@ -196,7 +196,8 @@ TEST(Rings, SphereAndTwoLoops)
     const double rho = 0.2 * (k + 1);
     const double circle = 2 * M_PI * rho * std::sqrt(1 - rho * rho / 4);
     EXPECT_NEAR(rings[static_cast<size_t>(k)].Length / circle, 1.0, 0.01) << k;
-    EXPECT_NEAR(rings[static_cast<size_t>(k)].Area / (M_PI * rho * rho), 1.0, 0.01) << k; // cap area
+    EXPECT_NEAR(rings[static_cast<size_t>(k)].Area / (M_PI * rho * rho), 1.0, 0.01)
+      << k; // cap area
   }
   const selfsim::TriangleMesh tube = selfsim::test::Cylinder(60, 200, 0.2, 10.0);
   const selfsim::SurfaceRings tubeSampler(tube.Vertices, tube.Faces);
@@ -278,18 +279,16 @@ TEST(Rings, GeodesicAndExponentialMap)
     {
       const double rho = 0.3 * (k + 1);
       const selfsim::Ring& ring = rings[static_cast<size_t>(k)];
-      EXPECT_NEAR(ring.Length / (2 * M_PI * std::sin(rho)), 1.0,
-        0.01) << name << k;
-      EXPECT_NEAR(ring.Area / (2 * M_PI * (1 - std::cos(rho))), 1.0,
-        0.01) << name << k;
+      EXPECT_NEAR(ring.Length / (2 * M_PI * std::sin(rho)), 1.0, 0.01) << name << k;
+      EXPECT_NEAR(ring.Area / (2 * M_PI * (1 - std::cos(rho))), 1.0, 0.01) << name << k;
     }
   }
 }
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Describe(vtkPolyData* mesh, const char* descriptors, double spacing = 0.0,
-  int sampler = vtkRingDescriptors::SPHERE)
+vtkSmartPointer<vtkPolyData> Describe(vtkPolyData* mesh, const char* descriptors,
+  double spacing = 0.0, int sampler = vtkRingDescriptors::SphereSampler)
 {
   vtkNew<vtkRingDescriptors> filter;
   filter->SetRingSampler(sampler);
@@ -303,14 +302,14 @@ vtkSmartPointer<vtkPolyData> Describe(vtkPolyData* mesh, const char* descriptors
 }
 } // namespace
 
-// On a sphere of radius 2 (ring spacing 0.2): ND's first angle is the angle between the normals at chord ρ,
-// 2·asin(ρ/4), the second the angle between consecutive samples' normals (positive), DP is 0
-// (rings are planar circles), LEN is 2π√(1 − ρ²/16), Mean is 1/2 on every ring.
+// On a sphere of radius 2 (ring spacing 0.2): ND's first angle is the angle between the normals at
+// chord ρ, 2·asin(ρ/4), the second the angle between consecutive samples' normals (positive), DP is
+// 0 (rings are planar circles), LEN is 2π√(1 − ρ²/16), Mean is 1/2 on every ring.
 TEST(RingDescriptors, SphereValues)
 {
-  vtkSmartPointer<vtkPolyData> sphere =
-    selfsim::test::ToPolyData(selfsim::test::Icosphere(5, 2.0));
-  vtkSmartPointer<vtkPolyData> out = Describe(sphere, "ND-AVG,DP-MAX,LEN,Mean-AVG,SI-VERT,MOV", 0.2);
+  vtkSmartPointer<vtkPolyData> sphere = selfsim::test::ToPolyData(selfsim::test::Icosphere(5, 2.0));
+  vtkSmartPointer<vtkPolyData> out =
+    Describe(sphere, "ND-AVG,DP-MAX,LEN,Mean-AVG,SI-VERT,MOV", 0.2);
   // Smoothing shrinks the sphere: every vertex moves, more after five rings' iterations than
   // after one.
   vtkDataArray* mov = out->GetPointData()->GetArray("MOV");
@@ -351,9 +350,9 @@ TEST(RingDescriptors, SphereValues)
 // FIT and ANCE: at the apex of the paraboloid z = −(x² + y²)/4 a quadratic (and a cubic) fits
 // exactly, so every ring gives H = 1/2, K = 1/4. On a sphere of radius 2 (spacing 0.2) the
 // quartic term biases a quadratic fit over a wide ring (ρ = 1: +13% in H), and samples on the
-// flat faces lie inside the sphere (ρ = 0.2: +3.5%): the two small rings are within 5%, all within 15%. SAL of a
-// constant field is 0. Geodesic and exponential-map rings on the sphere: LEN = 2π·sin(ρ/2)·2/ρ
-// (geodesic radius ρ) and ND's first angle ρ/2.
+// flat faces lie inside the sphere (ρ = 0.2: +3.5%): the two small rings are within 5%, all within
+// 15%. SAL of a constant field is 0. Geodesic and exponential-map rings on the sphere: LEN =
+// 2π·sin(ρ/2)·2/ρ (geodesic radius ρ) and ND's first angle ρ/2.
 TEST(RingDescriptors, FitsSaliencyAndSamplers)
 {
   selfsim::TriangleMesh bowl = selfsim::test::TriangularGrid(0.8, 0.01);
@@ -399,7 +398,8 @@ TEST(RingDescriptors, FitsSaliencyAndSamplers)
       EXPECT_NEAR(sal->GetComponent(v, k), 0.0, 0.005);
     }
   }
-  for (int sampler : { vtkRingDescriptors::GEODESIC, vtkRingDescriptors::EXPONENTIAL_MAP })
+  for (int sampler :
+    { vtkRingDescriptors::GeodesicSampler, vtkRingDescriptors::ExponentialMapSampler })
   {
     vtkSmartPointer<vtkPolyData> rings = Describe(sphere, "LEN,ND-AVG", 0.12, sampler);
     vtkDataArray* len = rings->GetPointData()->GetArray("LEN");
@@ -463,7 +463,8 @@ TEST(RingDescriptors, RigidMotionInvariance)
     }
   }
   vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(torus);
-  const char* names = "ND-HIST,Mean-DIST,Gauss-MMA,SI-AS,CI-MIN,DP-HIST,LEN,AREA,MOV,FIT,ANCE,Mean-SAL";
+  const char* names =
+    "ND-HIST,Mean-DIST,Gauss-MMA,SI-AS,CI-MIN,DP-HIST,LEN,AREA,MOV,FIT,ANCE,Mean-SAL";
   vtkNew<vtkTransform> motion;
   motion->Translate(1, -2, 3);
   motion->RotateWXYZ(33, 1, 2, 2);
@@ -476,29 +477,29 @@ TEST(RingDescriptors, RigidMotionInvariance)
     vtkSmartPointer<vtkPolyData> out = filter->GetOutput();
     return out;
   };
-  for (int sampler : { vtkRingDescriptors::SPHERE, vtkRingDescriptors::GEODESIC,
-         vtkRingDescriptors::EXPONENTIAL_MAP })
+  for (int sampler : { vtkRingDescriptors::SphereSampler, vtkRingDescriptors::GeodesicSampler,
+         vtkRingDescriptors::ExponentialMapSampler })
   {
-  vtkSmartPointer<vtkPolyData> reference = Describe(mesh, names, 0.12, sampler);
-  vtkSmartPointer<vtkPolyData> out = Describe(moved(mesh), names, 0.12, sampler);
-  for (const char* array : { "ND_HIST", "Mean_DIST", "Gauss_MMA", "SI_AS", "CI_MIN", "DP_HIST",
-         "LEN", "AREA", "MOV", "FIT", "ANCE", "Mean_SAL" })
-  {
-    vtkDataArray* a = reference->GetPointData()->GetArray(array);
-    vtkDataArray* b = out->GetPointData()->GetArray(array);
-    ASSERT_TRUE(a && b) << array;
-    ASSERT_EQ(a->GetNumberOfComponents(), b->GetNumberOfComponents());
-    double worst = 0.0, scale = 0.0;
-    for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+    vtkSmartPointer<vtkPolyData> reference = Describe(mesh, names, 0.12, sampler);
+    vtkSmartPointer<vtkPolyData> out = Describe(moved(mesh), names, 0.12, sampler);
+    for (const char* array : { "ND_HIST", "Mean_DIST", "Gauss_MMA", "SI_AS", "CI_MIN", "DP_HIST",
+           "LEN", "AREA", "MOV", "FIT", "ANCE", "Mean_SAL" })
     {
-      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+      vtkDataArray* a = reference->GetPointData()->GetArray(array);
+      vtkDataArray* b = out->GetPointData()->GetArray(array);
+      ASSERT_TRUE(a && b) << array;
+      ASSERT_EQ(a->GetNumberOfComponents(), b->GetNumberOfComponents());
+      double worst = 0.0, scale = 0.0;
+      for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
       {
-        worst = std::max(worst, std::abs(a->GetComponent(v, c) - b->GetComponent(v, c)));
-        scale = std::max(scale, std::abs(a->GetComponent(v, c)));
+        for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+        {
+          worst = std::max(worst, std::abs(a->GetComponent(v, c) - b->GetComponent(v, c)));
+          scale = std::max(scale, std::abs(a->GetComponent(v, c)));
+        }
       }
+      EXPECT_LE(worst, 1e-6 * std::max(scale, 1.0)) << array << " sampler " << sampler;
     }
-    EXPECT_LE(worst, 1e-6 * std::max(scale, 1.0)) << array << " sampler " << sampler;
-  }
   }
   selfsim::TriangleMesh man;
   ASSERT_TRUE(selfsim::test::LoadCleanMesh(selfsim::test::DataFile("human_man.obj"), man));
@@ -550,7 +551,8 @@ TEST(RingDescriptors, CatalogueAndErrors)
   sdf->Fill(1.5);
   mesh->GetPointData()->AddArray(sdf);
   vtkSmartPointer<vtkPolyData> out = Describe(mesh, "SDF-HIST, SDF-VERT");
-  EXPECT_NEAR(out->GetPointData()->GetArray("SDF_HIST")->GetRange(-1)[0], 1.5 * std::sqrt(7 * 5), 1e-9);
+  EXPECT_NEAR(
+    out->GetPointData()->GetArray("SDF_HIST")->GetRange(-1)[0], 1.5 * std::sqrt(7 * 5), 1e-9);
   EXPECT_EQ(out->GetPointData()->GetArray("SDF_VERT")->GetComponent(3, 0), 1.5);
   std::ostringstream printed;
   vtkNew<vtkRingDescriptors> filter;

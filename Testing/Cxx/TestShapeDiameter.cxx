@@ -332,9 +332,9 @@ TEST(ShapeDiameterFunction, FilterArraysPresetsAndCells)
   filter->SetPresetToPaper();
   EXPECT_EQ(filter->GetNumberOfRays(), 1000);
   EXPECT_EQ(filter->GetConeAngle(), 180.0);
-  EXPECT_EQ(filter->GetSampler(), vtkShapeDiameterFunction::SOLID_ANGLE);
+  EXPECT_EQ(filter->GetSampler(), vtkShapeDiameterFunction::SolidAngleSampler);
   EXPECT_FALSE(filter->GetRejectOutliers());
-  EXPECT_EQ(filter->GetNormalWeighting(), vtkShapeDiameterFunction::AREA_WEIGHTED);
+  EXPECT_EQ(filter->GetNormalWeighting(), vtkShapeDiameterFunction::AreaWeighted);
   filter->SetSampleLocationToPoints();
   filter->Update();
   EXPECT_EQ(filter->GetNumberOfRaysCast(), 1000 * input->GetNumberOfPoints());

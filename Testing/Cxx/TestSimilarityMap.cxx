@@ -37,15 +37,15 @@ namespace
 {
 using selfsim::test::CellsOf;
 using selfsim::test::Creature;
+using selfsim::test::FractionSimilar;
 using selfsim::test::IdList;
-using selfsim::test::LoadPSB;
-using selfsim::test::OnePiece;
-using selfsim::test::MakeCreature;
 using selfsim::test::IoU;
 using selfsim::test::LargestShare;
-using selfsim::test::FractionSimilar;
-using selfsim::test::WithSSDS;
+using selfsim::test::LoadPSB;
+using selfsim::test::MakeCreature;
+using selfsim::test::OnePiece;
 using selfsim::test::WithHKS;
+using selfsim::test::WithSSDS;
 
 const std::vector<int> Fingers = { 1, 2, 3, 4 }, Toes = { 5, 6, 7, 8 };
 } // namespace
@@ -353,8 +353,8 @@ TEST(SimilarityModel, ParameterOfStatelessMaps)
   EXPECT_GT(first->GetMTime(), before);
   EXPECT_FALSE(model->HasRelationSet());
   EXPECT_EQ(model->Commit(), 0);
-  EXPECT_EQ(first->GetOutput()->GetCellData()->GetArray("SimilarityLabel")->GetRange()[1],
-    usedBefore);
+  EXPECT_EQ(
+    first->GetOutput()->GetCellData()->GetArray("SimilarityLabel")->GetRange()[1], usedBefore);
   EXPECT_TRUE(model->RemoveRegion(toe));
   first->Update();
   ASSERT_EQ(model->Commit(), 1);
@@ -505,51 +505,50 @@ TEST_P(RealMesh, PSB)
     vtkSmartPointer<vtkPolyData> input = signature == "SSDS" ? WithSSDS(mesh) : WithHKS(mesh);
     for (int method : { vtkSimilarityMap::PaperMethod, vtkSimilarityMap::MultiScaleMethod })
     {
-    vtkNew<vtkSimilarityMap> map;
-    map->SetInputData(input);
-    map->SetSignatureArrayName(signature.c_str());
-    map->SetMethod(method);
-    std::vector<vtkIdType> truthCells;
-    if (hand)
-    {
-      map->GetModel()->AddRegion(IdList(labels["finger1"]), 1);
-      map->GetModel()->AddRegion(IdList(labels["thumb"]), 2);
-      for (const char* f : { "finger1", "finger2", "finger3", "finger4" })
+      vtkNew<vtkSimilarityMap> map;
+      map->SetInputData(input);
+      map->SetSignatureArrayName(signature.c_str());
+      map->SetMethod(method);
+      std::vector<vtkIdType> truthCells;
+      if (hand)
       {
-        truthCells.insert(truthCells.end(), labels[f].begin(), labels[f].end());
+        map->GetModel()->AddRegion(IdList(labels["finger1"]), 1);
+        map->GetModel()->AddRegion(IdList(labels["thumb"]), 2);
+        for (const char* f : { "finger1", "finger2", "finger3", "finger4" })
+        {
+          truthCells.insert(truthCells.end(), labels[f].begin(), labels[f].end());
+        }
       }
-    }
-    else
-    {
-      map->GetModel()->AddRegion(IdList(OnePiece(mesh, labels["leg"])), 1);
-      map->GetModel()->AddRegion(IdList(labels["neck"]), 2);
-      truthCells = labels["leg"];
-    }
-    map->Update();
-    ASSERT_EQ(map->GetErrorCode(), 0u);
-    const double iou = IoUWith(map->GetOutput(), PointsOf(mesh, truthCells));
-    std::printf("%s PSB %s, method %d: IoU %.3f (scale %.4g)\n", signature.c_str(), which,
-      method, iou,
-      map->GetOutput()->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0));
-    if (method == vtkSimilarityMap::MultiScaleMethod)
-    {
-      // Measured when written: SSDS hand 0.862, cow 0.356; HKS hand 0.364, cow 0.155 (a
-      // point IoU; the PSB workflow benchmark measures faces over 65 models).
-      const double level = signature == "SSDS" ? (hand ? 0.8 : 0.33) : (hand ? 0.33 : 0.14);
-      EXPECT_GE(iou, level);
-    }
-    else if (signature == "SSDS" && hand)
-    {
-      EXPECT_GE(iou, 0.6); // the issue's target, met
-    }
-    else
-    {
-      // Below the issue's 0.6 (SSDS cow 0.33, HKS hand 0.32, HKS cow 0.21 when written):
-      // reported in the issue; asserted as measured so that a regression is noticed. No scale
-      // reaches 0.6 with these labels: the best interval over all samples gives 0.46, 0.50
-      // and 0.24 before exceptions (Testing/Benchmarks/similarity_ceiling.py).
-      EXPECT_GE(iou, 0.18);
-    }
+      else
+      {
+        map->GetModel()->AddRegion(IdList(OnePiece(mesh, labels["leg"])), 1);
+        map->GetModel()->AddRegion(IdList(labels["neck"]), 2);
+        truthCells = labels["leg"];
+      }
+      map->Update();
+      ASSERT_EQ(map->GetErrorCode(), 0u);
+      const double iou = IoUWith(map->GetOutput(), PointsOf(mesh, truthCells));
+      std::printf("%s PSB %s, method %d: IoU %.3f (scale %.4g)\n", signature.c_str(), which, method,
+        iou, map->GetOutput()->GetFieldData()->GetArray("SimilarityScale")->GetComponent(0, 0));
+      if (method == vtkSimilarityMap::MultiScaleMethod)
+      {
+        // Measured when written: SSDS hand 0.862, cow 0.356; HKS hand 0.364, cow 0.155 (a
+        // point IoU; the PSB workflow benchmark measures faces over 65 models).
+        const double level = signature == "SSDS" ? (hand ? 0.8 : 0.33) : (hand ? 0.33 : 0.14);
+        EXPECT_GE(iou, level);
+      }
+      else if (signature == "SSDS" && hand)
+      {
+        EXPECT_GE(iou, 0.6); // the issue's target, met
+      }
+      else
+      {
+        // Below the issue's 0.6 (SSDS cow 0.33, HKS hand 0.32, HKS cow 0.21 when written):
+        // reported in the issue; asserted as measured so that a regression is noticed. No scale
+        // reaches 0.6 with these labels: the best interval over all samples gives 0.46, 0.50
+        // and 0.24 before exceptions (Testing/Benchmarks/similarity_ceiling.py).
+        EXPECT_GE(iou, 0.18);
+      }
     }
   }
 }

@@ -400,16 +400,16 @@ TEST(SimilarityModel, MultiScaleClassification)
   {
     S.row(v).setConstant(1.0 + 0.01 * v); // P: [1.00, 1.09] at every sample
   }
-  S.row(10).setConstant(1.05);            // inside everywhere
+  S.row(10).setConstant(1.05); // inside everywhere
   S.row(11).setConstant(1.05);
-  S.row(11).tail(5).setConstant(3.0);     // inside at 5 of 10
+  S.row(11).tail(5).setConstant(3.0); // inside at 5 of 10
   S.row(12).setConstant(1.05);
-  S.row(12).tail(6).setConstant(3.0);     // inside at 4 of 10
-  S.row(13).setConstant(1.095);           // inside by the margin only
-  S.row(14).setConstant(1.5);             // an outlying similar vertex
-  S.row(15).setConstant(1.3);             // inside only because of 14
-  S.row(16).setConstant(1.41);            // dissimilar
-  S.row(17).setConstant(1.4);             // a copy of 16
+  S.row(12).tail(6).setConstant(3.0); // inside at 4 of 10
+  S.row(13).setConstant(1.095);       // inside by the margin only
+  S.row(14).setConstant(1.5);         // an outlying similar vertex
+  S.row(15).setConstant(1.3);         // inside only because of 14
+  S.row(16).setConstant(1.41);        // dissimilar
+  S.row(17).setConstant(1.4);         // a copy of 16
   for (int i = 0; i < background; ++i)
   {
     S.row(18 + i).setConstant(5.0 + 0.1 * i);
@@ -516,7 +516,8 @@ TEST(SimilarityModel, ConflictsSimilarWins)
   int conflicts = 0;
   ASSERT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts), "");
   EXPECT_EQ(conflicts, 2);
-  EXPECT_EQ(labels, (std::vector<signed char>{ SimilarLabel, Unlabeled, Unlabeled, DissimilarLabel }));
+  EXPECT_EQ(
+    labels, (std::vector<signed char>{ SimilarLabel, Unlabeled, Unlabeled, DissimilarLabel }));
   ASSERT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts, true), "");
   EXPECT_EQ(conflicts, 2);
   EXPECT_EQ(labels,

@@ -67,8 +67,9 @@ TEST(SimilaritySession, ScenariosWithUndoCommitAndModelFile)
   ASSERT_EQ(session->Query(), 1);
   const std::vector<double> fingerOnly = Scores(session->GetSimilarityMap());
   // One finger finds the fingers and the toes (they look alike), as vtkSimilarityMap does.
-  EXPECT_GE(std::max(selfsim::test::IoU(session->GetSimilarityMap(), creature.Part, Fingers),
-              selfsim::test::IoU(session->GetSimilarityMap(), creature.Part, { 1, 2, 3, 4, 5, 6, 7, 8 })),
+  EXPECT_GE(
+    std::max(selfsim::test::IoU(session->GetSimilarityMap(), creature.Part, Fingers),
+      selfsim::test::IoU(session->GetSimilarityMap(), creature.Part, { 1, 2, 3, 4, 5, 6, 7, 8 })),
     0.85);
   EXPECT_GT(session->GetNumberOfSimilarPoints(), static_cast<vtkIdType>(finger.size()));
 
@@ -76,8 +77,8 @@ TEST(SimilaritySession, ScenariosWithUndoCommitAndModelFile)
   session->Label(IdList(CellsOf(signed_, creature.Part, 5)), 2);
   EXPECT_EQ(session->GetSimilarityMap(), nullptr); // not current any more
   ASSERT_EQ(session->Query(), 1);
-  EXPECT_LT(selfsim::test::LargestShare(session->GetSimilarityMap(), creature.Part, { 6, 7, 8 }),
-    0.1);
+  EXPECT_LT(
+    selfsim::test::LargestShare(session->GetSimilarityMap(), creature.Part, { 6, 7, 8 }), 0.1);
   EXPECT_EQ(session->GetNumberOfUndoSteps(), 2);
   ASSERT_TRUE(session->Undo());
   EXPECT_EQ(session->GetNumberOfLabeledCells(2), 0);
@@ -179,7 +180,8 @@ TEST(SimilaritySession, SuggestionsAcceptRejectAndExport)
   ASSERT_EQ(session->Export(base.c_str(), written), 2);
   for (vtkIdType i = 0; i < written->GetNumberOfValues(); ++i)
   {
-    EXPECT_TRUE(vtksys::SystemTools::FileExists(written->GetValue(i), true)) << written->GetValue(i);
+    EXPECT_TRUE(vtksys::SystemTools::FileExists(written->GetValue(i), true))
+      << written->GetValue(i);
   }
 
   // The next suggestions cover no labeled face.

@@ -324,8 +324,8 @@ TEST(SmoothShapeDiameterSignature, FilterOutputsAndCache)
   EXPECT_EQ(filter->GetOutput()->GetPointData()->GetArray("ShapeDiameter"), nullptr);
 
   filter->SetPresetToPaper();
-  EXPECT_EQ(filter->GetScaleGrid(), vtkSmoothShapeDiameterSignature::PAPER_GRID);
-  EXPECT_EQ(filter->GetMassMatrix(), vtkSmoothShapeDiameterSignature::BARYCENTRIC_MASS);
+  EXPECT_EQ(filter->GetScaleGrid(), vtkSmoothShapeDiameterSignature::PaperGrid);
+  EXPECT_EQ(filter->GetMassMatrix(), vtkSmoothShapeDiameterSignature::BarycentricMass);
   EXPECT_EQ(filter->GetShapeDiameterFunction()->GetNumberOfRays(), 1000);
   std::ostringstream printed;
   filter->Print(printed);

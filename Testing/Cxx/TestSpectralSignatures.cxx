@@ -233,7 +233,7 @@ TEST(SpectralSignatureFilters, OutputsAndReuse)
   wks->SetInputData(input); // computes its own eigenpairs
   wks->GetEigenpairs()->SetNumberOfEigenpairs(40);
   wks->SetNumberOfScales(15);
-  wks->SetVariant(vtkWaveKernelSignature::PYFM);
+  wks->SetVariant(vtkWaveKernelSignature::PyFMVariant);
   wks->Update();
   ASSERT_EQ(wks->GetErrorCode(), 0u);
   out = wks->GetOutput();

@@ -32,7 +32,8 @@ selfsim::TriangleMesh Prism(int n, int m, double R, double H)
   {
     for (int i = 0; i < n; ++i)
     {
-      const int a = j * n + i, b = j * n + (i + 1) % n, c = (j + 1) * n + (i + 1) % n, d = (j + 1) * n + i;
+      const int a = j * n + i, b = j * n + (i + 1) % n, c = (j + 1) * n + (i + 1) % n,
+                d = (j + 1) * n + i;
       mesh.Faces.row(f++) << a, b, c;
       mesh.Faces.row(f++) << a, c, d;
     }
@@ -54,7 +55,8 @@ Eigen::Vector2d Develop(const Eigen::Vector3d& x, int n, double R)
   return { sector * side + (x.head<2>() - a).norm(), x.z() };
 }
 
-selfsim::SurfaceCurve ProjectPolyline(const selfsim::CurveSurface& surface, const std::vector<Eigen::Vector3d>& points)
+selfsim::SurfaceCurve ProjectPolyline(
+  const selfsim::CurveSurface& surface, const std::vector<Eigen::Vector3d>& points)
 {
   selfsim::SurfaceCurve curve;
   for (const Eigen::Vector3d& p : points)
@@ -97,7 +99,8 @@ TEST(SurfaceCurve, PlaneUnrollingIsIsometric)
   {
     for (size_t j = i + 1; j < polyline.size(); ++j)
     {
-      EXPECT_NEAR((cover.Point2D[i] - cover.Point2D[j]).norm(), (polyline[i] - polyline[j]).norm(), 1e-9);
+      EXPECT_NEAR(
+        (cover.Point2D[i] - cover.Point2D[j]).norm(), (polyline[i] - polyline[j]).norm(), 1e-9);
     }
   }
 }
@@ -128,7 +131,8 @@ TEST(SurfaceCurve, PrismUnrollingMatchesTheDevelopment)
   {
     for (size_t j = i + 1; j < developed.size(); ++j)
     {
-      EXPECT_NEAR((cover.Point2D[i] - cover.Point2D[j]).norm(), (developed[i] - developed[j]).norm(), 1e-9)
+      EXPECT_NEAR(
+        (cover.Point2D[i] - cover.Point2D[j]).norm(), (developed[i] - developed[j]).norm(), 1e-9)
         << i << " " << j;
     }
   }
@@ -172,7 +176,8 @@ TEST(SurfaceCurve, RigidMotionsOnAPlane)
   ASSERT_TRUE(surface.Move(curve, cover, selfsim::PlaneMotion(), moved, movedCover, &why)) << why;
   for (size_t i = 0; i < curve.Points.size(); ++i)
   {
-    EXPECT_NEAR((surface.Position(moved.Points[i]) - surface.Position(curve.Points[i])).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(
+      (surface.Position(moved.Points[i]) - surface.Position(curve.Points[i])).norm(), 0.0, 1e-12);
   }
   motion.Translation = Eigen::Vector2d(5.0, 0.0);
   EXPECT_FALSE(surface.Move(curve, cover, motion, moved, movedCover, &why));
@@ -190,7 +195,8 @@ TEST(SurfaceCurve, MotionAlongAPrism)
   for (int i = 0; i < 12; ++i)
   {
     const double angle = 0.2 + 0.2 * i;
-    ring.emplace_back(0.97 * std::cos(angle), 0.97 * std::sin(angle), 1.0 + 0.05 * std::sin(3.0 * i));
+    ring.emplace_back(
+      0.97 * std::cos(angle), 0.97 * std::sin(angle), 1.0 + 0.05 * std::sin(3.0 * i));
   }
   const selfsim::SurfaceCurve curve = ProjectPolyline(surface, ring);
   const selfsim::CurveCover cover = surface.Unroll(curve);
@@ -251,7 +257,8 @@ TEST(SurfaceCurve, EnergyGradientMatchesFiniteDifferences)
     selfsim::SurfaceCurve moved;
     selfsim::CurveCover movedCover;
     EXPECT_TRUE(surface.Move(curve, cover, m, moved, movedCover));
-    return selfsim::CurveEnergy(plane.Faces, phi, source, moved, movedCover, cover.Point2D, m, gradient);
+    return selfsim::CurveEnergy(
+      plane.Faces, phi, source, moved, movedCover, cover.Point2D, m, gradient);
   };
   Eigen::Vector3d gradient;
   const double e0 = energy(motion, &gradient);
@@ -296,12 +303,15 @@ TEST(SurfaceCurve, BadCurves)
   selfsim::TriangleMesh two = plane;
   two.Vertices.conservativeResize(2 * plane.Vertices.rows(), 3);
   two.Faces.conservativeResize(2 * plane.Faces.rows(), 3);
-  two.Vertices.bottomRows(plane.Vertices.rows()) = plane.Vertices.rowwise() + Eigen::RowVector3d(5, 0, 0);
-  two.Faces.bottomRows(plane.Faces.rows()) = plane.Faces.array() + static_cast<int>(plane.Vertices.rows());
+  two.Vertices.bottomRows(plane.Vertices.rows()) =
+    plane.Vertices.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  two.Faces.bottomRows(plane.Faces.rows()) =
+    plane.Faces.array() + static_cast<int>(plane.Vertices.rows());
   const selfsim::CurveSurface apart(two.Vertices, two.Faces);
   selfsim::SurfaceCurve across;
   across.Points.push_back({ 0, Eigen::Vector3d::Constant(1.0 / 3) });
-  across.Points.push_back({ static_cast<int>(plane.Faces.rows()), Eigen::Vector3d::Constant(1.0 / 3) });
+  across.Points.push_back(
+    { static_cast<int>(plane.Faces.rows()), Eigen::Vector3d::Constant(1.0 / 3) });
   EXPECT_THROW(apart.Unroll(across), std::runtime_error);
 }
 
@@ -337,9 +347,10 @@ TEST(CurvePropagation, RingOnTheJack)
   selfsim::PropagationStatistics statistics;
   const std::vector<selfsim::CurveSuggestion> suggestions =
     selfsim::PropagateCurve(surface, phi, source, options, &statistics);
-  std::printf("  valid seeds %d, optimised %d, line-search failures %d, seeding %.3f s, optimising %.3f s\n",
-    statistics.ValidSeeds, statistics.Optimised, statistics.LineSearchFailures, statistics.SeedSeconds,
-    statistics.OptimiseSeconds);
+  std::printf(
+    "  valid seeds %d, optimised %d, line-search failures %d, seeding %.3f s, optimising %.3f s\n",
+    statistics.ValidSeeds, statistics.Optimised, statistics.LineSearchFailures,
+    statistics.SeedSeconds, statistics.OptimiseSeconds);
   ASSERT_EQ(suggestions.size(), 5u);
   std::set<int> parts;
   for (const selfsim::CurveSuggestion& s : suggestions)
@@ -351,8 +362,8 @@ TEST(CurvePropagation, RingOnTheJack)
       p.Barycentric.maxCoeff(&corner);
       ++count[jack.Part[static_cast<size_t>(mesh.InputPointIds[mesh.Faces(p.Face, corner)])]];
     }
-    const auto best = std::max_element(count.begin(), count.end(),
-      [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto best = std::max_element(
+      count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     std::printf("  energy %.3g: part %d (%d of %zu points)\n", s.Energy, best->first, best->second,
       s.Curve.Points.size());
     EXPECT_GE(best->second, 0.8 * s.Curve.Points.size());
@@ -373,7 +384,6 @@ TEST(CurvePropagation, RingOnTheJack)
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
-
 
 // The filter on the jack (φ = |x| as a point array): 5 closed polylines on the surface, one per
 // other protrusion, best first, with unit tangents along the curve and unit normals, and the
@@ -418,7 +428,8 @@ TEST(CurvePropagation, Filter)
     for (vtkIdType i = 0; i < 24; ++i)
     {
       out->GetPoint(ids->GetId(i), x);
-      EXPECT_NEAR(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1.0 * std::sqrt(1 + 0.14 * 0.14), 0.03);
+      EXPECT_NEAR(
+        std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1.0 * std::sqrt(1 + 0.14 * 0.14), 0.03);
       double t[3], n[3];
       tangent->GetTuple(ids->GetId(i), t);
       normal->GetTuple(ids->GetId(i), n);

@@ -2,7 +2,7 @@
 // The interactor widgets: recorded event streams (vtkInteractorEventRecorder) replayed on a
 // render window, asserting which faces got which labels and which points the curve has; an
 // image baseline of both widgets on the jack. Needs a display (scripts/test.sh: xvfb-run).
-#include "selfsimImageCheck.h"
+#include "selfsimRegressionImage.h"
 #include "selfsimTestMeshes.h"
 #include "vtkCurvePropagation.h"
 #include "vtkLabelBrushRepresentation.h"
@@ -43,10 +43,10 @@
 #include <string>
 
 /// Rendering needs an X display (Debian's VTK is X-only): scripts/test.sh runs under xvfb-run.
-#define SELFSIM_REQUIRE_DISPLAY()                                                                 \
-  if (!std::getenv("DISPLAY"))                                                                    \
-  {                                                                                               \
-    GTEST_SKIP() << "needs an X display (run under xvfb-run)";                                    \
+#define SELFSIM_REQUIRE_DISPLAY()                                                                  \
+  if (!std::getenv("DISPLAY"))                                                                     \
+  {                                                                                                \
+    GTEST_SKIP() << "needs an X display (run under xvfb-run)";                                     \
   }
 
 namespace
@@ -188,7 +188,8 @@ struct EventCounter
 TEST(LabelBrush, StrokesEraseAndUndo)
 {
   SELFSIM_REQUIRE_DISPLAY();
-  vtkSmartPointer<vtkPolyData> grid = selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.04));
+  vtkSmartPointer<vtkPolyData> grid =
+    selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.04));
   Scene scene(grid);
   vtkNew<vtkLabelBrushWidget> brush;
   brush->SetInteractor(scene.Interactor);
@@ -281,7 +282,8 @@ TEST(LabelBrush, GeodesicReachStaysOnItsSheet)
   both.Faces.resize(2 * left.Faces.rows(), 3);
   both.Faces << left.Faces, left.Faces.array() + static_cast<int>(left.Vertices.rows());
   const vtkIdType firstRight = left.Faces.rows();
-  for (const int reach : { vtkLabelBrushRepresentation::Geodesic, vtkLabelBrushRepresentation::Euclidean })
+  for (const int reach :
+    { vtkLabelBrushRepresentation::Geodesic, vtkLabelBrushRepresentation::Euclidean })
   {
     vtkSmartPointer<vtkPolyData> sheets = selfsim::test::ToPolyData(both);
     Scene scene(sheets);
@@ -323,7 +325,8 @@ TEST(LabelBrush, GeodesicReachStaysOnItsSheet)
 TEST(SurfaceCurveWidget, FreeHandAndPoints)
 {
   SELFSIM_REQUIRE_DISPLAY();
-  vtkSmartPointer<vtkPolyData> grid = selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.05));
+  vtkSmartPointer<vtkPolyData> grid =
+    selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.05));
   vtkNew<vtkDoubleArray> field;
   field->SetName("X");
   for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v)
@@ -411,7 +414,8 @@ TEST(SurfaceCurveWidget, FreeHandAndPoints)
   {
     int at[2];
     scene.ToDisplay(x, 0.5, 0.0, at);
-    clicks += Event("MouseMoveEvent", at) + Event("LeftButtonPressEvent", at) + Event("LeftButtonReleaseEvent", at);
+    clicks += Event("MouseMoveEvent", at) + Event("LeftButtonPressEvent", at) +
+      Event("LeftButtonReleaseEvent", at);
   }
   scene.Play(clicks);
   ASSERT_EQ(rep->GetNumberOfCurvePoints(), 3);
@@ -481,16 +485,10 @@ TEST(Widgets, ImageBaseline)
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
   const std::string baseline = std::string(SELFSIM_BASELINE_DIR) + "/widgets_jack.png";
-  const char* update = std::getenv("SELFSIM_UPDATE_BASELINES");
-  if (update && std::string(update) == "1")
-  {
-    std::ifstream in(image, std::ios::binary);
-    std::ofstream(baseline, std::ios::binary) << in.rdbuf();
-    GTEST_SKIP() << "baseline written: " << baseline;
-  }
   std::string report;
-  EXPECT_TRUE(selfsim::test::CompareImages(baseline, image, 0.005, report)) << report;
-  std::printf("  %s\n", report.c_str());
+  EXPECT_TRUE(selfsim::test::RegressionTestImage(
+    image, baseline, selfsim::test::ScratchFile(""), selfsim::test::RegressionThreshold, report))
+    << report;
   curve->Off();
   brush->Off();
 }

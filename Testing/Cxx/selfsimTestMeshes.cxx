@@ -609,7 +609,8 @@ double FractionSimilar(vtkPolyData* output, const std::vector<int>& part, int wh
 }
 
 /// The largest share of similar vertices among the given parts.
-double LargestShare(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts)
+double LargestShare(
+  vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts)
 {
   double largest = 0.0;
   for (int which : parts)
@@ -624,7 +625,7 @@ vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh)
   vtkNew<vtkSmoothShapeDiameterSignature> ssds;
   ssds->SetInputData(mesh);
   ssds->GetShapeDiameterFunction()->SetNumberOfRays(64); // less sampling noise between copies
-  ssds->SetNumberOfScales(30);                            // keeps the suite fast under ASan
+  ssds->SetNumberOfScales(30);                           // keeps the suite fast under ASan
   ssds->Update();
   vtkSmartPointer<vtkPolyData> out = ssds->GetOutput();
   return out;

@@ -83,7 +83,8 @@ double IoU(vtkPolyData* output, const std::vector<int>& part, const std::vector<
 /// The share of part `which`'s points that a map calls similar.
 double FractionSimilar(vtkPolyData* output, const std::vector<int>& part, int which);
 /// The largest share of similar points among the given parts.
-double LargestShare(vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts);
+double LargestShare(
+  vtkPolyData* output, const std::vector<int>& part, const std::vector<int>& parts);
 /// mesh with an SSDS of 30 scales from 64 rays (fast, little sampling noise between copies).
 vtkSmartPointer<vtkPolyData> WithSSDS(vtkPolyData* mesh);
 /// mesh with the default HKS.

@@ -13,11 +13,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "Documentation", "examples"))
 
 import ssds_picture  # noqa: E402
-from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: E402
-from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+from vtkmodules.vtkTestingRendering import vtkTesting  # noqa: E402
 
 DATA = os.path.join(HERE, "..", "..", "Data")
-BASELINE = os.path.join(HERE, "..", "Baselines", "joint_ssds.png")
+BASELINE = os.path.join(HERE, "..", "Data", "Baseline", "joint_ssds.png")
 
 
 def main():
@@ -31,19 +30,11 @@ def main():
         shutil.copyfile(out, BASELINE)
         print("baseline written:", BASELINE)
         return 0
-    images = []
-    for path in (out, BASELINE):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        images.append(reader.GetOutput())
-    difference = vtkImageDifference()
-    difference.SetInputData(images[0])
-    difference.SetImageData(images[1])
-    difference.Update()
-    error = difference.GetThresholdedError()
-    print("thresholded image error: %.3f (limit 10)" % error)
-    return 0 if error <= 10.0 else 1
+    # VTK's regression test (vtkTesting, as vtkRegressionTestImage runs it), threshold 10.
+    testing = vtkTesting()
+    for argument in ("-V", BASELINE, "-T", os.path.dirname(out)):
+        testing.AddArgument(argument)
+    return 0 if testing.RegressionTest(out, 10.0) == vtkTesting.PASSED else 1
 
 
 if __name__ == "__main__":

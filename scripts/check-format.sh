@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Checks that every C++ file follows .clang-format (VTK's style: Allman braces, 100 columns).
+# With --fix the files are formatted in place instead.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+mapfile -t files < <(git ls-files '*.h' '*.cxx' '*.txx')
+if [ "${1:-}" = "--fix" ]; then
+  clang-format -i "${files[@]}"
+  exit 0
+fi
+if ! clang-format --dry-run --Werror "${files[@]}"; then
+  echo "check-format: run scripts/check-format.sh --fix to format the files above" >&2
+  exit 1
+fi
+echo "check-format: ${#files[@]} files follow .clang-format"
