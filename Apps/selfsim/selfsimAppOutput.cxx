@@ -18,6 +18,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 namespace
 {
@@ -189,6 +190,12 @@ bool Run(vtkAlgorithm* algorithm)
 {
   const int ok = algorithm->GetExecutive()->Update();
   return ok != 0 && algorithm->GetErrorCode() == vtkErrorCode::NoError;
+}
+std::string DefaultText(double value)
+{
+  std::ostringstream text;
+  text << "(default " << value << ")";
+  return text.str();
 }
 } // namespace app
 } // namespace selfsim

@@ -94,11 +94,17 @@ Runner AddCurvesCommand(CLI::App& parent)
     ->add_option("-o,--output", options->Output,
       "Suggestions: .json or .obj (curve files), or a polydata (.vtp keeps the arrays)")
     ->required();
-  command->add_option("-k,--suggestions", options->Suggestions, "How many (filter default 5)")
+  vtkNew<vtkCurvePropagation> defaults;
+  command
+    ->add_option("-k,--suggestions", options->Suggestions,
+      "How many " + DefaultText(defaults->GetNumberOfSuggestions()))
     ->check(CLI::Range(1, 1000));
-  command->add_option("--seeds", options->Seeds, "Random faces to start from (filter default 500)")
+  command
+    ->add_option("--seeds", options->Seeds,
+      "Random faces to start from " + DefaultText(defaults->GetNumberOfSeeds()))
     ->check(CLI::Range(1, 1000000));
-  command->add_option("--seed", options->Seed, "Random seed (default 1)");
+  command->add_option(
+    "--seed", options->Seed, "Random seed " + DefaultText(defaults->GetRandomSeed()));
   command->add_option(
     "--signature", options->Signature, "Signature point array (filter default SSDS)");
   command->add_option("--scale", options->Scale,

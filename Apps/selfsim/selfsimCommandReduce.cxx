@@ -45,7 +45,8 @@ Runner AddReduceCommand(CLI::App& parent)
     ->check(CLI::Range(1, 10000));
   command
     ->add_option("--keep-fraction", options->KeepFraction,
-      "Keep components with eigenvalue >= this fraction of the first (filter default 0.1)")
+      "Keep components with eigenvalue >= this fraction of the first " +
+        DefaultText(vtkNew<vtkDescriptorReduction>()->GetKeepFraction()))
     ->check(CLI::Range(0.0, 1.0));
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()

@@ -38,15 +38,18 @@ Runner AddRingsCommand(CLI::App& parent)
     "Comma-separated names, e.g. ND-HIST,Mean-DIST,LEN (see --list; filter default ND-HIST)");
   command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)");
   command->add_flag("--list", options->List, "Print the catalogue and exit");
-  command->add_option("--rings", options->Rings, "Number of rings R (filter default 5)")
+  vtkNew<vtkRingDescriptors> defaults;
+  command
+    ->add_option(
+      "--rings", options->Rings, "Number of rings R " + DefaultText(defaults->GetNumberOfRings()))
     ->check(CLI::Range(1, 50));
   command
     ->add_option(
       "--spacing", options->Spacing, "Ring spacing r in mesh units (filter default 0.0375*B/R)")
     ->check(CLI::PositiveNumber);
   command
-    ->add_option(
-      "--samples", options->Samples, "Samples per 2*pi*r of ring length (filter default 20)")
+    ->add_option("--samples", options->Samples,
+      "Samples per 2*pi*r of ring length " + DefaultText(defaults->GetSamplesPerRing()))
     ->check(CLI::Range(3, 1000));
   command
     ->add_option("--sampler", options->Sampler,

@@ -61,16 +61,19 @@ Runner AddSegmentCommand(CLI::App& parent)
     "Similarity model (JSON) read if it exists: its committed sets act on this query");
   command->add_flag("--pieces", options->Pieces,
     "Also write each segment to its own file, OUT's name with _segment<i>");
+  vtkNew<vtkMinCutSegmentation> defaults;
   command->add_flag("--no-split", options->NoSplit,
     "Keep copies joined through similar cells as one segment (filter default: one per copy)");
   options->Outside = command->add_option("--outside-weight", options->OutsideWeight,
-    "Sink link of cells outside the interval, per median distance (filter default 1)");
+    "Sink link of cells outside the interval, per median distance " +
+      DefaultText(defaults->GetOutsideWeight()));
   options->Similar = command->add_option("--similar-weight", options->SimilarWeight,
-    "Soft source link of unlabeled similar cells; 0 ties them (filter default 0)");
-  options->Dihedral = command->add_option(
-    "--dihedral-weight", options->DihedralWeight, "eta, the dihedral term (filter default 1)");
-  options->Length = command->add_option(
-    "--length-weight", options->LengthWeight, "gamma, the edge-length term (filter default 1)");
+    "Soft source link of unlabeled similar cells; 0 ties them " +
+      DefaultText(defaults->GetSimilarWeight()));
+  options->Dihedral = command->add_option("--dihedral-weight", options->DihedralWeight,
+    "eta, the dihedral term " + DefaultText(defaults->GetDihedralWeight()));
+  options->Length = command->add_option("--length-weight", options->LengthWeight,
+    "gamma, the edge-length term " + DefaultText(defaults->GetLengthWeight()));
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");
   return [options]()
   {

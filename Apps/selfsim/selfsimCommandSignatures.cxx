@@ -28,9 +28,14 @@ struct ShapeDiameterOptions
 
 void AddShapeDiameterOptions(CLI::App* command, ShapeDiameterOptions& options)
 {
-  command->add_option("--rays", options.Rays, "Rays per sample (default 64)")
+  vtkNew<vtkShapeDiameterFunction> defaults;
+  command
+    ->add_option(
+      "--rays", options.Rays, "Rays per sample " + DefaultText(defaults->GetNumberOfRays()))
     ->check(CLI::Range(1, 10000));
-  command->add_option("--cone", options.Cone, "Cone opening angle in degrees (default 120)")
+  command
+    ->add_option("--cone", options.Cone,
+      "Cone opening angle in degrees " + DefaultText(defaults->GetConeAngle()))
     ->check(CLI::Range(1.0, 180.0));
   command
     ->add_option("--preset", options.Preset,
@@ -109,7 +114,10 @@ Runner AddSmoothShapeDiameterCommand(CLI::App& parent)
   command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)")
     ->required();
   AddShapeDiameterOptions(command, options->Rays);
-  command->add_option("--scales", options->Scales, "Number of scales (default 100)")
+  command
+    ->add_option("--scales", options->Scales,
+      "Number of scales " +
+        DefaultText(vtkNew<vtkSmoothShapeDiameterSignature>()->GetNumberOfScales()))
     ->check(CLI::Range(1, 10000));
   command
     ->add_option("--grid", options->Grid,
@@ -162,11 +170,16 @@ std::shared_ptr<SpectralOptions> AddSpectralOptions(
   command->add_option("MESH", options->Mesh, "Input mesh")->required();
   command->add_option("-o,--output", options->Output, "Output mesh (.vtp keeps all arrays)")
     ->required();
-  command->add_option("--eigenpairs", options->Eigenpairs, "Number of eigenpairs (default 200)")
+  command
+    ->add_option("--eigenpairs", options->Eigenpairs,
+      "Number of eigenpairs " +
+        DefaultText(vtkNew<vtkLaplaceBeltramiEigenpairs>()->GetNumberOfEigenpairs()))
     ->check(CLI::Range(1, 100000));
   if (scales)
   {
-    command->add_option("--scales", options->Scales, "Number of scales (default 100)")
+    command
+      ->add_option("--scales", options->Scales,
+        "Number of scales " + DefaultText(vtkNew<vtkHeatKernelSignature>()->GetNumberOfScales()))
       ->check(CLI::Range(1, 10000));
   }
   command->add_flag("-q,--quiet", options->Quiet, "No progress bar, no messages on success");

@@ -153,7 +153,8 @@ Runner AddStudyCommand(CLI::App& parent)
     "Comma-separated descriptors (filter default: ND, DP and the curvatures, HIST and VERT)");
   command->add_option("--variants", options->Variants,
     "Comma-separated decimate<P>, noise<D>, smooth<N> (filter default: the survey's seven)");
-  command->add_option("--seed", options->Seed, "Seed of the noise (default 1)");
+  command->add_option("--seed", options->Seed,
+    "Seed of the noise " + DefaultText(vtkNew<vtkDescriptorStability>()->GetRandomSeed()));
   command->add_option("--chart", options->Chart,
     "Also draw the mean differences (averaged over the meshes) as a bar chart PNG (needs a "
     "display, e.g. xvfb-run)");

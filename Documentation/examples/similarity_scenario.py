@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Scenario A of the SSDS paper (§4) on a generated creature, with before/after pictures.
+"""Scenarios A and B (Algorithms.md §5.1) on a generated creature, with before/after pictures.
 
 A body with a "hand" of four thin fingers and a "foot" of four thicker, shorter toes is
 generated (marching cubes of the union of an ellipsoid and capsules). Its SSDS is computed,
-then: (1) one finger is labeled similar; (2) one toe is labeled dissimilar as well. Each step is
-rendered (similar vertices orange, labeled faces darker) and the intersection over union of the
-similar vertices with the fingers is printed.
+then, through vtkSimilaritySession: (1) one finger is labeled similar; (2) one toe is labeled
+dissimilar as well; (3) the relation set is committed and another finger is labeled alone
+(scenario B). Steps 1 and 2 are rendered (similar vertices orange, labeled faces darker) and the
+intersection over union of the similar vertices with the fingers is printed.
 
 Usage (Debian's python3-vtk9; rendering needs a display, e.g. under xvfb-run):
     PYTHONPATH=build/release/lib/python3/dist-packages \\
@@ -139,28 +140,42 @@ def main(argv):
     else:
         signature = selfsim.vtkHeatKernelSignature()
     signature.SetInputData(mesh)
-    similarity = selfsim.vtkSimilarityMap()
-    similarity.SetInputConnection(signature.GetOutputPort())
+    signature.Update()
+    if signature.GetErrorCode() != 0:
+        return 1
+    # The workflow object the studio and the command line use: labels with undo, queries,
+    # commits (Documentation/Architecture.md, "The workflow in the library").
+    signed = vtkPolyData()
+    signed.DeepCopy(signature.GetOutput())
+    session = selfsim.vtkSimilaritySession()
+    session.SetMesh(signed)
     labeled = np.zeros(mesh.GetNumberOfPoints())
     fingers = [1, 2, 3, 4]
-    similarity.GetModel().AddRegion(cells_of(mesh, part, 1), 1)
+    session.Label(cells_of(mesh, part, 1), 1)
     labeled[part == 1] = 1
-    similarity.Update()
-    if similarity.GetErrorCode() != 0:
+    if session.Query() != 1:
         return 1
     before = vtkPolyData()
-    before.DeepCopy(similarity.GetOutput())
+    before.DeepCopy(session.GetSimilarityMap())
     render(before, args.prefix + "_before.png", labeled)
     print("one finger similar: IoU with the fingers %.3f, with fingers and toes %.3f"
           % (iou(before, part, fingers), iou(before, part, fingers + [5, 6, 7, 8])))
-    similarity.GetModel().AddRegion(cells_of(mesh, part, 5), 2)
+    session.Label(cells_of(mesh, part, 5), 2)
     labeled[part == 5] = 1
-    similarity.Update()
-    after = similarity.GetOutput()
+    if session.Query() != 1:
+        return 1
+    after = vtkPolyData()
+    after.DeepCopy(session.GetSimilarityMap())
     render(after, args.prefix + "_after.png", labeled)
     print("and one toe dissimilar: IoU with the fingers %.3f" % iou(after, part, fingers))
+    # Scenario B: commit this relation set, then another finger alone.
+    session.Commit()
+    session.Label(cells_of(mesh, part, 3), 1)
+    if session.Query() != 1:
+        return 1
+    print("scenario B, another finger after the commit: IoU with the fingers %.3f"
+          % iou(session.GetSimilarityMap(), part, fingers))
     return 0 if iou(after, part, fingers) >= 0.75 else 3
-
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))

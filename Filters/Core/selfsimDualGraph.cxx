@@ -2,8 +2,6 @@
 #include "selfsimDualGraph.h"
 
 #include <algorithm>
-#include <functional>
-#include <queue>
 
 namespace selfsim
 {
@@ -138,8 +136,7 @@ int ConnectedNodes(
   return count;
 }
 
-void GraphDijkstra::Run(const DualGraph& graph, const std::vector<double>& lengths,
-  const std::vector<std::pair<int, double>>& sources, double radius, int target)
+void GraphDijkstra::Reset(const DualGraph& graph)
 {
   const size_t n = static_cast<size_t>(graph.NumberOfNodes);
   if (this->Distances.size() != n)
@@ -155,53 +152,14 @@ void GraphDijkstra::Run(const DualGraph& graph, const std::vector<double>& lengt
   }
   this->Touched.clear();
   this->SettledNodes.clear();
+}
 
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  for (const auto& [node, distance] : sources)
-  {
-    double& current = this->Distances[static_cast<size_t>(node)];
-    if (current == Infinity)
-    {
-      this->Touched.push_back(node);
-    }
-    if (distance < current)
-    {
-      current = distance;
-      queue.emplace(distance, node);
-    }
-  }
-  while (!queue.empty())
-  {
-    const auto [d, i] = queue.top();
-    queue.pop();
-    if (d > this->Distances[static_cast<size_t>(i)])
-    {
-      continue;
-    }
-    this->SettledNodes.push_back(i);
-    if (i == target)
-    {
-      break;
-    }
-    for (int k = graph.Offsets[static_cast<size_t>(i)];
-         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
-    {
-      const int j = graph.Neighbours[static_cast<size_t>(k)];
-      const double through = d + lengths[static_cast<size_t>(k)];
-      double& current = this->Distances[static_cast<size_t>(j)];
-      if (through <= radius && through < current)
-      {
-        if (current == Infinity)
-        {
-          this->Touched.push_back(j);
-        }
-        current = through;
-        this->Predecessors[static_cast<size_t>(j)] = i;
-        queue.emplace(through, j);
-      }
-    }
-  }
+void GraphDijkstra::Run(const DualGraph& graph, const std::vector<double>& lengths,
+  const std::vector<std::pair<int, double>>& sources, double radius, int target)
+{
+  this->Run(
+    graph, [&lengths](int, int k, int) { return lengths[static_cast<size_t>(k)]; }, sources, radius,
+    target);
 }
 
 std::vector<int> GraphDijkstra::PathTo(int node) const

@@ -17,7 +17,9 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <limits>
+#include <queue>
 #include <utility>
 #include <vector>
 
@@ -76,6 +78,12 @@ public:
   void Run(const DualGraph& graph, const std::vector<double>& lengths,
     const std::vector<std::pair<int, double>>& sources, double radius = Infinity, int target = -1);
 
+  /// The same with the lengths from length(i, k, j) for the CSR entry k from node i to node j
+  /// (computed only for the entries the search relaxes).
+  template <typename Length>
+  void Run(const DualGraph& graph, Length length,
+    const std::vector<std::pair<int, double>>& sources, double radius = Infinity, int target = -1);
+
   /// Nodes in the order they were settled (nondecreasing distance).
   const std::vector<int>& Settled() const { return this->SettledNodes; }
   /// The distance of node from the nearest source, +∞ when the run did not reach it.
@@ -86,11 +94,65 @@ public:
   std::vector<int> PathTo(int node) const;
 
 private:
+  void Reset(const DualGraph& graph);
+
   std::vector<double> Distances;
   std::vector<int> Predecessors;
   std::vector<int> Touched;
   std::vector<int> SettledNodes;
 };
+template <typename Length>
+void GraphDijkstra::Run(const DualGraph& graph, Length length,
+  const std::vector<std::pair<int, double>>& sources, double radius, int target)
+{
+  this->Reset(graph);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (const auto& [node, distance] : sources)
+  {
+    double& current = this->Distances[static_cast<size_t>(node)];
+    if (current == Infinity)
+    {
+      this->Touched.push_back(node);
+    }
+    if (distance < current)
+    {
+      current = distance;
+      queue.emplace(distance, node);
+    }
+  }
+  while (!queue.empty())
+  {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > this->Distances[static_cast<size_t>(i)])
+    {
+      continue;
+    }
+    this->SettledNodes.push_back(i);
+    if (i == target)
+    {
+      break;
+    }
+    for (int k = graph.Offsets[static_cast<size_t>(i)];
+         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+    {
+      const int j = graph.Neighbours[static_cast<size_t>(k)];
+      const double through = d + length(i, k, j);
+      double& current = this->Distances[static_cast<size_t>(j)];
+      if (through <= radius && through < current)
+      {
+        if (current == Infinity)
+        {
+          this->Touched.push_back(j);
+        }
+        current = through;
+        this->Predecessors[static_cast<size_t>(j)] = i;
+        queue.emplace(through, j);
+      }
+    }
+  }
+}
 } // namespace selfsim
 
 #endif

@@ -14,9 +14,9 @@ namespace selfsim
 {
 
 /// Writes text to path atomically: a temporary file next to it (PATH.tmp.<pid>), then a
-/// rename over it, so a reader never sees half a file. Returns "" or a message for the user.
-SELFSIMCORE_EXPORT std::string WriteTextAtomically(
-  const std::string& path, const std::string& text);
+/// rename over it, so a reader never sees half a file. Throws selfsim::Error with a message for
+/// the user when the file cannot be written.
+SELFSIMCORE_EXPORT void WriteTextAtomically(const std::string& path, const std::string& text);
 
 } // namespace selfsim
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimMultiScaleSignature.h"
 
+#include "selfsimError.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -147,27 +149,28 @@ std::uint64_t SignatureChecksum(const Eigen::MatrixXd& values)
   return hash;
 }
 
-std::string MultiScaleSignature::Set(const std::string& name, const Eigen::MatrixXd& values,
+void MultiScaleSignature::Set(const std::string& name, const Eigen::MatrixXd& values,
   const Eigen::VectorXd& scales, ScaleKind kind)
 {
   if (values.cols() < 2 || scales.size() != values.cols())
   {
-    return "the signature '" + name + "' has " + std::to_string(values.cols()) + " scales (and " +
-      std::to_string(scales.size()) + " scale values); a scale search needs at least 2";
+    throw Error("the signature '" + name + "' has " + std::to_string(values.cols()) +
+      " scales (and " + std::to_string(scales.size()) +
+      " scale values); a scale search needs at least 2");
   }
   if (values.rows() < 2)
   {
-    return "the signature '" + name + "' has fewer than 2 vertices";
+    throw Error("the signature '" + name + "' has fewer than 2 vertices");
   }
   if (!values.allFinite())
   {
-    return "the signature '" + name + "' has NaN or infinite values";
+    throw Error("the signature '" + name + "' has NaN or infinite values");
   }
   Eigen::VectorXd grid;
   if (!ScaleGrid(kind, scales, grid).empty())
   {
-    return "the scales of '" + name + "' must increase and lie in the domain of their kind '" +
-      ScaleKindName(kind) + "'";
+    throw Error("the scales of '" + name + "' must increase and lie in the domain of their kind '" +
+      ScaleKindName(kind) + "'");
   }
   // One median absolute deviation over all vertices and scales (nth_element on copies).
   std::vector<double> all(values.data(), values.data() + values.size());
@@ -192,7 +195,7 @@ std::string MultiScaleSignature::Set(const std::string& name, const Eigen::Matri
   }
   if (!(mad > 0.0))
   {
-    return "the signature '" + name + "' is constant: nothing can be told apart";
+    throw Error("the signature '" + name + "' is constant: nothing can be told apart");
   }
   this->SignatureName = name;
   this->Hash = SignatureChecksum(values);
@@ -202,7 +205,6 @@ std::string MultiScaleSignature::Set(const std::string& name, const Eigen::Matri
   this->GridValues = grid;
   this->GridKind = kind;
   this->SetBumps({});
-  return {};
 }
 
 void MultiScaleSignature::SetBumps(std::vector<Bump> bumps)

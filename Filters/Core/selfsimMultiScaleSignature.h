@@ -80,11 +80,11 @@ class SELFSIMCORE_EXPORT MultiScaleSignature
 public:
   /**
    * values: #V×a signature (a ≥ 2 scales), scales: a increasing scales (in the kind's domain:
-   * positive for `log`, in (0, 1) for `log-length`). Returns an error message, empty on success;
-   * on failure the object is unchanged.
+   * positive for `log`, in (0, 1) for `log-length`). Throws selfsim::Error (the object
+   * unchanged) when they cannot be a signature.
    */
-  std::string Set(const std::string& name, const Eigen::MatrixXd& values,
-    const Eigen::VectorXd& scales, ScaleKind kind);
+  void Set(const std::string& name, const Eigen::MatrixXd& values, const Eigen::VectorXd& scales,
+    ScaleKind kind);
 
   const std::string& Name() const { return this->SignatureName; }
   int NumberOfVertices() const { return static_cast<int>(this->Normalized.rows()); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimCurvePropagation.h"
+#include "selfsimError.h"
 
 #include <LBFGS.h>
 
@@ -167,8 +168,8 @@ std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface, const E
   {
     if (options.Blocked.size() != taken.size())
     {
-      throw std::invalid_argument("Blocked has " + std::to_string(options.Blocked.size()) +
-        " entries for " + std::to_string(taken.size()) + " faces");
+      throw Error("Blocked has " + std::to_string(options.Blocked.size()) + " entries for " +
+        std::to_string(taken.size()) + " faces");
     }
     taken = options.Blocked;
   }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimSurfaceCurve.h"
+#include "selfsimError.h"
 
 #include <Eigen/Dense>
 
@@ -148,7 +149,7 @@ UnrolledFace CurveSurface::UnrollAcross(const UnrolledFace& from, int face) cons
   }
   if (shared != 2 || lone < 0)
   {
-    throw std::runtime_error("faces " + std::to_string(from.Face) + " and " + std::to_string(face) +
+    throw Error("faces " + std::to_string(from.Face) + " and " + std::to_string(face) +
       " do not share an edge");
   }
   for (int j = 0; j < 3; ++j)
@@ -186,7 +187,7 @@ std::vector<int> CurveSurface::FacePath(int from, int to) const
   std::vector<int> path = search.PathTo(to);
   if (path.empty())
   {
-    throw std::runtime_error("face " + std::to_string(to) + " cannot be reached from face " +
+    throw Error("face " + std::to_string(to) + " cannot be reached from face " +
       std::to_string(from) + " across the surface");
   }
   return path;

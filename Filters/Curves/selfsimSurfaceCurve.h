@@ -78,7 +78,7 @@ public:
   /// "" if every point has a valid face and barycentric coordinates (≥ −1e-9, sum 1 ± 1e-9).
   std::string Check(const SurfaceCurve& curve) const;
 
-  /// Unrolls curve (Check must pass; at least one point). Throws std::runtime_error when a
+  /// Unrolls curve (Check must pass; at least one point). Throws selfsim::Error when a
   /// face is not reachable from the previous one (another connected component).
   CurveCover Unroll(const SurfaceCurve& curve) const;
 

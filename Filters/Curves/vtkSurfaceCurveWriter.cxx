@@ -2,6 +2,7 @@
 #include "vtkSurfaceCurveWriter.h"
 
 #include "selfsimCurvePolyData.h"
+#include "selfsimError.h"
 #include "selfsimFiles.h"
 
 #include <vtkCellData.h>
@@ -174,10 +175,13 @@ void vtkSurfaceCurveWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
     return;
   }
-  const std::string error = selfsim::WriteTextAtomically(this->FileName, text);
-  if (!error.empty())
+  try
   {
-    vtkErrorMacro(<< error);
+    selfsim::WriteTextAtomically(this->FileName, text);
+  }
+  catch (const selfsim::Error& error)
+  {
+    vtkErrorMacro(<< error.what());
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimDescriptorReduction.h"
 
+#include "selfsimError.h"
+
 #include "selfsimFiles.h"
 
 #include <Eigen/Eigenvalues>
@@ -397,7 +399,7 @@ Eigen::VectorXd ReadVector(const Json& json)
 }
 } // namespace
 
-std::string SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform)
+void SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform)
 {
   Json maps = Json::array();
   for (const PercentileMap& map : transform.Maps)
@@ -420,10 +422,13 @@ std::string SaveDescriptorTransform(const std::string& path, const DescriptorTra
   {
     file["components"] = MatrixRows(transform.Components.transpose());
   }
-  return WriteTextAtomically(path, file.dump(1) + "\n");
+  WriteTextAtomically(path, file.dump(1) + "\n");
 }
 
-std::string LoadDescriptorTransform(const std::string& path, DescriptorTransform& transform)
+namespace
+{
+/// The transform in path, or why not (empty when it was read).
+std::string ReadDescriptorTransform(const std::string& path, DescriptorTransform& transform)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
@@ -515,6 +520,16 @@ std::string LoadDescriptorTransform(const std::string& path, DescriptorTransform
   }
   transform = std::move(loaded);
   return {};
+}
+} // namespace
+
+void LoadDescriptorTransform(const std::string& path, DescriptorTransform& transform)
+{
+  const std::string why = ReadDescriptorTransform(path, transform);
+  if (!why.empty())
+  {
+    throw Error(why);
+  }
 }
 
 } // namespace selfsim

@@ -125,12 +125,12 @@ bool IsDivergenceDescriptor(const std::string& arrayName);
 double SymmetricDivergence(const double* x, const double* y, const Eigen::VectorXd& floors);
 
 /// Saves as versioned JSON (format "selfsim-descriptor-transform", version 2; version 1 files,
-/// PCA only, are still read), atomically.
-/// Returns "" or a message.
-std::string SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform);
+/// PCA only, are still read), atomically. Throws selfsim::Error when it cannot.
+void SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform);
 
-/// Loads and validates everything into transform only on success; "" or a message.
-std::string LoadDescriptorTransform(const std::string& path, DescriptorTransform& transform);
+/// Loads and validates everything, into transform only on success; throws selfsim::Error (with
+/// what is wrong with the file) otherwise.
+void LoadDescriptorTransform(const std::string& path, DescriptorTransform& transform);
 
 } // namespace selfsim
 

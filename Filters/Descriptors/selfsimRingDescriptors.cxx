@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimRingDescriptors.h"
+#include "selfsimError.h"
 
 #include "selfsimCurvature.h"
 #include "selfsimMeshTopology.h"
@@ -696,7 +697,7 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
     if (std::find(FieldMetrics.begin(), FieldMetrics.end(), spec.Metric) != FieldMetrics.end() &&
       fields.find(spec.Metric) == fields.end())
     {
-      throw std::invalid_argument("no vertex field for the metric " + spec.Metric);
+      throw Error("no vertex field for the metric " + spec.Metric);
     }
   }
   // Phase 1: what every vertex reads (statistics, SAL tables, MOV smoothing).

@@ -99,7 +99,7 @@ struct RingDescriptorStatistics
  * and the vertex fields the specs need (by metric name: Mean, Gauss, SI, CI, SDF → #V).
  * values[i] gets #V × (components of specs[i]). An empty ring gives every sampling the
  * vertex's own value (0 for DP and ND), LEN 0 and AREA the whole component's area over ρ².
- * Throws std::invalid_argument when a field a spec needs is missing.
+ * Throws selfsim::Error when a field a spec needs is missing.
  * Vertices are processed in parallel blocks; progress (if set) is called between blocks from
  * the calling thread and may stop the computation (returns false then).
  */

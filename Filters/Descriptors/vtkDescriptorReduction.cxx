@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkDescriptorReduction.h"
 
+#include "selfsimError.h"
+
 #include "selfsimCurvature.h"
 #include "selfsimDescriptorReduction.h"
 #include "selfsimMeshOperators.h"
@@ -70,10 +72,13 @@ int vtkDescriptorReduction::RequestData(
     {
       return fail("Apply mode needs TransformFileName (a transform saved in Fit mode).");
     }
-    const std::string error = selfsim::LoadDescriptorTransform(this->TransformFileName, transform);
-    if (!error.empty())
+    try
     {
-      return fail("Cannot apply the transform: " + error + ".");
+      selfsim::LoadDescriptorTransform(this->TransformFileName, transform);
+    }
+    catch (const selfsim::Error& error)
+    {
+      return fail(std::string("Cannot apply the transform: ") + error.what() + ".");
     }
     if (transform.Descriptor != name || transform.InputDimension != d)
     {
@@ -114,11 +119,13 @@ int vtkDescriptorReduction::RequestData(
     transform = selfsim::FitSurveyTransform(name, X, orientation, options);
     if (this->TransformFileName && *this->TransformFileName)
     {
-      const std::string error =
-        selfsim::SaveDescriptorTransform(this->TransformFileName, transform);
-      if (!error.empty())
+      try
       {
-        return fail("Cannot save the transform: " + error + ".");
+        selfsim::SaveDescriptorTransform(this->TransformFileName, transform);
+      }
+      catch (const selfsim::Error& error)
+      {
+        return fail(std::string("Cannot save the transform: ") + error.what() + ".");
       }
     }
   }

@@ -51,27 +51,33 @@ void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& group, Eigen::VectorXd& depth)
 {
   const int n = graph.NumberOfNodes;
-  // Only edges within a group may be crossed; every node at a group's border is a source.
-  std::vector<double> lengths = CentroidLengths(graph, centroids);
+  // Every node at its group's border is a source; only edges within a group may be crossed.
   std::vector<std::pair<int, double>> sources;
   for (int i = 0; i < n; ++i)
   {
+    if (group[i] < 0)
+    {
+      continue;
+    }
     for (int k = graph.Offsets[static_cast<size_t>(i)];
          k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
     {
-      const int j = graph.Neighbours[static_cast<size_t>(k)];
-      if (group[j] != group[i])
+      if (group[graph.Neighbours[static_cast<size_t>(k)]] != group[i])
       {
-        lengths[static_cast<size_t>(k)] = GraphDijkstra::Infinity;
-        if (group[i] >= 0 && (sources.empty() || sources.back().first != i))
-        {
-          sources.emplace_back(i, 0.0);
-        }
+        sources.emplace_back(i, 0.0);
+        break;
       }
     }
   }
   GraphDijkstra dijkstra;
-  dijkstra.Run(graph, lengths, sources);
+  dijkstra.Run(
+    graph,
+    [&](int i, int, int j)
+    {
+      return group[j] == group[i] ? (centroids.row(i) - centroids.row(j)).norm()
+                                  : GraphDijkstra::Infinity;
+    },
+    sources);
   depth.resize(n);
   for (int i = 0; i < n; ++i)
   {

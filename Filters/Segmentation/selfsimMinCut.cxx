@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimMinCut.h"
+#include "selfsimError.h"
 
 #include <maxflow.h>
 
@@ -19,7 +20,7 @@ using MaxflowGraph = maxflow::Graph_DDD;
 // leave by throwing (the library is C++, so the exception unwinds through it).
 void ThrowMaxflowError(const char* message)
 {
-  throw std::runtime_error(std::string("the maxflow library failed: ") + message);
+  throw Error(std::string("the maxflow library failed: ") + message);
 }
 
 void CheckMaxflowSize(long long numberOfNodes, long long numberOfEdges)
@@ -28,7 +29,7 @@ void CheckMaxflowSize(long long numberOfNodes, long long numberOfEdges)
   if (numberOfNodes < 0 || numberOfEdges < 0 || numberOfNodes > INT_MAX ||
     numberOfEdges > INT_MAX / 2)
   {
-    throw std::runtime_error("the graph (" + std::to_string(numberOfNodes) + " nodes, " +
+    throw Error("the graph (" + std::to_string(numberOfNodes) + " nodes, " +
       std::to_string(numberOfEdges) + " edges) is too large for the maxflow library (at most " +
       std::to_string(INT_MAX / 2) + " edges)");
   }

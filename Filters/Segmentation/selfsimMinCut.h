@@ -81,7 +81,7 @@ enum class TerminalLink : unsigned char
  * finite 1 + Σ capacities + Σ soft links. sourceSide (#nodes) gets 1 for the nodes left on the
  * source side, which is the smallest minimum cut's source set (nodes not reachable from the
  * source in the residual graph go to the sink). Returns the cut's capacity.
- * Throws std::runtime_error when the maxflow library reports an error (its error callback
+ * Throws selfsim::Error when the maxflow library reports an error (its error callback
  * throws, so that the library never reaches its exit(1)) or the graph is too large for it.
  */
 double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& terminal,

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimLaplaceBeltrami.h"
+#include "selfsimError.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/OrderingMethods>
@@ -63,7 +64,7 @@ public:
     this->Solver.compute(Shifted(this->K, this->Mass, sigma));
     if (this->Solver.info() != Eigen::Success)
     {
-      throw std::invalid_argument("the shifted stiffness matrix could not be factorised");
+      throw Error("the shifted stiffness matrix could not be factorised");
     }
   }
   void perform_op(const double* in, double* out) const
@@ -85,7 +86,7 @@ int CountBelow(const SparseMatrix& K, const Eigen::VectorXd& mass, double sigma)
   NaturalLDLT solver(Shifted(K, mass, sigma));
   if (solver.info() != Eigen::Success)
   {
-    throw std::invalid_argument("the shifted stiffness matrix could not be factorised");
+    throw Error("the shifted stiffness matrix could not be factorised");
   }
   return static_cast<int>((solver.vectorD().array() < 0.0).count());
 }
@@ -324,7 +325,7 @@ EigenpairResult LaplaceBeltramiEigenpairs(
         }
         if (failed)
         {
-          throw std::invalid_argument("the shifted stiffness matrix could not be factorised");
+          throw Error("the shifted stiffness matrix could not be factorised");
         }
         const int below = trialCounts[static_cast<size_t>(slices)];
         if (below >= count)

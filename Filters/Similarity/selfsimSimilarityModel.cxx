@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimSimilarityModel.h"
 
+#include "selfsimError.h"
+
 #include <LBFGSB.h>
 
 #include <algorithm>
@@ -220,28 +222,23 @@ private:
 };
 } // namespace
 
-std::string SimilarityModel::SetSignature(const std::string& name, const Eigen::MatrixXd& values,
+void SimilarityModel::SetSignature(const std::string& name, const Eigen::MatrixXd& values,
   const Eigen::VectorXd& scales, ScaleKind kind)
 {
   MultiScaleSignature signature;
-  const std::string error = signature.Set(name, values, scales, kind);
-  if (!error.empty())
-  {
-    return error;
-  }
+  signature.Set(name, values, scales, kind);
   this->Perturbed = std::move(signature);
   this->Sets.clear();
-  return {};
 }
 
-std::string SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVertices,
+void SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVertices,
   const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts,
   bool similarWins)
 {
   if (faceLabels.size() != static_cast<size_t>(F.rows()))
   {
-    return "there are " + std::to_string(faceLabels.size()) + " face labels for " +
-      std::to_string(F.rows()) + " faces";
+    throw Error("there are " + std::to_string(faceLabels.size()) + " face labels for " +
+      std::to_string(F.rows()) + " faces");
   }
   std::vector<unsigned char> seen(static_cast<size_t>(numberOfVertices), 0); // bit 1, bit 2
   for (Eigen::Index f = 0; f < F.rows(); ++f)
@@ -249,8 +246,8 @@ std::string SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVerti
     const int label = faceLabels[static_cast<size_t>(f)];
     if (label < 0 || label > 2)
     {
-      return "face " + std::to_string(f) + " has label " + std::to_string(label) +
-        " (0 none, 1 similar, 2 dissimilar)";
+      throw Error("face " + std::to_string(f) + " has label " + std::to_string(label) +
+        " (0 none, 1 similar, 2 dissimilar)");
     }
     if (label > 0)
     {
@@ -277,22 +274,21 @@ std::string SimilarityModel::VertexLabels(const FaceMatrix& F, int numberOfVerti
       vertexLabels[v] = static_cast<signed char>(seen[v]);
     }
   }
-  return {};
 }
 
-std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabels,
+void SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabels,
   const SimilarityOptions& options, SimilarityResult& result) const
 {
   const MultiScaleSignature& S = this->Perturbed;
   if (!this->HasSignature())
   {
-    return "no signature: give the mesh a multi-scale signature array first";
+    throw Error("no signature: give the mesh a multi-scale signature array first");
   }
   const int n = S.NumberOfVertices();
   if (vertexLabels.size() != static_cast<size_t>(n))
   {
-    return "there are " + std::to_string(vertexLabels.size()) + " vertex labels for " +
-      std::to_string(n) + " vertices";
+    throw Error("there are " + std::to_string(vertexLabels.size()) + " vertex labels for " +
+      std::to_string(n) + " vertices");
   }
   std::vector<int> similar, dissimilar, unlabeled;
   for (int v = 0; v < n; ++v)
@@ -309,12 +305,12 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
         unlabeled.push_back(v);
         break;
       default:
-        return "vertex " + std::to_string(v) + " has a label out of range";
+        throw Error("vertex " + std::to_string(v) + " has a label out of range");
     }
   }
   if (similar.empty())
   {
-    return "no similar label: mark at least one face similar";
+    throw Error("no similar label: mark at least one face similar");
   }
   if (options.Method == ClassificationMethod::MultiScale &&
     !(options.ScaleFraction > 0.0 && options.ScaleFraction <= 1.0 &&
@@ -322,12 +318,12 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
       options.IntervalQuantile >= 0.0 && options.IntervalQuantile < 0.5 &&
       options.DissimilarReach >= 0.0 && std::isfinite(options.DissimilarReach)))
   {
-    return "the multi-scale options are out of range (ScaleFraction in (0, 1], IntervalMargin "
-           "and DissimilarReach finite and >= 0, IntervalQuantile in [0, 0.5))";
+    throw Error("the multi-scale options are out of range (ScaleFraction in (0, 1], IntervalMargin "
+                "and DissimilarReach finite and >= 0, IntervalQuantile in [0, 0.5))");
   }
   if (unlabeled.empty())
   {
-    return "every vertex is labeled: nothing is left to classify";
+    throw Error("every vertex is labeled: nothing is left to classify");
   }
   const double chosen = this->SearchScale(similar, dissimilar, unlabeled, options, result);
   this->IntervalAndExceptions(similar, dissimilar, unlabeled, chosen, result);
@@ -343,7 +339,6 @@ std::string SimilarityModel::Evaluate(const std::vector<signed char>& vertexLabe
     ClassifyAtScale(vertexLabels, result);
   }
   result.ClassifySeconds = Now() - start;
-  return {};
 }
 
 double SimilarityModel::SearchScale(const std::vector<int>& similar,

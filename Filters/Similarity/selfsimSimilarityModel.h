@@ -97,8 +97,9 @@ struct SimilarityResult
 class SELFSIMSIMILARITY_EXPORT SimilarityModel
 {
 public:
-  /// Sets the signature (see MultiScaleSignature::Set); forgets committed sets. "" on success.
-  std::string SetSignature(const std::string& name, const Eigen::MatrixXd& values,
+  /// Sets the signature (see MultiScaleSignature::Set); forgets committed sets. Throws
+  /// selfsim::Error (nothing changed) when it cannot be a signature.
+  void SetSignature(const std::string& name, const Eigen::MatrixXd& values,
     const Eigen::VectorXd& scales, ScaleKind kind);
   const MultiScaleSignature& Signature() const { return this->Perturbed; }
   bool HasSignature() const { return this->Perturbed.NumberOfScales() >= 2; }
@@ -107,15 +108,16 @@ public:
    * Face labels (0 none, 1 similar, 2 dissimilar; one per face of F) to vertex labels. A
    * vertex of both a similar and a dissimilar face is counted in conflicts and becomes
    * unlabeled, or similar with similarWins (the similar part's rim belongs to its range).
-   * Returns an error for labels out of range or of the wrong count.
+   * Throws selfsim::Error for labels out of range or of the wrong count.
    */
-  static std::string VertexLabels(const FaceMatrix& F, int numberOfVertices,
+  static void VertexLabels(const FaceMatrix& F, int numberOfVertices,
     const std::vector<int>& faceLabels, std::vector<signed char>& vertexLabels, int& conflicts,
     bool similarWins = false);
 
-  /// One labelling: scale search, interval, exceptions, classification. "" on success.
-  std::string Evaluate(const std::vector<signed char>& vertexLabels,
-    const SimilarityOptions& options, SimilarityResult& result) const;
+  /// One labelling: scale search, interval, exceptions, classification. Throws selfsim::Error
+  /// (with what to change) when the labels or options cannot give a map.
+  void Evaluate(const std::vector<signed char>& vertexLabels, const SimilarityOptions& options,
+    SimilarityResult& result) const;
 
   /// Remembers a relation set; later evaluations see its bumps.
   void Commit(const RelationSet& set);
@@ -124,14 +126,14 @@ public:
 
   /**
    * Writes the model (signature identity, the face labels given, committed sets) as versioned
-   * JSON, atomically (temporary file + rename). "" on success.
+   * JSON, atomically (temporary file + rename). Throws selfsim::Error when it cannot.
    */
-  std::string Save(const std::string& path, const std::vector<int>& faceLabels) const;
+  void Save(const std::string& path, const std::vector<int>& faceLabels) const;
   /**
    * Reads a model written by Save for this signature and numberOfFaces faces, validating
-   * everything first; on any error the model and faceLabels are unchanged.
+   * everything first; on any error (selfsim::Error) the model and faceLabels are unchanged.
    */
-  std::string Load(const std::string& path, int numberOfFaces, std::vector<int>& faceLabels);
+  void Load(const std::string& path, int numberOfFaces, std::vector<int>& faceLabels);
 
   /// The format version Save writes (and the newest Load reads).
   static constexpr int FormatVersion = 1;

@@ -3,6 +3,8 @@
 #include "selfsimFiles.h"
 #include "selfsimSimilarityModel.h"
 
+#include "selfsimError.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -43,12 +45,12 @@ double Number(const Json& value, const std::string& what)
 {
   if (!value.is_number())
   {
-    throw std::runtime_error(what + " is not a number");
+    throw Error(what + " is not a number");
   }
   const double x = value.get<double>();
   if (!std::isfinite(x))
   {
-    throw std::runtime_error(what + " is not finite");
+    throw Error(what + " is not finite");
   }
   return x;
 }
@@ -57,12 +59,12 @@ int Index(const Json& value, int size, const std::string& what)
 {
   if (!value.is_number_integer())
   {
-    throw std::runtime_error(what + " is not an integer");
+    throw Error(what + " is not an integer");
   }
   const long long i = value.get<long long>();
   if (i < 0 || i >= size)
   {
-    throw std::runtime_error(
+    throw Error(
       what + " = " + std::to_string(i) + " is out of range [0, " + std::to_string(size) + ")");
   }
   return static_cast<int>(i);
@@ -72,7 +74,7 @@ const Json& Field(const Json& object, const char* name, const std::string& where
 {
   if (!object.is_object() || !object.contains(name))
   {
-    throw std::runtime_error(where + " has no \"" + name + "\"");
+    throw Error(where + " has no \"" + name + "\"");
   }
   return object.at(name);
 }
@@ -81,7 +83,7 @@ std::vector<int> Indices(const Json& list, int size, const std::string& what)
 {
   if (!list.is_array())
   {
-    throw std::runtime_error(what + " is not a list");
+    throw Error(what + " is not a list");
   }
   std::vector<int> out;
   out.reserve(list.size());
@@ -93,11 +95,11 @@ std::vector<int> Indices(const Json& list, int size, const std::string& what)
 }
 } // namespace
 
-std::string SimilarityModel::Save(const std::string& path, const std::vector<int>& faceLabels) const
+void SimilarityModel::Save(const std::string& path, const std::vector<int>& faceLabels) const
 {
   if (!this->HasSignature())
   {
-    return "no signature: nothing to save";
+    throw Error("no signature: nothing to save");
   }
   const MultiScaleSignature& S = this->Perturbed;
   Json model;
@@ -128,20 +130,19 @@ std::string SimilarityModel::Save(const std::string& path, const std::vector<int
   }
   model["relationSets"] = sets;
 
-  return WriteTextAtomically(path, model.dump(1) + "\n");
+  WriteTextAtomically(path, model.dump(1) + "\n");
 }
 
-std::string SimilarityModel::Load(
-  const std::string& path, int numberOfFaces, std::vector<int>& faceLabels)
+void SimilarityModel::Load(const std::string& path, int numberOfFaces, std::vector<int>& faceLabels)
 {
   if (!this->HasSignature())
   {
-    return "no signature to check the model against";
+    throw Error("no signature to check the model against");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in)
   {
-    return "cannot open the model file '" + path + "'";
+    throw Error("cannot open the model file '" + path + "'");
   }
   std::stringstream text;
   text << in.rdbuf();
@@ -153,35 +154,34 @@ std::string SimilarityModel::Load(
     const Json model = Json::parse(text.str());
     if (!model.is_object() || model.value("format", std::string()) != FormatName)
     {
-      throw std::runtime_error("it is not a SelfSim similarity model (no \"format\": \"" +
+      throw Error("it is not a SelfSim similarity model (no \"format\": \"" +
         std::string(FormatName) + "\")");
     }
     const Json& version = Field(model, "version", "the model");
     if (!version.is_number_integer() || version.get<int>() < 1 ||
       version.get<int>() > FormatVersion)
     {
-      throw std::runtime_error("its version " + version.dump() +
-        " is not one this SelfSim reads (1 to " + std::to_string(FormatVersion) + ")");
+      throw Error("its version " + version.dump() + " is not one this SelfSim reads (1 to " +
+        std::to_string(FormatVersion) + ")");
     }
     const Json& signature = Field(model, "signature", "the model");
     const int vertices = Index(Field(signature, "vertices", "the signature"),
       std::numeric_limits<int>::max(), "the signature's vertex count");
     if (vertices != S.NumberOfVertices())
     {
-      throw std::runtime_error("it was made for a mesh of " + std::to_string(vertices) +
+      throw Error("it was made for a mesh of " + std::to_string(vertices) +
         " vertices; this one has " + std::to_string(S.NumberOfVertices()));
     }
     const Json& name = Field(signature, "name", "the signature");
     if (!name.is_string() || name.get<std::string>() != S.Name())
     {
-      throw std::runtime_error(
-        "it was made for the signature " + name.dump() + ", not '" + S.Name() + "'");
+      throw Error("it was made for the signature " + name.dump() + ", not '" + S.Name() + "'");
     }
     const Json& checksum = Field(signature, "checksum", "the signature");
     if (!checksum.is_string() || checksum.get<std::string>() != Hex(S.Checksum()))
     {
-      throw std::runtime_error("its signature checksum " + checksum.dump() +
-        " differs from this signature's (" + Hex(S.Checksum()) +
+      throw Error("its signature checksum " + checksum.dump() + " differs from this signature's (" +
+        Hex(S.Checksum()) +
         "): another mesh, or the signature was recomputed with other parameters");
     }
     const Json& kind = Field(signature, "kind", "the signature");
@@ -189,20 +189,20 @@ std::string SimilarityModel::Load(
     if (!kind.is_string() || kind.get<std::string>() != ScaleKindName(S.Kind()) ||
       !scales.is_array() || static_cast<int>(scales.size()) != S.NumberOfScales())
     {
-      throw std::runtime_error("its scales differ from the signature's");
+      throw Error("its scales differ from the signature's");
     }
     for (int j = 0; j < S.NumberOfScales(); ++j)
     {
       if (Number(scales[static_cast<size_t>(j)], "scale") != S.Scales()[j])
       {
-        throw std::runtime_error("its scales differ from the signature's");
+        throw Error("its scales differ from the signature's");
       }
     }
     const Json& labelBlock = Field(model, "labels", "the model");
     const Json& faces = Field(labelBlock, "faces", "the labels");
     if (!faces.is_number_integer() || faces.get<long long>() != numberOfFaces)
     {
-      throw std::runtime_error("its labels are for " + faces.dump() + " faces; the mesh has " +
+      throw Error("its labels are for " + faces.dump() + " faces; the mesh has " +
         std::to_string(numberOfFaces));
     }
     for (int label = 1; label <= 2; ++label)
@@ -213,7 +213,7 @@ std::string SimilarityModel::Load(
       {
         if (labels[static_cast<size_t>(f)] != 0)
         {
-          throw std::runtime_error("face " + std::to_string(f) + " is labeled twice");
+          throw Error("face " + std::to_string(f) + " is labeled twice");
         }
         labels[static_cast<size_t>(f)] = label;
       }
@@ -221,7 +221,7 @@ std::string SimilarityModel::Load(
     const Json& list = Field(model, "relationSets", "the model");
     if (!list.is_array())
     {
-      throw std::runtime_error("\"relationSets\" is not a list");
+      throw Error("\"relationSets\" is not a list");
     }
     const double lowest = S.Grid()[0], highest = S.Grid()[S.NumberOfScales() - 1];
     for (size_t k = 0; k < list.size(); ++k)
@@ -233,12 +233,12 @@ std::string SimilarityModel::Load(
       set.Scale = Number(Field(item, "scale", where), where + " scale");
       if (set.GridScale < lowest || set.GridScale > highest)
       {
-        throw std::runtime_error(where + " has a scale outside the signature's");
+        throw Error(where + " has a scale outside the signature's");
       }
       const Json& interval = Field(item, "interval", where);
       if (!interval.is_array() || interval.size() != 2)
       {
-        throw std::runtime_error(where + " interval is not two numbers");
+        throw Error(where + " interval is not two numbers");
       }
       set.IntervalMin = Number(interval[0], where + " interval");
       set.IntervalMax = Number(interval[1], where + " interval");
@@ -247,7 +247,7 @@ std::string SimilarityModel::Load(
       const Json& bumps = Field(item, "bumps", where);
       if (!bumps.is_array())
       {
-        throw std::runtime_error(where + " bumps is not a list");
+        throw Error(where + " bumps is not a list");
       }
       for (size_t b = 0; b < bumps.size(); ++b)
       {
@@ -255,7 +255,7 @@ std::string SimilarityModel::Load(
         const std::string what = where + " bump " + std::to_string(b);
         if (!bump.is_array() || bump.size() != 4)
         {
-          throw std::runtime_error(what + " is not [vertex, centre, offset, width]");
+          throw Error(what + " is not [vertex, centre, offset, width]");
         }
         Bump parsed;
         parsed.Vertex = Index(bump[0], vertices, what + " vertex");
@@ -264,7 +264,7 @@ std::string SimilarityModel::Load(
         parsed.Width = Number(bump[3], what + " width");
         if (!(parsed.Width > 0.0))
         {
-          throw std::runtime_error(what + " has a width that is not positive");
+          throw Error(what + " has a width that is not positive");
         }
         set.Bumps.push_back(parsed);
       }
@@ -273,11 +273,10 @@ std::string SimilarityModel::Load(
   }
   catch (const std::exception& error)
   {
-    return "the model file '" + path + "' was not loaded: " + error.what();
+    throw Error("the model file '" + path + "' was not loaded: " + error.what());
   }
   this->Sets = std::move(sets);
   this->ApplyCommittedBumps();
   faceLabels = std::move(labels);
-  return {};
 }
 } // namespace selfsim

@@ -2,6 +2,7 @@
 #include "vtkSimilarityMap.h"
 
 #include "selfsimLabels.h"
+#include "selfsimError.h"
 #include "selfsimMultiScaleArrays.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimSimilarityModel.h"
@@ -138,8 +139,6 @@ int vtkSimilarityMap::RequestData(
   std::vector<signed char> vertexLabels;
   int conflicts = 0;
   const bool multiScale = this->Method == MultiScaleMethod;
-  std::string error = selfsim::SimilarityModel::VertexLabels(
-    mesh.Faces, mesh.NumberOfVertices(), faceLabels, vertexLabels, conflicts, multiScale);
   selfsim::SimilarityOptions options;
   options.Rule = this->NoDissimilarRule == DiscriminativeRule
     ? selfsim::NoDissimilarRule::Discriminative
@@ -152,13 +151,15 @@ int vtkSimilarityMap::RequestData(
   options.IntervalQuantile = this->IntervalQuantile;
   options.DissimilarReach = this->DissimilarReach;
   selfsim::SimilarityResult result;
-  if (error.empty())
+  try
   {
-    error = internal.Kernel.Evaluate(vertexLabels, options, result);
+    selfsim::SimilarityModel::VertexLabels(
+      mesh.Faces, mesh.NumberOfVertices(), faceLabels, vertexLabels, conflicts, multiScale);
+    internal.Kernel.Evaluate(vertexLabels, options, result);
   }
-  if (!error.empty())
+  catch (const selfsim::Error& error)
   {
-    vtkErrorMacro(<< "No similarity map: " << error << ".");
+    vtkErrorMacro(<< "No similarity map: " << error.what() << ".");
     this->SetErrorCode(vtkErrorCode::UserError);
     return 0;
   }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkSimilarityModel.h"
 
+#include "selfsimError.h"
+
 #include "selfsimMultiScaleArrays.h"
 #include "selfsimSimilarityModelInternals.h"
 
@@ -50,10 +52,13 @@ std::string vtkSimilarityModel::Internals::PrepareSignature(
   if (!same)
   {
     droppedCommitted = !this->Kernel.Committed().empty();
-    const std::string error = this->Kernel.SetSignature(name, values, scales, arrays.Kind);
-    if (!error.empty())
+    try
     {
-      return error;
+      this->Kernel.SetSignature(name, values, scales, arrays.Kind);
+    }
+    catch (const selfsim::Error& error)
+    {
+      return error.what();
     }
     this->HaveRelationSet = false;
     this->LatestCellLabels.clear();
@@ -193,10 +198,13 @@ int vtkSimilarityModel::Save(const char* fileName)
                      "first.");
     return 0;
   }
-  const std::string error = this->Internal->Kernel.Save(fileName, this->Internal->LatestCellLabels);
-  if (!error.empty())
+  try
   {
-    vtkErrorMacro(<< "The model was not saved: " << error << ".");
+    this->Internal->Kernel.Save(fileName, this->Internal->LatestCellLabels);
+  }
+  catch (const selfsim::Error& error)
+  {
+    vtkErrorMacro(<< "The model was not saved: " << error.what() << ".");
     return 0;
   }
   return 1;
@@ -224,11 +232,13 @@ int vtkSimilarityModel::Load(const char* fileName, vtkPolyData* mesh, const char
     return 0;
   }
   std::vector<int> labels;
-  const std::string error =
-    internal.Kernel.Load(fileName, static_cast<int>(mesh->GetNumberOfCells()), labels);
-  if (!error.empty())
+  try
   {
-    vtkErrorMacro(<< error << ".");
+    internal.Kernel.Load(fileName, static_cast<int>(mesh->GetNumberOfCells()), labels);
+  }
+  catch (const selfsim::Error& error)
+  {
+    vtkErrorMacro(<< error.what() << ".");
     return 0;
   }
   internal.Regions.clear();

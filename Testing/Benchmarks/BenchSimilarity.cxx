@@ -45,10 +45,7 @@ int main(int argc, char** argv)
   }
   const Eigen::VectorXd scales = Eigen::VectorXd::LinSpaced(a, -6.0, 2.0).array().exp();
   selfsim::SimilarityModel model;
-  if (!model.SetSignature("S", S, scales, selfsim::ScaleKind::Log).empty())
-  {
-    return 1;
-  }
+  model.SetSignature("S", S, scales, selfsim::ScaleKind::Log);
   // 2500 similar vertices around one pole, 2500 dissimilar spread over the rest (5000
   // labeled; many of them inside the similar interval, so the exception map has work).
   const int labeledEach = quick ? 100 : 2500;

@@ -2,6 +2,7 @@
 // Builds a regular octahedron with SelfSim::Core alone and prints facts its kernels compute:
 // edges, the dual graph's shortest face path, a surface point and a multi-scale column.
 #include <selfsimDualGraph.h>
+#include <selfsimError.h>
 #include <selfsimLabels.h>
 #include <selfsimMeshOperators.h>
 #include <selfsimMeshTopology.h>
@@ -29,8 +30,15 @@ int main()
   selfsim::MultiScaleSignature signature;
   Eigen::MatrixXd values(6, 2);
   values << 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6;
-  const std::string error =
+  std::string error;
+  try
+  {
     signature.Set("Height", values, Eigen::Vector2d(1.0, 4.0), selfsim::ScaleKind::Log);
+  }
+  catch (const selfsim::Error& failure)
+  {
+    error = failure.what();
+  }
   Eigen::VectorXd column;
   signature.Column(selfsim::GridVariable(selfsim::ScaleKind::Log, 2.0), column);
   std::cout << "edges " << topology.NumberOfEdges() << " path " << search.PathTo(6).size()

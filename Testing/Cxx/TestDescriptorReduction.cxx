@@ -259,9 +259,9 @@ TEST(DescriptorReduction, DivergenceMDSRecoversALine)
   EXPECT_GE(reduced.minCoeff(), 0.0);
   EXPECT_LE(reduced.maxCoeff(), 1.0);
   const std::string file = selfsim::test::ScratchFile("line_as.json");
-  ASSERT_EQ(selfsim::SaveDescriptorTransform(file, transform), "");
+  ASSERT_NO_THROW(selfsim::SaveDescriptorTransform(file, transform));
   selfsim::DescriptorTransform loaded;
-  ASSERT_EQ(selfsim::LoadDescriptorTransform(file, loaded), "");
+  ASSERT_NO_THROW(selfsim::LoadDescriptorTransform(file, loaded));
   EXPECT_EQ(loaded.Method, "kl-mds");
   EXPECT_EQ(loaded.Apply(X), reduced);
   // Zero deviations: finite thanks to the floor.

@@ -2,6 +2,7 @@
 // vtkMinCutSegmentation and its kernel: capacities on hand-built hinges, Figure 9 (a flat
 // subdivided icosahedron), a body with equal protrusions, the PSB hand and octopus (when the
 // shared data is present), several families, pieces, and the error paths.
+#include "selfsimError.h"
 #include "selfsimMinCut.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimTestMeshes.h"
@@ -288,11 +289,11 @@ TEST(MinCut, CutAndComponents)
 // int counters are refused before it is called.
 TEST(MinCut, MaxflowErrorsThrow)
 {
-  EXPECT_THROW(selfsim::ReserveMaxflowGraph(10, 2'000'000'000LL), std::runtime_error);
-  EXPECT_THROW(selfsim::ReserveMaxflowGraph(-1, 1), std::runtime_error);
+  EXPECT_THROW(selfsim::ReserveMaxflowGraph(10, 2'000'000'000LL), selfsim::Error);
+  EXPECT_THROW(selfsim::ReserveMaxflowGraph(-1, 1), selfsim::Error);
 #if !defined(__SANITIZE_ADDRESS__)
   // About 100 GB of nodes: malloc fails, the callback throws.
-  EXPECT_THROW(selfsim::ReserveMaxflowGraph(2'000'000'000LL, 1'000'000'000LL), std::runtime_error);
+  EXPECT_THROW(selfsim::ReserveMaxflowGraph(2'000'000'000LL, 1'000'000'000LL), selfsim::Error);
 #endif
   EXPECT_NO_THROW(selfsim::ReserveMaxflowGraph(100, 100));
 }

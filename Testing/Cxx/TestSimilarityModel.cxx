@@ -2,6 +2,7 @@
 // The similarity model's kernel on hand-made signatures: the objective against brute force,
 // the refinement, the falloff, the interval and exception rules (Figure 5), unit invariance,
 // persistence and the error paths.
+#include "selfsimError.h"
 #include "selfsimSimilarityModel.h"
 #include "selfsimTestMeshes.h"
 
@@ -16,6 +17,21 @@ using namespace selfsim;
 
 namespace
 {
+/// The message of the selfsim::Error that call throws ("" when it throws none).
+template <typename Call>
+std::string ErrorOf(Call call)
+{
+  try
+  {
+    call();
+  }
+  catch (const selfsim::Error& error)
+  {
+    return error.what();
+  }
+  return {};
+}
+
 /// E_scale by the O(k²) definition on MAD-unit values.
 double BruteForce(
   const Eigen::VectorXd& column, const std::vector<int>& P, const std::vector<int>& N)
@@ -52,7 +68,7 @@ SimilarityModel Flat(const std::vector<double>& values)
     S.row(static_cast<Eigen::Index>(i)).setConstant(values[i]);
   }
   SimilarityModel model;
-  EXPECT_EQ(model.SetSignature("S", S, Eigen::Vector2d(0.0, 1.0), ScaleKind::Linear), "");
+  EXPECT_NO_THROW(model.SetSignature("S", S, Eigen::Vector2d(0.0, 1.0), ScaleKind::Linear));
   return model;
 }
 } // namespace
@@ -73,7 +89,7 @@ TEST(SimilarityModel, ObjectiveEqualsBruteForceAndRefinementNeverWorse)
   }
   Eigen::VectorXd scales = Eigen::VectorXd::LinSpaced(a, 0.01, 10.0);
   SimilarityModel model;
-  ASSERT_EQ(model.SetSignature("S", S, scales, ScaleKind::Log), "");
+  ASSERT_NO_THROW(model.SetSignature("S", S, scales, ScaleKind::Log));
   std::vector<signed char> labels(n, Unlabeled);
   std::vector<int> P, N;
   for (int v = 0; v < 40; ++v)
@@ -87,7 +103,7 @@ TEST(SimilarityModel, ObjectiveEqualsBruteForceAndRefinementNeverWorse)
     N.push_back(v);
   }
   SimilarityResult result;
-  ASSERT_EQ(model.Evaluate(labels, {}, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, {}, result));
   ASSERT_EQ(result.Objective.size(), a);
   for (int j = 0; j < a; ++j)
   {
@@ -105,7 +121,7 @@ TEST(SimilarityModel, ObjectiveEqualsBruteForceAndRefinementNeverWorse)
   SimilarityOptions coarse;
   coarse.Refine = false;
   SimilarityResult unrefined;
-  ASSERT_EQ(model.Evaluate(labels, coarse, unrefined), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, coarse, unrefined));
   EXPECT_EQ(unrefined.ChosenObjective, unrefined.CoarseObjective);
 }
 
@@ -138,7 +154,7 @@ TEST(SimilarityModel, ExceptionRules)
   const std::vector<signed char> labels = { SimilarLabel, SimilarLabel, DissimilarLabel,
     DissimilarLabel, Unlabeled, Unlabeled, Unlabeled, Unlabeled };
   SimilarityResult result;
-  ASSERT_EQ(model.Evaluate(labels, {}, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, {}, result));
   EXPECT_NEAR(result.Set.IntervalMin * unit, 1.0, 1e-12);
   EXPECT_NEAR(result.Set.IntervalMax * unit, 2.0, 1e-12);
   EXPECT_EQ(result.PushedDissimilar, 1);
@@ -171,12 +187,12 @@ TEST(SimilarityModel, SingleSimilarVertexInterval)
   SimilarityResult result;
   std::vector<signed char> labels = { SimilarLabel, DissimilarLabel, DissimilarLabel, Unlabeled,
     Unlabeled, Unlabeled };
-  ASSERT_EQ(model.Evaluate(labels, {}, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, {}, result));
   EXPECT_NEAR(result.Set.IntervalMin * unit, 1.5, 1e-12);
   EXPECT_NEAR(result.Set.IntervalMax * unit, 3.5, 1e-12);
   EXPECT_EQ(result.Similar, (std::vector<unsigned char>{ 1, 0, 0, 0, 1, 0 }));
   labels[2] = Unlabeled;
-  ASSERT_EQ(model.Evaluate(labels, {}, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, {}, result));
   EXPECT_NEAR(result.Set.IntervalMin * unit, 1.5, 1e-12);
   EXPECT_NEAR(result.Set.IntervalMax * unit, 4.0, 1e-12);
 }
@@ -191,8 +207,8 @@ TEST(SimilarityModel, CommittedBumpsAndTheirWidth)
     S.col(j) << 1.0, 2.0, 1.5 + 2.0 * std::abs(u - 0.3), 4.0, 1.6;
   }
   SimilarityModel model;
-  ASSERT_EQ(
-    model.SetSignature("S", S, Eigen::VectorXd::LinSpaced(a, 0.0, 1.0), ScaleKind::Linear), "");
+  ASSERT_NO_THROW(
+    model.SetSignature("S", S, Eigen::VectorXd::LinSpaced(a, 0.0, 1.0), ScaleKind::Linear));
   const double unit = model.Signature().Unit();
   // A set committed at u = 0.3 with one bump on vertex 4 (width 0.3: the nearer bound, 0).
   RelationSet set;
@@ -213,7 +229,7 @@ TEST(SimilarityModel, CommittedBumpsAndTheirWidth)
   const std::vector<signed char> labels = { SimilarLabel, SimilarLabel, DissimilarLabel, Unlabeled,
     Unlabeled };
   SimilarityResult later;
-  ASSERT_EQ(model.Evaluate(labels, {}, later), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, {}, later));
   const double us = later.Set.GridScale;
   const double expectedWidth = std::min({ us - 0.0, 1.0 - us, std::abs(us - 0.3) });
   for (const Bump& bump : later.Set.Bumps)
@@ -247,11 +263,11 @@ TEST(SimilarityModel, UnitsDoNotMatter)
   }
   const Eigen::VectorXd scales = Eigen::VectorXd::LinSpaced(8, 1.0, 8.0);
   SimilarityModel metres, millimetres;
-  ASSERT_EQ(metres.SetSignature("S", S, scales, ScaleKind::Log), "");
-  ASSERT_EQ(millimetres.SetSignature("S", 1000.0 * S, scales, ScaleKind::Log), "");
+  ASSERT_NO_THROW(metres.SetSignature("S", S, scales, ScaleKind::Log));
+  ASSERT_NO_THROW(millimetres.SetSignature("S", 1000.0 * S, scales, ScaleKind::Log));
   SimilarityResult a, b;
-  ASSERT_EQ(metres.Evaluate(labels, {}, a), "");
-  ASSERT_EQ(millimetres.Evaluate(labels, {}, b), "");
+  ASSERT_NO_THROW(metres.Evaluate(labels, {}, a));
+  ASSERT_NO_THROW(millimetres.Evaluate(labels, {}, b));
   EXPECT_NEAR(a.Set.Scale, b.Set.Scale, 1e-9 * a.Set.Scale);
   EXPECT_EQ(a.Similar, b.Similar);
   EXPECT_NEAR(a.Set.IntervalMin * metres.Signature().Unit() * 1000.0,
@@ -273,7 +289,7 @@ TEST(SimilarityModel, PersistenceRoundTripAndErrors)
   }
   const Eigen::VectorXd scales = Eigen::VectorXd::LinSpaced(6, 0.1, 0.6);
   SimilarityModel model;
-  ASSERT_EQ(model.SetSignature("SSDS", S, scales, ScaleKind::LogLength), "");
+  ASSERT_NO_THROW(model.SetSignature("SSDS", S, scales, ScaleKind::LogLength));
   std::vector<signed char> labels(n, Unlabeled);
   for (int v = 0; v < 8; ++v)
   {
@@ -281,27 +297,27 @@ TEST(SimilarityModel, PersistenceRoundTripAndErrors)
     labels[60 + v] = DissimilarLabel;
   }
   SimilarityResult first;
-  ASSERT_EQ(model.Evaluate(labels, {}, first), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, {}, first));
   model.Commit(first.Set);
   std::vector<signed char> next(n, Unlabeled);
   next[30] = next[31] = SimilarLabel;
   SimilarityResult before;
-  ASSERT_EQ(model.Evaluate(next, {}, before), "");
+  ASSERT_NO_THROW(model.Evaluate(next, {}, before));
 
   const int faces = 50;
   std::vector<int> faceLabels(faces, 0);
   faceLabels[3] = 1;
   faceLabels[7] = 2;
   const std::string path = test::ScratchFile("model.json");
-  ASSERT_EQ(model.Save(path, faceLabels), "");
+  ASSERT_NO_THROW(model.Save(path, faceLabels));
   SimilarityModel loaded;
-  ASSERT_EQ(loaded.SetSignature("SSDS", S, scales, ScaleKind::LogLength), "");
+  ASSERT_NO_THROW(loaded.SetSignature("SSDS", S, scales, ScaleKind::LogLength));
   std::vector<int> loadedLabels;
-  ASSERT_EQ(loaded.Load(path, faces, loadedLabels), "");
+  ASSERT_NO_THROW(loaded.Load(path, faces, loadedLabels));
   EXPECT_EQ(loadedLabels, faceLabels);
   ASSERT_EQ(loaded.Committed().size(), 1u);
   SimilarityResult after;
-  ASSERT_EQ(loaded.Evaluate(next, {}, after), "");
+  ASSERT_NO_THROW(loaded.Evaluate(next, {}, after));
   EXPECT_EQ(after.Similar, before.Similar); // bit for bit
   EXPECT_EQ(after.Score, before.Score);
   EXPECT_EQ(after.Set.GridScale, before.Set.GridScale);
@@ -311,17 +327,17 @@ TEST(SimilarityModel, PersistenceRoundTripAndErrors)
   auto unchanged = [&](SimilarityModel& target, const std::string& file, int faceCount)
   {
     std::vector<int> out = { 42 };
-    const std::string error = target.Load(file, faceCount, out);
-    EXPECT_NE(error, "");
+    const std::string error = ErrorOf([&] { target.Load(file, faceCount, out); });
+    EXPECT_FALSE(error.empty());
     EXPECT_EQ(out, std::vector<int>{ 42 });
     return error;
   };
   SimilarityModel other;
-  ASSERT_EQ(other.SetSignature("SSDS", S.topRows(100), scales, ScaleKind::LogLength), "");
+  ASSERT_NO_THROW(other.SetSignature("SSDS", S.topRows(100), scales, ScaleKind::LogLength));
   EXPECT_NE(unchanged(other, path, faces).find("120 vertices"), std::string::npos);
   EXPECT_TRUE(other.Committed().empty());
   SimilarityModel changed;
-  ASSERT_EQ(changed.SetSignature("SSDS", 1.01 * S, scales, ScaleKind::LogLength), "");
+  ASSERT_NO_THROW(changed.SetSignature("SSDS", 1.01 * S, scales, ScaleKind::LogLength));
   EXPECT_NE(unchanged(changed, path, faces).find("checksum"), std::string::npos);
   EXPECT_NE(unchanged(loaded, path, faces + 1).find("faces"), std::string::npos);
   EXPECT_EQ(loaded.Committed().size(), 1u);
@@ -340,7 +356,7 @@ TEST(SimilarityModel, PersistenceRoundTripAndErrors)
   unchanged(loaded, test::ScratchFile("does_not_exist.json"), faces);
   EXPECT_EQ(loaded.Committed().size(), 1u);
   SimilarityResult still;
-  ASSERT_EQ(loaded.Evaluate(next, {}, still), "");
+  ASSERT_NO_THROW(loaded.Evaluate(next, {}, still));
   EXPECT_EQ(still.Similar, before.Similar);
 }
 
@@ -348,31 +364,55 @@ TEST(SimilarityModel, BadInput)
 {
   SimilarityModel model;
   SimilarityResult result;
-  EXPECT_NE(model.Evaluate({ SimilarLabel, Unlabeled }, {}, result).find("no signature"),
+  EXPECT_NE(ErrorOf(
+              [&] {
+                model.Evaluate({ SimilarLabel, Unlabeled }, {}, result);
+              })
+              .find("no signature"),
     std::string::npos);
-  EXPECT_NE(
-    model
-      .SetSignature("S", Eigen::MatrixXd::Ones(4, 1), Eigen::VectorXd::Ones(1), ScaleKind::Linear)
-      .find("at least 2"),
+  EXPECT_NE(ErrorOf(
+              [&]
+              {
+                model.SetSignature(
+                  "S", Eigen::MatrixXd::Ones(4, 1), Eigen::VectorXd::Ones(1), ScaleKind::Linear);
+              })
+              .find("at least 2"),
     std::string::npos);
-  EXPECT_NE(
-    model.SetSignature("S", Eigen::MatrixXd::Ones(4, 2), Eigen::Vector2d(1, 2), ScaleKind::Linear)
-      .find("constant"),
+  EXPECT_NE(ErrorOf(
+              [&] {
+                model.SetSignature(
+                  "S", Eigen::MatrixXd::Ones(4, 2), Eigen::Vector2d(1, 2), ScaleKind::Linear);
+              })
+              .find("constant"),
     std::string::npos);
-  EXPECT_NE(
-    model.SetSignature("S", Eigen::MatrixXd::Random(4, 2), Eigen::Vector2d(2, 1), ScaleKind::Linear)
-      .find("increase"),
+  EXPECT_NE(ErrorOf(
+              [&]
+              {
+                model.SetSignature(
+                  "S", Eigen::MatrixXd::Random(4, 2), Eigen::Vector2d(2, 1), ScaleKind::Linear);
+              })
+              .find("increase"),
     std::string::npos);
   EXPECT_FALSE(model.HasSignature());
   model = Flat({ 1, 2, 3, 4 });
-  EXPECT_NE(model.Evaluate({ Unlabeled, Unlabeled, DissimilarLabel, Unlabeled }, {}, result)
+  EXPECT_NE(ErrorOf(
+              [&] {
+                model.Evaluate({ Unlabeled, Unlabeled, DissimilarLabel, Unlabeled }, {}, result);
+              })
               .find("no similar"),
     std::string::npos);
-  EXPECT_NE(
-    model.Evaluate({ SimilarLabel, SimilarLabel, DissimilarLabel, DissimilarLabel }, {}, result)
-      .find("every vertex"),
+  EXPECT_NE(ErrorOf(
+              [&] {
+                model.Evaluate(
+                  { SimilarLabel, SimilarLabel, DissimilarLabel, DissimilarLabel }, {}, result);
+              })
+              .find("every vertex"),
     std::string::npos);
-  EXPECT_NE(model.Evaluate({ SimilarLabel, Unlabeled }, {}, result).find("vertex labels"),
+  EXPECT_NE(ErrorOf(
+              [&] {
+                model.Evaluate({ SimilarLabel, Unlabeled }, {}, result);
+              })
+              .find("vertex labels"),
     std::string::npos);
 
   // Face labels to vertex labels: adjacent strokes leave the shared vertices unlabeled.
@@ -380,12 +420,16 @@ TEST(SimilarityModel, BadInput)
   F << 0, 1, 2, 1, 3, 2;
   std::vector<signed char> vertexLabels;
   int conflicts = -1;
-  EXPECT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, vertexLabels, conflicts), "");
+  EXPECT_NO_THROW(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, vertexLabels, conflicts));
   EXPECT_EQ(conflicts, 2);
   EXPECT_EQ(vertexLabels, (std::vector<signed char>{ 1, 0, 0, 2 }));
-  EXPECT_NE(SimilarityModel::VertexLabels(F, 4, { 1, 3 }, vertexLabels, conflicts).find("label 3"),
+  EXPECT_NE(ErrorOf(
+              [&] {
+                SimilarityModel::VertexLabels(F, 4, { 1, 3 }, vertexLabels, conflicts);
+              })
+              .find("label 3"),
     std::string::npos);
-  EXPECT_NE(SimilarityModel::VertexLabels(F, 4, { 1 }, vertexLabels, conflicts), "");
+  EXPECT_THROW(SimilarityModel::VertexLabels(F, 4, { 1 }, vertexLabels, conflicts), selfsim::Error);
 }
 
 // The multi-scale classification on a hand-made signature (10 samples): inside at half the
@@ -415,8 +459,8 @@ TEST(SimilarityModel, MultiScaleClassification)
     S.row(18 + i).setConstant(5.0 + 0.1 * i);
   }
   SimilarityModel model;
-  ASSERT_EQ(
-    model.SetSignature("S", S, Eigen::VectorXd::LinSpaced(a, 0.0, 1.0), ScaleKind::Linear), "");
+  ASSERT_NO_THROW(
+    model.SetSignature("S", S, Eigen::VectorXd::LinSpaced(a, 0.0, 1.0), ScaleKind::Linear));
   std::vector<signed char> labels(static_cast<size_t>(n), Unlabeled);
   for (int v = 0; v < 10; ++v)
   {
@@ -433,7 +477,7 @@ TEST(SimilarityModel, MultiScaleClassification)
       EXPECT_EQ(similar(v), result.Score[v] >= 0.0) << v; // labeled vertices too
     }
   };
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   consistent();
   EXPECT_TRUE(similar(10));
   EXPECT_TRUE(similar(11));
@@ -442,7 +486,7 @@ TEST(SimilarityModel, MultiScaleClassification)
   EXPECT_FALSE(similar(15));
   EXPECT_FALSE(similar(20));
   options.IntervalMargin = 0.0;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   EXPECT_FALSE(similar(13));
   EXPECT_TRUE(similar(10));
 
@@ -450,11 +494,11 @@ TEST(SimilarityModel, MultiScaleClassification)
   options = SimilarityOptions();
   options.Method = ClassificationMethod::MultiScale;
   labels[14] = SimilarLabel;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   EXPECT_TRUE(similar(15));
   EXPECT_TRUE(similar(17));
   options.IntervalQuantile = 0.1;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   consistent(); // 14, labeled similar, lies outside its own trimmed intervals
   EXPECT_FALSE(similar(15));
   EXPECT_TRUE(similar(10));
@@ -462,10 +506,10 @@ TEST(SimilarityModel, MultiScaleClassification)
 
   // 16 dissimilar: its copy 17 goes (0.01 from 16, 0.1 from the nearest similar curve), the
   // similar set's own copies stay; without reach only 16 itself goes.
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   const std::vector<unsigned char> before = result.Similar;
   labels[16] = DissimilarLabel;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   consistent();
   EXPECT_FALSE(similar(16));
   EXPECT_FALSE(similar(17));
@@ -476,21 +520,21 @@ TEST(SimilarityModel, MultiScaleClassification)
     EXPECT_LE(result.Similar[static_cast<size_t>(v)], before[static_cast<size_t>(v)]) << v;
   }
   options.DissimilarReach = 0.0;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   EXPECT_FALSE(similar(16));
   EXPECT_TRUE(similar(17));
 
   // Options out of range are refused; one similar vertex still has copies.
   SimilarityOptions bad = options;
   bad.IntervalQuantile = 0.5;
-  EXPECT_NE(model.Evaluate(labels, bad, result), "");
+  EXPECT_THROW(model.Evaluate(labels, bad, result), selfsim::Error);
   bad = options;
   bad.ScaleFraction = std::nan("");
-  EXPECT_NE(model.Evaluate(labels, bad, result), "");
+  EXPECT_THROW(model.Evaluate(labels, bad, result), selfsim::Error);
   {
     std::vector<signed char> one(static_cast<size_t>(n), Unlabeled);
     one[10] = SimilarLabel;
-    ASSERT_EQ(model.Evaluate(one, options, result), "");
+    ASSERT_NO_THROW(model.Evaluate(one, options, result));
     EXPECT_TRUE(similar(5)); // 1.05 against 1.05: the same curve
     EXPECT_TRUE(similar(0)); // 1.00: within a tenth of a MAD unit
     EXPECT_FALSE(similar(20));
@@ -499,10 +543,10 @@ TEST(SimilarityModel, MultiScaleClassification)
   // Committed: 16's relation is remembered, so 17 stays out of a later query without labels
   // on 16.
   options.DissimilarReach = 0.25;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   model.Commit(result.Set);
   labels[16] = Unlabeled;
-  ASSERT_EQ(model.Evaluate(labels, options, result), "");
+  ASSERT_NO_THROW(model.Evaluate(labels, options, result));
   EXPECT_FALSE(similar(17));
   EXPECT_FALSE(similar(16));
 }
@@ -514,11 +558,11 @@ TEST(SimilarityModel, ConflictsSimilarWins)
   F << 0, 1, 2, 1, 3, 2;
   std::vector<signed char> labels;
   int conflicts = 0;
-  ASSERT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts), "");
+  ASSERT_NO_THROW(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts));
   EXPECT_EQ(conflicts, 2);
   EXPECT_EQ(
     labels, (std::vector<signed char>{ SimilarLabel, Unlabeled, Unlabeled, DissimilarLabel }));
-  ASSERT_EQ(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts, true), "");
+  ASSERT_NO_THROW(SimilarityModel::VertexLabels(F, 4, { 1, 2 }, labels, conflicts, true));
   EXPECT_EQ(conflicts, 2);
   EXPECT_EQ(labels,
     (std::vector<signed char>{ SimilarLabel, SimilarLabel, SimilarLabel, DissimilarLabel }));

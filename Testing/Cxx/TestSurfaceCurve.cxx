@@ -2,6 +2,7 @@
 // The surface curve model (SelfSim::Curves kernel): unrolling, rigid motions on the surface, the
 // curve energy and its gradient.
 #include "selfsimPolyDataConversion.h"
+#include "selfsimError.h"
 #include "selfsimSurfaceCurve.h"
 #include "selfsimTestMeshes.h"
 
@@ -312,7 +313,7 @@ TEST(SurfaceCurve, BadCurves)
   across.Points.push_back({ 0, Eigen::Vector3d::Constant(1.0 / 3) });
   across.Points.push_back(
     { static_cast<int>(plane.Faces.rows()), Eigen::Vector3d::Constant(1.0 / 3) });
-  EXPECT_THROW(apart.Unroll(across), std::runtime_error);
+  EXPECT_THROW(apart.Unroll(across), selfsim::Error);
 }
 
 #include "selfsimCurvePropagation.h"

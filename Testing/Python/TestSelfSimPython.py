@@ -115,6 +115,33 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(ids.GetValue(0), 0)  # a labeled similar cell is in the first segment
         self.assertEqual(segmentation.GetSegmentPieces().GetNumberOfBlocks(), count)
 
+    def test_session(self):
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "joint.off"))
+        hks = selfsim.vtkHeatKernelSignature()
+        hks.SetInputConnection(reader.GetOutputPort())
+        hks.Update()
+        session = selfsim.vtkSimilaritySession()
+        session.SetMesh(hks.GetOutput())
+        cells = vtkIdList()
+        for c in (0, 1, 2, 3):
+            cells.InsertNextId(c)
+        self.assertEqual(session.Label(cells, 1), 4)
+        self.assertEqual(session.Query(), 1)
+        similar = session.GetNumberOfSimilarPoints()
+        self.assertGreater(similar, 0)
+        self.assertEqual(session.Segment(), 1)
+        self.assertGreaterEqual(session.GetNumberOfSegments(), 1)
+        self.assertEqual(session.Undo(), 1)
+        self.assertEqual(session.GetNumberOfLabeledCells(1), 0)
+        self.assertEqual(session.Query(), 0)  # nothing labeled: no map
+        session.Label(cells, 1)
+        self.assertEqual(session.Query(), 1)
+        self.assertEqual(session.GetNumberOfSimilarPoints(), similar)
+        self.assertEqual(session.Commit(), 1)
+        self.assertEqual(session.GetNumberOfCommittedSets(), 1)
+        self.assertEqual(session.GetModel().GetNumberOfCommittedSets(), 1)
+
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
         from vtkmodules.vtkCommonDataModel import vtkPolyData
