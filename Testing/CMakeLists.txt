@@ -2,6 +2,13 @@ find_package(GTest REQUIRED)
 # The image regression tests use VTK's own machinery (vtkTesting).
 find_package(VTK REQUIRED COMPONENTS TestingRendering)
 add_subdirectory(Cxx)
+# The tests of each module, next to it.
+foreach (folder IN ITEMS Filters/Core Filters/Mesh Filters/Signatures Filters/Similarity
+    Filters/Segmentation Filters/Curves Filters/Descriptors Filters/Session Widgets)
+  string(REPLACE "/" "_" binary "${folder}")
+  add_subdirectory(
+    "${PROJECT_SOURCE_DIR}/${folder}/Testing/Cxx" "${CMAKE_CURRENT_BINARY_DIR}/${binary}")
+endforeach ()
 add_subdirectory(Apps)
 if (SELFSIM_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)

@@ -13,6 +13,7 @@
 #ifndef selfsimSurfacePicker_h
 #define selfsimSurfacePicker_h
 
+#include "SelfSimWidgetsModule.h"
 #include "selfsimDualGraph.h"
 #include "selfsimGeometryKey.h"
 #include "selfsimSurfacePoint.h"
@@ -38,7 +39,7 @@ struct SurfacePick : SurfacePoint
   double Normal[3] = { 0.0, 0.0, 1.0 };
 };
 
-class SurfacePicker
+class SELFSIMWIDGETS_EXPORT SurfacePicker
 {
 public:
   SurfacePicker();

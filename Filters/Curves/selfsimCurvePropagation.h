@@ -19,6 +19,7 @@
 #ifndef selfsimCurvePropagation_h
 #define selfsimCurvePropagation_h
 
+#include "SelfSimCurvesModule.h"
 #include "selfsimSurfaceCurve.h"
 
 #include <vector>
@@ -64,8 +65,8 @@ struct PropagationStatistics
  * Suggestions for source on surface with the vertex signature phi (#V). Fewer than asked when
  * fewer non-overlapping placements exist. Deterministic; seeds are optimised in parallel.
  */
-std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface, const Eigen::VectorXd& phi,
-  const SurfaceCurve& source, const PropagationOptions& options,
+SELFSIMCURVES_EXPORT std::vector<CurveSuggestion> PropagateCurve(const CurveSurface& surface,
+  const Eigen::VectorXd& phi, const SurfaceCurve& source, const PropagationOptions& options,
   PropagationStatistics* statistics = nullptr);
 
 } // namespace selfsim

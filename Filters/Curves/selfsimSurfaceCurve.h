@@ -21,6 +21,7 @@
 #ifndef selfsimSurfaceCurve_h
 #define selfsimSurfaceCurve_h
 
+#include "SelfSimCurvesModule.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimDualGraph.h"
 #include "selfsimSurfacePoint.h"
@@ -57,13 +58,13 @@ struct CurveCover
 };
 
 /// A rigid motion of the plane: rotation by Angle about the first point, then Translation.
-struct PlaneMotion
+struct SELFSIMCURVES_EXPORT PlaneMotion
 {
   Eigen::Vector2d Translation = Eigen::Vector2d::Zero();
   double Angle = 0.0;
 };
 
-class CurveSurface
+class SELFSIMCURVES_EXPORT CurveSurface
 {
 public:
   /// V #V×3, F #F×3 (copied).
@@ -120,7 +121,7 @@ private:
 };
 
 /// The moved points' 2-D positions: R(θ)(p − p₀) + p₀ + t.
-std::vector<Eigen::Vector2d> MovedPoints(
+SELFSIMCURVES_EXPORT std::vector<Eigen::Vector2d> MovedPoints(
   const std::vector<Eigen::Vector2d>& points, const PlaneMotion& motion);
 
 /**
@@ -128,13 +129,13 @@ std::vector<Eigen::Vector2d> MovedPoints(
  * moved curve's values from phi (#V, barycentric interpolation); gradient (optional) in
  * (x, y, θ) from φ's affine form in each unrolled face of movedCover (eqs. 8–12).
  */
-double CurveEnergy(const FaceMatrix& F, const Eigen::VectorXd& phi,
+SELFSIMCURVES_EXPORT double CurveEnergy(const FaceMatrix& F, const Eigen::VectorXd& phi,
   const std::vector<double>& sourceValues, const SurfaceCurve& moved, const CurveCover& movedCover,
   const std::vector<Eigen::Vector2d>& unmovedPoints, const PlaneMotion& motion,
   Eigen::Vector3d* gradient = nullptr);
 
 /// φ at every point of curve.
-std::vector<double> CurveValues(
+SELFSIMCURVES_EXPORT std::vector<double> CurveValues(
   const FaceMatrix& F, const Eigen::VectorXd& phi, const SurfaceCurve& curve);
 
 } // namespace selfsim

@@ -49,7 +49,7 @@ public:
   ///@{
   /// How a copy is aligned with its curve: 0 FirstPointFrame, 1 BestFit (needs as many points
   /// on the target as on the source, as suggestions have). Default BestFit: one point's normal
-  /// tilts copies visibly on fingers (Documentation/Curves.md).
+  /// tilts copies visibly on fingers (Documentation/Architecture.md, "Curves").
   vtkSetClampMacro(Alignment, int, FirstPointFrame, BestFit);
   vtkGetMacro(Alignment, int);
   void SetAlignmentToFirstPointFrame() { this->SetAlignment(FirstPointFrame); }

@@ -14,6 +14,7 @@
 #ifndef selfsimCurvature_h
 #define selfsimCurvature_h
 
+#include "SelfSimDescriptorsModule.h"
 #include "selfsimTriangleMesh.h"
 
 #include <Eigen/Core>
@@ -39,7 +40,7 @@ struct Curvatures
  * rings + 2). Vertices without enough neighbours get 0. Parallel; independent of the thread
  * count.
  */
-Curvatures EstimateCurvatures(
+SELFSIMDESCRIPTORS_EXPORT Curvatures EstimateCurvatures(
   const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N, int rings = 2);
 
 /**
@@ -48,9 +49,9 @@ Curvatures EstimateCurvatures(
  * weighted by weights (empty: all 1), in the frame of the normal. Convex positive. False (and
  * 0) when there are too few points or the fit degenerates.
  */
-bool FitQuadraticPatch(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
-  const std::vector<Eigen::Vector3d>& points, const std::vector<double>& weights, double& H,
-  double& K);
+SELFSIMDESCRIPTORS_EXPORT bool FitQuadraticPatch(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& normal, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<double>& weights, double& H, double& K);
 
 /**
  * Goldfeather & Interrante's cubic-order fit (ACM TOG 2004, "ANCE"): the height field
@@ -58,17 +59,17 @@ bool FitQuadraticPatch(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
  * points (normals per point, unit), each giving its height and two slopes; curvatures from the
  * Weingarten matrix [[a, b], [b, c]]. Convex positive. False with fewer than 7 equations.
  */
-bool FitCubicPatch(const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
-  const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
-  double& H, double& K);
+SELFSIMDESCRIPTORS_EXPORT bool FitCubicPatch(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& normal, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<Eigen::Vector3d>& normals, double& H, double& K);
 
 /// Koenderink & van Doorn's shape index (2/π)·atan((k1 + k2)/(k1 − k2)), in [−1, 1]: 1 a cap,
 /// 0 a saddle, −1 a cup (±1 at umbilics by the sign of k1 + k2; 0 at flat points).
-double ShapeIndex(double k1, double k2);
+SELFSIMDESCRIPTORS_EXPORT double ShapeIndex(double k1, double k2);
 
 /// Koenderink & van Doorn's curvedness on a log scale, (2/π)·ln max(√((k1² + k2²)/2), floor),
 /// as the survey uses it ("arctan and log"); floor (1/length, > 0) keeps flat points finite.
-double Curvedness(double k1, double k2, double floor);
+SELFSIMDESCRIPTORS_EXPORT double Curvedness(double k1, double k2, double floor);
 
 } // namespace selfsim
 

@@ -132,9 +132,14 @@ Eigen::MatrixXd DescriptorTransform::Divergences(const Eigen::MatrixXd& X) const
   return delta;
 }
 
+std::string ReductionMethodName(ReductionMethod method)
+{
+  return method == ReductionMethod::KLMDS ? "kl-mds" : "pca";
+}
+
 Eigen::MatrixXd DescriptorTransform::Apply(const Eigen::MatrixXd& X) const
 {
-  const Eigen::MatrixXd scores = this->Method == "kl-mds"
+  const Eigen::MatrixXd scores = this->Method == ReductionMethod::KLMDS
     ? Eigen::MatrixXd((this->Divergences(X).rowwise() - this->LandmarkMean.transpose()) *
         this->Projection.transpose())
     : Eigen::MatrixXd((X.rowwise() - this->Mean.transpose()) * this->Components);
@@ -224,7 +229,7 @@ DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const 
   const Eigen::VectorXd& orientation, int landmarks, const ReductionOptions& options)
 {
   DescriptorTransform transform;
-  transform.Method = "kl-mds";
+  transform.Method = ReductionMethod::KLMDS;
   transform.Descriptor = descriptor;
   const Eigen::Index n = X.rows(), d = X.cols(), pairs = d / 2;
   transform.InputDimension = static_cast<int>(d);
@@ -408,10 +413,10 @@ void SaveDescriptorTransform(const std::string& path, const DescriptorTransform&
       { { "edges", map.Edges }, { "functions", map.Function }, { "counts", map.Count } });
   }
   Json file = { { "format", "selfsim-descriptor-transform" }, { "version", 2 },
-    { "method", transform.Method }, { "descriptor", transform.Descriptor },
+    { "method", ReductionMethodName(transform.Method) }, { "descriptor", transform.Descriptor },
     { "inputDimension", transform.InputDimension }, { "mean", Values(transform.Mean) },
     { "eigenvalues", Values(transform.Eigenvalues) }, { "maps", maps } };
-  if (transform.Method == "kl-mds")
+  if (transform.Method == ReductionMethod::KLMDS)
   {
     file["landmarks"] = MatrixRows(transform.Landmarks);
     file["varianceFloors"] = Values(transform.VarianceFloors);
@@ -451,11 +456,13 @@ std::string ReadDescriptorTransform(const std::string& path, DescriptorTransform
       return "'" + path + "' has version " + file.at("version").dump() +
         " (this SelfSim reads 1 and 2)";
     }
-    loaded.Method = version == 1 ? "pca" : file.at("method").get<std::string>();
-    if (loaded.Method != "pca" && loaded.Method != "kl-mds")
+    const std::string method = version == 1 ? "pca" : file.at("method").get<std::string>();
+    if (method != ReductionMethodName(ReductionMethod::PCA) &&
+      method != ReductionMethodName(ReductionMethod::KLMDS))
     {
-      return "'" + path + "' uses the unknown method '" + loaded.Method + "'";
+      return "'" + path + "' uses the unknown method '" + method + "'";
     }
+    loaded.Method = method == "pca" ? ReductionMethod::PCA : ReductionMethod::KLMDS;
     loaded.Descriptor = file.at("descriptor").get<std::string>();
     loaded.InputDimension = file.at("inputDimension").get<int>();
     const auto mean = file.at("mean").get<std::vector<double>>();
@@ -463,7 +470,7 @@ std::string ReadDescriptorTransform(const std::string& path, DescriptorTransform
     const size_t d = static_cast<size_t>(loaded.InputDimension);
     const auto D = static_cast<Eigen::Index>(d);
     size_t kept = 0;
-    if (loaded.Method == "pca")
+    if (loaded.Method == ReductionMethod::PCA)
     {
       Eigen::MatrixXd rows;
       if (loaded.InputDimension < 1 || mean.size() != d || eigenvalues.size() != d ||

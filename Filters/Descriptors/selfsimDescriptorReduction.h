@@ -30,6 +30,7 @@
 #ifndef selfsimDescriptorReduction_h
 #define selfsimDescriptorReduction_h
 
+#include "SelfSimDescriptorsModule.h"
 #include <Eigen/Core>
 
 #include <array>
@@ -40,7 +41,7 @@ namespace selfsim
 {
 
 /// The piecewise map of one coordinate onto [0, 1].
-struct PercentileMap
+struct SELFSIMDESCRIPTORS_EXPORT PercentileMap
 {
   /// Values at the 0, 10, 30, 70, 90, 100 % ranks.
   std::array<double, 6> Edges{};
@@ -53,12 +54,22 @@ struct PercentileMap
 extern const std::array<double, 6> PercentileBounds;
 
 /// Fits the map to values (any order, at least one).
-PercentileMap FitPercentileMap(std::vector<double> values);
+SELFSIMDESCRIPTORS_EXPORT PercentileMap FitPercentileMap(std::vector<double> values);
 
-struct DescriptorTransform
+/// How a transform reduces a descriptor: principal components, or for AS descriptors the
+/// symmetric KL divergences to landmarks embedded by MDS (Algorithms.md §8.6–8.8).
+enum class ReductionMethod
 {
-  /// "pca", or "kl-mds" for AS descriptors.
-  std::string Method = "pca";
+  PCA,
+  KLMDS
+};
+
+/// The method's name in transform files: "pca" or "kl-mds".
+SELFSIMDESCRIPTORS_EXPORT std::string ReductionMethodName(ReductionMethod method);
+
+struct SELFSIMDESCRIPTORS_EXPORT DescriptorTransform
+{
+  ReductionMethod Method = ReductionMethod::PCA;
   std::string Descriptor;
   /// d: the descriptor's dimension.
   int InputDimension = 0;
@@ -99,8 +110,8 @@ struct ReductionOptions
  * Fits the transform to X (n×d, n ≥ 2) with orientation (n, may be empty: then the largest
  * loading rule is used for the first component too). Deterministic.
  */
-DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
-  const Eigen::VectorXd& orientation, const ReductionOptions& options);
+SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitDescriptorTransform(const std::string& descriptor,
+  const Eigen::MatrixXd& X, const Eigen::VectorXd& orientation, const ReductionOptions& options);
 
 /**
  * Fits the KL + MDS transform of an AS descriptor X (n×d, d even: (mean, standard deviation)
@@ -108,29 +119,33 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
  * oriented by orientation as PCA's is, the others so that their largest landmark coordinate is
  * positive. Deterministic: the first landmark is the vertex farthest from vertex 0.
  */
-DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
-  const Eigen::VectorXd& orientation, int landmarks, const ReductionOptions& options);
+SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitDivergenceTransform(const std::string& descriptor,
+  const Eigen::MatrixXd& X, const Eigen::VectorXd& orientation, int landmarks,
+  const ReductionOptions& options);
 
 /**
  * The survey's reduction for a descriptor array by its name: KL + MDS with 5R landmarks for
  * `*_AS` (R rings: d/2 pairs, d/4 for ND_AS; d must be even), PCA otherwise.
  */
-DescriptorTransform FitSurveyTransform(const std::string& arrayName, const Eigen::MatrixXd& X,
-  const Eigen::VectorXd& orientation, const ReductionOptions& options);
+SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitSurveyTransform(const std::string& arrayName,
+  const Eigen::MatrixXd& X, const Eigen::VectorXd& orientation, const ReductionOptions& options);
 
 /// Whether the array name is an AS descriptor (`*_AS`).
-bool IsDivergenceDescriptor(const std::string& arrayName);
+SELFSIMDESCRIPTORS_EXPORT bool IsDivergenceDescriptor(const std::string& arrayName);
 
 /// Symmetrised KL divergence between two AS rows (length d, pairs), with the variance floors.
-double SymmetricDivergence(const double* x, const double* y, const Eigen::VectorXd& floors);
+SELFSIMDESCRIPTORS_EXPORT double SymmetricDivergence(
+  const double* x, const double* y, const Eigen::VectorXd& floors);
 
 /// Saves as versioned JSON (format "selfsim-descriptor-transform", version 2; version 1 files,
 /// PCA only, are still read), atomically. Throws selfsim::Error when it cannot.
-void SaveDescriptorTransform(const std::string& path, const DescriptorTransform& transform);
+SELFSIMDESCRIPTORS_EXPORT void SaveDescriptorTransform(
+  const std::string& path, const DescriptorTransform& transform);
 
 /// Loads and validates everything, into transform only on success; throws selfsim::Error (with
 /// what is wrong with the file) otherwise.
-void LoadDescriptorTransform(const std::string& path, DescriptorTransform& transform);
+SELFSIMDESCRIPTORS_EXPORT void LoadDescriptorTransform(
+  const std::string& path, DescriptorTransform& transform);
 
 } // namespace selfsim
 

@@ -15,6 +15,7 @@
 #ifndef selfsimDescriptorStudy_h
 #define selfsimDescriptorStudy_h
 
+#include "SelfSimDescriptorsModule.h"
 #include <Eigen/Core>
 
 #include <vector>
@@ -34,7 +35,7 @@ struct SensitivityScores
  * features: m×k, one row per point; sets: m set ids (any integers). Points with a non-finite
  * feature are not allowed (the caller validates).
  */
-SensitivityScores SensitivityMeasures(
+SELFSIMDESCRIPTORS_EXPORT SensitivityScores SensitivityMeasures(
   const Eigen::MatrixXd& features, const std::vector<int>& sets);
 
 } // namespace selfsim

@@ -221,6 +221,26 @@ double SignedAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Eigen::Ve
 }
 } // namespace
 
+std::string RingMetricName(RingMetric metric)
+{
+  static const char* const names[] = { "", "DP", "ND", "Mean", "Gauss", "SI", "CI", "SDF" };
+  return names[static_cast<int>(metric)];
+}
+
+std::string RingSamplingName(RingSampling sampling)
+{
+  static const char* const names[] = { "VERT", "SAL", "MIN", "MAX", "AVG", "MMA", "DIST", "HIST",
+    "AS", "LEN", "AREA", "FIT", "ANCE", "MOV" };
+  return names[static_cast<int>(sampling)];
+}
+
+bool RingDescriptorSpec::FieldMetric() const
+{
+  return this->Metric == RingMetric::Mean || this->Metric == RingMetric::Gauss ||
+    this->Metric == RingMetric::SI || this->Metric == RingMetric::CI ||
+    this->Metric == RingMetric::SDF;
+}
+
 double PrincipalBoxDiagonal(const VertexMatrix& V)
 {
   if (V.rows() == 0)
@@ -258,23 +278,26 @@ VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V, const std::vector<int>
 
 std::string RingDescriptorSpec::ArrayName() const
 {
-  return this->Metric.empty() ? this->Sampling : this->Metric + "_" + this->Sampling;
+  const std::string sampling = RingSamplingName(this->Sampling);
+  return this->Metric == RingMetric::None ? sampling
+                                          : RingMetricName(this->Metric) + "_" + sampling;
 }
 
 int RingDescriptorSpec::ComponentsPerRing() const
 {
-  if (this->Metric.empty())
+  if (this->Metric == RingMetric::None)
   {
     for (const auto& entry : Expanding)
     {
-      if (entry.first == this->Sampling)
+      if (entry.first == RingSamplingName(this->Sampling))
       {
         return static_cast<int>(entry.second.size());
       }
     }
     return 1;
   }
-  return static_cast<int>(Statistics(this->Sampling).size()) * (this->Metric == "ND" ? 2 : 1);
+  return static_cast<int>(Statistics(RingSamplingName(this->Sampling)).size()) *
+    (this->Metric == RingMetric::ND ? 2 : 1);
 }
 
 std::vector<std::string> RingDescriptorCatalogue()
@@ -326,8 +349,23 @@ std::string ParseRingDescriptor(const std::string& name, RingDescriptorSpec& spe
     return "unknown descriptor '" + name + "' (see the catalogue: `selfsim rings --list`)";
   }
   const size_t dash = name.find('-');
-  spec.Metric = dash == std::string::npos ? std::string() : name.substr(0, dash);
-  spec.Sampling = dash == std::string::npos ? name : name.substr(dash + 1);
+  const std::string metric = dash == std::string::npos ? std::string() : name.substr(0, dash);
+  const std::string sampling = dash == std::string::npos ? name : name.substr(dash + 1);
+  spec = RingDescriptorSpec();
+  for (int m = 0; m <= static_cast<int>(RingMetric::SDF); ++m)
+  {
+    if (RingMetricName(static_cast<RingMetric>(m)) == metric)
+    {
+      spec.Metric = static_cast<RingMetric>(m);
+    }
+  }
+  for (int s = 0; s <= static_cast<int>(RingSampling::MOV); ++s)
+  {
+    if (RingSamplingName(static_cast<RingSampling>(s)) == sampling)
+    {
+      spec.Sampling = static_cast<RingSampling>(s);
+    }
+  }
   return {};
 }
 
@@ -341,11 +379,11 @@ std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& 
   for (int k = 1; k <= rings; ++k)
   {
     const std::string ring = "R" + std::to_string(k);
-    if (spec.Metric.empty())
+    if (spec.Metric == RingMetric::None)
     {
       for (const auto& entry : Expanding)
       {
-        if (entry.first == spec.Sampling)
+        if (entry.first == RingSamplingName(spec.Sampling))
         {
           for (const std::string& value : entry.second)
           {
@@ -355,10 +393,11 @@ std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& 
       }
       continue;
     }
-    for (int angle = 1; angle <= (spec.Metric == "ND" ? 2 : 1); ++angle)
+    for (int angle = 1; angle <= (spec.Metric == RingMetric::ND ? 2 : 1); ++angle)
     {
-      const std::string prefix = spec.Metric == "ND" ? "ND" + std::to_string(angle) + "_" : "";
-      for (const auto& stat : Statistics(spec.Sampling))
+      const std::string prefix =
+        spec.Metric == RingMetric::ND ? "ND" + std::to_string(angle) + "_" : "";
+      for (const auto& stat : Statistics(RingSamplingName(spec.Sampling)))
       {
         names.push_back(prefix + ring + "_" + stat.first);
       }
@@ -408,7 +447,7 @@ void PlanSaliency(RingContext& context)
   const int R = context.Options.NumberOfRings;
   const std::vector<RingDescriptorSpec>& specs = context.Specs;
   context.Saliency = std::any_of(specs.begin(), specs.end(),
-    [](const RingDescriptorSpec& spec) { return spec.Sampling == "SAL"; });
+    [](const RingDescriptorSpec& spec) { return spec.Sampling == RingSampling::SAL; });
   // Euclidean rings: SAL sums over the vertices within the distance, as Lee et al. do (a grid
   // is several times faster than searching the mesh for so large a neighbourhood); geodesic
   // rings keep the sampler's own neighbourhood.
@@ -421,10 +460,10 @@ void PlanSaliency(RingContext& context)
   context.SalientSlot.assign(specs.size(), -1);
   for (size_t d = 0; d < specs.size(); ++d)
   {
-    if (specs[d].Sampling == "SAL")
+    if (specs[d].Sampling == RingSampling::SAL)
     {
       context.SalientSlot[d] = static_cast<int>(context.SalientFields.size());
-      context.SalientFields.push_back(&context.Fields.at(specs[d].Metric));
+      context.SalientFields.push_back(&context.Fields.at(RingMetricName(specs[d].Metric)));
     }
   }
   context.ScaleSlot.assign(static_cast<size_t>(2 * R + 1), -1);
@@ -627,22 +666,22 @@ void RingValues(
   const RingDescriptorSpec& spec = context.Specs[d];
   const Ring& ring = work.Rings[static_cast<size_t>(k)];
   const double radius = (k + 1) * context.Options.Spacing;
-  const auto field = context.Fields.find(spec.Metric);
+  const auto field = context.Fields.find(RingMetricName(spec.Metric));
   const double own = field != context.Fields.end() ? field->second[v] : 0.0;
   const int per = spec.ComponentsPerRing();
-  if (spec.Sampling == "MOV")
+  if (spec.Sampling == RingSampling::MOV)
   {
     row[0] = context.Movement(v, k);
   }
-  else if (spec.Sampling == "LEN")
+  else if (spec.Sampling == RingSampling::LEN)
   {
     row[0] = ring.Length / radius;
   }
-  else if (spec.Sampling == "AREA")
+  else if (spec.Sampling == RingSampling::AREA)
   {
     row[0] = ring.Area / (radius * radius);
   }
-  else if (spec.Sampling == "SAL")
+  else if (spec.Sampling == RingSampling::SAL)
   {
     const size_t slot = static_cast<size_t>(context.SalientSlot[d]) * context.ScaleMultiple.size();
     auto mean = [&](int m)
@@ -653,22 +692,23 @@ void RingValues(
     };
     row[0] = std::abs(mean(k + 1) - mean(2 * (k + 1)));
   }
-  else if (spec.Sampling == "FIT" || spec.Sampling == "ANCE")
+  else if (spec.Sampling == RingSampling::FIT || spec.Sampling == RingSampling::ANCE)
   {
-    PatchCurvatures(context, work, v, ring, k, radius, spec.Sampling == "FIT", row);
+    PatchCurvatures(context, work, v, ring, k, radius, spec.Sampling == RingSampling::FIT, row);
   }
   else if (ring.Empty())
   {
-    std::fill(row, row + per, spec.Metric == "DP" || spec.Metric == "ND" ? 0.0 : own);
+    std::fill(
+      row, row + per, spec.Metric == RingMetric::DP || spec.Metric == RingMetric::ND ? 0.0 : own);
   }
-  else if (spec.Metric == "ND")
+  else if (spec.Metric == RingMetric::ND)
   {
     NormalDifferences(context, work, v, ring, context.Stats[d], row);
   }
   else
   {
     work.Samples.clear();
-    if (spec.Metric == "DP")
+    if (spec.Metric == RingMetric::DP)
     {
       PlaneDistances(context, ring, v, work.Samples);
     }
@@ -694,10 +734,9 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
   const int R = options.NumberOfRings;
   for (const RingDescriptorSpec& spec : specs)
   {
-    if (std::find(FieldMetrics.begin(), FieldMetrics.end(), spec.Metric) != FieldMetrics.end() &&
-      fields.find(spec.Metric) == fields.end())
+    if (spec.FieldMetric() && fields.find(RingMetricName(spec.Metric)) == fields.end())
     {
-      throw Error("no vertex field for the metric " + spec.Metric);
+      throw Error("no vertex field for the metric " + RingMetricName(spec.Metric));
     }
   }
   // Phase 1: what every vertex reads (statistics, SAL tables, MOV smoothing).
@@ -707,17 +746,17 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
   for (const RingDescriptorSpec& spec : specs)
   {
     values.emplace_back(n, spec.PerRing() ? R * spec.ComponentsPerRing() : 1);
-    context.Stats.push_back(Statistics(spec.Sampling));
+    context.Stats.push_back(Statistics(RingSamplingName(spec.Sampling)));
   }
-  auto uses = [&](const char* sampling)
+  auto uses = [&](RingSampling sampling)
   {
     return std::any_of(specs.begin(), specs.end(),
       [&](const RingDescriptorSpec& spec) { return spec.Sampling == sampling; });
   };
   PlanSaliency(context);
-  context.NeedArea = uses("AREA");
-  context.Fitting = uses("FIT");
-  if (uses("MOV"))
+  context.NeedArea = uses(RingSampling::AREA);
+  context.Fitting = uses(RingSampling::FIT);
+  if (uses(RingSampling::MOV))
   {
     context.Movement = RingMovement(V, F, R, options.Spacing);
   }
@@ -766,7 +805,7 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
           Eigen::MatrixXd& out = values[d];
           if (!spec.PerRing())
           {
-            const auto field = fields.find(spec.Metric);
+            const auto field = fields.find(RingMetricName(spec.Metric));
             out(v, 0) = field != fields.end() ? field->second[v] : 0.0;
             continue;
           }

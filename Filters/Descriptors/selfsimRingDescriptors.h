@@ -29,6 +29,7 @@
 #ifndef selfsimRingDescriptors_h
 #define selfsimRingDescriptors_h
 
+#include "SelfSimDescriptorsModule.h"
 #include "selfsimRings.h"
 #include "selfsimTriangleMesh.h"
 
@@ -41,42 +42,81 @@
 namespace selfsim
 {
 
-struct RingDescriptorSpec
+/// The quantity sampled along a ring; None for the expanding descriptors.
+enum class RingMetric
 {
-  std::string Metric; ///< DP, ND, Mean, Gauss, SI, CI, SDF; empty for the expanding ones
-  std::string
-    Sampling; ///< VERT, SAL, MIN, MAX, AVG, MMA, DIST, HIST, AS, or LEN / AREA / FIT / ANCE / MOV
+  None,
+  DP,
+  ND,
+  Mean,
+  Gauss,
+  SI,
+  CI,
+  SDF
+};
+
+/// How the samples of a ring are summarised, or which expanding descriptor it is.
+enum class RingSampling
+{
+  VERT,
+  SAL,
+  MIN,
+  MAX,
+  AVG,
+  MMA,
+  DIST,
+  HIST,
+  AS,
+  LEN,
+  AREA,
+  FIT,
+  ANCE,
+  MOV
+};
+
+/// The catalogue's names of a metric ("" for None) and of a sampling.
+SELFSIMDESCRIPTORS_EXPORT std::string RingMetricName(RingMetric metric);
+SELFSIMDESCRIPTORS_EXPORT std::string RingSamplingName(RingSampling sampling);
+
+struct SELFSIMDESCRIPTORS_EXPORT RingDescriptorSpec
+{
+  RingMetric Metric = RingMetric::None;
+  RingSampling Sampling = RingSampling::VERT;
   /// The array name: `<Metric>_<Sampling>` or `LEN`, `AREA`, `FIT`, `ANCE`, `MOV`.
   std::string ArrayName() const;
   /// Values per ring (per vertex for VERT), times 2 for ND.
   int ComponentsPerRing() const;
-  bool PerRing() const { return this->Sampling != "VERT"; }
+  bool PerRing() const { return this->Sampling != RingSampling::VERT; }
+  /// A metric read from a vertex field (Mean, Gauss, SI, CI, SDF: the fields' keys).
+  bool FieldMetric() const;
 };
 
 /**
  * The diagonal of the mesh's bounding box in its principal axes (V #V×3): the survey's B, made
  * invariant under rotation (the axis-aligned box is not).
  */
-double PrincipalBoxDiagonal(const VertexMatrix& V);
+SELFSIMDESCRIPTORS_EXPORT double PrincipalBoxDiagonal(const VertexMatrix& V);
 
 /**
  * One step of umbrella smoothing: every vertex of V (#V×3) moves `step` of the way to the mean
  * of its neighbours (CSR from VertexNeighbours); isolated vertices stay. Parallel.
  */
-VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V, const std::vector<int>& offsets,
-  const std::vector<int>& neighbours, double step);
+SELFSIMDESCRIPTORS_EXPORT VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V,
+  const std::vector<int>& offsets, const std::vector<int>& neighbours, double step);
 
 /// Every descriptor name the catalogue holds (`ND-HIST`, `Mean-VERT`, `LEN`, …), in order.
-std::vector<std::string> RingDescriptorCatalogue();
+SELFSIMDESCRIPTORS_EXPORT std::vector<std::string> RingDescriptorCatalogue();
 
 /// The items of a comma-separated list, trimmed of blanks, empty ones left out.
-std::vector<std::string> SplitList(const std::string& text);
+SELFSIMDESCRIPTORS_EXPORT std::vector<std::string> SplitList(const std::string& text);
 
 /// Parses one name (case as in the catalogue); "" on success, else a message.
-std::string ParseRingDescriptor(const std::string& name, RingDescriptorSpec& spec);
+SELFSIMDESCRIPTORS_EXPORT std::string ParseRingDescriptor(
+  const std::string& name, RingDescriptorSpec& spec);
 
 /// Component names of a descriptor with `rings` rings, e.g. R1_P0 … R5_P100, ND1_R1_Min …
-std::vector<std::string> RingDescriptorComponentNames(const RingDescriptorSpec& spec, int rings);
+SELFSIMDESCRIPTORS_EXPORT std::vector<std::string> RingDescriptorComponentNames(
+  const RingDescriptorSpec& spec, int rings);
 
 struct RingDescriptorOptions
 {
@@ -103,8 +143,8 @@ struct RingDescriptorStatistics
  * Vertices are processed in parallel blocks; progress (if set) is called between blocks from
  * the calling thread and may stop the computation (returns false then).
  */
-bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Eigen::MatrixXd& N,
-  const std::map<std::string, Eigen::VectorXd>& fields,
+SELFSIMDESCRIPTORS_EXPORT bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F,
+  const Eigen::MatrixXd& N, const std::map<std::string, Eigen::VectorXd>& fields,
   const std::vector<RingDescriptorSpec>& specs, const RingDescriptorOptions& options,
   std::vector<Eigen::MatrixXd>& values, RingDescriptorStatistics& statistics,
   const ProgressCallback& progress = nullptr);

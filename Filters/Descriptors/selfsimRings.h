@@ -27,6 +27,7 @@
 #ifndef selfsimRings_h
 #define selfsimRings_h
 
+#include "SelfSimDescriptorsModule.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimSurfacePoint.h"
 #include "selfsimTriangleMesh.h"
@@ -66,7 +67,7 @@ enum class RingSampler
   ExponentialMap
 };
 
-class SurfaceRings
+class SELFSIMDESCRIPTORS_EXPORT SurfaceRings
 {
 public:
   /// V #V×3, F #F×3 (copied); N #V×3 unit vertex normals, used by ExponentialMap (computed

@@ -119,7 +119,7 @@ int vtkRingDescriptors::RequestData(
   }
   vtkDataArray* sdf = nullptr;
   const bool needsSDF = std::any_of(specs.begin(), specs.end(),
-    [](const selfsim::RingDescriptorSpec& s) { return s.Metric == "SDF"; });
+    [](const selfsim::RingDescriptorSpec& s) { return s.Metric == selfsim::RingMetric::SDF; });
   if (needsSDF)
   {
     sdf = this->ShapeDiameterArrayName
@@ -142,7 +142,7 @@ int vtkRingDescriptors::RequestData(
   std::map<std::string, Eigen::VectorXd> fields;
   const bool needsCurvature = std::any_of(specs.begin(), specs.end(),
     [](const selfsim::RingDescriptorSpec& s)
-    { return s.Metric == "Mean" || s.Metric == "Gauss" || s.Metric == "SI" || s.Metric == "CI"; });
+    { return s.FieldMetric() && s.Metric != selfsim::RingMetric::SDF; });
   if (needsCurvature)
   {
     const selfsim::Curvatures curvatures =

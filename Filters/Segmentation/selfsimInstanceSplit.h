@@ -18,6 +18,7 @@
 #ifndef selfsimInstanceSplit_h
 #define selfsimInstanceSplit_h
 
+#include "SelfSimSegmentationModule.h"
 #include "selfsimMinCut.h"
 
 #include <Eigen/Core>
@@ -49,7 +50,7 @@ struct InstanceSplitResult
  * the distance between node centroids) to a node of the same group that has a neighbour of
  * another group; +∞ where a group has no such border. depth is #nodes, 0 where group[i] < 0.
  */
-void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
+SELFSIMSEGMENTATION_EXPORT void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& group, Eigen::VectorXd& depth);
 
 /**
@@ -60,9 +61,10 @@ void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
  * without reference nodes (or when they have no border) nothing is split. Deterministic.
  * Throws like MinimumCut.
  */
-InstanceSplitResult SplitInstances(const CutGraph& graph, const Eigen::MatrixXd& centroids,
-  const Eigen::VectorXi& segment, int count, const std::vector<unsigned char>& reference,
-  const InstanceSplitOptions& options, Eigen::VectorXi& split);
+SELFSIMSEGMENTATION_EXPORT InstanceSplitResult SplitInstances(const CutGraph& graph,
+  const Eigen::MatrixXd& centroids, const Eigen::VectorXi& segment, int count,
+  const std::vector<unsigned char>& reference, const InstanceSplitOptions& options,
+  Eigen::VectorXi& split);
 
 } // namespace selfsim
 

@@ -11,6 +11,7 @@
 #ifndef selfsimMinCut_h
 #define selfsimMinCut_h
 
+#include "SelfSimSegmentationModule.h"
 #include "selfsimDualGraph.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimTriangleMesh.h"
@@ -28,8 +29,8 @@ namespace selfsim
  * (b, a, d) of the same orientation: π where they are coplanar, below π at a convex (outward)
  * crease, above π at a concave one, in [0, 2π].
  */
-double InteriorDihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-  const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+SELFSIMSEGMENTATION_EXPORT double InteriorDihedralAngle(const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d);
 
 /// e = η(2π − θ)/(2π) + γ·d/d̄ (Graus et al. 2021 eq. 13; Algorithms.md §6.1).
 inline double CutCapacity(double dihedralWeight, double lengthWeight, double interiorAngle,
@@ -65,8 +66,9 @@ struct CutGraph : DualGraph
  * is used) with faceNode (#F, values in [0, numberOfNodes)) grouping faces into nodes (see
  * selfsim::BuildDualGraph). O(#E), parallel, independent of the thread count.
  */
-CutGraph BuildCutGraph(const VertexMatrix& V, const FaceMatrix& F, const EdgeTopology& topology,
-  const Eigen::VectorXi& faceNode, int numberOfNodes, const DualGraphOptions& options);
+SELFSIMSEGMENTATION_EXPORT CutGraph BuildCutGraph(const VertexMatrix& V, const FaceMatrix& F,
+  const EdgeTopology& topology, const Eigen::VectorXi& faceNode, int numberOfNodes,
+  const DualGraphOptions& options);
 
 enum class TerminalLink : unsigned char
 {
@@ -84,13 +86,14 @@ enum class TerminalLink : unsigned char
  * Throws selfsim::Error when the maxflow library reports an error (its error callback
  * throws, so that the library never reaches its exit(1)) or the graph is too large for it.
  */
-double MinimumCut(const CutGraph& graph, const std::vector<TerminalLink>& terminal,
-  const Eigen::VectorXd& sourceWeights, const Eigen::VectorXd& sinkWeights,
-  std::vector<unsigned char>& sourceSide);
+SELFSIMSEGMENTATION_EXPORT double MinimumCut(const CutGraph& graph,
+  const std::vector<TerminalLink>& terminal, const Eigen::VectorXd& sourceWeights,
+  const Eigen::VectorXd& sinkWeights, std::vector<unsigned char>& sourceSide);
 
 /// Reserves a maxflow graph of the given size and frees it: for tests of the error path.
 /// Throws like MinimumCut.
-void ReserveMaxflowGraph(long long numberOfNodes, long long numberOfEdges);
+SELFSIMSEGMENTATION_EXPORT void ReserveMaxflowGraph(
+  long long numberOfNodes, long long numberOfEdges);
 
 } // namespace selfsim
 

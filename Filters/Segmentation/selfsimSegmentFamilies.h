@@ -11,6 +11,7 @@
 #ifndef selfsimSegmentFamilies_h
 #define selfsimSegmentFamilies_h
 
+#include "SelfSimSegmentationModule.h"
 #include "selfsimInstanceSplit.h"
 #include "selfsimMinCut.h"
 
@@ -44,9 +45,9 @@ struct TerminalLinks
  * nodeScore (mean signed score of the node's points, NaN when unknown; read only when
  * OutsideWeight > 0) have one entry per node.
  */
-TerminalLinks ComputeTerminalLinks(const std::vector<signed char>& nodeLabel,
-  const std::vector<unsigned char>& nodeSimilar, const Eigen::VectorXd& nodeScore,
-  const TerminalPolicy& policy);
+SELFSIMSEGMENTATION_EXPORT TerminalLinks ComputeTerminalLinks(
+  const std::vector<signed char>& nodeLabel, const std::vector<unsigned char>& nodeSimilar,
+  const Eigen::VectorXd& nodeScore, const TerminalPolicy& policy);
 
 struct FamilySegments
 {
@@ -64,9 +65,10 @@ struct FamilySegments
  * per copy of the labeled part when split is set (the labeled similar nodes are the reference).
  * Throws like MinimumCut.
  */
-FamilySegments SegmentFamily(const CutGraph& graph, const Eigen::MatrixXd& centroids,
-  const TerminalLinks& links, const std::vector<signed char>& nodeLabel,
-  const std::vector<unsigned char>& taken, bool split, const InstanceSplitOptions& splitOptions);
+SELFSIMSEGMENTATION_EXPORT FamilySegments SegmentFamily(const CutGraph& graph,
+  const Eigen::MatrixXd& centroids, const TerminalLinks& links,
+  const std::vector<signed char>& nodeLabel, const std::vector<unsigned char>& taken, bool split,
+  const InstanceSplitOptions& splitOptions);
 } // namespace selfsim
 
 #endif

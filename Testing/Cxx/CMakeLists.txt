@@ -19,38 +19,16 @@ target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_SCRATCH_DIR="${selfsim_scratch_dir}")
 target_include_directories(selfsimTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
-set(selfsim_tests
-  TestCurveEditing
-  TestDescriptorReduction
-  TestDescriptorSensitivity
-  TestHeatGeodesicDistance
-  TestHeatGeodesics
-  TestLaplaceBeltrami
-  TestMeshIO
-  TestMeshOperators
-  TestMeshTopology
-  TestMeshValidator
-  TestMinCutSegmentation
-  TestRayCaster
-  TestRingDescriptors
-  TestShapeDiameter
-  TestSimilarityModel
-  TestSimilarityMap
-  TestSimilaritySession
-  TestSmoothShapeDiameter
-  TestSurfaceCurve
-  TestSpectralSignatures)
-foreach (test IN LISTS selfsim_tests)
-  add_executable(${test} ${test}.cxx)
-  target_link_libraries(${test} PRIVATE selfsimTestSupport GTest::gtest_main OpenMP::OpenMP_CXX)
-  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
-endforeach ()
-
-# Against CGAL's sdf_values (CGAL is GPL-3, like SelfSim).
-find_package(CGAL REQUIRED)
-add_executable(TestShapeDiameterCGAL TestShapeDiameterCGAL.cxx)
-target_link_libraries(TestShapeDiameterCGAL PRIVATE selfsimTestSupport GTest::gtest_main CGAL::CGAL)
-gtest_discover_tests(TestShapeDiameterCGAL DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+# selfsim_add_gtests(Test...): one GoogleTest executable per file Test<...>.cxx of the calling
+# folder (the tests live next to what they test: Filters/<Module>/Testing/Cxx, Widgets/Testing/
+# Cxx), each test registered with CTest.
+function (selfsim_add_gtests)
+  foreach (test IN LISTS ARGN)
+    add_executable(${test} "${CMAKE_CURRENT_SOURCE_DIR}/${test}.cxx")
+    target_link_libraries(${test} PRIVATE selfsimTestSupport GTest::gtest_main OpenMP::OpenMP_CXX)
+    gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+  endforeach ()
+endfunction ()
 
 add_executable(TestRegressionImage TestRegressionImage.cxx)
 target_link_libraries(TestRegressionImage PRIVATE selfsimTestSupport selfsimRegressionImage
@@ -62,14 +40,3 @@ gtest_discover_tests(TestRegressionImage DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # The image regression test of the rendering tests that write a PNG (Testing/Apps, examples).
 add_executable(selfsimImageRegression selfsimImageRegression.cxx)
 target_link_libraries(selfsimImageRegression PRIVATE selfsimRegressionImage)
-
-# The interactor widgets: recorded event streams replayed under a display (xvfb-run), an image
-# baseline.
-add_executable(TestWidgets TestWidgets.cxx)
-target_link_libraries(TestWidgets PRIVATE selfsimTestSupport selfsimRegressionImage SelfSim::Widgets
-  GTest::gtest_main VTK::InteractionStyle VTK::RenderingOpenGL2 VTK::RenderingCore
-  VTK::InteractionWidgets)
-target_compile_definitions(TestWidgets PRIVATE
-  SELFSIM_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
-vtk_module_autoinit(TARGETS TestWidgets MODULES VTK::InteractionStyle VTK::RenderingOpenGL2)
-gtest_discover_tests(TestWidgets DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx;image")

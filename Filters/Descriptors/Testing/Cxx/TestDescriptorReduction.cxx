@@ -228,7 +228,7 @@ TEST(DescriptorReduction, DivergenceMDSRecoversALine)
   selfsim::ReductionOptions options;
   const selfsim::DescriptorTransform transform =
     selfsim::FitDivergenceTransform("X_AS", X, orientation, 10, options);
-  EXPECT_EQ(transform.Method, "kl-mds");
+  EXPECT_EQ(transform.Method, selfsim::ReductionMethod::KLMDS);
   ASSERT_EQ(transform.Landmarks.rows(), 10);
   ASSERT_EQ(transform.Projection.rows(), 1); // the second eigenvalue is ≈ 0
   EXPECT_LT(transform.Eigenvalues[1], 1e-9 * transform.Eigenvalues[0]);
@@ -262,7 +262,7 @@ TEST(DescriptorReduction, DivergenceMDSRecoversALine)
   ASSERT_NO_THROW(selfsim::SaveDescriptorTransform(file, transform));
   selfsim::DescriptorTransform loaded;
   ASSERT_NO_THROW(selfsim::LoadDescriptorTransform(file, loaded));
-  EXPECT_EQ(loaded.Method, "kl-mds");
+  EXPECT_EQ(loaded.Method, selfsim::ReductionMethod::KLMDS);
   EXPECT_EQ(loaded.Apply(X), reduced);
   // Zero deviations: finite thanks to the floor.
   Eigen::MatrixXd flat = X;

@@ -1,0 +1,1 @@
+selfsim_add_gtests(TestDescriptorReduction TestDescriptorSensitivity TestRingDescriptors)

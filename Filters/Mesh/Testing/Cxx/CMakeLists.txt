@@ -1,0 +1,2 @@
+selfsim_add_gtests(TestHeatGeodesicDistance TestHeatGeodesics TestMeshIO TestMeshValidator
+  TestRayCaster)
