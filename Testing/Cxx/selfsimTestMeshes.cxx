@@ -201,7 +201,7 @@ TriangleMesh TriangularGrid(double size, double h)
   return mesh;
 }
 
-TriangleMesh Cylinder(int n, int m, double R, double H)
+TriangleMesh Cylinder(int n, int m, double R, double H, bool staggered)
 {
   TriangleMesh mesh;
   mesh.Vertices.resize(n * (m + 1), 3);
@@ -210,7 +210,7 @@ TriangleMesh Cylinder(int n, int m, double R, double H)
   {
     for (int i = 0; i < n; ++i)
     {
-      const double u = 2.0 * M_PI * (i + 0.5 * (j % 2)) / n;
+      const double u = 2.0 * M_PI * (i + (staggered ? 0.5 * (j % 2) : 0.0)) / n;
       mesh.Vertices.row(j * n + i) << R * std::cos(u), R * std::sin(u), H * j / m;
     }
   }

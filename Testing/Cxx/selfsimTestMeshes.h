@@ -33,8 +33,10 @@ TriangleMesh Grid(int n, double size = 1.0);
 /// Equilateral triangles covering about [−size/2, size/2]² with spacing h (rows offset by h/2).
 TriangleMesh TriangularGrid(double size, double h);
 
-/// Open cylinder around z, radius R, height H, n around, m along.
-TriangleMesh Cylinder(int n, int m, double R, double H);
+/// Open cylinder around z, radius R, height H, n around, m along; staggered rings (every other
+/// ring turned by half a step) unless staggered is false, which gives the prism over the n-gon
+/// (a strip of its faces then develops onto the plane as (perimeter length, height)).
+TriangleMesh Cylinder(int n, int m, double R, double H, bool staggered = true);
 
 /// Latitude–longitude sphere: n around, m from pole to pole (a different tessellation from
 /// the icosphere, with poles).

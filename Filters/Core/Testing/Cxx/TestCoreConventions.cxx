@@ -105,8 +105,8 @@ TEST(DualGraph, DijkstraRadiusTargetPathAndReuse)
   }
   search.Run(graph, blocked, { { 0, 0.0 } });
   EXPECT_EQ(search.Settled().size(), 1u);
-  search.Run(graph, [&](int, int k, int) { return lengths[static_cast<size_t>(k)]; },
-    { { 0, 0.0 } });
+  search.Run(
+    graph, [&](int, int k, int) { return lengths[static_cast<size_t>(k)]; }, { { 0, 0.0 } });
   EXPECT_NEAR(search.Distance(6), 3.0 * step, 1e-12);
 }
 
@@ -119,8 +119,8 @@ TEST(SurfacePoint, CornersEdgesInterpolationAndChecks)
   EXPECT_TRUE(SurfacePosition(V, F, corner).isApprox(Eigen::Vector3d(0, 0, 1)));
   // The edge opposite corner 2: weight 0.25 at corner 0 (vertex 0), 0.75 at corner 1 (vertex 2).
   const SurfacePoint edge = SurfacePoint::OnEdge(0, 2, 0.25);
-  EXPECT_TRUE(SurfacePosition(V, F, edge).isApprox(0.25 * V.row(0).transpose() +
-    0.75 * V.row(2).transpose()));
+  EXPECT_TRUE(SurfacePosition(V, F, edge)
+                .isApprox(0.25 * V.row(0).transpose() + 0.75 * V.row(2).transpose()));
   Eigen::VectorXd height = V.col(2);
   EXPECT_NEAR(InterpolateAt(F, height, SurfacePoint::FromUV(0, 0.2, 0.3)), 0.3, 1e-15);
   EXPECT_EQ(CheckSurfacePoint(F, corner), "");
@@ -132,8 +132,8 @@ TEST(SurfacePoint, CornersEdgesInterpolationAndChecks)
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
   EXPECT_TRUE(ClosestBarycentric(Eigen::Vector3d(0.2, 0.2, 5), a, b, c)
                 .isApprox(Eigen::Vector3d(0.6, 0.2, 0.2)));
-  EXPECT_TRUE(
-    ClosestBarycentric(Eigen::Vector3d(0.5, -1, 0), a, b, c).isApprox(Eigen::Vector3d(0.5, 0.5, 0)));
+  EXPECT_TRUE(ClosestBarycentric(Eigen::Vector3d(0.5, -1, 0), a, b, c)
+                .isApprox(Eigen::Vector3d(0.5, 0.5, 0)));
   EXPECT_TRUE(
     ClosestBarycentric(Eigen::Vector3d(-1, -1, 0), a, b, c).isApprox(Eigen::Vector3d(1, 0, 0)));
 }
@@ -197,13 +197,12 @@ TEST(Conventions, LabelsKeysNamesAndErrors)
   Eigen::VectorXd out;
   EXPECT_NE(ScaleGrid(ScaleKind::Log, Eigen::Vector2d(-1.0, 1.0), out), "");
   MultiScaleSignature signature;
-  EXPECT_THROW(signature.Set("S", Eigen::MatrixXd::Ones(3, 1), Eigen::VectorXd::Ones(1),
-                 ScaleKind::Linear),
+  EXPECT_THROW(
+    signature.Set("S", Eigen::MatrixXd::Ones(3, 1), Eigen::VectorXd::Ones(1), ScaleKind::Linear),
     Error);
   try
   {
-    signature.Set(
-      "S", Eigen::MatrixXd::Ones(3, 2), Eigen::Vector2d(1.0, 2.0), ScaleKind::Linear);
+    signature.Set("S", Eigen::MatrixXd::Ones(3, 2), Eigen::Vector2d(1.0, 2.0), ScaleKind::Linear);
     FAIL() << "a constant signature was accepted";
   }
   catch (const Error& error)

@@ -17,29 +17,7 @@ namespace
 /// strip of its faces develops onto the plane as (perimeter length, height)).
 selfsim::TriangleMesh Prism(int n, int m, double R, double H)
 {
-  selfsim::TriangleMesh mesh;
-  mesh.Vertices.resize(n * (m + 1), 3);
-  mesh.Faces.resize(2 * n * m, 3);
-  for (int j = 0; j <= m; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const double u = 2.0 * M_PI * i / n;
-      mesh.Vertices.row(j * n + i) << R * std::cos(u), R * std::sin(u), H * j / m;
-    }
-  }
-  int f = 0;
-  for (int j = 0; j < m; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const int a = j * n + i, b = j * n + (i + 1) % n, c = (j + 1) * n + (i + 1) % n,
-                d = (j + 1) * n + i;
-      mesh.Faces.row(f++) << a, b, c;
-      mesh.Faces.row(f++) << a, c, d;
-    }
-  }
-  return mesh;
+  return selfsim::test::Cylinder(n, m, R, H, false);
 }
 
 /// The prism's development: (length along the polygon from vertex 0, height).
