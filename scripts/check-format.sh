@@ -4,7 +4,7 @@
 # With --fix the files are formatted in place instead.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-mapfile -t files < <(git ls-files '*.h' '*.cxx' '*.txx')
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.h' '*.cxx' '*.txx')
 if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   exit 0
