@@ -10,8 +10,6 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkExtractCells.h>
-#include <vtkGeometryFilter.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
@@ -48,21 +46,24 @@ struct vtkMinCutSegmentation::Internals
 
 namespace
 {
-/// One polydata of the given cells of input, with their points and the arrays of both.
+/// One polydata of the given cells of input, with their points and the arrays of both: VTK's
+/// polydata extraction (vtkPolyData::CopyCells). vtkExtractCells would give an unstructured grid,
+/// and vtkGeometryFilter, which turns it back, leaks in VTK 9.1 (LeakSanitizer: its
+/// vtkGeometryFilterHelper, every call).
 vtkSmartPointer<vtkPolyData> ExtractCells(vtkPolyData* input, const std::vector<vtkIdType>& cells)
 {
   vtkNew<vtkIdList> ids;
   ids->SetNumberOfIds(static_cast<vtkIdType>(cells.size()));
   std::copy(cells.begin(), cells.end(), ids->begin());
-  vtkNew<vtkExtractCells> extract;
-  extract->SetInputData(input);
-  extract->SetCellList(ids);
-  vtkNew<vtkGeometryFilter> surface;
-  surface->SetInputConnection(extract->GetOutputPort());
-  surface->MergingOff();
-  surface->Update();
   auto piece = vtkSmartPointer<vtkPolyData>::New();
-  piece->ShallowCopy(surface->GetOutput());
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  piece->SetPoints(points);
+  piece->AllocateEstimate(static_cast<vtkIdType>(cells.size()), 3);
+  piece->GetPointData()->CopyAllocate(input->GetPointData());
+  piece->GetCellData()->CopyAllocate(input->GetCellData());
+  piece->CopyCells(input, ids);
+  piece->Squeeze();
   return piece;
 }
 } // namespace
