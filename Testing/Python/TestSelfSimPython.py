@@ -14,6 +14,23 @@ def field(poly, name):
     return poly.GetFieldData().GetArray(name).GetValue(0)
 
 
+
+def joint_hks():
+    """The HKS filter on the bundled joint (not yet updated)."""
+    reader = selfsim.vtkMeshReader()
+    reader.SetFileName(os.path.join(DATA, "joint.off"))
+    hks = selfsim.vtkHeatKernelSignature()
+    hks.SetInputConnection(reader.GetOutputPort())
+    return hks
+
+
+def first_cells(count):
+    """A vtkIdList of the cell ids 0 .. count-1."""
+    cells = vtkIdList()
+    for c in range(count):
+        cells.InsertNextId(c)
+    return cells
+
 class SelfSimPythonTest(unittest.TestCase):
     def test_classes_are_exported(self):
         for name in ("vtkMeshValidator", "vtkMeshReader", "vtkMeshWriter", "vtkOFFReader",
@@ -93,16 +110,10 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(out.GetFieldData().GetArray("Eigenvalues").GetNumberOfTuples(), 20)
 
     def test_similarity_and_segmentation(self):
-        reader = selfsim.vtkMeshReader()
-        reader.SetFileName(os.path.join(DATA, "joint.off"))
-        hks = selfsim.vtkHeatKernelSignature()
-        hks.SetInputConnection(reader.GetOutputPort())
+        hks = joint_hks()
         similarity = selfsim.vtkSimilarityMap()
         similarity.SetInputConnection(hks.GetOutputPort())
-        cells = vtkIdList()
-        for c in (0, 1, 2, 3):
-            cells.InsertNextId(c)
-        similarity.GetModel().AddRegion(cells, 1)
+        similarity.GetModel().AddRegion(first_cells(4), 1)
         segmentation = selfsim.vtkMinCutSegmentation()
         segmentation.SetInputConnection(similarity.GetOutputPort())
         segmentation.GenerateSegmentPiecesOn()
@@ -116,16 +127,11 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(segmentation.GetSegmentPieces().GetNumberOfBlocks(), count)
 
     def test_session(self):
-        reader = selfsim.vtkMeshReader()
-        reader.SetFileName(os.path.join(DATA, "joint.off"))
-        hks = selfsim.vtkHeatKernelSignature()
-        hks.SetInputConnection(reader.GetOutputPort())
+        hks = joint_hks()
         hks.Update()
         session = selfsim.vtkSimilaritySession()
         session.SetMesh(hks.GetOutput())
-        cells = vtkIdList()
-        for c in (0, 1, 2, 3):
-            cells.InsertNextId(c)
+        cells = first_cells(4)
         self.assertEqual(session.Label(cells, 1), 4)
         self.assertEqual(session.Query(), 1)
         similar = session.GetNumberOfSimilarPoints()
