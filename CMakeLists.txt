@@ -27,7 +27,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms
-  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources
+  FiltersCore FiltersGeneral FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   ChartsCore CommonColor InteractionStyle InteractionWidgets ViewsContext2D RenderingCore
   RenderingContext2D

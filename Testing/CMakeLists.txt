@@ -2,9 +2,13 @@ find_package(GTest REQUIRED)
 # The image regression tests use VTK's own machinery (vtkTesting).
 find_package(VTK REQUIRED COMPONENTS TestingRendering)
 add_subdirectory(Cxx)
-# The tests of each module, next to it.
-foreach (folder IN ITEMS Filters/Core Filters/Mesh Filters/Signatures Filters/Similarity
-    Filters/Segmentation Filters/Curves Filters/Descriptors Filters/Session Widgets)
+# The tests of each module, next to it (every Filters/<Module>/Testing/Cxx, so that a new
+# module's tests cannot be forgotten).
+file(GLOB module_test_lists RELATIVE "${PROJECT_SOURCE_DIR}" CONFIGURE_DEPENDS
+  "${PROJECT_SOURCE_DIR}/Filters/*/Testing/Cxx/CMakeLists.txt"
+  "${PROJECT_SOURCE_DIR}/Widgets/Testing/Cxx/CMakeLists.txt")
+foreach (test_list IN LISTS module_test_lists)
+  string(REPLACE "/Testing/Cxx/CMakeLists.txt" "" folder "${test_list}")
   string(REPLACE "/" "_" binary "${folder}")
   add_subdirectory(
     "${PROJECT_SOURCE_DIR}/${folder}/Testing/Cxx" "${CMAKE_CURRENT_BINARY_DIR}/${binary}")

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <utility>
 
 namespace selfsim
@@ -146,17 +145,9 @@ void SurfacePicker::UpdateNeighbourhoods()
     }
   }
   graph.Offsets[static_cast<size_t>(n)] = static_cast<int>(graph.Neighbours.size());
-  this->CellLengths.resize(graph.Neighbours.size());
-  for (vtkIdType c = 0; c < n; ++c)
-  {
-    for (int k = graph.Offsets[static_cast<size_t>(c)];
-         k < graph.Offsets[static_cast<size_t>(c) + 1]; ++k)
-    {
-      this->CellLengths[static_cast<size_t>(k)] =
-        Distance(&this->Centroids[static_cast<size_t>(3 * c)],
-          &this->Centroids[static_cast<size_t>(3 * graph.Neighbours[static_cast<size_t>(k)])]);
-    }
-  }
+  using RowMajorPoints = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  this->CellLengths =
+    CentroidLengths(graph, Eigen::Map<const RowMajorPoints>(this->Centroids.data(), n, 3));
 
   this->CentroidCloud = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;

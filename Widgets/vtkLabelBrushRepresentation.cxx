@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -37,9 +36,9 @@ struct vtkLabelBrushRepresentation::Internals
   bool Stroking = false;
   /// The strokes: each cell's value before a stroke first changed it.
   selfsim::LabelHistory History;
-  /// The last finished stroke's changes (for GetLastStroke), in cell order.
+  /// The last finished stroke's changes (for GetLastStroke), in cell order: a ClearLabels,
+  /// also a step of History, does not replace it.
   std::vector<selfsim::LabelHistory::Change> LastStroke;
-  std::unordered_map<vtkIdType, double> StrokeOld;
   bool HaveLast = false;
   double LastDisplay[2] = { 0.0, 0.0 };
   double LastWorld[3] = { 0.0, 0.0, 0.0 };
@@ -155,7 +154,6 @@ bool vtkLabelBrushRepresentation::Dab(double x, double y)
     const double old = labels->GetComponent(cell, 0);
     if (old != this->PaintLabel)
     {
-      internal.StrokeOld.emplace(cell, old);
       internal.History.Record(cell, old);
       labels->SetComponent(cell, 0, this->PaintLabel);
       changed = true;
@@ -179,7 +177,6 @@ void vtkLabelBrushRepresentation::StartWidgetInteraction(double eventPos[2])
 {
   Internals& internal = *this->Internal;
   internal.Stroking = true;
-  internal.StrokeOld.clear();
   internal.History.Begin();
   internal.HaveLast = false;
   this->Dab(eventPos[0], eventPos[1]);
@@ -226,9 +223,7 @@ void vtkLabelBrushRepresentation::EndWidgetInteraction(double[2])
   }
   internal.Stroking = false;
   internal.History.End();
-  internal.LastStroke.assign(internal.StrokeOld.begin(), internal.StrokeOld.end());
-  std::sort(internal.LastStroke.begin(), internal.LastStroke.end());
-  internal.StrokeOld.clear();
+  internal.LastStroke = internal.History.LastStep();
   this->InteractionState = internal.CursorVisible ? OnSurface : Outside;
 }
 
@@ -236,7 +231,8 @@ int vtkLabelBrushRepresentation::Undo()
 {
   Internals& internal = *this->Internal;
   vtkDataArray* labels = LabelsOf(internal.Picker.GetMesh(), this->LabelArrayName);
-  if (internal.History.NumberOfSteps() == 0 || !labels)
+  // Not while a stroke is open: it would close the stroke's step halfway.
+  if (internal.Stroking || internal.History.NumberOfSteps() == 0 || !labels)
   {
     return 0;
   }
@@ -256,14 +252,15 @@ int vtkLabelBrushRepresentation::GetNumberOfUndoSteps()
 vtkIdType vtkLabelBrushRepresentation::GetNumberOfCellsChangedByStroke()
 {
   const Internals& internal = *this->Internal;
-  return static_cast<vtkIdType>(internal.History.CellsInStep());
+  return static_cast<vtkIdType>(
+    internal.Stroking ? internal.History.CellsInStep() : internal.LastStroke.size());
 }
 
 void vtkLabelBrushRepresentation::ClearLabels()
 {
   Internals& internal = *this->Internal;
   vtkDataArray* labels = LabelsOf(internal.Picker.GetMesh(), this->LabelArrayName);
-  if (!labels)
+  if (!labels || internal.Stroking)
   {
     return;
   }

@@ -109,13 +109,13 @@ public:
   ///@}
 
   /// Undoes the last stroke (exactly the values before it). Returns 1, or 0 when there is nothing
-  /// to undo.
+  /// to undo or a stroke is under way.
   int Undo();
-  /// Strokes that can be undone (at most 100 are kept).
+  /// Strokes that can be undone (at most MaximumUndoSteps are kept).
   int GetNumberOfUndoSteps();
-  /// Cells the current or last stroke changed.
+  /// Cells the current or last stroke changed (ClearLabels does not count as a stroke).
   vtkIdType GetNumberOfCellsChangedByStroke();
-  /// Sets every cell's label to 0 as one undoable step.
+  /// Sets every cell's label to 0 as one undoable step (ignored while a stroke is under way).
   void ClearLabels();
 
   ///@{

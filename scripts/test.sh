@@ -7,14 +7,15 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 scripts/install-packages.sh
-scripts/check-format.sh
+status=0
+# A formatting failure fails the run but still lets every test run.
+scripts/check-format.sh || status=1
 
 display=()
 if command -v xvfb-run >/dev/null; then
   display=(xvfb-run -a -s "-screen 0 1280x1024x24")
 fi
 
-status=0
 for preset in release asan; do
   if [ ! -f "build/$preset/CMakeCache.txt" ]; then
     cmake --preset "$preset"

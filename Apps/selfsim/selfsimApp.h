@@ -56,6 +56,7 @@ void ShowProgress(vtkAlgorithm* algorithm, const std::string& label, bool quiet)
 /// "(default V)" for a help text, V read from a filter's getter: the defaults live in the
 /// filters, the help only repeats them.
 std::string DefaultText(double value);
+std::string DefaultText(const char* value);
 
 /// True if OUT has an extension the mesh writer knows; else prints why and returns false.
 bool CheckOutputExtension(const std::string& out);

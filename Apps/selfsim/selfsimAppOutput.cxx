@@ -197,5 +197,10 @@ std::string DefaultText(double value)
   text << "(default " << value << ")";
   return text.str();
 }
+
+std::string DefaultText(const char* value)
+{
+  return std::string("(default ") + (value ? value : "none") + ")";
+}
 } // namespace app
 } // namespace selfsim

@@ -2,19 +2,17 @@
 // selfsim curves: the k most similar placements of a curve on the surface (Algorithms.md §7), with
 // accept/reject feedback into a similarity model (§7.7) and geometry transfer.
 #include "selfsimApp.h"
+#include "selfsimLabels.h"
 
 #include "vtkCurveGeometryTransfer.h"
 #include "vtkCurvePropagation.h"
 #include "vtkMeshReader.h"
 #include "vtkMeshWriter.h"
-#include "vtkSimilarityMap.h"
-#include "vtkSimilarityModel.h"
 #include "vtkSimilaritySession.h"
 #include "vtkSurfaceCurveReader.h"
 #include "vtkSurfaceCurveWriter.h"
 
 #include <vtkCellData.h>
-#include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -105,8 +103,8 @@ Runner AddCurvesCommand(CLI::App& parent)
     ->check(CLI::Range(1, 1000000));
   command->add_option(
     "--seed", options->Seed, "Random seed " + DefaultText(defaults->GetRandomSeed()));
-  command->add_option(
-    "--signature", options->Signature, "Signature point array (filter default SSDS)");
+  command->add_option("--signature", options->Signature,
+    "Signature point array " + DefaultText(defaults->GetSignatureArrayName()));
   command->add_option("--scale", options->Scale,
     "Scale to read a multi-scale signature at (default: the model's scale with its exceptions, "
     "else the mesh's SimilarityScale, else the middle sample)");
@@ -182,12 +180,15 @@ Runner AddCurvesCommand(CLI::App& parent)
       return 1;
     }
     vtkNew<vtkPolyData> working;
-    working->DeepCopy(mesh->GetOutput()); // the session writes its Label array
+    working->DeepCopy(mesh->GetOutput());
+    // The session writes its own Label array: labels come from --model and the feedback, never
+    // from the input mesh.
+    working->GetCellData()->RemoveArray(selfsim::DefaultLabelArrayName);
     vtkNew<vtkSimilaritySession> session;
     session->SetMesh(working);
     vtkCurvePropagation* propagation = session->GetPropagation();
-    session->SetSignatureArrayName(
-      options->Signature.empty() ? "SSDS" : options->Signature.c_str());
+    session->SetSignatureArrayName(options->Signature.empty() ? propagation->GetSignatureArrayName()
+                                                              : options->Signature.c_str());
     if (options->Seeds > 0)
     {
       propagation->SetNumberOfSeeds(options->Seeds);
@@ -236,20 +237,34 @@ Runner AddCurvesCommand(CLI::App& parent)
     {
       if (feedback)
       {
+        // The accepted curves in the order given (GetSuggestions also checks the indices).
         accepted = vtkSmartPointer<vtkPolyData>::New();
-        vtkNew<vtkPolyData> rejected;
-        if (!propagation->GetSuggestions(ToIdList(options->Accept), accepted) ||
-          !propagation->GetSuggestions(ToIdList(options->Reject), rejected))
+        if (!propagation->GetSuggestions(ToIdList(options->Accept), accepted))
         {
           return 2;
         }
+        for (int i : options->Reject)
+        {
+          if (i < 0 || i >= session->GetNumberOfSuggestions())
+          {
+            std::cerr << "selfsim: --reject " << i << " is not a suggestion (there are "
+                      << session->GetNumberOfSuggestions() << ")\n";
+            return 2;
+          }
+        }
         for (int i : options->Accept)
         {
-          session->Accept(i);
+          if (!session->Accept(i))
+          {
+            return 2;
+          }
         }
         for (int i : options->Reject)
         {
-          session->Reject(i);
+          if (!session->Reject(i))
+          {
+            return 2;
+          }
         }
       }
       else if (session->Label(sourceCells, 1) < 0)
@@ -263,18 +278,8 @@ Runner AddCurvesCommand(CLI::App& parent)
       if (options->Commit)
       {
         // The set is remembered; its labels stay so that later rounds avoid those places.
-        vtkNew<vtkIdList> similar, dissimilar;
-        vtkDataArray* labels = working->GetCellData()->GetArray("Label");
-        for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
-        {
-          const double label = labels->GetComponent(c, 0);
-          if (label == 1.0 || label == 2.0)
-          {
-            (label == 1.0 ? similar : dissimilar)->InsertNextId(c);
-          }
-        }
-        if (!session->Commit() || session->Label(similar, 1) < 0 ||
-          session->Label(dissimilar, 2) < 0 || !session->Query())
+        session->KeepLabelsOnCommitOn();
+        if (!session->Commit() || !session->Query())
         {
           return 1;
         }

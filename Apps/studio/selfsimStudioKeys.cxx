@@ -8,7 +8,6 @@
 #include "vtkLabelBrushRepresentation.h"
 #include "vtkMeshReader.h"
 #include "vtkMeshWriter.h"
-#include "vtkSimilarityModel.h"
 #include "vtkSurfaceCurveRepresentation.h"
 
 #include <vtkCellData.h>

@@ -103,37 +103,7 @@ std::vector<double> CentroidLengths(const DualGraph& graph, const Eigen::MatrixX
 int ConnectedNodes(
   const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& component)
 {
-  const int n = graph.NumberOfNodes;
-  component.setConstant(n, -1);
-  std::vector<int> queue;
-  queue.reserve(static_cast<size_t>(n));
-  int count = 0;
-  for (int seed = 0; seed < n; ++seed)
-  {
-    if (!inside[static_cast<size_t>(seed)] || component[seed] >= 0)
-    {
-      continue;
-    }
-    queue.clear();
-    queue.push_back(seed);
-    component[seed] = count;
-    for (size_t head = 0; head < queue.size(); ++head)
-    {
-      const int i = queue[head];
-      for (int k = graph.Offsets[static_cast<size_t>(i)];
-           k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
-      {
-        const int j = graph.Neighbours[static_cast<size_t>(k)];
-        if (inside[static_cast<size_t>(j)] && component[j] < 0)
-        {
-          component[j] = count;
-          queue.push_back(j);
-        }
-      }
-    }
-    ++count;
-  }
-  return count;
+  return ConnectedNodes(graph, inside, component, [](int, int) { return true; });
 }
 
 void GraphDijkstra::Reset(const DualGraph& graph)

@@ -25,6 +25,9 @@
 
 namespace selfsim
 {
+/// Searches (GraphDijkstra, ConnectedNodes) read only NumberOfNodes, Offsets and Neighbours: a
+/// graph built another way for them (the picker's, over a polydata's cells) may leave the
+/// per-edge rows empty.
 struct DualGraph
 {
   int NumberOfNodes = 0;
@@ -59,6 +62,11 @@ SELFSIMCORE_EXPORT std::vector<double> CentroidLengths(
  */
 SELFSIMCORE_EXPORT int ConnectedNodes(
   const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& component);
+
+/// The same, two neighbours being connected only where joined(i, j) is true.
+template <typename Joined>
+int ConnectedNodes(const DualGraph& graph, const std::vector<unsigned char>& inside,
+  Eigen::VectorXi& component, Joined joined);
 
 /**
  * Dijkstra's shortest paths over a DualGraph with one length per CSR entry. The object keeps
@@ -152,6 +160,43 @@ void GraphDijkstra::Run(const DualGraph& graph, Length length,
       }
     }
   }
+}
+
+template <typename Joined>
+int ConnectedNodes(const DualGraph& graph, const std::vector<unsigned char>& inside,
+  Eigen::VectorXi& component, Joined joined)
+{
+  const int n = graph.NumberOfNodes;
+  component.setConstant(n, -1);
+  std::vector<int> queue;
+  queue.reserve(static_cast<size_t>(n));
+  int count = 0;
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (!inside[static_cast<size_t>(seed)] || component[seed] >= 0)
+    {
+      continue;
+    }
+    queue.clear();
+    queue.push_back(seed);
+    component[seed] = count;
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const int i = queue[head];
+      for (int k = graph.Offsets[static_cast<size_t>(i)];
+           k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+      {
+        const int j = graph.Neighbours[static_cast<size_t>(k)];
+        if (inside[static_cast<size_t>(j)] && component[j] < 0 && joined(i, j))
+        {
+          component[j] = count;
+          queue.push_back(j);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
 }
 } // namespace selfsim
 

@@ -18,7 +18,8 @@ namespace selfsim
 {
 struct GeometryKey
 {
-  /// Identity of the points and cell containers (their addresses; 0 for none).
+  /// Identity of the points container (its address; 0 for none) and of the cell containers
+  /// (a combination of their addresses).
   std::uintptr_t Points = 0;
   std::uintptr_t Cells = 0;
   /// The largest modification time of the points and of every cell array.

@@ -37,47 +37,52 @@ void LabelHistory::Record(std::int64_t cell, double before)
   }
 }
 
-std::int64_t LabelHistory::End()
+std::int64_t LabelHistory::End(std::int64_t tag)
 {
   if (!this->Opened)
   {
     return 0;
   }
   this->Opened = false;
-  this->LastCells = static_cast<std::int64_t>(this->Open.size());
-  if (!this->Open.empty() && this->Maximum > 0)
+  this->Last.assign(this->Open.begin(), this->Open.end());
+  // Cell order, so that a step reads the same whatever the hash table did.
+  std::sort(this->Last.begin(), this->Last.end());
+  this->Open.clear();
+  if ((!this->Last.empty() || tag >= 0) && this->Maximum > 0)
   {
-    std::vector<Change> step(this->Open.begin(), this->Open.end());
-    // Cell order, so that a step reads the same whatever the hash table did.
-    std::sort(step.begin(), step.end());
-    this->Steps.push_back(std::move(step));
+    this->Steps.push_back({ this->Last, tag });
     if (static_cast<int>(this->Steps.size()) > this->Maximum)
     {
       this->Steps.erase(this->Steps.begin());
     }
   }
-  this->Open.clear();
-  return this->LastCells;
+  return static_cast<std::int64_t>(this->Last.size());
 }
 
 std::int64_t LabelHistory::CellsInStep() const
 {
-  return this->Opened ? static_cast<std::int64_t>(this->Open.size()) : this->LastCells;
+  return static_cast<std::int64_t>(this->Opened ? this->Open.size() : this->Last.size());
 }
 
-std::vector<LabelHistory::Change> LabelHistory::Undo()
+std::vector<LabelHistory::Change> LabelHistory::Undo(std::int64_t* tag)
 {
   if (this->Opened)
   {
     this->End();
   }
-  std::vector<Change> step;
+  std::vector<Change> changes;
+  std::int64_t stepTag = -1;
   if (!this->Steps.empty())
   {
-    step = std::move(this->Steps.back());
+    changes = std::move(this->Steps.back().Changes);
+    stepTag = this->Steps.back().Tag;
     this->Steps.pop_back();
   }
-  return step;
+  if (tag)
+  {
+    *tag = stepTag;
+  }
+  return changes;
 }
 
 void LabelHistory::Clear()
@@ -85,6 +90,6 @@ void LabelHistory::Clear()
   this->Steps.clear();
   this->Open.clear();
   this->Opened = false;
-  this->LastCells = 0;
+  this->Last.clear();
 }
 } // namespace selfsim

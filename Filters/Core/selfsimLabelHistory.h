@@ -36,24 +36,34 @@ public:
   void Begin();
   /// Inside a step: the value cell had before; only the first record of a cell in a step counts.
   void Record(std::int64_t cell, double before);
-  /// Closes the step; a step that changed nothing is dropped. Returns the cells it changed.
-  std::int64_t End();
+  /// Closes the step; a step that changed nothing and has no tag (tag < 0) is dropped. A tag
+  /// (≥ 0) lets the owner undo what else the step did (a decision, say). Returns the cells it
+  /// changed.
+  std::int64_t End(std::int64_t tag = -1);
   bool IsOpen() const { return this->Opened; }
   /// Cells changed by the open step, or by the last closed one.
   std::int64_t CellsInStep() const;
+  /// The last closed step's changes in cell order, kept whatever MaximumSteps (even 0) is.
+  const std::vector<Change>& LastStep() const { return this->Last; }
 
   /// The last step's changes (write each value back to its cell), removed from the history;
-  /// empty when there is nothing to undo. An open step is closed first.
-  std::vector<Change> Undo();
+  /// empty when there is nothing to undo. An open step is closed first. tag (optional) receives
+  /// the step's tag (−1 for none or no step).
+  std::vector<Change> Undo(std::int64_t* tag = nullptr);
   int NumberOfSteps() const { return static_cast<int>(this->Steps.size()); }
   void Clear();
 
 private:
   int Maximum;
   bool Opened = false;
-  std::int64_t LastCells = 0;
   std::unordered_map<std::int64_t, double> Open;
-  std::vector<std::vector<Change>> Steps;
+  std::vector<Change> Last;
+  struct Step
+  {
+    std::vector<Change> Changes;
+    std::int64_t Tag = -1;
+  };
+  std::vector<Step> Steps;
 };
 } // namespace selfsim
 

@@ -3,6 +3,8 @@
 
 #include "selfsimMeshTopology.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -60,6 +62,20 @@ Eigen::Vector3d BarycentricCoordinates(const Eigen::Vector3d& a, const Eigen::Ve
   const double s = (d11 * d20 - d01 * d21) / denominator;
   const double t = (d00 * d21 - d01 * d20) / denominator;
   return Eigen::Vector3d(1.0 - s - t, s, t);
+}
+
+double PrincipalBoxDiagonal(const VertexMatrix& V)
+{
+  if (V.rows() == 0)
+  {
+    return 0.0;
+  }
+  const Eigen::RowVector3d centroid = V.colwise().mean();
+  const Eigen::MatrixXd centred = V.rowwise() - centroid;
+  const Eigen::Matrix3d covariance = centred.transpose() * centred;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::MatrixXd rotated = centred * eigen.eigenvectors();
+  return (rotated.colwise().maxCoeff() - rotated.colwise().minCoeff()).norm();
 }
 
 Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F)

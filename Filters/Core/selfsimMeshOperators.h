@@ -43,6 +43,12 @@ enum class VertexNormalWeighting
 SELFSIMCORE_EXPORT Eigen::Vector3d BarycentricCoordinates(const Eigen::Vector3d& a,
   const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& x);
 
+/**
+ * The diagonal of the mesh's bounding box in its principal axes (V #V×3): a size of the mesh
+ * that, unlike the axis-aligned box's, does not change under rotation.
+ */
+SELFSIMCORE_EXPORT double PrincipalBoxDiagonal(const VertexMatrix& V);
+
 /// #F face areas.
 SELFSIMCORE_EXPORT Eigen::VectorXd FaceAreas(const VertexMatrix& V, const FaceMatrix& F);
 

@@ -10,7 +10,7 @@
  * scales) and the field string array `<Name>ScaleKind` (`linear`, `log` or `log-length`: how
  * the scales are spaced, hence the variable interpolation is linear in). Producers write them
  * with selfsim::AttachMultiScaleArrays and consumers read them with
- * selfsim::ReadMultiScaleArrays (SelfSim::Mesh, selfsimMultiScaleArrays.h).
+ * selfsim::GetMultiScaleArrays (SelfSim::Mesh, selfsimMultiScaleArrays.h).
  *
  * The signature is held once, divided by its median absolute deviation over all vertices and
  * scales (the "unit"), so every later quantity (objective, interval, offsets, scores) is in

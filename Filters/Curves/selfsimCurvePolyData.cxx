@@ -99,11 +99,7 @@ void AppendSurfaceCurve(const CurveSurface& surface, const TriangleMesh& mesh,
     Eigen::Vector3d t = x[after] - x[before];
     t = t.norm() > 0.0 ? Eigen::Vector3d(t.normalized()) : Eigen::Vector3d::Zero();
     tangents->InsertNextTuple(t.data());
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (int c = 0; c < 3; ++c)
-    {
-      normal += p.Barycentric[c] * vertexNormals.row(mesh.Faces(p.Face, c)).transpose();
-    }
+    Eigen::Vector3d normal = InterpolateAt(mesh.Faces, vertexNormals, p).transpose();
     normal = normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d::Zero();
     normals->InsertNextTuple(normal.data());
   }

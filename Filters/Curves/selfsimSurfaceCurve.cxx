@@ -6,10 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
-#include <stdexcept>
 
 namespace selfsim
 {
@@ -49,16 +46,26 @@ CurveSurface::CurveSurface(const VertexMatrix& V, const FaceMatrix& F)
   }
   this->Graph = BuildDualGraph(this->Topology, Eigen::VectorXi(), static_cast<int>(F.rows()));
   this->Lengths = CentroidLengths(this->Graph, this->Centroids);
+  // Paths unroll only across edges of exactly two faces, as the walk of Move does: a fin (an
+  // edge of three or more faces) cannot be laid flat.
+  for (int i = 0; i < this->Graph.NumberOfNodes; ++i)
+  {
+    for (int k = this->Graph.Offsets[static_cast<size_t>(i)];
+         k < this->Graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+    {
+      const int j = this->Graph.Neighbours[static_cast<size_t>(k)];
+      const auto across = this->Topology.FaceAdjacency.row(i);
+      if (across[0] != j && across[1] != j && across[2] != j)
+      {
+        this->Lengths[static_cast<size_t>(k)] = GraphDijkstra::Infinity;
+      }
+    }
+  }
 }
 
 Eigen::Vector3d CurveSurface::Position(const SurfacePoint& point) const
 {
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  for (int c = 0; c < 3; ++c)
-  {
-    x += point.Barycentric[c] * this->Vertices.row(this->Faces(point.Face, c)).transpose();
-  }
-  return x;
+  return SurfacePosition(this->Vertices, this->Faces, point);
 }
 
 SurfacePoint CurveSurface::Project(const Eigen::Vector3d& x) const
@@ -90,17 +97,10 @@ std::string CurveSurface::Check(const SurfaceCurve& curve) const
   }
   for (size_t i = 0; i < curve.Points.size(); ++i)
   {
-    const SurfacePoint& p = curve.Points[i];
-    if (p.Face < 0 || p.Face >= this->NumberOfFaces())
+    const std::string why = CheckSurfacePoint(this->Faces, curve.Points[i]);
+    if (!why.empty())
     {
-      return "point " + std::to_string(i) + " names face " + std::to_string(p.Face) +
-        ", not a face of the mesh (" + std::to_string(this->NumberOfFaces()) + " faces)";
-    }
-    if (!p.Barycentric.allFinite() || p.Barycentric.minCoeff() < -1e-9 ||
-      std::abs(p.Barycentric.sum() - 1.0) > 1e-9)
-    {
-      return "point " + std::to_string(i) +
-        " has barycentric coordinates that are not a point of its face";
+      return "point " + std::to_string(i) + ": " + why;
     }
   }
   return {};
@@ -180,9 +180,8 @@ UnrolledFace CurveSurface::UnrollAcross(const UnrolledFace& from, int face) cons
   return out;
 }
 
-std::vector<int> CurveSurface::FacePath(int from, int to) const
+std::vector<int> CurveSurface::FacePath(GraphDijkstra& search, int from, int to) const
 {
-  GraphDijkstra search;
   search.Run(this->Graph, this->Lengths, { { from, 0.0 } }, GraphDijkstra::Infinity, to);
   std::vector<int> path = search.PathTo(to);
   if (path.empty())
@@ -197,11 +196,12 @@ CurveCover CurveSurface::Unroll(const SurfaceCurve& curve) const
 {
   CurveCover cover;
   cover.Faces.push_back(this->FirstFace(curve.Points.front().Face));
+  GraphDijkstra search; // its buffers serve every gap of the curve
   for (const SurfacePoint& point : curve.Points)
   {
     if (point.Face != cover.Faces.back().Face)
     {
-      const std::vector<int> path = this->FacePath(cover.Faces.back().Face, point.Face);
+      const std::vector<int> path = this->FacePath(search, cover.Faces.back().Face, point.Face);
       for (size_t i = 1; i < path.size(); ++i)
       {
         cover.Faces.push_back(this->UnrollAcross(cover.Faces.back(), path[i]));
@@ -336,10 +336,10 @@ std::vector<double> CurveValues(
   const FaceMatrix& F, const Eigen::VectorXd& phi, const SurfaceCurve& curve)
 {
   std::vector<double> values;
+  values.reserve(curve.Points.size());
   for (const SurfacePoint& p : curve.Points)
   {
-    values.push_back(p.Barycentric[0] * phi[F(p.Face, 0)] + p.Barycentric[1] * phi[F(p.Face, 1)] +
-      p.Barycentric[2] * phi[F(p.Face, 2)]);
+    values.push_back(InterpolateAt(F, phi, p));
   }
   return values;
 }

@@ -10,8 +10,9 @@
  * corner 1 on the positive x axis, corner 2 above) and every later face into the same plane:
  * a face adjacent to the last unrolled one is rotated about the shared edge; a face further
  * away is reached by the shortest path of faces (Dijkstra on the graph of medial triangles:
- * adjacent faces, weighted by the distance between their edge-midpoint triangles' centres, i.e.
- * the face centroids), each face on the path unrolled in turn. The cover lists the unrolled
+ * faces adjacent across an edge of exactly two faces, weighted by the distance between their
+ * edge-midpoint triangles' centres, i.e. the face centroids), each face on the path unrolled in
+ * turn. The cover lists the unrolled
  * faces (a face may appear several times) and, per point, the cover face it lies in and its
  * 2-D position. A rigid motion (x, y, θ) of the unrolled points about the first point is put
  * back on the surface by walking straight segments across unrolled edges, first from the old to
@@ -110,7 +111,7 @@ public:
   const FaceMatrix& GetFaces() const { return this->Faces; }
 
 private:
-  std::vector<int> FacePath(int from, int to) const;
+  std::vector<int> FacePath(GraphDijkstra& search, int from, int to) const;
 
   VertexMatrix Vertices;
   FaceMatrix Faces;

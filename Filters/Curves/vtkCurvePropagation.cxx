@@ -20,7 +20,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -76,27 +75,24 @@ std::string ReadSignature(vtkPolyData* input, const std::string& name, double sc
   }
   selfsim::MultiScaleArrays arrays;
   const std::string kindProblem = selfsim::GetMultiScaleArrays(input, name, false, arrays);
-  const bool haveScales = arrays.Scales && arrays.Scales->GetNumberOfTuples() == columns;
-  if (scale < 0.0 || !haveScales)
+  const Eigen::VectorXd scales = selfsim::MultiScaleScales(arrays);
+  const bool haveScales = scales.size() == columns;
+  if (scale < 0.0)
   {
-    if (scale >= 0.0)
-    {
-      return "'" + name + "' has no field array '" + selfsim::ScalesArrayName(name) + "' with " +
-        std::to_string(columns) + " values to find scale " + std::to_string(scale) + " in";
-    }
     const int middle = columns / 2;
     for (vtkIdType v = 0; v < n; ++v)
     {
       phi[static_cast<size_t>(v)] = signature->GetComponent(v, middle);
     }
-    usedScale = haveScales ? arrays.Scales->GetComponent(middle, 0) : -1.0;
+    usedScale = haveScales ? scales[middle] : -1.0;
     return "";
   }
-  if (!kindProblem.empty())
+  if (haveScales && !kindProblem.empty())
   {
     return kindProblem;
   }
-  // Linear in the grid's own variable between the bracketing samples (clamped at the ends).
+  // Linear in the grid's own variable between the bracketing samples (clamped at the ends);
+  // without the scales, MultiScaleColumnAt says what is missing.
   Eigen::VectorXd column;
   const std::string problem = selfsim::MultiScaleColumnAt(arrays, scale, column, usedScale);
   if (!problem.empty())
@@ -140,7 +136,8 @@ int vtkCurvePropagation::CoverFaces(vtkPolyData* covers, int suggestion, vtkIdLi
   cells->Reset();
   vtkDataArray* cover = covers ? covers->GetCellData()->GetArray("CurveCover") : nullptr;
   vtkDataArray* count = covers ? covers->GetFieldData()->GetArray("CurveCoverCount") : nullptr;
-  if (!cover || !count || suggestion < -1 || suggestion + 1 >= count->GetComponent(0, 0))
+  if (!cover || !count || count->GetNumberOfTuples() < 1 || suggestion < -1 ||
+    suggestion + 1 >= count->GetComponent(0, 0))
   {
     return 0;
   }

@@ -179,7 +179,7 @@ void vtkSurfaceCurveWriter::WriteData()
   {
     selfsim::WriteTextAtomically(this->FileName, text);
   }
-  catch (const selfsim::Error& error)
+  catch (const std::exception& error) // not only selfsim::Error
   {
     vtkErrorMacro(<< error.what());
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);

@@ -15,7 +15,6 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
-#include <stdexcept>
 
 namespace selfsim
 {
@@ -198,11 +197,7 @@ private:
 
 Eigen::Vector3d SampleNormal(const FaceMatrix& F, const Eigen::MatrixXd& N, const RingSample& s)
 {
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (int c = 0; c < 3; ++c)
-  {
-    n += s.Barycentric[c] * N.row(F(s.Face, c)).transpose();
-  }
+  const Eigen::Vector3d n = InterpolateAt(F, N, s).transpose();
   const double length = n.norm();
   return length > 0.0 ? Eigen::Vector3d(n / length) : n;
 }
@@ -239,20 +234,6 @@ bool RingDescriptorSpec::FieldMetric() const
   return this->Metric == RingMetric::Mean || this->Metric == RingMetric::Gauss ||
     this->Metric == RingMetric::SI || this->Metric == RingMetric::CI ||
     this->Metric == RingMetric::SDF;
-}
-
-double PrincipalBoxDiagonal(const VertexMatrix& V)
-{
-  if (V.rows() == 0)
-  {
-    return 0.0;
-  }
-  const Eigen::RowVector3d centroid = V.colwise().mean();
-  const Eigen::MatrixXd centred = V.rowwise() - centroid;
-  const Eigen::Matrix3d covariance = centred.transpose() * centred;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-  const Eigen::MatrixXd rotated = centred * eigen.eigenvectors();
-  return (rotated.colwise().maxCoeff() - rotated.colwise().minCoeff()).norm();
 }
 
 VertexMatrix UmbrellaSmoothingStep(const VertexMatrix& V, const std::vector<int>& offsets,
@@ -418,6 +399,9 @@ struct RingContext
   const std::vector<RingDescriptorSpec>& Specs;
   const RingDescriptorOptions& Options;
   std::vector<std::vector<std::pair<std::string, double>>> Stats;
+  // Per spec: its metric's vertex field (null for none) and its values per ring, looked up once.
+  std::vector<const Eigen::VectorXd*> SpecField;
+  std::vector<int> SpecComponents;
   // SAL: the fields, their slots, and the scales m·r (m ≤ 2R) with their 1/m².
   std::unique_ptr<PointGrid> Grid;
   std::vector<const Eigen::VectorXd*> SalientFields;
@@ -438,6 +422,7 @@ struct RingWorkspace
   std::vector<int> Region;
   std::vector<unsigned char> RegionLevel;
   std::vector<double> GaussianSum, GaussianWeight;
+  std::vector<double> RingRow; // one descriptor's values at one ring
 };
 
 /// SAL (Lee et al.): Gaussian-weighted means of the fields at σ = ρ_k and 2σ, each over the
@@ -666,9 +651,9 @@ void RingValues(
   const RingDescriptorSpec& spec = context.Specs[d];
   const Ring& ring = work.Rings[static_cast<size_t>(k)];
   const double radius = (k + 1) * context.Options.Spacing;
-  const auto field = context.Fields.find(RingMetricName(spec.Metric));
-  const double own = field != context.Fields.end() ? field->second[v] : 0.0;
-  const int per = spec.ComponentsPerRing();
+  const Eigen::VectorXd* field = context.SpecField[d];
+  const double own = field ? (*field)[v] : 0.0;
+  const int per = context.SpecComponents[d];
   if (spec.Sampling == RingSampling::MOV)
   {
     row[0] = context.Movement(v, k);
@@ -716,7 +701,7 @@ void RingValues(
     {
       for (const RingSample& s : ring.Samples)
       {
-        work.Samples.push_back(InterpolateAt(context.F, field->second, s));
+        work.Samples.push_back(InterpolateAt(context.F, *field, s));
       }
     }
     Summarise(work.Samples, context.Stats[d], row);
@@ -740,13 +725,15 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
     }
   }
   // Phase 1: what every vertex reads (statistics, SAL tables, MOV smoothing).
-  RingContext context{ V, F, N, fields, specs, options, {}, nullptr, {}, {}, {}, {}, {}, false,
-    false, false, Eigen::MatrixXd() };
+  RingContext context{ V, F, N, fields, specs, options };
   values.clear();
   for (const RingDescriptorSpec& spec : specs)
   {
     values.emplace_back(n, spec.PerRing() ? R * spec.ComponentsPerRing() : 1);
     context.Stats.push_back(Statistics(RingSamplingName(spec.Sampling)));
+    const auto field = fields.find(RingMetricName(spec.Metric));
+    context.SpecField.push_back(field != fields.end() ? &field->second : nullptr);
+    context.SpecComponents.push_back(spec.ComponentsPerRing());
   }
   auto uses = [&](RingSampling sampling)
   {
@@ -803,20 +790,20 @@ bool ComputeRingDescriptors(const VertexMatrix& V, const FaceMatrix& F, const Ei
         {
           const RingDescriptorSpec& spec = specs[d];
           Eigen::MatrixXd& out = values[d];
+          const Eigen::VectorXd* field = context.SpecField[d];
           if (!spec.PerRing())
           {
-            const auto field = fields.find(RingMetricName(spec.Metric));
-            out(v, 0) = field != fields.end() ? field->second[v] : 0.0;
+            out(v, 0) = field ? (*field)[v] : 0.0;
             continue;
           }
-          const int per = spec.ComponentsPerRing();
-          std::vector<double> ringValues(static_cast<size_t>(per));
+          const int per = context.SpecComponents[d];
+          work.RingRow.resize(static_cast<size_t>(per));
           for (int k = 0; k < R; ++k)
           {
-            RingValues(context, work, v, d, k, ringValues.data());
+            RingValues(context, work, v, d, k, work.RingRow.data());
             for (int c = 0; c < per; ++c)
             {
-              out(v, k * per + c) = ringValues[static_cast<size_t>(c)];
+              out(v, k * per + c) = work.RingRow[static_cast<size_t>(c)];
             }
           }
         }

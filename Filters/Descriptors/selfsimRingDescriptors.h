@@ -92,12 +92,6 @@ struct SELFSIMDESCRIPTORS_EXPORT RingDescriptorSpec
 };
 
 /**
- * The diagonal of the mesh's bounding box in its principal axes (V #V×3): the survey's B, made
- * invariant under rotation (the axis-aligned box is not).
- */
-SELFSIMDESCRIPTORS_EXPORT double PrincipalBoxDiagonal(const VertexMatrix& V);
-
-/**
  * One step of umbrella smoothing: every vertex of V (#V×3) moves `step` of the way to the mean
  * of its neighbours (CSR from VertexNeighbours); isolated vertices stay. Parallel.
  */

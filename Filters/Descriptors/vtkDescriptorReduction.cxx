@@ -76,7 +76,7 @@ int vtkDescriptorReduction::RequestData(
     {
       selfsim::LoadDescriptorTransform(this->TransformFileName, transform);
     }
-    catch (const selfsim::Error& error)
+    catch (const std::exception& error) // not only selfsim::Error
     {
       return fail(std::string("Cannot apply the transform: ") + error.what() + ".");
     }
@@ -123,7 +123,7 @@ int vtkDescriptorReduction::RequestData(
       {
         selfsim::SaveDescriptorTransform(this->TransformFileName, transform);
       }
-      catch (const selfsim::Error& error)
+      catch (const std::exception& error) // not only selfsim::Error
       {
         return fail(std::string("Cannot save the transform: ") + error.what() + ".");
       }

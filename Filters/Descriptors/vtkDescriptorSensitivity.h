@@ -33,6 +33,7 @@
 #define vtkDescriptorSensitivity_h
 
 #include "SelfSimDescriptorsModule.h"
+#include "vtkRingDescriptors.h" // for its sampler values
 
 #include <vtkTableAlgorithm.h>
 
@@ -70,9 +71,12 @@ public:
   /// ExponentialMapSampler.
   vtkSetClampMacro(RingSampler, int, 0, 2);
   vtkGetMacro(RingSampler, int);
-  void SetRingSamplerToSphere() { this->SetRingSampler(0); }
-  void SetRingSamplerToGeodesic() { this->SetRingSampler(1); }
-  void SetRingSamplerToExponentialMap() { this->SetRingSampler(2); }
+  void SetRingSamplerToSphere() { this->SetRingSampler(vtkRingDescriptors::SphereSampler); }
+  void SetRingSamplerToGeodesic() { this->SetRingSampler(vtkRingDescriptors::GeodesicSampler); }
+  void SetRingSamplerToExponentialMap()
+  {
+    this->SetRingSampler(vtkRingDescriptors::ExponentialMapSampler);
+  }
   ///@}
 
   /// The points table (port 1).
@@ -88,7 +92,7 @@ protected:
 
   char* Descriptors = nullptr;
   int NumberOfRings = 5;
-  int RingSampler = 0;
+  int RingSampler = vtkRingDescriptors::SphereSampler;
   vtkTypeBool NormalizeScale = 1;
 
 private:

@@ -115,7 +115,7 @@ std::string GetMultiScaleArrays(
   {
     return "the signature '" + found + "' has " +
       std::to_string(arrays.Values->GetNumberOfComponents()) + " components but " +
-      std::to_string(arrays.Scales->GetNumberOfTuples()) + " scales";
+      std::to_string(scaleCount) + " scales";
   }
   return {};
 }
@@ -133,21 +133,6 @@ Eigen::VectorXd MultiScaleScales(const MultiScaleArrays& arrays)
     scales[j] = arrays.Scales->GetComponent(j / components, static_cast<int>(j % components));
   }
   return scales;
-}
-
-Eigen::MatrixXd MultiScaleValues(const MultiScaleArrays& arrays)
-{
-  const vtkIdType n = arrays.Values->GetNumberOfTuples();
-  const int a = arrays.Values->GetNumberOfComponents();
-  Eigen::MatrixXd values(n, a);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    for (int j = 0; j < a; ++j)
-    {
-      values(v, j) = arrays.Values->GetComponent(v, j);
-    }
-  }
-  return values;
 }
 
 std::string MultiScaleColumnAt(

@@ -58,8 +58,7 @@ SELFSIMMESH_EXPORT std::string GetMultiScaleArrays(
 /// The scale values of arrays (a; empty without a `<Name>Scales`).
 SELFSIMMESH_EXPORT Eigen::VectorXd MultiScaleScales(const MultiScaleArrays& arrays);
 
-/// The whole signature, #V×a.
-SELFSIMMESH_EXPORT Eigen::MatrixXd MultiScaleValues(const MultiScaleArrays& arrays);
+/// (The whole signature, #V×a, is DataArrayToMatrix(arrays.Values).)
 
 /**
  * The signature at scale (linear in the kind's grid variable between the bracketing samples,

@@ -295,11 +295,12 @@ GeometryKey GeometryKeyOf(vtkPolyData* mesh)
   }
   vtkPoints* points = mesh->GetPoints();
   key.Points = reinterpret_cast<std::uintptr_t>(points);
-  key.Cells = reinterpret_cast<std::uintptr_t>(mesh->GetPolys());
   vtkMTimeType time = points ? points->GetMTime() : 0;
   for (vtkCellArray* cells :
     { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
   {
+    // All four containers: swapping in an older strip array must change the key too.
+    key.Cells = key.Cells * 1000003u ^ reinterpret_cast<std::uintptr_t>(cells);
     if (cells)
     {
       time = std::max(time, cells->GetMTime());

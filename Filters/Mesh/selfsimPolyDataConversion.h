@@ -82,11 +82,11 @@ SELFSIMMESH_EXPORT unsigned long ConvertFilterInput(
 /// The tuples of array as rows (#tuples × #components).
 SELFSIMMESH_EXPORT Eigen::MatrixXd DataArrayToMatrix(vtkDataArray* array);
 
-/// Output = input's structure and point, cell and field data (the filters then add arrays).
 /// The geometry cache key of a polydata: its points and cell arrays and their modification
 /// times (attribute arrays left out: painting a label keeps every cache).
 SELFSIMMESH_EXPORT GeometryKey GeometryKeyOf(vtkPolyData* mesh);
 
+/// Output = input's structure and point, cell and field data (the filters then add arrays).
 SELFSIMMESH_EXPORT void PassInputToOutput(vtkPolyData* input, vtkPolyData* output);
 
 /// The VTK error code of a failed conversion: vtkErrorCode::UserError + status, matching

@@ -3,50 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 namespace selfsim
 {
-namespace
-{
-/// Connected components of the nodes with core[i] != 0 that stay within one group.
-int CoreComponents(const DualGraph& graph, const Eigen::VectorXi& group,
-  const std::vector<unsigned char>& core, std::vector<int>& component)
-{
-  const int n = graph.NumberOfNodes;
-  component.assign(static_cast<size_t>(n), -1);
-  std::vector<int> queue;
-  int count = 0;
-  for (int seed = 0; seed < n; ++seed)
-  {
-    if (!core[static_cast<size_t>(seed)] || component[static_cast<size_t>(seed)] >= 0)
-    {
-      continue;
-    }
-    queue.assign(1, seed);
-    component[static_cast<size_t>(seed)] = count;
-    for (size_t head = 0; head < queue.size(); ++head)
-    {
-      const int i = queue[head];
-      for (int k = graph.Offsets[static_cast<size_t>(i)];
-           k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
-      {
-        const int j = graph.Neighbours[static_cast<size_t>(k)];
-        if (core[static_cast<size_t>(j)] && component[static_cast<size_t>(j)] < 0 &&
-          group[j] == group[i])
-        {
-          component[static_cast<size_t>(j)] = count;
-          queue.push_back(j);
-        }
-      }
-    }
-    ++count;
-  }
-  return count;
-}
-} // namespace
-
 void GroupDepth(const DualGraph& graph, const Eigen::MatrixXd& centroids,
   const Eigen::VectorXi& group, Eigen::VectorXd& depth)
 {
@@ -128,13 +88,15 @@ InstanceSplitResult SplitInstances(const CutGraph& graph, const Eigen::MatrixXd&
   {
     core[static_cast<size_t>(i)] = segment[i] >= 0 && depth[i] >= threshold;
   }
-  std::vector<int> component;
-  const int cores = CoreComponents(graph, segment, core, component);
+  // Cores: connected within one segment.
+  Eigen::VectorXi component;
+  const int cores = ConnectedNodes(
+    graph, core, component, [&segment](int i, int j) { return segment[i] == segment[j]; });
   std::vector<int> coreSize(static_cast<size_t>(cores), 0),
     coreSegment(static_cast<size_t>(cores), -1);
   for (int i = 0; i < n; ++i)
   {
-    const int c = component[static_cast<size_t>(i)];
+    const int c = component[i];
     if (c >= 0)
     {
       ++coreSize[static_cast<size_t>(c)];
@@ -207,7 +169,7 @@ InstanceSplitResult SplitInstances(const CutGraph& graph, const Eigen::MatrixXd&
       std::vector<TerminalLink> terminal(nodes.size(), TerminalLink::None);
       for (size_t k = 0; k < nodes.size(); ++k)
       {
-        const int other = component[static_cast<size_t>(nodes[k])];
+        const int other = component[nodes[k]];
         if (other == c)
         {
           terminal[k] = TerminalLink::Source;

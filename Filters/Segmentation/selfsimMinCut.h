@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file selfsimMinCut.h
- * @brief Min-cut segmentation kernel: the dual graph of a triangle mesh, its capacities
- * (Zelinka & Garland's "Surfacing by Numbers", Graus et al. 2021 eq. 13), the BK maxflow, and the
- * connected segments of the source side (Algorithms.md §6).
+ * @brief Min-cut segmentation kernel: the cut graph (Core's dual graph with capacities, Zelinka
+ * & Garland's "Surfacing by Numbers", Graus et al. 2021 eq. 13) and the BK maxflow
+ * (Algorithms.md §6).
  *
  * No VTK inside. Nodes are groups of faces (one per input cell: a polygon's triangles stay
  * together); an edge joins two nodes across every interior mesh edge between them.

@@ -63,6 +63,7 @@ vtkSmartPointer<vtkPolyData> ExtractCells(vtkPolyData* input, const std::vector<
   piece->GetPointData()->CopyAllocate(input->GetPointData());
   piece->GetCellData()->CopyAllocate(input->GetCellData());
   piece->CopyCells(input, ids);
+  piece->GetFieldData()->PassData(input->GetFieldData()); // CopyCells copies no field data
   piece->Squeeze();
   return piece;
 }
@@ -265,7 +266,9 @@ int vtkMinCutSegmentation::RequestData(
         ? static_cast<signed char>(label)
         : selfsim::Unlabeled;
       nodeSimilar[static_cast<size_t>(i)] = similar->GetComponent(c, 0) != 0.0;
-      if (scores && this->OutsideWeight > 0.0)
+      // Only unlabeled cells outside the similar part read their score (the outside links).
+      if (scores && this->OutsideWeight > 0.0 && !nodeSimilar[static_cast<size_t>(i)] &&
+        nodeLabel[static_cast<size_t>(i)] == selfsim::Unlabeled)
       {
         family->GetCellPoints(c, points);
         double mean = 0.0;

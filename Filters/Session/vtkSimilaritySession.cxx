@@ -25,6 +25,8 @@
 #include <vtkStringArray.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,21 @@ struct vtkSimilaritySession::Internals
   /// What is current: the map of the labels, the segments of the map, the suggestions.
   bool HaveMap = false, HaveSegments = false, HaveSuggestions = false;
   std::vector<int> Decisions;
+  /// The decision an undo step takes back, by the step's history tag; Round tells the
+  /// suggestions of which Suggest it was about.
+  struct DecisionChange
+  {
+    int Round, Suggestion, Before;
+  };
+  std::map<std::int64_t, DecisionChange> DecisionSteps;
+  std::int64_t NextTag = 0;
+  int Round = 0;
+
+  void ClearHistory()
+  {
+    this->History.Clear();
+    this->DecisionSteps.clear();
+  }
 };
 
 vtkSimilaritySession::vtkSimilaritySession()
@@ -63,7 +80,7 @@ void vtkSimilaritySession::SetMesh(vtkPolyData* mesh)
   }
   internal.Mesh = mesh;
   internal.Map->SetInputData(mesh);
-  internal.History.Clear();
+  internal.ClearHistory();
   internal.HaveMap = internal.HaveSegments = internal.HaveSuggestions = false;
   internal.Decisions.clear();
   this->Modified();
@@ -205,6 +222,18 @@ void vtkSimilaritySession::AdoptLabelChange(vtkIdList* cells, vtkDataArray* befo
     vtkErrorMacro(<< "AdoptLabelChange needs the changed cells and one label before each.");
     return;
   }
+  vtkDataArray* labels = this->Labels(false);
+  const vtkIdType count = labels ? labels->GetNumberOfTuples() : 0;
+  for (vtkIdType i = 0; i < cells->GetNumberOfIds(); ++i)
+  {
+    if (cells->GetId(i) < 0 || cells->GetId(i) >= count)
+    {
+      vtkErrorMacro(<< "AdoptLabelChange: cell " << cells->GetId(i)
+                    << " is not a labeled cell of the mesh (its Label array has " << count
+                    << " cells).");
+      return;
+    }
+  }
   selfsim::LabelHistory& history = this->Internal->History;
   history.Begin();
   for (vtkIdType i = 0; i < cells->GetNumberOfIds(); ++i)
@@ -219,14 +248,28 @@ void vtkSimilaritySession::AdoptLabelChange(vtkIdList* cells, vtkDataArray* befo
 
 int vtkSimilaritySession::Undo()
 {
+  Internals& internal = *this->Internal;
   vtkDataArray* labels = this->Labels(false);
-  if (!labels || this->Internal->History.NumberOfSteps() == 0)
+  if (!labels || internal.History.NumberOfSteps() == 0)
   {
     return 0;
   }
-  for (const auto& [cell, before] : this->Internal->History.Undo())
+  std::int64_t tag = -1;
+  for (const auto& [cell, before] : internal.History.Undo(&tag))
   {
     labels->SetComponent(static_cast<vtkIdType>(cell), 0, before);
+  }
+  // An accept or reject is taken back with its labels (while its suggestions are current).
+  const auto decision = internal.DecisionSteps.find(tag);
+  if (decision != internal.DecisionSteps.end())
+  {
+    const Internals::DecisionChange change = decision->second;
+    internal.DecisionSteps.erase(decision);
+    if (change.Round == internal.Round && internal.HaveSuggestions &&
+      change.Suggestion < static_cast<int>(internal.Decisions.size()))
+    {
+      internal.Decisions[static_cast<size_t>(change.Suggestion)] = change.Before;
+    }
   }
   this->LabelsChanged();
   return 1;
@@ -252,7 +295,14 @@ int vtkSimilaritySession::Query()
 {
   Internals& internal = *this->Internal;
   internal.HaveMap = internal.HaveSegments = false;
-  if (!internal.Mesh || this->GetNumberOfLabeledCells(selfsim::SimilarLabel) == 0)
+  vtkDataArray* labels = this->Labels(false);
+  vtkIdType first = 0; // the first similar cell, if any (the search stops there)
+  while (labels && first < labels->GetNumberOfTuples() &&
+    labels->GetComponent(first, 0) != selfsim::SimilarLabel)
+  {
+    ++first;
+  }
+  if (!internal.Mesh || !labels || first == labels->GetNumberOfTuples())
   {
     return 0;
   }
@@ -291,11 +341,12 @@ int vtkSimilaritySession::Commit()
     return 0;
   }
   // The next relation set starts from no labels (scenario B); what was labeled is in the set.
-  if (vtkDataArray* labels = this->Labels(false))
+  vtkDataArray* labels = this->Labels(false);
+  if (labels && !this->KeepLabelsOnCommit)
   {
     labels->Fill(selfsim::Unlabeled);
   }
-  internal.History.Clear();
+  internal.ClearHistory();
   this->LabelsChanged();
   return 1;
 }
@@ -387,6 +438,7 @@ void vtkSimilaritySession::SetCurve(vtkPolyData* curve)
   this->Internal->Curve = curve;
   this->Internal->HaveSuggestions = false;
   this->Internal->Decisions.clear();
+  ++this->Internal->Round;
   this->Modified();
 }
 
@@ -400,6 +452,7 @@ int vtkSimilaritySession::Suggest()
   Internals& internal = *this->Internal;
   internal.HaveSuggestions = false;
   internal.Decisions.clear();
+  ++internal.Round;
   if (!internal.Mesh || !internal.Curve)
   {
     vtkErrorMacro(<< "Suggest needs a mesh and a curve: call SetMesh and SetCurve first.");
@@ -493,7 +546,9 @@ int vtkSimilaritySession::Decide(int i, int decision)
       }
     }
   }
-  history.End();
+  const std::int64_t tag = internal.NextTag++;
+  internal.DecisionSteps[tag] = { internal.Round, i, internal.Decisions[static_cast<size_t>(i)] };
+  history.End(tag);
   internal.Decisions[static_cast<size_t>(i)] = decision;
   this->LabelsChanged();
   return 1;
@@ -586,6 +641,7 @@ void vtkSimilaritySession::PrintSelf(ostream& os, vtkIndent indent)
      << (internal.Map->GetSignatureArrayName() ? internal.Map->GetSignatureArrayName()
                                                : "(first multi-scale array)")
      << "\n";
+  os << indent << "KeepLabelsOnCommit: " << this->KeepLabelsOnCommit << "\n";
   os << indent << "NumberOfUndoSteps: " << internal.History.NumberOfSteps() << "\n";
   os << indent << "Map: " << (internal.HaveMap ? "current" : "none") << "\n";
   os << indent << "Segments: " << (internal.HaveSegments ? "current" : "none") << "\n";

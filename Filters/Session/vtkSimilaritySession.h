@@ -95,7 +95,8 @@ public:
    * their labels before it, vtkLabelBrushRepresentation::GetLastStroke) as one undoable step.
    */
   void AdoptLabelChange(vtkIdList* cells, vtkDataArray* before);
-  /// Undoes the last step (exactly the labels before it). Returns 1, or 0 when there is nothing to
+  /// Undoes the last step (exactly the labels before it; an Accept or Reject also gets its
+  /// decision back while its suggestions are current). Returns 1, or 0 when there is nothing to
   /// undo.
   int Undo();
   int GetNumberOfUndoSteps();
@@ -116,6 +117,13 @@ public:
   /// Commits the current map's relation set and clears the labels (and the undo history) for
   /// the next one. Returns 1, or 0 (with an error) without a current map.
   int Commit();
+  ///@{
+  /// Commit keeps the labels instead of clearing them (later suggestions then still avoid the
+  /// committed places; the undo history is cleared either way). Default off.
+  vtkSetMacro(KeepLabelsOnCommit, vtkTypeBool);
+  vtkGetMacro(KeepLabelsOnCommit, vtkTypeBool);
+  vtkBooleanMacro(KeepLabelsOnCommit, vtkTypeBool);
+  ///@}
   int GetNumberOfCommittedSets();
   /// Writes the model: the committed sets and the labels of the last map queried (also after a
   /// Commit). Needs a query first.
@@ -168,7 +176,7 @@ public:
 
   /**
    * Writes `<base>_labelled.vtp` (the current map, or the labeled mesh without one),
-   * `<base>_segments.vtp` (with segments) and `<base>_accepted.vtp` (with accepted
+   * `<base>_segments.vtp` (with segments) and `<base>_accepted_curves.json` (with accepted
    * suggestions); written (optional) receives the paths. Returns the number of files written,
    * −1 (with an error) when a write fails.
    */
@@ -177,6 +185,8 @@ public:
 protected:
   vtkSimilaritySession();
   ~vtkSimilaritySession() override;
+
+  vtkTypeBool KeepLabelsOnCommit = 0;
 
 private:
   vtkSimilaritySession(const vtkSimilaritySession&) = delete;

@@ -10,7 +10,6 @@
 #include "vtkSimilarityModel.h"
 
 #include <vtkAbstractArray.h>
-#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -24,11 +23,9 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -48,8 +45,7 @@ vtkSimilarityMap::~vtkSimilarityMap()
 
 void vtkSimilarityMap::SetModel(vtkSimilarityModel* model)
 {
-  if (model == this->Model.Get() ||
-    (!model && this->Model && this->Model->GetReferenceCount() == 1))
+  if (model && model == this->Model.Get())
   {
     return;
   }
@@ -76,6 +72,7 @@ int vtkSimilarityMap::RequestData(
   this->SetErrorCode(vtkErrorCode::NoError);
   vtkSimilarityModel::Internals& internal = *this->Model->Internal;
   internal.HaveRelationSet = false;
+  internal.LatestCellLabels.clear(); // a failed update leaves nothing to save
   selfsim::TriangleMesh mesh;
   if (const unsigned long code = selfsim::ConvertFilterInput(this, input, false, mesh))
   {
@@ -157,7 +154,7 @@ int vtkSimilarityMap::RequestData(
       mesh.Faces, mesh.NumberOfVertices(), faceLabels, vertexLabels, conflicts, multiScale);
     internal.Kernel.Evaluate(vertexLabels, options, result);
   }
-  catch (const selfsim::Error& error)
+  catch (const std::exception& error) // not only selfsim::Error
   {
     vtkErrorMacro(<< "No similarity map: " << error.what() << ".");
     this->SetErrorCode(vtkErrorCode::UserError);

@@ -137,7 +137,8 @@ public:
   ///@}
 
   ///@{
-  /// Method 1: each sample's interval grows by this fraction of its width on both sides.
+  /// Method 1: each sample's interval grows by this fraction of its width on both sides (an
+  /// interval of zero width by this fraction of one MAD unit, Algorithms.md §5.6).
   /// Default 0.1, range [0, 10].
   vtkSetClampMacro(IntervalMargin, double, 0.0, 10.0);
   vtkGetMacro(IntervalMargin, double);

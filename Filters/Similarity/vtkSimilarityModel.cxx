@@ -4,6 +4,7 @@
 #include "selfsimError.h"
 
 #include "selfsimMultiScaleArrays.h"
+#include "selfsimPolyDataConversion.h"
 #include "selfsimSimilarityModelInternals.h"
 
 #include <vtkDataArray.h>
@@ -43,7 +44,7 @@ std::string vtkSimilarityModel::Internals::PrepareSignature(
     return {};
   }
   const vtkIdType n = input->GetNumberOfPoints();
-  const Eigen::MatrixXd values = selfsim::MultiScaleValues(arrays);
+  const Eigen::MatrixXd values = selfsim::DataArrayToMatrix(arrays.Values);
   const Eigen::VectorXd scales = selfsim::MultiScaleScales(arrays);
   const selfsim::MultiScaleSignature& current = this->Kernel.Signature();
   const bool same = this->Kernel.HasSignature() && current.Name() == name &&
@@ -56,7 +57,7 @@ std::string vtkSimilarityModel::Internals::PrepareSignature(
     {
       this->Kernel.SetSignature(name, values, scales, arrays.Kind);
     }
-    catch (const selfsim::Error& error)
+    catch (const std::exception& error) // not only selfsim::Error
     {
       return error.what();
     }
@@ -202,7 +203,7 @@ int vtkSimilarityModel::Save(const char* fileName)
   {
     this->Internal->Kernel.Save(fileName, this->Internal->LatestCellLabels);
   }
-  catch (const selfsim::Error& error)
+  catch (const std::exception& error) // not only selfsim::Error
   {
     vtkErrorMacro(<< "The model was not saved: " << error.what() << ".");
     return 0;
@@ -231,12 +232,17 @@ int vtkSimilarityModel::Load(const char* fileName, vtkPolyData* mesh, const char
     vtkErrorMacro(<< "The model was not loaded: " << signatureError << ".");
     return 0;
   }
+  if (dropped)
+  {
+    vtkWarningMacro(<< "The mesh's signature is not the model's: its committed relation sets "
+                       "were forgotten before loading.");
+  }
   std::vector<int> labels;
   try
   {
     internal.Kernel.Load(fileName, static_cast<int>(mesh->GetNumberOfCells()), labels);
   }
-  catch (const selfsim::Error& error)
+  catch (const std::exception& error) // not only selfsim::Error
   {
     vtkErrorMacro(<< error.what() << ".");
     return 0;

@@ -58,7 +58,8 @@ public:
   /// Forgets every committed relation set.
   void ClearCommitted();
   int GetNumberOfCommittedSets();
-  /// True when a map update left a relation set to commit (and nothing changed since).
+  /// True when a map update left a relation set to commit and the model has not changed since
+  /// (a change of the labels or of the map's parameters is seen only at the next update).
   bool HasRelationSet();
 
   /// Writes the signature identity, the labels of the last successful update and the committed
@@ -67,8 +68,10 @@ public:
   /**
    * Reads a model saved for mesh (the input of the maps that will use this model, with the
    * multi-scale signature signatureName, or the first one when null or empty): the file's labels
-   * become the regions and its committed sets replace the current ones. On any error (another
-   * mesh, a changed signature, a corrupt file) nothing changes. Returns 1 on success.
+   * become the regions and its committed sets replace the current ones. On an error of the
+   * file (another mesh, a changed signature, a corrupt file) the regions and committed sets stay
+   * as they were, but the model has taken mesh's signature (forgetting committed sets made on
+   * another signature, with a warning). Returns 1 on success.
    */
   int Load(const char* fileName, vtkPolyData* mesh, const char* signatureName = nullptr);
 

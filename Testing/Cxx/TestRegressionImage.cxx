@@ -70,4 +70,9 @@ TEST(RegressionImage, PassesTheSameFailsAChange)
   // vtkTesting names what it leaves after the baseline.
   EXPECT_TRUE(vtksys::SystemTools::FileExists(directory + "/widgets_jack.diff.png", true))
     << report;
+  // A missing baseline or a missing image fails (never passes by default).
+  EXPECT_FALSE(selfsim::test::RegressionTestImage(same, directory + "/no_such_baseline.png",
+    directory, selfsim::test::RegressionThreshold, report));
+  EXPECT_FALSE(selfsim::test::RegressionTestImage(directory + "/no_such_image.png", Baseline(),
+    directory, selfsim::test::RegressionThreshold, report));
 }

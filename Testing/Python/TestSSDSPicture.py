@@ -34,7 +34,10 @@ def main():
     testing = vtkTesting()
     for argument in ("-V", BASELINE, "-T", os.path.dirname(out)):
         testing.AddArgument(argument)
-    return 0 if testing.RegressionTest(out, 10.0) == vtkTesting.PASSED else 1
+    if testing.RegressionTest(out, 10.0) == vtkTesting.PASSED:
+        return 0
+    print("the picture and its difference from the baseline are in", os.path.dirname(out))
+    return 1
 
 
 if __name__ == "__main__":

@@ -243,6 +243,11 @@ TEST(LabelBrush, StrokesEraseAndUndo)
   scene.Play(Drag(scene, -0.5, 0.3, 0.5, 0.3, 10, 2)); // Control: erase
   check(0.3, 0, false);
   EXPECT_EQ(rep->GetNumberOfUndoSteps(), 4);
+  vtkNew<vtkIdList> erased;
+  rep->GetLastStroke(erased, nullptr);
+  const vtkIdType erasedCount = rep->GetNumberOfCellsChangedByStroke();
+  EXPECT_EQ(erased->GetNumberOfIds(), erasedCount);
+  EXPECT_GT(erasedCount, 100);
 
   // A press off the mesh (beyond its corner) paints nothing and starts no stroke.
   int outside[2];
@@ -264,6 +269,15 @@ TEST(LabelBrush, StrokesEraseAndUndo)
     ASSERT_EQ(labels->GetComponent(c, 0), 0.0) << c;
   }
   EXPECT_FALSE(rep->Undo());
+  // Clearing is an undoable step but not a stroke: the last stroke stays what it was.
+  labels->SetComponent(0, 0, 1.0);
+  rep->ClearLabels();
+  EXPECT_EQ(labels->GetComponent(0, 0), 0.0);
+  EXPECT_EQ(rep->GetNumberOfUndoSteps(), 1);
+  EXPECT_EQ(rep->GetNumberOfCellsChangedByStroke(), erasedCount);
+  vtkNew<vtkIdList> last;
+  rep->GetLastStroke(last, nullptr);
+  EXPECT_EQ(last->GetNumberOfIds(), erasedCount);
   brush->Off();
 }
 

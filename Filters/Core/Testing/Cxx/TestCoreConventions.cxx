@@ -164,6 +164,16 @@ TEST(LabelHistory, StepsUndoAndLimits)
   EXPECT_EQ(history.Undo().front().first, 2);
   history.SetMaximumSteps(0);
   EXPECT_EQ(history.NumberOfSteps(), 0);
+  // With no undo kept, the last step is still there to hand on (the brush under a session).
+  history.Begin();
+  history.Record(9, 1.0);
+  history.Record(4, 2.0);
+  EXPECT_EQ(history.CellsInStep(), 2);
+  EXPECT_EQ(history.End(), 2);
+  EXPECT_EQ(history.NumberOfSteps(), 0);
+  ASSERT_EQ(history.LastStep().size(), 2u);
+  EXPECT_EQ(history.LastStep()[0], LabelHistory::Change(4, 2.0));
+  EXPECT_EQ(history.CellsInStep(), 2);
 }
 
 TEST(Conventions, LabelsKeysNamesAndErrors)

@@ -292,6 +292,16 @@ TEST(SurfaceCurve, BadCurves)
   across.Points.push_back(
     { static_cast<int>(plane.Faces.rows()), Eigen::Vector3d::Constant(1.0 / 3) });
   EXPECT_THROW(apart.Unroll(across), selfsim::Error);
+  // Three faces on one edge (a fin): no face is laid across it, so a curve cannot pass.
+  selfsim::VertexMatrix finVertices(5, 3);
+  finVertices << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1;
+  selfsim::FaceMatrix finFaces(3, 3);
+  finFaces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  const selfsim::CurveSurface fin(finVertices, finFaces);
+  selfsim::SurfaceCurve overFin;
+  overFin.Points.push_back({ 0, Eigen::Vector3d::Constant(1.0 / 3) });
+  overFin.Points.push_back({ 1, Eigen::Vector3d::Constant(1.0 / 3) });
+  EXPECT_THROW(fin.Unroll(overFin), selfsim::Error);
 }
 
 #include "selfsimCurvePropagation.h"

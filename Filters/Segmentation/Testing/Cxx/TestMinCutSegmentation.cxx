@@ -586,6 +586,8 @@ TEST(MinCutSegmentation, FamiliesAndPieces)
     EXPECT_EQ(pieceSegment->GetRange()[1], s);
     EXPECT_STREQ(pieces->GetMetaData(s)->Get(vtkCompositeDataSet::NAME()),
       ("Segment" + std::to_string(s)).c_str());
+    // The whole-mesh results travel with every piece.
+    EXPECT_NE(piece->GetFieldData()->GetArray("SegmentCount"), nullptr);
   }
   // Off: no pieces.
   segmentation->GenerateSegmentPiecesOff();

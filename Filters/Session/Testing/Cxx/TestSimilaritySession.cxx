@@ -114,6 +114,15 @@ TEST(SimilaritySession, ScenariosWithUndoCommitAndModelFile)
   ASSERT_EQ(restored->Query(), 1);
   EXPECT_EQ(Scores(restored->GetSimilarityMap()), scenarioB);
   EXPECT_EQ(restored->GetNumberOfUndoSteps(), 1); // loading the labels is one step
+
+  // Committing with the labels kept (the CLI's rounds): the set is added, the labels stay.
+  const vtkIdType similarBefore = restored->GetNumberOfLabeledCells(1);
+  restored->KeepLabelsOnCommitOn();
+  ASSERT_EQ(restored->Commit(), 1);
+  EXPECT_EQ(restored->GetNumberOfCommittedSets(), 2);
+  EXPECT_EQ(restored->GetNumberOfLabeledCells(1), similarBefore);
+  EXPECT_EQ(restored->GetNumberOfUndoSteps(), 0);
+  EXPECT_EQ(restored->GetSimilarityMap(), nullptr);
 }
 
 // Curve suggestions: accept and reject label the covers (and the source's) as one step each,
@@ -159,6 +168,12 @@ TEST(SimilaritySession, SuggestionsAcceptRejectAndExport)
   {
     EXPECT_EQ(labels->GetComponent(c, 0), 0.0) << c;
   }
+  EXPECT_EQ(session->GetDecision(1), vtkSimilaritySession::Undecided);
+  EXPECT_EQ(session->GetDecision(0), vtkSimilaritySession::Accepted);
+  // Rejecting again and undoing again leaves it undecided again (the tag of the new step).
+  ASSERT_EQ(session->Reject(1), 1);
+  ASSERT_TRUE(session->Undo());
+  EXPECT_EQ(session->GetDecision(1), vtkSimilaritySession::Undecided);
   vtkNew<vtkPolyData> accepted;
   ASSERT_TRUE(session->GetAcceptedCurves(accepted));
   EXPECT_EQ(accepted->GetNumberOfLines(), 1);
@@ -171,6 +186,15 @@ TEST(SimilaritySession, SuggestionsAcceptRejectAndExport)
   labels->SetComponent(0, 0, 2.0);
   session->AdoptLabelChange(stroke, before);
   EXPECT_EQ(session->GetNumberOfUndoSteps(), 2);
+  {
+    // A cell that is not the mesh's is refused and records nothing.
+    vtkNew<vtkIdList> outside;
+    outside->InsertNextId(labels->GetNumberOfTuples());
+    vtkNew<vtkDoubleArray> outsideBefore;
+    outsideBefore->InsertNextValue(0.0);
+    session->AdoptLabelChange(outside, outsideBefore); // reports an error
+    EXPECT_EQ(session->GetNumberOfUndoSteps(), 2);
+  }
   ASSERT_TRUE(session->Undo());
   EXPECT_EQ(labels->GetComponent(0, 0), before->GetValue(0));
 
