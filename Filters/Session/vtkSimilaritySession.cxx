@@ -32,6 +32,20 @@
 
 vtkStandardNewMacro(vtkSimilaritySession);
 
+namespace
+{
+/// Sets cell c's label, recording its old one in the open step of history when it changes.
+void SetLabel(selfsim::LabelHistory& history, vtkDataArray* labels, vtkIdType c, int label)
+{
+  const double before = labels->GetComponent(c, 0);
+  if (before != label)
+  {
+    history.Record(c, before);
+    labels->SetComponent(c, 0, label);
+  }
+}
+} // namespace
+
 struct vtkSimilaritySession::Internals
 {
   vtkSmartPointer<vtkPolyData> Mesh;
@@ -181,13 +195,7 @@ int vtkSimilaritySession::Label(vtkIdList* cells, int label)
   history.Begin();
   for (vtkIdType i = 0; cells && i < cells->GetNumberOfIds(); ++i)
   {
-    const vtkIdType c = cells->GetId(i);
-    const double before = labels->GetComponent(c, 0);
-    if (before != label)
-    {
-      history.Record(c, before);
-      labels->SetComponent(c, 0, label);
-    }
+    SetLabel(history, labels, cells->GetId(i), label);
   }
   const int changed = static_cast<int>(history.End());
   if (changed > 0)
@@ -395,12 +403,7 @@ int vtkSimilaritySession::LoadModel(const char* fileName)
   history.Begin();
   for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
   {
-    const double before = labels->GetComponent(c, 0);
-    if (before != loaded[static_cast<size_t>(c)])
-    {
-      history.Record(c, before);
-      labels->SetComponent(c, 0, loaded[static_cast<size_t>(c)]);
-    }
+    SetLabel(history, labels, c, loaded[static_cast<size_t>(c)]);
   }
   history.End();
   this->LabelsChanged();
@@ -538,12 +541,7 @@ int vtkSimilaritySession::Decide(int i, int decision)
   {
     for (vtkIdType c : *cells)
     {
-      const double before = labels->GetComponent(c, 0);
-      if (before != value)
-      {
-        history.Record(c, before);
-        labels->SetComponent(c, 0, value);
-      }
+      SetLabel(history, labels, c, value);
     }
   }
   const std::int64_t tag = internal.NextTag++;
