@@ -85,21 +85,6 @@ DualGraph BuildDualGraph(
   return graph;
 }
 
-std::vector<double> CentroidLengths(const DualGraph& graph, const Eigen::MatrixXd& centroids)
-{
-  std::vector<double> lengths(graph.Neighbours.size());
-  for (int i = 0; i < graph.NumberOfNodes; ++i)
-  {
-    for (int k = graph.Offsets[static_cast<size_t>(i)];
-         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
-    {
-      const int j = graph.Neighbours[static_cast<size_t>(k)];
-      lengths[static_cast<size_t>(k)] = (centroids.row(i) - centroids.row(j)).norm();
-    }
-  }
-  return lengths;
-}
-
 int ConnectedNodes(
   const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& component)
 {

@@ -52,9 +52,11 @@ struct DualGraph
 SELFSIMCORE_EXPORT DualGraph BuildDualGraph(
   const EdgeTopology& topology, const Eigen::VectorXi& faceNode, int numberOfNodes);
 
-/// The length of every CSR entry: the distance between the two nodes' centroids (#nodes×3).
-SELFSIMCORE_EXPORT std::vector<double> CentroidLengths(
-  const DualGraph& graph, const Eigen::MatrixXd& centroids);
+/// The length of every CSR entry: the distance between the two nodes' centroids (#nodes×3, any
+/// Eigen matrix or map: a row-major map of packed points is read in place).
+template <typename Derived>
+std::vector<double> CentroidLengths(
+  const DualGraph& graph, const Eigen::MatrixBase<Derived>& centroids);
 
 /**
  * Connected components of the nodes with inside[i] != 0 (breadth-first), numbered from 0 in
@@ -64,6 +66,23 @@ SELFSIMCORE_EXPORT int ConnectedNodes(
   const DualGraph& graph, const std::vector<unsigned char>& inside, Eigen::VectorXi& component);
 
 /// The same, two neighbours being connected only where joined(i, j) is true.
+template <typename Derived>
+std::vector<double> CentroidLengths(
+  const DualGraph& graph, const Eigen::MatrixBase<Derived>& centroids)
+{
+  std::vector<double> lengths(graph.Neighbours.size());
+  for (int i = 0; i < graph.NumberOfNodes; ++i)
+  {
+    for (int k = graph.Offsets[static_cast<size_t>(i)];
+         k < graph.Offsets[static_cast<size_t>(i) + 1]; ++k)
+    {
+      const int j = graph.Neighbours[static_cast<size_t>(k)];
+      lengths[static_cast<size_t>(k)] = (centroids.row(i) - centroids.row(j)).norm();
+    }
+  }
+  return lengths;
+}
+
 template <typename Joined>
 int ConnectedNodes(const DualGraph& graph, const std::vector<unsigned char>& inside,
   Eigen::VectorXi& component, Joined joined);
