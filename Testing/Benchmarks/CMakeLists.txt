@@ -68,3 +68,9 @@ vtk_module_autoinit(TARGETS BenchWidgets MODULES VTK::RenderingOpenGL2)
 add_test(NAME bench.widgets.smoke COMMAND BenchWidgets --quick)
 set_tests_properties(bench.widgets.smoke PROPERTIES LABELS "bench"
   PASS_REGULAR_EXPRESSION "ratio peer/brush [0-9.]+")
+
+add_executable(BenchFans BenchFans.cxx)
+target_link_libraries(BenchFans PRIVATE selfsimTestSupport SelfSim::Fans SelfSim::Mesh Eigen3::Eigen
+  OpenMP::OpenMP_CXX VTK::CommonCore)
+add_test(NAME bench.fans.smoke COMMAND BenchFans --quick)
+set_tests_properties(bench.fans.smoke PROPERTIES LABELS "bench" PASS_REGULAR_EXPRESSION "fans/s")

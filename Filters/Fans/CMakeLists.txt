@@ -1,0 +1,15 @@
+set(classes
+  vtkGeodesicFans)
+
+set(private_sources
+  selfsimGeodesicFans.cxx
+  selfsimStraightestGeodesics.cxx)
+set(private_headers
+  selfsimGeodesicFans.h
+  selfsimStraightestGeodesics.h)
+
+vtk_module_add_module(SelfSim::Fans
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(SelfSim::Fans PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -1,0 +1,578 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Straightest geodesics and geodesic fans (SelfSim::Fans): exact polar grids on a plane, great
+// circles on a sphere, even spokes at a cone's apex, the vertex rule at a saddle, rigid copies,
+// boundaries, and the filter's arrays and errors.
+#include "selfsimError.h"
+#include "selfsimGeodesicFans.h"
+#include "selfsimMeshOperators.h"
+#include "selfsimStraightestGeodesics.h"
+#include "selfsimTestMeshes.h"
+#include "vtkGeodesicFans.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace selfsim;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// The vertex of V nearest to x.
+int Nearest(const VertexMatrix& V, const Eigen::Vector3d& x)
+{
+  Eigen::Index best = 0;
+  (V.rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return static_cast<int>(best);
+}
+
+std::vector<Eigen::Vector3d> Positions(const StraightestGeodesics& geodesics, int v,
+  const FanOptions& options, std::vector<unsigned char>& mask)
+{
+  std::vector<SurfacePoint> points;
+  FanPoints(geodesics, v, options, points, mask);
+  std::vector<Eigen::Vector3d> positions;
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    positions.push_back(mask[i]
+        ? SurfacePosition(geodesics.GetVertices(), geodesics.GetFaces(), points[i])
+        : Eigen::Vector3d::Constant(std::nan("")));
+  }
+  return positions;
+}
+
+/// Two copies of a mesh in one, the second moved rigidly; with renumber, its faces listed in
+/// reverse order with their corners turned (so every vertex's first face, and polar base, differ).
+TriangleMesh TwoCopies(const TriangleMesh& mesh, bool renumber)
+{
+  const Eigen::Index n = mesh.Vertices.rows(), f = mesh.Faces.rows();
+  TriangleMesh both;
+  both.Vertices.resize(2 * n, 3);
+  both.Vertices << mesh.Vertices, test::RigidMotion(mesh.Vertices);
+  both.Faces.resize(2 * f, 3);
+  both.Faces.topRows(f) = mesh.Faces;
+  for (Eigen::Index i = 0; i < f; ++i)
+  {
+    const Eigen::RowVector3i face = mesh.Faces.row(renumber ? f - 1 - i : i);
+    both.Faces.row(f + i) =
+      (renumber ? Eigen::RowVector3i(face[1], face[2], face[0]) : face).array() +
+      static_cast<int>(n);
+  }
+  return both;
+}
+
+/// The conformal angle at v of the direction towards neighbour u (a sweep refined by bisection
+/// of the angle between Direction(v, φ) and the edge).
+double ConformalAngleOf(const StraightestGeodesics& geodesics, int v, int u)
+{
+  const Eigen::Vector3d edge =
+    (geodesics.GetVertices().row(u) - geodesics.GetVertices().row(v)).transpose().normalized();
+  double best = 0.0, bestDot = -2.0;
+  for (int i = 0; i < 7200; ++i)
+  {
+    const double phi = 2 * Pi * i / 7200;
+    Eigen::Vector3d d;
+    if (geodesics.Direction(v, phi, d) && d.dot(edge) > bestDot)
+    {
+      bestDot = d.dot(edge);
+      best = phi;
+    }
+  }
+  return best;
+}
+} // namespace
+
+TEST(StraightestGeodesics, PlaneGivesExactPolarGrids)
+{
+  const TriangleMesh plane = test::TriangularGrid(2.0, 0.05);
+  const StraightestGeodesics geodesics(plane.Vertices, plane.Faces);
+  FanOptions options;
+  options.Spokes = 12;
+  options.Samples = 8;
+  options.Extent = 0.3;
+  const Eigen::Vector3d normal = FaceNormals(plane.Vertices, plane.Faces).row(0).transpose();
+  for (const Eigen::Vector3d& at : { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.21, -0.13, 0) })
+  {
+    const int v = Nearest(plane.Vertices, at);
+    ASSERT_TRUE(geodesics.IsManifold(v));
+    ASSERT_FALSE(geodesics.IsBoundary(v));
+    EXPECT_NEAR(geodesics.AngleSum(v), 2 * Pi, 1e-12);
+    Eigen::Vector3d base;
+    ASSERT_TRUE(geodesics.Direction(v, 0.0, base));
+    const Eigen::Vector3d side = normal.cross(base);
+    std::vector<unsigned char> mask;
+    const std::vector<Eigen::Vector3d> x = Positions(geodesics, v, options, mask);
+    const Eigen::Vector3d p = plane.Vertices.row(v).transpose();
+    for (int s = 0; s < options.Spokes; ++s)
+    {
+      const double theta = 2 * Pi * s / options.Spokes;
+      for (int j = 0; j < options.Samples; ++j)
+      {
+        const double r = options.Extent * (j + 1) / options.Samples;
+        const Eigen::Vector3d expected = p + r * (std::cos(theta) * base + std::sin(theta) * side);
+        ASSERT_TRUE(mask[static_cast<size_t>(s * options.Samples + j)]) << s << " " << j;
+        EXPECT_LT((x[static_cast<size_t>(s * options.Samples + j)] - expected).norm(), 1e-9)
+          << "spoke " << s << " sample " << j;
+      }
+    }
+  }
+}
+
+TEST(StraightestGeodesics, SphereSpokesAreGreatCircles)
+{
+  // Error against the great circle through the start direction, for finer and finer meshes.
+  std::vector<double> errors;
+  for (int level : { 3, 4, 5, 6 })
+  {
+    const TriangleMesh sphere = test::Icosphere(level);
+    const StraightestGeodesics geodesics(sphere.Vertices, sphere.Faces);
+    FanOptions options;
+    options.Spokes = 12;
+    options.Samples = 8;
+    options.Extent = 0.5; // radians on the unit sphere
+    double worst = 0.0;
+    for (int v : { 0, 7, static_cast<int>(sphere.Vertices.rows()) - 1 })
+    {
+      const Eigen::Vector3d p = sphere.Vertices.row(v).transpose();
+      std::vector<unsigned char> mask;
+      const std::vector<Eigen::Vector3d> x = Positions(geodesics, v, options, mask);
+      for (int s = 0; s < options.Spokes; ++s)
+      {
+        Eigen::Vector3d t;
+        ASSERT_TRUE(geodesics.Direction(v, 2 * Pi * s / options.Spokes, t));
+        t = (t - t.dot(p) * p).normalized();
+        for (int j = 0; j < options.Samples; ++j)
+        {
+          const double r = options.Extent * (j + 1) / options.Samples;
+          ASSERT_TRUE(mask[static_cast<size_t>(s * options.Samples + j)]);
+          const Eigen::Vector3d expected = std::cos(r) * p + std::sin(r) * t;
+          worst =
+            std::max(worst, (x[static_cast<size_t>(s * options.Samples + j)] - expected).norm());
+        }
+      }
+    }
+    errors.push_back(worst);
+  }
+  // Each refinement halves the edges and about halves the error (first order: measured 6.0e-3,
+  // 2.3e-3, 1.1e-3, 5.7e-4 at r = 0.5; the polyhedral path turns at every vertex it passes by
+  // its angle defect, O(h) per unit length).
+  for (size_t i = 1; i < errors.size(); ++i)
+  {
+    EXPECT_LT(errors[i], 0.6 * errors[i - 1]) << "level " << i + 3;
+  }
+  EXPECT_LT(errors.back(), 1e-3);
+  std::printf("sphere great-circle error by level 3..6: %.3g %.3g %.3g %.3g\n", errors[0],
+    errors[1], errors[2], errors[3]);
+}
+
+TEST(StraightestGeodesics, ConeApexSpokesAreEven)
+{
+  // A pyramid over a regular 9-gon (apex angle sum < 2π) with two rings: spokes at equal
+  // conformal angles are at equal surface angles Θ/S, and at distance r from the apex.
+  const int n = 9;
+  TriangleMesh cone;
+  cone.Vertices.resize(1 + 2 * n, 3);
+  cone.Vertices.row(0) = Eigen::RowVector3d(0, 0, 1);
+  for (int ring = 0; ring < 2; ++ring)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double a = 2 * Pi * i / n, rho = 0.5 * (ring + 1);
+      cone.Vertices.row(1 + ring * n + i) =
+        Eigen::RowVector3d(rho * std::cos(a), rho * std::sin(a), 1.0 - 0.8 * (ring + 1));
+    }
+  }
+  std::vector<Eigen::RowVector3i> faces;
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = 1 + i, b = 1 + (i + 1) % n;
+    faces.emplace_back(0, a, b);
+    faces.emplace_back(a, a + n, b + n);
+    faces.emplace_back(a, b + n, b);
+  }
+  cone.Faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    cone.Faces.row(static_cast<Eigen::Index>(f)) = faces[f];
+  }
+  const StraightestGeodesics geodesics(cone.Vertices, cone.Faces);
+  ASSERT_TRUE(geodesics.IsManifold(0));
+  const double corner = CornerAngles(cone.Vertices, cone.Faces)(0, 0);
+  EXPECT_NEAR(geodesics.AngleSum(0), n * corner, 1e-12);
+  EXPECT_LT(geodesics.AngleSum(0), 2 * Pi - 0.5);
+  const int spokes = 12;
+  const Eigen::Vector3d apex = cone.Vertices.row(0).transpose();
+  std::vector<double> surfaceAngle;
+  for (int s = 0; s < spokes; ++s)
+  {
+    Eigen::Vector3d d;
+    ASSERT_TRUE(geodesics.Direction(0, 2 * Pi * s / spokes, d));
+    // The surface angle of d around the apex: whole faces before its face, then inside it.
+    double before = 0.0;
+    bool found = false;
+    for (int i = 0; i < n && !found; ++i)
+    {
+      const Eigen::Vector3d a = (cone.Vertices.row(1 + i).transpose() - apex).normalized();
+      const Eigen::Vector3d b =
+        (cone.Vertices.row(1 + (i + 1) % n).transpose() - apex).normalized();
+      const double toA = std::atan2(d.cross(a).norm(), d.dot(a));
+      const double toB = std::atan2(d.cross(b).norm(), d.dot(b));
+      if (std::abs(toA + toB - corner) < 1e-9 && std::abs(a.cross(b).normalized().dot(d)) < 1e-9)
+      {
+        surfaceAngle.push_back(before + toA);
+        found = true;
+      }
+      before += corner;
+    }
+    ASSERT_TRUE(found) << s;
+    double lengths[2] = { 0.2, 0.4 };
+    SurfacePoint points[2];
+    ASSERT_EQ(geodesics.Trace(0, 2 * Pi * s / spokes, lengths, 2, points), 2);
+    for (int j = 0; j < 2; ++j)
+    {
+      EXPECT_NEAR(
+        (SurfacePosition(cone.Vertices, cone.Faces, points[j]) - apex).norm(), lengths[j], 1e-12);
+    }
+  }
+  for (int s = 0; s < spokes; ++s)
+  {
+    EXPECT_NEAR(surfaceAngle[static_cast<size_t>(s)], geodesics.AngleSum(0) * s / spokes, 1e-9);
+  }
+}
+
+TEST(StraightestGeodesics, SaddleVertexRuleHalvesTheAngle)
+{
+  // A saddle: the centre w and six neighbours alternately up and down (angle sum > 2π). A path
+  // along the edge from neighbour 0 through w leaves with Θ_w/2 on each side.
+  TriangleMesh saddle;
+  saddle.Vertices.resize(7, 3);
+  saddle.Vertices.row(0) = Eigen::RowVector3d(0, 0, 0);
+  for (int i = 0; i < 6; ++i)
+  {
+    const double a = 2 * Pi * i / 6;
+    saddle.Vertices.row(1 + i) =
+      Eigen::RowVector3d(std::cos(a), std::sin(a), i % 2 == 0 ? 0.6 : -0.6);
+  }
+  saddle.Faces.resize(6, 3);
+  for (int i = 0; i < 6; ++i)
+  {
+    saddle.Faces.row(i) = Eigen::RowVector3i(0, 1 + i, 1 + (i + 1) % 6);
+  }
+  const StraightestGeodesics geodesics(saddle.Vertices, saddle.Faces);
+  const Eigen::MatrixXd angles = CornerAngles(saddle.Vertices, saddle.Faces);
+  const double total = geodesics.AngleSum(0);
+  EXPECT_GT(total, 2 * Pi + 0.3);
+  // From neighbour 1 (vertex 1, on the boundary) along its edge to w.
+  const int u = 1;
+  ASSERT_TRUE(geodesics.IsBoundary(u));
+  const double phi = ConformalAngleOf(geodesics, u, 0);
+  Eigen::Vector3d along;
+  ASSERT_TRUE(geodesics.Direction(u, phi, along));
+  ASSERT_GT(along.dot(-saddle.Vertices.row(u).transpose().normalized()), 1.0 - 1e-6);
+  // Aim exactly at w: the sweep found the entry and angle to within its step; refine by the
+  // known geometry (the edge to w is the shared edge of u's two faces).
+  double phiExact = phi;
+  {
+    const double before = angles(5, 2); // face 5 = (w, 6, 1): corner 2 is u's
+    phiExact = before * geodesics.ConformalRange(u) / geodesics.AngleSum(u);
+  }
+  const double edge = saddle.Vertices.row(u).norm();
+  double lengths[1] = { edge + 0.3 };
+  SurfacePoint point;
+  ASSERT_EQ(geodesics.Trace(u, phiExact, lengths, 1, &point), 1);
+  const Eigen::Vector3d x = SurfacePosition(saddle.Vertices, saddle.Faces, point);
+  EXPECT_NEAR(x.norm(), 0.3, 1e-9); // straight from w inside one face
+  // The angle from the edge (w, u) counter-clockwise to x: faces 0.. before x's face, then in it.
+  const int g = point.Face;
+  double side = 0.0;
+  for (int i = 0; i < g; ++i)
+  {
+    side += angles(i, 0);
+  }
+  const Eigen::Vector3d first = saddle.Vertices.row(1 + g).transpose().normalized();
+  side += std::acos(std::clamp(first.dot(x.normalized()), -1.0, 1.0));
+  EXPECT_NEAR(side, 0.5 * total, 1e-9);
+}
+
+TEST(GeodesicFans, RigidCopyMatchesWithItsRotation)
+{
+  const TriangleMesh torus = test::Torus(48, 24, 1.0, 0.35);
+  const int n = static_cast<int>(torus.Vertices.rows());
+  FanOptions options;
+  options.Extent = 0.25;
+  FanSignal geometry;
+  geometry.Geometry = true;
+  std::vector<double> work;
+  // The same connectivity: the same polar bases, D ≈ 0 at shift 0.
+  {
+    const TriangleMesh both = TwoCopies(torus, false);
+    const StraightestGeodesics geodesics(both.Vertices, both.Faces);
+    FanSet fans;
+    ASSERT_TRUE(
+      ComputeFans(geodesics, VertexNormals(both.Vertices, both.Faces, VertexNormalWeighting::Area),
+        { geometry }, options, fans));
+    const FanView view = ViewOf(fans);
+    for (int v = 0; v < n; v += 37)
+    {
+      const FanMatch self = CompareFans(view, v, v, work);
+      EXPECT_EQ(self.Distance, 0.0);
+      EXPECT_EQ(self.Shift, 0);
+      const FanMatch copy = CompareFans(view, v, v + n, work);
+      EXPECT_LT(copy.Distance, 1e-8) << v;
+      EXPECT_EQ(copy.Shift, 0) << v;
+      EXPECT_LT(std::min(copy.Rotation, 2 * Pi - copy.Rotation), 1e-3) << v;
+      // An unrelated place differs by far more.
+      EXPECT_GT(CompareFans(view, v, (v + n / 2 + 5) % n, work).Distance, 1e3 * copy.Distance);
+    }
+  }
+  // Renumbered: every polar base turned by some angle β, in general between spokes. The best
+  // shift is the nearest spoke and the continuous rotation refines it; its error is measured.
+  // Geometry alone cannot tell a half turn on a torus (a quadric patch looks the same turned by
+  // π), so a smooth pattern without that symmetry is sampled too (the same on both copies).
+  const TriangleMesh both = TwoCopies(torus, true);
+  const StraightestGeodesics geodesics(both.Vertices, both.Faces);
+  FanSignal pattern;
+  pattern.Values.resize(2 * n, 1);
+  for (int v = 0; v < n; ++v)
+  {
+    const Eigen::RowVector3d x = torus.Vertices.row(v);
+    pattern.Values(v, 0) = pattern.Values(v + n, 0) =
+      std::sin(3 * x.x()) + std::cos(2 * x.y() + x.z()) + 0.5 * x.x() * x.y();
+  }
+  FanSet fans;
+  ASSERT_TRUE(
+    ComputeFans(geodesics, VertexNormals(both.Vertices, both.Faces, VertexNormalWeighting::Area),
+      { geometry, pattern }, options, fans));
+  const FanView view = ViewOf(fans);
+  double worstRotation = 0.0, meanRotation = 0.0, meanStepError = 0.0;
+  int exactShifts = 0, clearShifts = 0, count = 0;
+  for (int v = 0; v < n; v += 37)
+  {
+    const FanMatch copy = CompareFans(view, v, v + n, work);
+    // The copy's polar base seen in the original: the conformal angle β of the same edge.
+    Eigen::Vector3d base;
+    ASSERT_TRUE(geodesics.Direction(v + n, 0.0, base));
+    int firstNeighbour = -1;
+    double bestDot = -2.0;
+    for (int f = 0; f < both.Faces.rows(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (both.Faces(f, c) != v + n)
+        {
+          continue;
+        }
+        for (int e = 1; e < 3; ++e)
+        {
+          const int w = both.Faces(f, (c + e) % 3);
+          const double dot =
+            (both.Vertices.row(w) - both.Vertices.row(v + n)).normalized().dot(base.transpose());
+          if (dot > bestDot)
+          {
+            bestDot = dot;
+            firstNeighbour = w - n;
+          }
+        }
+      }
+    }
+    const double beta = ConformalAngleOf(geodesics, v, firstNeighbour);
+    const double expected = std::fmod(2 * Pi - beta, 2 * Pi);
+    const double steps = expected * options.Spokes / (2 * Pi);
+    const int expectedShift = static_cast<int>(std::lround(steps)) % options.Spokes;
+    if (std::abs(steps - std::floor(steps) - 0.5) > 0.15)
+    {
+      ++clearShifts;
+      exactShifts += copy.Shift == expectedShift;
+    }
+    double error = std::abs(copy.Rotation - expected);
+    error = std::min(error, 2 * Pi - error);
+    double stepError = std::abs(2 * Pi * copy.Shift / options.Spokes - expected);
+    stepError = std::min(stepError, 2 * Pi - stepError);
+    worstRotation = std::max(worstRotation, error);
+    meanRotation += error;
+    meanStepError += stepError;
+    ++count;
+  }
+  meanRotation /= count;
+  meanStepError /= count;
+  std::printf("rigid copy, renumbered: %d/%d clear shifts exact; rotation error mean %.4f max "
+              "%.4f rad, by the shift alone %.4f (spoke step %.4f)\n",
+    exactShifts, clearShifts, meanRotation, worstRotation, meanStepError, 2 * Pi / options.Spokes);
+  EXPECT_EQ(exactShifts, clearShifts);
+  EXPECT_GT(clearShifts, count / 2);
+  // The continuous alignment beats the shift alone by far (measured: mean 0.0053 rad, max
+  // 0.011, against 0.11 by the shift alone, the spoke step being 0.52).
+  EXPECT_LT(meanRotation, 0.15 * meanStepError);
+  EXPECT_LT(worstRotation, 0.05);
+}
+
+TEST(GeodesicFans, BoundarySpokesAreMasked)
+{
+  const TriangleMesh plane = test::TriangularGrid(2.0, 0.05);
+  const StraightestGeodesics geodesics(plane.Vertices, plane.Faces);
+  FanOptions options;
+  options.Extent = 0.4;
+  const double low = plane.Vertices.col(1).minCoeff();
+  // A vertex 0.2 above the lower boundary: spokes going down leave the surface halfway.
+  const int v = Nearest(plane.Vertices, Eigen::Vector3d(0.0, low + 0.2, 0.0));
+  std::vector<unsigned char> mask;
+  const std::vector<Eigen::Vector3d> x = Positions(geodesics, v, options, mask);
+  int masked = 0;
+  Eigen::Vector3d base, d;
+  ASSERT_TRUE(geodesics.Direction(v, 0.0, base));
+  const Eigen::Vector3d p = plane.Vertices.row(v).transpose();
+  for (int s = 0; s < options.Spokes; ++s)
+  {
+    ASSERT_TRUE(geodesics.Direction(v, 2 * Pi * s / options.Spokes, d));
+    for (int j = 0; j < options.Samples; ++j)
+    {
+      const double r = options.Extent * (j + 1) / options.Samples;
+      const double y = (p + r * d).y();
+      const bool inside = y > low + 1e-6;
+      const bool available = mask[static_cast<size_t>(s * options.Samples + j)] != 0;
+      if (std::abs(y - low) > 1e-3)
+      {
+        EXPECT_EQ(available, inside) << s << " " << j;
+      }
+      masked += !available;
+    }
+  }
+  EXPECT_GT(masked, 0);
+  // A boundary vertex: directions span π; the rest of the circle has no spokes.
+  const int corner = Nearest(plane.Vertices, Eigen::Vector3d(0.0, low, 0.0));
+  ASSERT_TRUE(geodesics.IsBoundary(corner));
+  EXPECT_NEAR(geodesics.ConformalRange(corner), Pi, 0.0);
+  Eigen::Vector3d none;
+  EXPECT_FALSE(geodesics.Direction(corner, 1.5 * Pi, none));
+  std::vector<SurfacePoint> points;
+  FanPoints(geodesics, corner, options, points, mask);
+  for (int s = options.Spokes / 2 + 1; s < options.Spokes; ++s)
+  {
+    EXPECT_EQ(mask[static_cast<size_t>(s * options.Samples)], 0) << s;
+  }
+}
+
+TEST(GeodesicFans, NonManifoldVertexHasNoFan)
+{
+  // Two triangles sharing only a vertex (a bowtie).
+  TriangleMesh bowtie;
+  bowtie.Vertices.resize(5, 3);
+  bowtie.Vertices << 0, 0, 0, 1, 0.5, 0, 1, -0.5, 0, -1, 0.5, 0, -1, -0.5, 0;
+  bowtie.Faces.resize(2, 3);
+  bowtie.Faces << 0, 2, 1, 0, 3, 4;
+  const StraightestGeodesics geodesics(bowtie.Vertices, bowtie.Faces);
+  EXPECT_FALSE(geodesics.IsManifold(0));
+  EXPECT_TRUE(geodesics.IsManifold(1));
+  double lengths[1] = { 0.1 };
+  SurfacePoint point;
+  EXPECT_EQ(geodesics.Trace(0, 0.0, lengths, 1, &point), 0);
+}
+
+TEST(GeodesicFans, BadOptionsAndSignals)
+{
+  const TriangleMesh plane = test::TriangularGrid(1.0, 0.1);
+  const StraightestGeodesics geodesics(plane.Vertices, plane.Faces);
+  const Eigen::MatrixXd normals = VertexNormals(plane.Vertices, plane.Faces);
+  FanSignal geometry;
+  geometry.Geometry = true;
+  FanOptions options;
+  FanSet fans;
+  EXPECT_THROW(ComputeFans(geodesics, normals, { geometry }, options, fans), Error); // extent 0
+  options.Extent = 0.1;
+  EXPECT_THROW(ComputeFans(geodesics, normals, {}, options, fans), Error);
+  FanSignal wrong;
+  wrong.Values = Eigen::MatrixXd::Zero(3, 1);
+  EXPECT_THROW(ComputeFans(geodesics, normals, { wrong }, options, fans), Error);
+  geometry.Weight = 0.0;
+  EXPECT_THROW(ComputeFans(geodesics, normals, { geometry }, options, fans), Error);
+}
+
+TEST(GeodesicFans, FilterArraysAndRigidInvariance)
+{
+  // Stretched, so that its principal axes (which the extent's box is measured in) are unique:
+  // a torus of revolution has two equal ones, and its box then turns with the pose.
+  TriangleMesh torus = test::Torus(40, 20, 1.0, 0.4);
+  torus.Vertices.col(0) *= 1.3;
+  vtkSmartPointer<vtkPolyData> mesh = test::ToPolyData(torus);
+  // A signal: the height, to check arrays are read and normalised.
+  vtkNew<vtkDoubleArray> height;
+  height->SetName("Height");
+  height->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    height->SetValue(v, mesh->GetPoint(v)[2]);
+  }
+  mesh->GetPointData()->AddArray(height);
+  vtkNew<vtkGeodesicFans> fans;
+  fans->SetInputData(mesh);
+  fans->SetSignals("geometry, Height:0.5");
+  fans->SetNumberOfSpokes(10);
+  fans->SetSamplesPerSpoke(5);
+  fans->Update();
+  ASSERT_EQ(fans->GetErrorCode(), 0u);
+  vtkPolyData* out = fans->GetOutput();
+  auto* values = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("FanValues"));
+  ASSERT_NE(values, nullptr);
+  EXPECT_EQ(values->GetNumberOfComponents(), 10 * 5 * 4);
+  auto* mask = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetArray("FanMask"));
+  ASSERT_NE(mask, nullptr);
+  EXPECT_EQ(mask->GetNumberOfComponents(), 50);
+  EXPECT_EQ(mask->GetRange()[0], 1.0); // a closed surface: every sample is on it
+  EXPECT_NE(out->GetPointData()->GetArray("FanPolarBase"), nullptr);
+  EXPECT_EQ(out->GetFieldData()->GetArray("FanDimension")->GetComponent(0, 0), 4.0);
+  EXPECT_EQ(out->GetFieldData()->GetArray("NonManifoldFanVertices")->GetComponent(0, 0), 0.0);
+  EXPECT_NEAR(out->GetFieldData()->GetArray("FanExtent")->GetComponent(0, 0),
+    0.02 * PrincipalBoxDiagonal(torus.Vertices), 1e-12);
+  // Values within their normalised ranges: geometry [0, 1/√3], the height [0, 0.5].
+  for (int c = 0; c < values->GetNumberOfComponents(); ++c)
+  {
+    double range[2];
+    values->GetRange(range, c);
+    EXPECT_GE(range[0], -1e-6);
+    EXPECT_LE(range[1], (c % 4 == 3 ? 0.5 : 1.0 / std::sqrt(3.0)) + 1e-6);
+  }
+  // Moved rigidly (the height moves with it: the same values), the fans stay the same.
+  vtkSmartPointer<vtkPolyData> moved =
+    test::ToPolyData({ test::RigidMotion(torus.Vertices), torus.Faces, {}, {} });
+  moved->GetPointData()->AddArray(height);
+  vtkNew<vtkGeodesicFans> again;
+  again->SetInputData(moved);
+  again->SetSignals("geometry, Height:0.5");
+  again->SetNumberOfSpokes(10);
+  again->SetSamplesPerSpoke(5);
+  again->Update();
+  vtkDataArray* movedValues = again->GetOutput()->GetPointData()->GetArray("FanValues");
+  double worst = 0.0;
+  for (vtkIdType v = 0; v < values->GetNumberOfTuples(); ++v)
+  {
+    for (int c = 0; c < values->GetNumberOfComponents(); ++c)
+    {
+      worst =
+        std::max(worst, std::abs(values->GetComponent(v, c) - movedValues->GetComponent(v, c)));
+    }
+  }
+  EXPECT_LT(worst, 1e-5);
+
+  // Errors: an unknown signal, a bad weight; nothing half-filled.
+  fans->SetSignals("geometry,NoSuchArray");
+  fans->Update();
+  EXPECT_NE(fans->GetErrorCode(), 0u);
+  EXPECT_EQ(fans->GetOutput()->GetNumberOfPoints(), 0);
+  fans->SetSignals("Height:-1");
+  fans->Update();
+  EXPECT_NE(fans->GetErrorCode(), 0u);
+  fans->SetSignals("");
+  fans->Update();
+  EXPECT_NE(fans->GetErrorCode(), 0u);
+}

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Geodesic fans (12 spokes × 8 samples, ω_geom, extent 2% of the diagonal) on the turbine blade
+// (99,519 vertices) and a subdivided icosphere: fans per second for the whole mesh, exact
+// comparisons per second and the similarity map of one vertex against all (the studio's step
+// after a click). Peers in the same run: the paper's numbers are of 2004 hardware, so the peer
+// measured here is the naive construction the issue names, fans from geodesic-distance
+// isolines: its cost is at least one heat-method distance solve per fan (factorisation done
+// once, outside the time), which is what is timed for a few centres.
+//
+// Usage: BenchFans [--quick]   (without ../shared/data: the icosphere only)
+#include "selfsimBenchTiming.h"
+#include "selfsimGeodesicFans.h"
+#include "selfsimHeatGeodesics.h"
+#include "selfsimMeshOperators.h"
+#include "selfsimMeshTopology.h"
+#include "selfsimStraightestGeodesics.h"
+#include "selfsimTestMeshes.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+using selfsim::bench::Median;
+using selfsim::bench::Seconds;
+
+void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool peer)
+{
+  selfsim::FaceMatrix oriented; // as vtkGeodesicFans does
+  selfsim::OrientFaces(
+    mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
+  mesh.Faces = oriented;
+  const auto setupStart = std::chrono::steady_clock::now();
+  const selfsim::StraightestGeodesics geodesics(mesh.Vertices, mesh.Faces);
+  const Eigen::MatrixXd normals =
+    selfsim::VertexNormals(mesh.Vertices, mesh.Faces, selfsim::VertexNormalWeighting::Area);
+  const double setup = Seconds(setupStart);
+  selfsim::FanOptions options;
+  options.Extent = 0.02 * selfsim::PrincipalBoxDiagonal(mesh.Vertices);
+  selfsim::FanSignal geometry;
+  geometry.Geometry = true;
+  selfsim::FanSet fans;
+  std::vector<double> build, map;
+  for (int r = 0; r < repetitions; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    selfsim::ComputeFans(geodesics, normals, { geometry }, options, fans);
+    build.push_back(Seconds(start));
+  }
+  const selfsim::FanView view = selfsim::ViewOf(fans);
+  Eigen::VectorXd distance, rotation;
+  Eigen::VectorXi shift;
+  for (int r = 0; r < repetitions; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    selfsim::CompareToAll(view, r * 101 % view.Count, distance, shift, rotation);
+    map.push_back(Seconds(start));
+  }
+  // One thread, pair by pair: the comparison's own rate.
+  std::vector<double> work;
+  const int pairs = 200000;
+  double sink = 0.0;
+  const auto serialStart = std::chrono::steady_clock::now();
+  for (int i = 0; i < pairs; ++i)
+  {
+    sink += selfsim::CompareFans(view, i % view.Count, (i * 7919) % view.Count, work).Distance;
+  }
+  const double serial = Seconds(serialStart);
+  const int n = mesh.NumberOfVertices();
+  std::printf("%s: %d vertices, %d faces (rings %.2f s)\n", name, n, mesh.NumberOfFaces(), setup);
+  std::printf("  fans: %.3f s for all, %.0f fans/s (medians of %d, %d threads)\n", Median(build),
+    n / Median(build), repetitions, omp_get_max_threads());
+  std::printf("  similarity map (one vertex against all): %.1f ms, %.2g comparisons/s; one "
+              "thread, pair by pair: %.2g comparisons/s (checksum %.3g)\n",
+    1e3 * Median(map), n / Median(map), pairs / serial, sink);
+  if (!peer)
+  {
+    return;
+  }
+  selfsim::HeatGeodesicSolver heat;
+  const auto factorStart = std::chrono::steady_clock::now();
+  if (!heat.Precompute(mesh.Vertices, mesh.Faces))
+  {
+    std::printf("  peer: the heat factorisation failed\n");
+    return;
+  }
+  const double factor = Seconds(factorStart);
+  std::vector<double> solves;
+  for (int centre = 0; centre < 5; ++centre)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const Eigen::VectorXd d = heat.Compute({ centre * 997 % n });
+    solves.push_back(Seconds(start));
+    sink += d[0];
+  }
+  const double perFan = Median(solves);
+  std::printf("  peer, fans from heat-geodesic isolines: at least one distance solve per fan, "
+              "%.1f ms (factorisation %.2f s once): %.1f fans/s; ratio fans/s SelfSim/peer %.0f\n",
+    1e3 * perFan, factor, 1.0 / perFan, (n / Median(build)) * perFan);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  std::printf("threads: %d\n", omp_get_max_threads());
+  Report("icosphere", selfsim::test::Icosphere(quick ? 4 : 7), quick ? 1 : 5, !quick);
+  if (quick)
+  {
+    return 0;
+  }
+  const std::string path = std::string(SELFSIM_SHARED_DATA_DIR) + "/vtk-data/turbineblade.ply";
+  selfsim::TriangleMesh blade;
+  if (!vtksys::SystemTools::FileExists(path) || !selfsim::test::LoadCleanMesh(path, blade))
+  {
+    std::printf("turbine blade: skipped (no %s)\n", path.c_str());
+    return 0;
+  }
+  Report("turbine blade", blade, 5, true);
+  return 0;
+}
