@@ -5,6 +5,7 @@ add_executable(selfsim
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
   selfsimCommandCurves.cxx
+  selfsimCommandFans.cxx
   selfsimCommandInfo.cxx
   selfsimCommandReduce.cxx
   selfsimCommandRings.cxx
@@ -14,7 +15,7 @@ add_executable(selfsim
   selfsimCommandStudy.cxx)
 target_link_libraries(selfsim PRIVATE
   SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
-  SelfSim::Curves SelfSim::Session
+  SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing
   VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType

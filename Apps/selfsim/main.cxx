@@ -24,6 +24,8 @@ int main(int argc, char** argv)
   selfsim::app::Runner reduce = selfsim::app::AddReduceCommand(app);
   selfsim::app::Runner study = selfsim::app::AddStudyCommand(app);
   selfsim::app::Runner curves = selfsim::app::AddCurvesCommand(app);
+  selfsim::app::Runner fans = selfsim::app::AddFansCommand(app);
+  selfsim::app::Runner edit = selfsim::app::AddEditCommand(app);
 
   try
   {
@@ -61,6 +63,14 @@ int main(int argc, char** argv)
   if (app.got_subcommand("curves"))
   {
     return curves();
+  }
+  if (app.got_subcommand("fans"))
+  {
+    return fans();
+  }
+  if (app.got_subcommand("edit"))
+  {
+    return edit();
   }
   if (app.got_subcommand("rings"))
   {

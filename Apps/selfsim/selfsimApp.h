@@ -34,6 +34,8 @@ Runner AddRingsCommand(CLI::App& parent);
 Runner AddReduceCommand(CLI::App& parent);
 Runner AddStudyCommand(CLI::App& parent);
 Runner AddCurvesCommand(CLI::App& parent);
+Runner AddFansCommand(CLI::App& parent);
+Runner AddEditCommand(CLI::App& parent);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput

@@ -1,6 +1,16 @@
 set(classes
-  vtkFanSimilarityMap)
+  vtkFanSimilarityMap
+  vtkSimilarityDeform
+  vtkSimilarityFilter
+  vtkSimilarityPaint)
+
+set(private_sources
+  selfsimEditingInputs.cxx)
+set(private_headers
+  selfsimEditingInputs.h)
 
 vtk_module_add_module(SelfSim::Editing
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(SelfSim::Editing PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)

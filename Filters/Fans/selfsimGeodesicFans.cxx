@@ -189,6 +189,51 @@ bool ComputeFans(const StraightestGeodesics& geodesics, const Eigen::MatrixXd& n
   return true;
 }
 
+void FanGaussianMeans(const StraightestGeodesics& geodesics, const FanOptions& options,
+  double sigma, const std::vector<unsigned char>& selected, Eigen::MatrixXd& means)
+{
+  CheckOptions(options);
+  if (!(sigma > 0.0) || !std::isfinite(sigma))
+  {
+    throw Error("the Gaussian's width must be > 0 (have " + std::to_string(sigma) + ")");
+  }
+  const VertexMatrix& V = geodesics.GetVertices();
+  const FaceMatrix& F = geodesics.GetFaces();
+  const int n = geodesics.NumberOfVertices(), S = options.Spokes, R = options.Samples;
+  const std::vector<double> lengths = SampleLengths(options);
+  std::vector<double> weights(lengths.size());
+  for (size_t j = 0; j < lengths.size(); ++j)
+  {
+    weights[j] = std::exp(-lengths[j] * lengths[j] / (2.0 * sigma * sigma));
+  }
+  means = V;
+#pragma omp parallel
+  {
+    std::vector<SurfacePoint> points(static_cast<size_t>(R));
+#pragma omp for schedule(dynamic, 64)
+    for (int v = 0; v < n; ++v)
+    {
+      if (static_cast<size_t>(v) >= selected.size() || !selected[static_cast<size_t>(v)])
+      {
+        continue;
+      }
+      Eigen::Vector3d sum = V.row(v).transpose();
+      double total = 1.0;
+      for (int s = 0; s < S; ++s)
+      {
+        const int reached = geodesics.Trace(v, TwoPi * s / S, lengths.data(), R, points.data());
+        for (int j = 0; j < reached; ++j)
+        {
+          sum +=
+            weights[static_cast<size_t>(j)] * SurfacePosition(V, F, points[static_cast<size_t>(j)]);
+          total += weights[static_cast<size_t>(j)];
+        }
+      }
+      means.row(v) = (sum / total).transpose();
+    }
+  }
+}
+
 FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& work)
 {
   const int S = fans.Spokes, R = fans.Samples, d = fans.Dimension, per = R * d;

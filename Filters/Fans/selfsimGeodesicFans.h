@@ -102,6 +102,16 @@ SELFSIMFANS_EXPORT bool ComputeFans(const StraightestGeodesics& geodesics,
   const Eigen::MatrixXd& normals, const std::vector<FanSignal>& signals, const FanOptions& options,
   FanSet& fans, const ProgressCallback& progress = {});
 
+/**
+ * For every vertex v with selected[v] != 0, the mean of v and its fan's sample points weighted
+ * by exp(−r²/(2σ²)), r the arc length from v (v itself at r = 0; unavailable samples left out),
+ * into means (#V×3; unselected rows are v's position). The kernel of fan filtering
+ * (Algorithms.md §10.6). Parallel, independent of the thread count.
+ */
+SELFSIMFANS_EXPORT void FanGaussianMeans(const StraightestGeodesics& geodesics,
+  const FanOptions& options, double sigma, const std::vector<unsigned char>& selected,
+  Eigen::MatrixXd& means);
+
 struct FanMatch
 {
   double Distance = std::numeric_limits<double>::infinity();

@@ -168,6 +168,26 @@ selfsim_app_test(rings.unknown FAIL COMMAND rings "${data}/joint.off" --descript
 selfsim_app_test(rings.toolarge FAIL COMMAND rings "${data}/joint.off" --spacing 1000
   -o "${scratch}/bad_rings.vtp" STDERR "exceeds the mesh's bounding-box diagonal")
 
+# Geodesic fans and editing every similar place (the joint: 1,200 vertices).
+selfsim_app_test(fans.run COMMAND fans "${data}/joint.off" -o "${scratch}/joint_fans.vtp"
+  --spokes 10 --samples 5 --extent 0.05 -q CHECK_FILE "${scratch}/joint_fans.vtp"
+  CHECK_REGEX "Name=\"FanValues\" NumberOfComponents=\"150\"")
+selfsim_app_test(fans.badsignal FAIL COMMAND fans "${data}/joint.off" -o "${scratch}/bad_fans.vtp"
+  --signal "geometry,NoSuchArray" STDERR "neither 'geometry' nor a point array")
+selfsim_app_test(edit.paint COMMAND edit paint "${data}/joint.off" --at 10 --extent 0.05
+  --colour 1 0 0 -o "${scratch}/joint_painted.vtp" CHECK_FILE "${scratch}/joint_painted.vtp"
+  CHECK_REGEX "Name=\"Colour\" NumberOfComponents=\"3\"" STDERR "paint at vertex 10 with alpha")
+selfsim_app_test(edit.deform COMMAND edit deform "${data}/joint.off" --at 10 --extent 0.05
+  --height 0.01 -o "${scratch}/joint_deformed.vtp" CHECK_FILE "${scratch}/joint_deformed.vtp"
+  CHECK_REGEX "SimilarityDisplacement")
+selfsim_app_test(edit.smooth COMMAND edit smooth "${data}/joint.off" --at 10 --extent 0.05
+  --strength 0.3 -q -o "${scratch}/joint_smoothed.vtp" CHECK_FILE "${scratch}/joint_smoothed.vtp"
+  CHECK_REGEX "SimilarityDisplacement")
+selfsim_app_test(edit.badvertex FAIL COMMAND edit paint "${data}/joint.off" --at 999999
+  -o "${scratch}/bad_edit.vtp" STDERR "is not a point of the input")
+selfsim_app_test(edit.badoperation FAIL COMMAND edit twist "${data}/joint.off" --at 1
+  -o "${scratch}/bad_edit.vtp" STDERR "twist")
+
 # Reduction: fit and save a transform, apply it from the file; a transform for another
 # descriptor is refused.
 selfsim_app_test(reduce.fit COMMAND reduce "${scratch}/joint_rings.vtp" --descriptor ND_HIST

@@ -1,1 +1,1 @@
-selfsim_add_gtests(TestFanSimilarityMap)
+selfsim_add_gtests(TestFanSimilarityMap TestSimilarityEditing)
