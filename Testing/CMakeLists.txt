@@ -48,6 +48,14 @@ if (SELFSIM_WRAP_PYTHON)
   set_tests_properties(python.similarity_scenario PROPERTIES LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
     PASS_REGULAR_EXPRESSION "toe dissimilar: IoU with the fingers 0\\.(7[5-9]|8|9)")
+  # Fans: paint and push the fingertips of the shared collection's hand (skipped without it).
+  add_test(NAME python.fans_paint
+    COMMAND ${display_launcher} "${Python3_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Documentation/examples/fans_paint.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/fans_paint" --size 300)
+  set_tests_properties(python.fans_paint PROPERTIES LABELS "python;render;example"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
+    PASS_REGULAR_EXPRESSION "picked vertex 2146; [0-9]+ of 7993 vertices similar.*wrote|skipped: no mesh")
 endif ()
 
 # The widget examples (C++ and Python) replay a recorded stroke file and must give the same

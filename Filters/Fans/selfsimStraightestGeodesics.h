@@ -42,6 +42,11 @@ public:
   /// v's incident faces form one fan joined across two-face edges (else v has no directions).
   bool IsManifold(int v) const { return this->Manifold[static_cast<size_t>(v)] != 0; }
   bool IsBoundary(int v) const { return this->Boundary[static_cast<size_t>(v)] != 0; }
+  /// v is a corner of some face (an unreferenced point is not, and has no fan either).
+  bool HasFaces(int v) const
+  {
+    return this->RingStart[static_cast<size_t>(v) + 1] > this->RingStart[static_cast<size_t>(v)];
+  }
   /// Θ_v: the sum of v's corner angles (radians).
   double AngleSum(int v) const { return this->Sum[static_cast<size_t>(v)]; }
   /// The largest conformal angle at v: 2π inside, π on the boundary.

@@ -160,7 +160,7 @@ int vtkGeodesicFans::RequestData(
   int nonManifold = 0;
   for (int v = 0; v < n; ++v)
   {
-    nonManifold += !geodesics.IsManifold(v);
+    nonManifold += geodesics.HasFaces(v) && !geodesics.IsManifold(v);
   }
   if (nonManifold > 0)
   {

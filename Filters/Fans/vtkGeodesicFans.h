@@ -26,7 +26,8 @@
  *   point `FanNormal` (3): the unit area-weighted normal the geometry signal uses;
  * - field `FanSpokes`, `FanSamplesPerSpoke`, `FanDimension` (one int each), `FanExtent` (the
  *   spokes' arc length, mesh units), `FanSignals` (the signals with their weights, strings) and
- *   `NonManifoldFanVertices` (their count: their fans are all masked).
+ *   `NonManifoldFanVertices` (their count: their fans are all masked, as are those of points
+ *   in no triangle).
  *
  * @warning Triangle meshes; faces are oriented consistently first (closed components outward)
  * for the counter-clockwise angles. A vertex whose faces do not form one fan (non-manifold) gets
