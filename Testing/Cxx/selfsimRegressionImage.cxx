@@ -22,6 +22,18 @@ bool RegressionTestImage(const std::string& image, const std::string& baseline,
     report = (copied ? "baseline written: " : "could not write the baseline ") + baseline;
     return copied;
   }
+  // vtkTesting (VTK 9.1) writes a missing baseline from the image and passes: refuse instead.
+  if (!vtksys::SystemTools::FileExists(baseline, true))
+  {
+    report = "no baseline " + baseline + " (to create it: cp " + image + " " + baseline +
+      ", or run with SELFSIM_UPDATE_BASELINES=1)";
+    return false;
+  }
+  if (!vtksys::SystemTools::FileExists(image, true))
+  {
+    report = "no image " + image + " to compare with " + baseline;
+    return false;
+  }
   vtkNew<vtkTesting> testing;
   testing->AddArgument("-V");
   testing->AddArgument(baseline.c_str());
