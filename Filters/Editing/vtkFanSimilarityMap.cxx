@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkFanSimilarityMap.h"
 
+#include "selfsimFanQuantization.h"
 #include "selfsimGeodesicFans.h"
 #include "selfsimMeshTopology.h"
 #include "selfsimPolyDataConversion.h"
@@ -26,6 +27,20 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkFanSimilarityMap);
+
+/// The spoke codebook and codes of the last fans quantised, kept while they stay the same.
+struct vtkFanSimilarityMap::Codebook
+{
+  selfsim::SpokeQuantizer Quantizer;
+  std::vector<std::uint16_t> Codes;
+  std::vector<float> Errors;
+  const void* Values = nullptr;
+  vtkMTimeType Time = 0;
+  int Codewords = 0;
+};
+
+vtkFanSimilarityMap::vtkFanSimilarityMap() = default;
+vtkFanSimilarityMap::~vtkFanSimilarityMap() = default;
 
 namespace
 {
@@ -110,7 +125,34 @@ int vtkFanSimilarityMap::RequestData(
 
   Eigen::VectorXd distance, rotation;
   Eigen::VectorXi shift;
-  selfsim::CompareToAll(fans, static_cast<int>(this->SourceVertex), distance, shift, rotation);
+  try
+  {
+    if (this->NumberOfCodewords >= 2)
+    {
+      const vtkMTimeType time = std::max(valueArray->GetMTime(), maskArray->GetMTime());
+      if (!this->Quantized || this->Quantized->Values != valueArray ||
+        this->Quantized->Time != time || this->Quantized->Codewords != this->NumberOfCodewords)
+      {
+        auto codebook = std::make_unique<Codebook>();
+        codebook->Quantizer.Train(fans, this->NumberOfCodewords);
+        codebook->Quantizer.EncodeAll(fans, codebook->Codes, &codebook->Errors);
+        codebook->Values = valueArray;
+        codebook->Time = time;
+        codebook->Codewords = this->NumberOfCodewords;
+        this->Quantized = std::move(codebook);
+      }
+      this->Quantized->Quantizer.CompareToAll(fans, this->Quantized->Codes, this->Quantized->Errors,
+        static_cast<int>(this->SourceVertex), distance, shift, rotation);
+    }
+    else
+    {
+      selfsim::CompareToAll(fans, static_cast<int>(this->SourceVertex), distance, shift, rotation);
+    }
+  }
+  catch (const std::exception& error) // not only selfsim::Error
+  {
+    return fail(std::string("No fan similarity: ") + error.what() + ".");
+  }
   this->UpdateProgress(0.6);
 
   double alpha = this->Alpha;
@@ -214,4 +256,5 @@ void vtkFanSimilarityMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Alpha: " << this->Alpha << "\n";
   os << indent << "SimilarFraction: " << this->SimilarFraction << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "NumberOfCodewords: " << this->NumberOfCodewords << "\n";
 }

@@ -31,6 +31,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <memory> // for the codebook cache
+
 class SELFSIMEDITING_EXPORT vtkFanSimilarityMap : public vtkPolyDataAlgorithm
 {
 public:
@@ -59,6 +61,15 @@ public:
   ///@}
 
   ///@{
+  /// With N > 0, spokes are quantised to N codewords (a tree-structured vector quantiser trained
+  /// on the input's spokes once, kept while the fans stay the same) and fans compared by lookups
+  /// (Algorithms.md §10.5): about 3× faster, at a few percent of error in D. 0 compares exactly.
+  /// Default 0, range [0, 65535] (values below 2 mean 0).
+  vtkSetClampMacro(NumberOfCodewords, int, 0, 65535);
+  vtkGetMacro(NumberOfCodewords, int);
+  ///@}
+
+  ///@{
   /// Times the similarity is replaced by its mean over each vertex and its edge neighbours
   /// (for noisy meshes). Default 0, range [0, 100].
   vtkSetClampMacro(SmoothingIterations, int, 0, 100);
@@ -66,8 +77,8 @@ public:
   ///@}
 
 protected:
-  vtkFanSimilarityMap() = default;
-  ~vtkFanSimilarityMap() override = default;
+  vtkFanSimilarityMap();
+  ~vtkFanSimilarityMap() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -75,8 +86,11 @@ protected:
   double Alpha = 0.0;
   double SimilarFraction = 0.05;
   int SmoothingIterations = 0;
+  int NumberOfCodewords = 0;
 
 private:
+  struct Codebook;
+  std::unique_ptr<Codebook> Quantized;
   vtkFanSimilarityMap(const vtkFanSimilarityMap&) = delete;
   void operator=(const vtkFanSimilarityMap&) = delete;
 };

@@ -2,9 +2,11 @@ set(classes
   vtkGeodesicFans)
 
 set(private_sources
+  selfsimFanQuantization.cxx
   selfsimGeodesicFans.cxx
   selfsimStraightestGeodesics.cxx)
 set(private_headers
+  selfsimFanQuantization.h
   selfsimGeodesicFans.h
   selfsimStraightestGeodesics.h)
 

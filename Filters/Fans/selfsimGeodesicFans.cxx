@@ -282,12 +282,18 @@ FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& wor
                                                 : std::numeric_limits<double>::infinity();
     }
   }
+  return BestShift(work);
+}
+
+FanMatch BestShift(const std::vector<double>& shifts)
+{
+  const int S = static_cast<int>(shifts.size());
   FanMatch match;
   for (int k = 0; k < S; ++k)
   {
-    if (work[static_cast<size_t>(k)] < match.Distance)
+    if (shifts[static_cast<size_t>(k)] < match.Distance)
     {
-      match.Distance = work[static_cast<size_t>(k)];
+      match.Distance = shifts[static_cast<size_t>(k)];
       match.Shift = k;
     }
   }
@@ -296,8 +302,8 @@ FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& wor
     return match;
   }
   // Between spokes: the vertex of the parabola through the best shift and its neighbours.
-  const double before = work[static_cast<size_t>((match.Shift + S - 1) % S)];
-  const double after = work[static_cast<size_t>((match.Shift + 1) % S)];
+  const double before = shifts[static_cast<size_t>((match.Shift + S - 1) % S)];
+  const double after = shifts[static_cast<size_t>((match.Shift + 1) % S)];
   const double curvature = before - 2.0 * match.Distance + after;
   double delta = 0.0;
   if (std::isfinite(before) && std::isfinite(after) && curvature > 0.0)

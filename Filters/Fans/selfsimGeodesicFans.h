@@ -121,6 +121,10 @@ struct FanMatch
   double Rotation = 0.0;
 };
 
+/// The best shift and rotation from the distances of every shift (S values): the smallest
+/// (first on ties), refined between spokes by the parabola through its neighbours.
+SELFSIMFANS_EXPORT FanMatch BestShift(const std::vector<double>& shifts);
+
 /// D(p, q) with the best shift and rotation. work: any buffer (reused between calls).
 SELFSIMFANS_EXPORT FanMatch CompareFans(
   const FanView& fans, int p, int q, std::vector<double>& work);

@@ -9,6 +9,7 @@
 //
 // Usage: BenchFans [--quick]   (without ../shared/data: the icosphere only)
 #include "selfsimBenchTiming.h"
+#include "selfsimFanQuantization.h"
 #include "selfsimGeodesicFans.h"
 #include "selfsimHeatGeodesics.h"
 #include "selfsimMeshOperators.h"
@@ -73,6 +74,27 @@ void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool 
     sink += selfsim::CompareFans(view, i % view.Count, (i * 7919) % view.Count, work).Distance;
   }
   const double serial = Seconds(serialStart);
+  // Quantised spokes (1024 codewords): training and coding once, then the map by lookups.
+  selfsim::SpokeQuantizer quantizer;
+  const auto trainStart = std::chrono::steady_clock::now();
+  quantizer.Train(view, 1024);
+  const double train = Seconds(trainStart);
+  std::vector<std::uint16_t> codes;
+  std::vector<float> errors;
+  const auto encodeStart = std::chrono::steady_clock::now();
+  quantizer.EncodeAll(view, codes, &errors);
+  const double encode = Seconds(encodeStart);
+  std::vector<double> asymmetric, symmetric;
+  for (int r = 0; r < repetitions; ++r)
+  {
+    auto start = std::chrono::steady_clock::now();
+    quantizer.CompareToAll(view, codes, errors, r * 101 % view.Count, distance, shift, rotation);
+    asymmetric.push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    quantizer.CompareToAll(
+      view, codes, errors, r * 101 % view.Count, distance, shift, rotation, true);
+    symmetric.push_back(Seconds(start));
+  }
   const int n = mesh.NumberOfVertices();
   std::printf("%s: %d vertices, %d faces (rings %.2f s)\n", name, n, mesh.NumberOfFaces(), setup);
   std::printf("  fans: %.3f s for all, %.0f fans/s (medians of %d, %d threads)\n", Median(build),
@@ -80,6 +102,11 @@ void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool 
   std::printf("  similarity map (one vertex against all): %.1f ms, %.2g comparisons/s; one "
               "thread, pair by pair: %.2g comparisons/s (checksum %.3g)\n",
     1e3 * Median(map), n / Median(map), pairs / serial, sink);
+  std::printf("  quantised map (1024 codewords; training %.2f s, coding %.3f s once): asymmetric "
+              "%.1f ms (%.2g comparisons/s), symmetric table %.1f ms (%.2g/s); ratio exact / "
+              "quantised map %.2f, %.2f\n",
+    train, encode, 1e3 * Median(asymmetric), n / Median(asymmetric), 1e3 * Median(symmetric),
+    n / Median(symmetric), Median(map) / Median(asymmetric), Median(map) / Median(symmetric));
   if (!peer)
   {
     return;

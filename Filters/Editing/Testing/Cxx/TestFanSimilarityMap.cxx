@@ -115,6 +115,33 @@ TEST(FanSimilarityMap, FingertipFindsTheOtherFingertips)
     similar += distance->GetComponent(q, 0) < alpha;
   }
   EXPECT_NEAR(static_cast<double>(similar) / out->GetNumberOfPoints(), 0.05, 0.01);
+  // Quantised spokes: the other fingertips still come first.
+  map->SetNumberOfCodewords(1024);
+  map->Update();
+  ASSERT_EQ(map->GetErrorCode(), 0u);
+  {
+    vtkDataArray* quantised = map->GetOutput()->GetPointData()->GetArray("FanDistance");
+    std::vector<double> nearTip(5, std::numeric_limits<double>::infinity());
+    double elsewhere = std::numeric_limits<double>::infinity();
+    for (vtkIdType q = 0; q < out->GetNumberOfPoints(); ++q)
+    {
+      int near = -1;
+      for (int f = 1; f <= 4; ++f)
+      {
+        near = Distance(out, q, tips[static_cast<size_t>(f)]) < extent ? f : near;
+      }
+      double& best = near > 0 ? nearTip[static_cast<size_t>(near)] : elsewhere;
+      best = std::min(best, quantised->GetComponent(q, 0));
+    }
+    for (int f = 2; f <= 4; ++f)
+    {
+      EXPECT_LT(nearTip[static_cast<size_t>(f)], elsewhere) << "finger " << f;
+    }
+  }
+  map->SetNumberOfCodewords(0);
+  map->Update();
+  out = map->GetOutput();
+  distance = out->GetPointData()->GetArray("FanDistance");
   // An explicit α is used as given; smoothing keeps the values in [0, 1].
   map->SetAlpha(2.0 * alpha);
   map->SetSmoothingIterations(3);

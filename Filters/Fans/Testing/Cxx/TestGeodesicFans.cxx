@@ -576,3 +576,110 @@ TEST(GeodesicFans, FilterArraysAndRigidInvariance)
   fans->Update();
   EXPECT_NE(fans->GetErrorCode(), 0u);
 }
+
+#include "selfsimFanQuantization.h"
+#include "selfsimPolyDataConversion.h"
+
+TEST(SpokeQuantizer, TableLookupsFollowTheExactComparison)
+{
+  // A real mesh (the bundled scan of a man, 6,890 vertices): the quantised distances against
+  // the exact ones over many pairs, and the same best match for most of the nearest ones.
+  TriangleMesh man;
+  ASSERT_TRUE(test::LoadCleanMesh(test::DataFile("human_man.obj"), man));
+  FaceMatrix oriented;
+  OrientFaces(man.Vertices, man.Faces, ComputeEdgeTopology(man.Faces), oriented, false);
+  const StraightestGeodesics geodesics(man.Vertices, oriented);
+  FanOptions options;
+  options.Extent = 0.02 * PrincipalBoxDiagonal(man.Vertices);
+  FanSignal geometry;
+  geometry.Geometry = true;
+  FanSet fans;
+  ASSERT_TRUE(
+    ComputeFans(geodesics, VertexNormals(man.Vertices, oriented, VertexNormalWeighting::Area),
+      { geometry }, options, fans));
+  const FanView view = ViewOf(fans);
+  SpokeQuantizer quantizer;
+  quantizer.Train(view, 1024);
+  EXPECT_EQ(quantizer.NumberOfCodewords(), 1024);
+  std::vector<std::uint16_t> codes;
+  std::vector<float> errors;
+  quantizer.EncodeAll(view, codes, &errors);
+  double relative[2] = { 0, 0 }, worst[2] = { 0, 0 }, absolute[2] = { 0, 0 }, total = 0.0;
+  int pairs = 0, sameShift[2] = { 0, 0 };
+  for (int p : { 17, 1500, 3333, 6000 })
+  {
+    Eigen::VectorXd exact, quantised, rotation;
+    Eigen::VectorXi exactShift, quantisedShift;
+    CompareToAll(view, p, exact, exactShift, rotation);
+    for (int symmetric = 0; symmetric < 2; ++symmetric)
+    {
+      quantizer.CompareToAll(
+        view, codes, errors, p, quantised, quantisedShift, rotation, symmetric != 0);
+      for (int q = 0; q < view.Count; ++q)
+      {
+        if (q == p || !std::isfinite(exact[q]) || exact[q] <= 0.0)
+        {
+          continue;
+        }
+        const double error = std::abs(quantised[q] - exact[q]) / exact[q];
+        relative[symmetric] += error;
+        absolute[symmetric] += std::abs(quantised[q] - exact[q]);
+        total += symmetric == 0 ? exact[q] : 0.0;
+        worst[symmetric] = std::max(worst[symmetric], error);
+        sameShift[symmetric] += quantisedShift[q] == exactShift[q];
+        pairs += symmetric == 0;
+      }
+    }
+  }
+  for (int symmetric = 0; symmetric < 2; ++symmetric)
+  {
+    relative[symmetric] /= pairs;
+    std::printf("TSVQ, 1024 codewords, %s: relative error mean %.3f%%, max %.1f%%; mean error "
+                "over mean distance %.3f%%; same shift %.1f%% of %d pairs\n",
+      symmetric ? "symmetric table (paper)" : "asymmetric", 100 * relative[symmetric],
+      100 * worst[symmetric], 100 * absolute[symmetric] / total,
+      100.0 * sameShift[symmetric] / pairs, pairs);
+  }
+  // Measured on this mesh: 3.85% (asymmetric) and 5.18% (the paper's symmetric table), far
+  // from the paper's 0.027% (its error measure is not stated); 2.4% and 1.35% with 4096 and
+  // 16384 codewords. The exact comparison is fast enough that the quantiser is optional.
+  EXPECT_LT(relative[0], relative[1]);
+  EXPECT_LT(relative[0], 0.05);
+  double previous = relative[0];
+  for (int size : { 4096, 16384 })
+  {
+    SpokeQuantizer larger;
+    larger.Train(view, size);
+    std::vector<std::uint16_t> largerCodes;
+    std::vector<float> largerErrors;
+    larger.EncodeAll(view, largerCodes, &largerErrors);
+    double mean = 0.0;
+    int count = 0;
+    for (int p : { 17, 1500, 3333, 6000 })
+    {
+      Eigen::VectorXd exact, quantised, rotation;
+      Eigen::VectorXi exactShift, quantisedShift;
+      CompareToAll(view, p, exact, exactShift, rotation);
+      larger.CompareToAll(view, largerCodes, largerErrors, p, quantised, quantisedShift, rotation);
+      for (int q = 0; q < view.Count; ++q)
+      {
+        if (q != p && std::isfinite(exact[q]) && exact[q] > 0.0)
+        {
+          mean += std::abs(quantised[q] - exact[q]) / exact[q];
+          ++count;
+        }
+      }
+    }
+    std::printf(
+      "TSVQ, %d codewords, asymmetric: relative error mean %.3f%%\n", size, 100 * mean / count);
+    EXPECT_LT(mean / count, 0.8 * previous) << size;
+    previous = mean / count;
+  }
+  // Deterministic: training again gives the same codes.
+  SpokeQuantizer again;
+  again.Train(view, 1024);
+  std::vector<std::uint16_t> codesAgain;
+  again.EncodeAll(view, codesAgain, nullptr);
+  EXPECT_EQ(codes, codesAgain);
+  EXPECT_THROW(quantizer.Train(view, 1), Error);
+}
