@@ -2,10 +2,12 @@ set(classes
   vtkGeodesicFans)
 
 set(private_sources
+  selfsimFanNeighbours.cxx
   selfsimFanQuantization.cxx
   selfsimGeodesicFans.cxx
   selfsimStraightestGeodesics.cxx)
 set(private_headers
+  selfsimFanNeighbours.h
   selfsimFanQuantization.h
   selfsimGeodesicFans.h
   selfsimStraightestGeodesics.h)

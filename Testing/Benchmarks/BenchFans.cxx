@@ -9,6 +9,7 @@
 //
 // Usage: BenchFans [--quick]   (without ../shared/data: the icosphere only)
 #include "selfsimBenchTiming.h"
+#include "selfsimFanNeighbours.h"
 #include "selfsimFanQuantization.h"
 #include "selfsimGeodesicFans.h"
 #include "selfsimHeatGeodesics.h"
@@ -95,6 +96,18 @@ void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool 
       view, codes, errors, r * 101 % view.Count, distance, shift, rotation, true);
     symmetric.push_back(Seconds(start));
   }
+  // The 50 nearest fans by the kd-tree over every rotation (16 principal components).
+  selfsim::FanNeighbours tree;
+  const auto treeStart = std::chrono::steady_clock::now();
+  tree.Build(view, 16);
+  const double treeBuild = Seconds(treeStart);
+  std::vector<double> queries;
+  for (int r = 0; r < 5 * repetitions; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    sink += tree.Query(view, r * 977 % view.Count, 50).size();
+    queries.push_back(Seconds(start));
+  }
   const int n = mesh.NumberOfVertices();
   std::printf("%s: %d vertices, %d faces (rings %.2f s)\n", name, n, mesh.NumberOfFaces(), setup);
   std::printf("  fans: %.3f s for all, %.0f fans/s (medians of %d, %d threads)\n", Median(build),
@@ -107,6 +120,9 @@ void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool 
               "quantised map %.2f, %.2f\n",
     train, encode, 1e3 * Median(asymmetric), n / Median(asymmetric), 1e3 * Median(symmetric),
     n / Median(symmetric), Median(map) / Median(asymmetric), Median(map) / Median(symmetric));
+  std::printf("  kd-tree over all rotations (%d points; build %.2f s once): the 50 nearest fans "
+              "in %.3f ms, against the exact map's %.1f ms\n",
+    tree.NumberOfPoints(), treeBuild, 1e3 * Median(queries), 1e3 * Median(map));
   if (!peer)
   {
     return;

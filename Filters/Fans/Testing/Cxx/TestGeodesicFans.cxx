@@ -683,3 +683,55 @@ TEST(SpokeQuantizer, TableLookupsFollowTheExactComparison)
   EXPECT_EQ(codes, codesAgain);
   EXPECT_THROW(quantizer.Train(view, 1), Error);
 }
+
+#include "selfsimFanNeighbours.h"
+
+TEST(FanNeighbours, TreeFindsTheExactNearestFans)
+{
+  TriangleMesh man;
+  ASSERT_TRUE(test::LoadCleanMesh(test::DataFile("human_man.obj"), man));
+  FaceMatrix oriented;
+  OrientFaces(man.Vertices, man.Faces, ComputeEdgeTopology(man.Faces), oriented, false);
+  const StraightestGeodesics geodesics(man.Vertices, oriented);
+  FanOptions options;
+  options.Extent = 0.02 * PrincipalBoxDiagonal(man.Vertices);
+  FanSignal geometry;
+  geometry.Geometry = true;
+  FanSet fans;
+  ASSERT_TRUE(
+    ComputeFans(geodesics, VertexNormals(man.Vertices, oriented, VertexNormalWeighting::Area),
+      { geometry }, options, fans));
+  const FanView view = ViewOf(fans);
+  FanNeighbours tree;
+  tree.Build(view, 16);
+  EXPECT_GT(tree.NumberOfPoints(), 12 * view.Count * 9 / 10); // most fans are complete
+  const int count = 20;
+  int hits = 0, asked = 0;
+  for (int p : { 17, 1500, 3333, 6000, 6500 })
+  {
+    Eigen::VectorXd exact, rotation;
+    Eigen::VectorXi shift;
+    CompareToAll(view, p, exact, shift, rotation);
+    std::vector<int> order(static_cast<size_t>(view.Count));
+    for (int q = 0; q < view.Count; ++q)
+    {
+      order[static_cast<size_t>(q)] = q;
+    }
+    std::partial_sort(order.begin(), order.begin() + count, order.end(),
+      [&](int a, int b) { return exact[a] < exact[b] || (exact[a] == exact[b] && a < b); });
+    const std::vector<FanNeighbours::Neighbour> found = tree.Query(view, p, count);
+    ASSERT_EQ(found.size(), static_cast<size_t>(count));
+    EXPECT_EQ(found.front().Vertex, p);
+    for (const FanNeighbours::Neighbour& neighbour : found)
+    {
+      EXPECT_NEAR(neighbour.Match.Distance, exact[neighbour.Vertex], 1e-9);
+      hits +=
+        std::find(order.begin(), order.begin() + count, neighbour.Vertex) != order.begin() + count;
+    }
+    asked += count;
+  }
+  std::printf(
+    "kd-tree (16 components, 4x candidates): %d of the %d exact nearest fans found\n", hits, asked);
+  EXPECT_GE(hits, asked * 8 / 10);
+  EXPECT_THROW(tree.Build(view, 0), Error);
+}
