@@ -96,6 +96,26 @@ def main():
         out.write("\n".join(tools) + "\n")
     print("wrote", path)
 
+    # The fan mode: click finger 1's tip (its farthest points, the one nearest the camera),
+    # paint, push, smooth, undo the smoothing, save the edited mesh.
+    eye = camera.GetPosition()
+    finger = [mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints()) if part.GetValue(i) == 1]
+    far = max(abs(p[0]) for p in finger)
+    tip = min((p for p in finger if abs(p[0]) > far - 0.05),
+              key=lambda p: sum((p[d] - eye[d]) ** 2 for d in range(3)))
+    at = display(tip)
+    fans = ["# StreamVersion 1.1",
+            "# the studio's fan mode on Data/creature.vtp (800x600); written by "
+            "scripts/make_studio_events.py"]
+    fans += key("f", 102)
+    fans += ["MouseMoveEvent %d %d 0 0 0 0" % at, "LeftButtonPressEvent %d %d 0 0 0 0" % at,
+             "LeftButtonReleaseEvent %d %d 0 0 0 0" % at]
+    fans += key("b", 98) + key("Up", 0) + key("o", 111) + key("u", 117) + key("e", 101)
+    path = os.path.join(HERE, "..", "Testing", "Data", "studio_fans.txt")
+    with open(path, "w") as out:
+        out.write("\n".join(fans) + "\n")
+    print("wrote", path)
+
 
 if __name__ == "__main__":
     main()

@@ -3,11 +3,13 @@ add_executable(selfsim-studio
   selfsimStudio.cxx
   selfsimStudioCache.cxx
   selfsimStudioChart.cxx
+  selfsimStudioFans.cxx
   selfsimStudioKeys.cxx
   selfsimStudioMain.cxx)
 target_link_libraries(selfsim-studio PRIVATE
   SelfSim::Core SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation
-  SelfSim::Curves SelfSim::Session SelfSim::Widgets VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::ChartsCore
+  SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing SelfSim::Widgets
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::ChartsCore
   VTK::FiltersCore VTK::IOImage VTK::IOXML VTK::InteractionStyle VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
   VTK::ViewsContext2D CLI11::CLI11)

@@ -74,6 +74,8 @@ const char* HelpText = "SelfSim Studio\n"
                        "  p                suggest placements of the drawn curve\n"
                        "  1-9, a, j        pick a suggestion, accept it, reject it\n"
                        "  t                copy --template onto the accepted curves\n"
+                       "  f                fan mode: click a vertex, then b paint, Up/Down\n"
+                       "                   push, o smooth every similar place, u undo, e save\n"
                        "  e                export labelled mesh, segments, accepted curves\n"
                        "  F12 or w         screenshot\n"
                        "  r                reset the camera\n"
@@ -180,6 +182,11 @@ void Studio::BuildScene()
   this->Chart->GetAxis(vtkAxis::RIGHT)->SetTitle("E_scale");
   this->Chart->SetVisible(false);
 
+  this->FanColours->SetHueRange(0.0, 0.0); // white (dissimilar) to red (as similar as the pick)
+  this->FanColours->SetSaturationRange(0.0, 1.0);
+  this->FanColours->SetValueRange(0.95, 0.85);
+  this->FanColours->SetTableRange(0.0, 1.0);
+  this->FanColours->Build();
   this->Window->SetNumberOfLayers(2);
   this->Window->AddRenderer(this->Renderer);
   this->Window->AddRenderer(this->ChartRenderer);
@@ -303,7 +310,7 @@ void Studio::Recolour()
 void Studio::SetStatus(const std::string& extra)
 {
   std::ostringstream text;
-  text << (this->CurveMode ? "curve" : "brush");
+  text << (this->FanMode ? "fan" : this->CurveMode ? "curve" : "brush");
   text << " | labeled " << this->Session->GetNumberOfLabeledCells(selfsim::SimilarLabel)
        << " similar, " << this->Session->GetNumberOfLabeledCells(selfsim::DissimilarLabel)
        << " dissimilar";

@@ -5,11 +5,14 @@
 // session's; the studio only turns keys and strokes into session calls and draws the results.
 // Files by concern: selfsimStudio.cxx (scene, colours, status, run), selfsimStudioChart.cxx
 // (the chart), selfsimStudioKeys.cxx (keys and the actions they start), selfsimStudioCache.cxx
-// (the signature, computed with progress or read from its cache), selfsimStudioMain.cxx
+// (the signature, computed with progress or read from its cache), selfsimStudioFans.cxx (the fan
+// mode: pick, fan similarity, paint / push / smooth every similar place), selfsimStudioMain.cxx
 // (options).
 #ifndef selfsimStudio_h
 #define selfsimStudio_h
 
+#include "vtkFanSimilarityMap.h"
+#include "vtkGeodesicFans.h"
 #include "vtkLabelBrushWidget.h"
 #include "vtkSimilaritySession.h"
 #include "vtkSurfaceCurveWidget.h"
@@ -29,6 +32,7 @@
 #include <vtkTextActor.h>
 
 #include <string>
+#include <vector>
 
 namespace selfsim
 {
@@ -76,6 +80,13 @@ private:
   void Decide(bool accept);
   void Transfer();
   void Export();
+  // selfsimStudioFans.cxx
+  void ToggleFanMode();
+  void FanPick(int x, int y);
+  void ShowFanSimilarity();
+  void ShowEdited();
+  /// A key in fan mode; true when the fan mode took it.
+  bool OnFanKey(const std::string& key);
 
   Options Opts;
   vtkNew<vtkPolyData> Mesh; // the signature and the session's Label array live here
@@ -100,6 +111,16 @@ private:
   vtkNew<vtkLabelBrushWidget> Brush;
   vtkNew<vtkSurfaceCurveWidget> CurveWidget;
   vtkNew<vtkCallbackCommand> StrokeDone, KeyPressed, Progress;
+
+  // The fan mode: the edited copy of the mesh, its fans and similarity, the edits' undo stack.
+  bool FanMode = false;
+  vtkIdType FanVertex = -1;
+  vtkSmartPointer<vtkPolyData> Edited;
+  vtkNew<vtkGeodesicFans> Fans;
+  vtkNew<vtkFanSimilarityMap> FanMap;
+  std::vector<vtkSmartPointer<vtkPolyData>> FanUndo;
+  vtkNew<vtkCallbackCommand> FanClick;
+  vtkNew<vtkLookupTable> FanColours;
 };
 } // namespace studio
 } // namespace selfsim

@@ -154,6 +154,15 @@ void Studio::Decide(bool accept)
 
 void Studio::OnKey(const std::string& key)
 {
+  if (key == "f")
+  {
+    this->ToggleFanMode();
+    return;
+  }
+  if (this->OnFanKey(key))
+  {
+    return;
+  }
   if (key == "h")
   {
     this->Help = !this->Help;

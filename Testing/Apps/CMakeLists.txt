@@ -344,6 +344,20 @@ add_test(NAME studio.scenario_a.image COMMAND selfsimImageRegression
     -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(studio.scenario_a.image PROPERTIES LABELS "app;image"
   FIXTURES_REQUIRED studio.scenario_a)
+# The fan mode, headless: a fingertip clicked, every similar tip painted, pushed, smoothed, the
+# smoothing undone, the edited mesh saved.
+add_test(NAME studio.fans
+  COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${scratch}/creature.vtp" --scales 20
+    --play "${PROJECT_SOURCE_DIR}/Testing/Data/studio_fans.txt" --width 800 --height 600
+    --output-dir "${scratch}" --screenshot "${scratch}/studio_fans.png")
+set_tests_properties(studio.fans PROPERTIES LABELS "app;render"
+  FIXTURES_REQUIRED studio.scenario_a FIXTURES_SETUP studio.fans
+  PASS_REGULAR_EXPRESSION "fan vertex [0-9]+: [0-9]+ similar vertices.*fan edit b.*fan edit Up.*fan edit o.*wrote [^\n]*creature_edited.vtp.*screenshot")
+add_test(NAME studio.fans.image COMMAND selfsimImageRegression
+    "${scratch}/studio_fans.png"
+    -V "${baselines}/studio_fans.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(studio.fans.image PROPERTIES LABELS "app;image" FIXTURES_REQUIRED studio.fans)
 # The other tools, headless: segment and back, save the model, commit, a curve along a finger,
 # four placements, accept one, export the labelled mesh and the accepted curve, the help.
 add_test(NAME studio.tools
