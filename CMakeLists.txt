@@ -42,6 +42,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Spectra 1.0 REQUIRED)
 # Similarity models are saved as JSON; the command line parses with CLI11.
 find_package(nlohmann_json 3 REQUIRED)
+# The fan kd-tree (header-only nanoflann, Debian's libnanoflann-dev).
+find_path(SELFSIM_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 

@@ -134,7 +134,9 @@ Runner AddEditCommand(CLI::App& parent)
     ->required()
     ->check(CLI::IsMember({ "paint", "deform", "smooth" }));
   command->add_option("MESH", options->Mesh, "Input mesh")->required();
-  command->add_option("--at", options->At, "The source vertex (a point id)")->required();
+  command->add_option("--at", options->At, "The source vertex (a point id)")
+    ->required()
+    ->check(CLI::NonNegativeNumber);
   command->add_option("-o,--output", options->Output, "Output mesh")->required();
   vtkNew<vtkFanSimilarityMap> mapDefaults;
   command
@@ -145,7 +147,8 @@ Runner AddEditCommand(CLI::App& parent)
   AddFanOptions(command, options->Fan);
   vtkNew<vtkSimilarityPaint> paintDefaults;
   command->add_option("--colour", options->Colour, "paint: RGB in [0, 1] (default 0.85 0.2 0.1)")
-    ->expected(3);
+    ->expected(3)
+    ->check(CLI::Range(0.0, 1.0));
   command
     ->add_option(
       "--opacity", options->Opacity, "paint: opacity " + DefaultText(paintDefaults->GetOpacity()))

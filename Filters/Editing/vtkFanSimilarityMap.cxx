@@ -213,6 +213,11 @@ int vtkFanSimilarityMap::RequestData(
       next = similarity;
     }
   }
+  // The source is itself, whatever the smoothing or the quantisation made of it.
+  similarity[this->SourceVertex] = 1.0;
+  distance[this->SourceVertex] = 0.0;
+  shift[this->SourceVertex] = 0;
+  rotation[this->SourceVertex] = 0.0;
   this->UpdateProgress(0.9);
 
   selfsim::PassInputToOutput(input, output);

@@ -21,7 +21,8 @@
  * - point `FanSimilarity` (double, [0, 1]): the similarity, smoothed SmoothingIterations times;
  * - field `FanAlpha` (double: α as used) and `FanSourceVertex` (the picked point id).
  *
- * @warning SourceVertex must be a point of the input; the picked vertex has similarity 1.
+ * @warning SourceVertex must be a point of the input; the picked vertex has distance 0, shift 0,
+ * rotation 0 and similarity 1 (also after smoothing, and with quantised spokes).
  * @sa vtkGeodesicFans vtkSimilarityMap
  */
 #ifndef vtkFanSimilarityMap_h
@@ -54,8 +55,8 @@ public:
   ///@}
 
   ///@{
-  /// With Alpha 0: α is the distance below which this fraction of the vertices lie. Default
-  /// 0.05, range [1e-6, 1].
+  /// With Alpha 0: α is the distance below which this fraction of the other vertices with a
+  /// finite distance lie. Default 0.05, range [1e-6, 1].
   vtkSetClampMacro(SimilarFraction, double, 1e-6, 1.0);
   vtkGetMacro(SimilarFraction, double);
   ///@}

@@ -59,7 +59,14 @@ int vtkSimilarityDeform::RequestData(
                 "vtkFanSimilarityMap (its field FanSourceVertex)");
   }
   Eigen::MatrixXd normals;
-  problem = selfsim::PointNormals(input, normals);
+  try
+  {
+    problem = selfsim::PointNormals(input, normals);
+  }
+  catch (const std::exception& error) // not only selfsim::Error: nothing may escape into VTK
+  {
+    problem = error.what();
+  }
   if (!problem.empty())
   {
     return fail(problem);

@@ -73,10 +73,6 @@ int vtkSimilarityFilter::RequestData(
   }
   this->UpdateProgress(0.05);
 
-  selfsim::FaceMatrix oriented;
-  selfsim::OrientFaces(
-    mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
-  const selfsim::StraightestGeodesics geodesics(mesh.Vertices, oriented);
   std::vector<unsigned char> selected(static_cast<size_t>(mesh.NumberOfVertices()), 0);
   for (int v = 0; v < mesh.NumberOfVertices(); ++v)
   {
@@ -85,6 +81,10 @@ int vtkSimilarityFilter::RequestData(
   Eigen::MatrixXd means;
   try
   {
+    selfsim::FaceMatrix oriented;
+    selfsim::OrientFaces(
+      mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
+    const selfsim::StraightestGeodesics geodesics(mesh.Vertices, oriented);
     selfsim::FanGaussianMeans(
       geodesics, options, this->KernelWidth * options.Extent, selected, means);
   }

@@ -72,7 +72,8 @@ int vtkSimilarityPaint::RequestData(
     for (int c = 0; c < 3; ++c)
     {
       const double old = before ? before->GetComponent(v, c) / unit : this->BaseColour[c];
-      const double value = (1.0 - a) * std::clamp(old, 0.0, 1.0) + a * this->PaintColour[c];
+      const double value =
+        (1.0 - a) * std::clamp(old, 0.0, 1.0) + a * std::clamp(this->PaintColour[c], 0.0, 1.0);
       colours->SetTypedComponent(v, c, static_cast<unsigned char>(std::lround(255.0 * value)));
     }
   }

@@ -49,7 +49,7 @@ public:
   ///@}
 
   ///@{
-  /// The paint (RGB, each in [0, 1]). Default (0.85, 0.2, 0.1).
+  /// The paint (RGB, each in [0, 1]; values outside are clamped). Default (0.85, 0.2, 0.1).
   vtkSetVector3Macro(PaintColour, double);
   vtkGetVector3Macro(PaintColour, double);
   ///@}

@@ -114,7 +114,19 @@ void FanNeighbours::Build(const FanView& fans, int components)
   }
   impl.Mean = training.rowwise().mean();
   training.colwise() -= impl.Mean;
-  const Eigen::MatrixXd covariance = (training * training.transpose()).cast<double>();
+  // In double, one dot product per entry in a fixed order: the same directions (and tree)
+  // whatever the thread count, which a parallel GEMM's blocking would not promise.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> centred =
+    training.cast<double>(); // rows contiguous for the dot products
+  Eigen::MatrixXd covariance(all, all);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int i = 0; i < all; ++i)
+  {
+    for (int j = 0; j <= i; ++j)
+    {
+      covariance(i, j) = covariance(j, i) = centred.row(i).dot(centred.row(j));
+    }
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
   // Eigenvalues ascend: the last columns are the leading directions.
   impl.Directions = eigen.eigenvectors().rightCols(components).rowwise().reverse().cast<float>();
@@ -172,18 +184,44 @@ std::vector<FanNeighbours::Neighbour> FanNeighbours::Query(
     const Eigen::VectorXf query = impl.Directions.transpose() *
       (Eigen::Map<const Eigen::VectorXf>(fans.Values + static_cast<size_t>(p) * all, all) -
         impl.Mean);
-    const size_t asked = static_cast<size_t>(candidates > 0 ? candidates : 4 * count);
-    std::vector<std::uint32_t> indices(asked);
-    std::vector<float> squared(asked);
-    const size_t got = impl.Index->knnSearch(query.data(), asked, indices.data(), squared.data());
+    // The projection never lengthens a distance: once the farthest point retrieved projects
+    // beyond the count-th exact D found, nothing left can be nearer. Until then, ask for more.
+    const size_t points = impl.Fan.size();
+    size_t asked = std::min(points, static_cast<size_t>(candidates > 0 ? candidates : 4 * count));
+    std::vector<std::uint32_t> indices;
+    std::vector<float> squared;
     std::unordered_set<int> seen;
-    for (size_t i = 0; i < got; ++i)
+    while (true)
     {
-      const int q = impl.Fan[indices[i]];
-      if (seen.insert(q).second)
+      indices.resize(asked);
+      squared.resize(asked);
+      const size_t got = impl.Index->knnSearch(query.data(), asked, indices.data(), squared.data());
+      for (size_t i = 0; i < got; ++i)
       {
-        found.push_back({ q, CompareFans(fans, p, q, work) });
+        const int q = impl.Fan[indices[i]];
+        if (seen.insert(q).second)
+        {
+          found.push_back({ q, CompareFans(fans, p, q, work) });
+        }
       }
+      if (got < asked || asked >= points)
+      {
+        break; // every point retrieved
+      }
+      if (found.size() >= static_cast<size_t>(count))
+      {
+        std::vector<double> distances;
+        for (const Neighbour& neighbour : found)
+        {
+          distances.push_back(neighbour.Match.Distance);
+        }
+        std::nth_element(distances.begin(), distances.begin() + (count - 1), distances.end());
+        if (static_cast<double>(squared[got - 1]) >= distances[static_cast<size_t>(count - 1)])
+        {
+          break;
+        }
+      }
+      asked = std::min(points, 2 * asked);
     }
   }
   const size_t kept = std::min(found.size(), static_cast<size_t>(count));

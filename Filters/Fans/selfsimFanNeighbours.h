@@ -2,7 +2,7 @@
 /**
  * @file selfsimFanNeighbours.h
  * @brief The fans nearest to one fan without comparing it with all: a kd-tree over every
- * rotation of every fan, reduced by principal components (Documentation/Algorithms.md §10.5).
+ * rotation of every fan, reduced by principal components (Documentation/Algorithms.md §10.8).
  *
  * No VTK inside. Each complete fan enters the tree S times, once per spoke rotation, as its
  * values projected onto the `components` leading principal directions of fans (and their
@@ -39,9 +39,11 @@ public:
   };
 
   /**
-   * The count fans nearest to p's by the exact D (CompareFans), among the tree's `candidates`
-   * nearest rotated fans (0: 4·count), best first, p itself included. A fan of p with an
-   * unavailable sample is compared with all instead. fans must be the ones built on.
+   * The count fans nearest to p's by the exact D (CompareFans), best first, p itself included:
+   * the tree's `candidates` nearest rotated fans (0: 4·count) ranked exactly, twice as many
+   * asked while one of them might still be beaten (exact, since the projection never lengthens
+   * a distance). A fan of p with an unavailable sample is compared with all instead; fans cut
+   * by a boundary are in no tree. fans must be the ones built on.
    */
   std::vector<Neighbour> Query(const FanView& fans, int p, int count, int candidates = 0) const;
 

@@ -295,10 +295,11 @@ void SpokeQuantizer::CompareToAll(const FanView& fans, const std::vector<std::ui
           {
             sum += rows[static_cast<size_t>(s) * K + turned[s]];
           }
-          work[static_cast<size_t>(k)] =
-            symmetric ? sum : std::max(0.0f, sum - errors[static_cast<size_t>(q)]);
+          // Unclamped, so that shifts below q's own error stay ordered for the best shift.
+          work[static_cast<size_t>(k)] = symmetric ? sum : sum - errors[static_cast<size_t>(q)];
         }
         match = BestShift(work);
+        match.Distance = std::max(0.0, match.Distance);
       }
       else
       {

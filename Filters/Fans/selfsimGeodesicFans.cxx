@@ -108,7 +108,8 @@ bool ComputeFans(const StraightestGeodesics& geodesics, const Eigen::MatrixXd& n
         range > 0.0 ? signal.Weight / (range * std::sqrt(static_cast<double>(k))) : 0.0 });
     }
   }
-  if (geometry && normals.rows() != n)
+  const bool haveNormals = normals.rows() == n && normals.cols() == 3;
+  if (geometry && !haveNormals)
   {
     throw Error("the geometry signal needs one normal per vertex");
   }
@@ -119,7 +120,7 @@ bool ComputeFans(const StraightestGeodesics& geodesics, const Eigen::MatrixXd& n
   fans.Values.setZero(n, static_cast<Eigen::Index>(S) * R * d);
   fans.Mask.setZero(n, static_cast<Eigen::Index>(S) * R);
   fans.PolarBase.setZero(n, 3);
-  fans.Normals = geometry ? normals : Eigen::MatrixXd::Zero(n, 3);
+  fans.Normals = haveNormals ? normals : Eigen::MatrixXd::Zero(n, 3);
   const std::vector<double> lengths = SampleLengths(options);
 
   const int block = std::max(1024, n / 100);
@@ -134,7 +135,7 @@ bool ComputeFans(const StraightestGeodesics& geodesics, const Eigen::MatrixXd& n
       {
         const Eigen::Vector3d centre = V.row(v).transpose();
         const Eigen::Vector3d normal =
-          geometry ? Eigen::Vector3d(normals.row(v).transpose()) : Eigen::Vector3d::Zero();
+          haveNormals ? Eigen::Vector3d(normals.row(v).transpose()) : Eigen::Vector3d::Zero();
         float* values = fans.Values.row(v).data();
         unsigned char* mask = fans.Mask.row(v).data();
         for (int s = 0; s < S; ++s)

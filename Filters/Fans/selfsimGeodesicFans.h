@@ -93,10 +93,11 @@ SELFSIMFANS_EXPORT void FanPoints(const StraightestGeodesics& geodesics, int v,
   const FanOptions& options, std::vector<SurfacePoint>& points, std::vector<unsigned char>& mask);
 
 /**
- * The fans of every vertex with the signals concatenated in order (normals #V×3 unit, used by
- * geometry). Throws selfsim::Error for bad options or signals (no signal, a signal array of the
- * wrong size, a weight ≤ 0). Parallel and independent of the thread count; returns false when
- * progress asked to stop (fans then incomplete).
+ * The fans of every vertex with the signals concatenated in order (normals #V×3 unit: the
+ * geometry signal's frames, the polar bases' tangent planes and FanSet::Normals; required with
+ * geometry, else may be empty). Throws selfsim::Error for bad options or signals (no signal, a
+ * signal array of the wrong size, a weight ≤ 0). Parallel and independent of the thread count;
+ * returns false when progress asked to stop (fans then incomplete).
  */
 SELFSIMFANS_EXPORT bool ComputeFans(const StraightestGeodesics& geodesics,
   const Eigen::MatrixXd& normals, const std::vector<FanSignal>& signals, const FanOptions& options,

@@ -150,32 +150,31 @@ int vtkGeodesicFans::RequestData(
   }
   this->UpdateProgress(0.02);
 
-  // Counter-clockwise angles need consistently oriented faces (closed components outward).
-  selfsim::FaceMatrix oriented;
-  selfsim::OrientFaces(
-    mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
-  const selfsim::StraightestGeodesics geodesics(mesh.Vertices, oriented);
-  const Eigen::MatrixXd normals =
-    selfsim::VertexNormals(mesh.Vertices, oriented, selfsim::VertexNormalWeighting::Area);
-  int nonManifold = 0;
-  for (int v = 0; v < n; ++v)
-  {
-    nonManifold += geodesics.HasFaces(v) && !geodesics.IsManifold(v);
-  }
-  if (nonManifold > 0)
-  {
-    vtkWarningMacro(<< nonManifold << " vertices are not manifold (their faces form no single "
-                    << "fan): their fans are all masked.");
-  }
-  this->UpdateProgress(0.1);
-
   selfsim::FanOptions options;
   options.Spokes = this->NumberOfSpokes;
   options.Samples = this->SamplesPerSpoke;
   options.Extent = this->Extent * diagonal;
   selfsim::FanSet fans;
-  try
+  int nonManifold = 0;
+  try // not only selfsim::Error: nothing may escape into VTK
   {
+    // Counter-clockwise angles need consistently oriented faces (closed components outward).
+    selfsim::FaceMatrix oriented;
+    selfsim::OrientFaces(
+      mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
+    const selfsim::StraightestGeodesics geodesics(mesh.Vertices, oriented);
+    const Eigen::MatrixXd normals =
+      selfsim::VertexNormals(mesh.Vertices, oriented, selfsim::VertexNormalWeighting::Area);
+    for (int v = 0; v < n; ++v)
+    {
+      nonManifold += geodesics.HasFaces(v) && !geodesics.IsManifold(v);
+    }
+    if (nonManifold > 0)
+    {
+      vtkWarningMacro(<< nonManifold << " vertices are not manifold (their faces form no single "
+                      << "fan): their fans are all masked.");
+    }
+    this->UpdateProgress(0.1);
     const bool finished = selfsim::ComputeFans(geodesics, normals, signals, options, fans,
       [this](double done)
       {
@@ -187,7 +186,7 @@ int vtkGeodesicFans::RequestData(
       return 0;
     }
   }
-  catch (const std::exception& error) // not only selfsim::Error
+  catch (const std::exception& error)
   {
     return fail(std::string("No fans: ") + error.what() + ".");
   }

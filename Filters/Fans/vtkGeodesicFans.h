@@ -23,7 +23,8 @@
  * - point `FanMask` (unsigned char, S·R components): 1 where the sample lies on the surface, 0
  *   beyond a boundary (its values are 0 and no comparison reads them);
  * - point `FanPolarBase` (3 components): spoke 0's unit direction in the tangent plane;
- *   point `FanNormal` (3): the unit area-weighted normal the geometry signal uses;
+ *   point `FanNormal` (3): the unit area-weighted normal (the geometry signal's, and the one the
+ *   editing filters move along);
  * - field `FanSpokes`, `FanSamplesPerSpoke`, `FanDimension` (one int each), `FanExtent` (the
  *   spokes' arc length, mesh units), `FanSignals` (the signals with their weights, strings) and
  *   `NonManifoldFanVertices` (their count: their fans are all masked, as are those of points

@@ -144,10 +144,25 @@ TEST(FanSimilarityMap, FingertipFindsTheOtherFingertips)
   distance = out->GetPointData()->GetArray("FanDistance");
   // An explicit α is used as given; smoothing keeps the values in [0, 1].
   map->SetAlpha(2.0 * alpha);
+  map->Update();
+  std::vector<double> unsmoothed;
+  vtkDataArray* plain = map->GetOutput()->GetPointData()->GetArray("FanSimilarity");
+  for (vtkIdType q = 0; q < plain->GetNumberOfTuples(); ++q)
+  {
+    unsmoothed.push_back(plain->GetComponent(q, 0));
+  }
   map->SetSmoothingIterations(3);
   map->Update();
   EXPECT_EQ(map->GetOutput()->GetFieldData()->GetArray("FanAlpha")->GetComponent(0, 0), 2 * alpha);
-  EXPECT_LE(map->GetOutput()->GetPointData()->GetArray("FanSimilarity")->GetRange()[1], 1.0);
+  vtkDataArray* smoothed = map->GetOutput()->GetPointData()->GetArray("FanSimilarity");
+  EXPECT_EQ(smoothed->GetComponent(tips[1], 0), 1.0); // the source stays itself
+  double changed = 0.0;
+  for (vtkIdType q = 0; q < smoothed->GetNumberOfTuples(); ++q)
+  {
+    changed = std::max(
+      changed, std::abs(smoothed->GetComponent(q, 0) - unsmoothed[static_cast<size_t>(q)]));
+  }
+  EXPECT_GT(changed, 0.01); // the smoothing did something
 }
 
 TEST(FanSimilarityMap, Errors)

@@ -449,6 +449,21 @@ TEST(GeodesicFans, BoundarySpokesAreMasked)
     }
   }
   EXPECT_GT(masked, 0);
+  // A corner of the grid (a boundary vertex of angle sum below π): conformal φ ∈ [0, π] maps to
+  // the surface angle φ·Θ/π from its first boundary edge, so φ = π runs along the other.
+  {
+    const double high = plane.Vertices.col(0).maxCoeff();
+    const int cornerVertex = Nearest(plane.Vertices, Eigen::Vector3d(high, low, 0.0));
+    ASSERT_TRUE(geodesics.IsBoundary(cornerVertex));
+    const double total = geodesics.AngleSum(cornerVertex);
+    EXPECT_LT(total, Pi - 0.1);
+    Eigen::Vector3d first, last, middle;
+    ASSERT_TRUE(geodesics.Direction(cornerVertex, 0.0, first));
+    ASSERT_TRUE(geodesics.Direction(cornerVertex, Pi, last));
+    ASSERT_TRUE(geodesics.Direction(cornerVertex, 0.5 * Pi, middle));
+    EXPECT_NEAR(std::atan2(first.cross(last).norm(), first.dot(last)), total, 1e-9);
+    EXPECT_NEAR(std::atan2(first.cross(middle).norm(), first.dot(middle)), 0.5 * total, 1e-9);
+  }
   // A boundary vertex: directions span π; the rest of the circle has no spokes.
   const int corner = Nearest(plane.Vertices, Eigen::Vector3d(0.0, low, 0.0));
   ASSERT_TRUE(geodesics.IsBoundary(corner));
@@ -528,7 +543,10 @@ TEST(GeodesicFans, FilterArraysAndRigidInvariance)
   auto* mask = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetArray("FanMask"));
   ASSERT_NE(mask, nullptr);
   EXPECT_EQ(mask->GetNumberOfComponents(), 50);
-  EXPECT_EQ(mask->GetRange()[0], 1.0); // a closed surface: every sample is on it
+  for (int c = 0; c < mask->GetNumberOfComponents(); ++c)
+  {
+    EXPECT_EQ(mask->GetRange(c)[0], 1.0) << c; // a closed surface: every sample is on it
+  }
   EXPECT_NE(out->GetPointData()->GetArray("FanPolarBase"), nullptr);
   EXPECT_EQ(out->GetFieldData()->GetArray("FanDimension")->GetComponent(0, 0), 4.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("NonManifoldFanVertices")->GetComponent(0, 0), 0.0);
@@ -732,6 +750,29 @@ TEST(FanNeighbours, TreeFindsTheExactNearestFans)
   }
   std::printf(
     "kd-tree (16 components, 4x candidates): %d of the %d exact nearest fans found\n", hits, asked);
-  EXPECT_GE(hits, asked * 8 / 10);
+  EXPECT_EQ(hits, asked); // exact by construction
+  // A plane: every inner fan alike up to rotation, so the first candidates are few distinct fans;
+  // the query still returns count fans, the exact nearest.
+  {
+    const TriangleMesh plane = test::TriangularGrid(1.0, 0.05);
+    const StraightestGeodesics flat(plane.Vertices, plane.Faces);
+    FanOptions small;
+    small.Extent = 0.1;
+    FanSet planeFans;
+    ASSERT_TRUE(ComputeFans(
+      flat, VertexNormals(plane.Vertices, plane.Faces), { geometry }, small, planeFans));
+    const FanView planeView = ViewOf(planeFans);
+    FanNeighbours planeTree;
+    planeTree.Build(planeView, 8);
+    const int centre = Nearest(plane.Vertices, Eigen::Vector3d::Zero());
+    const std::vector<FanNeighbours::Neighbour> near = planeTree.Query(planeView, centre, 30);
+    ASSERT_EQ(near.size(), 30u);
+    Eigen::VectorXd exact, rotation;
+    Eigen::VectorXi shift;
+    CompareToAll(planeView, centre, exact, shift, rotation);
+    std::vector<double> sorted(exact.data(), exact.data() + exact.size());
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_NEAR(near.back().Match.Distance, sorted[29], 1e-12);
+  }
   EXPECT_THROW(tree.Build(view, 0), Error);
 }
