@@ -57,25 +57,35 @@ void AddFanOptions(CLI::App* command, FanOptionValues& values)
       DefaultText(defaults->GetSignals()));
 }
 
-void Configure(vtkGeodesicFans* fans, const FanOptionValues& values)
+/// The mesh read and its fans computed with the command's options (progress on stderr).
+struct FanPipeline
 {
-  if (values.Spokes > 0)
+  vtkNew<vtkMeshReader> Reader;
+  vtkNew<vtkGeodesicFans> Fans;
+
+  FanPipeline(const std::string& mesh, const FanOptionValues& values, bool quiet)
   {
-    fans->SetNumberOfSpokes(values.Spokes);
+    this->Reader->SetFileName(mesh.c_str());
+    this->Fans->SetInputConnection(this->Reader->GetOutputPort());
+    if (values.Spokes > 0)
+    {
+      this->Fans->SetNumberOfSpokes(values.Spokes);
+    }
+    if (values.Samples > 0)
+    {
+      this->Fans->SetSamplesPerSpoke(values.Samples);
+    }
+    if (values.Extent > 0.0)
+    {
+      this->Fans->SetExtent(values.Extent);
+    }
+    if (!values.Signals.empty())
+    {
+      this->Fans->SetSignals(values.Signals.c_str());
+    }
+    ShowProgress(this->Fans, "fans", quiet);
   }
-  if (values.Samples > 0)
-  {
-    fans->SetSamplesPerSpoke(values.Samples);
-  }
-  if (values.Extent > 0.0)
-  {
-    fans->SetExtent(values.Extent);
-  }
-  if (!values.Signals.empty())
-  {
-    fans->SetSignals(values.Signals.c_str());
-  }
-}
+};
 
 struct FansCommandOptions
 {
@@ -111,17 +121,12 @@ Runner AddFansCommand(CLI::App& parent)
     {
       return 2;
     }
-    vtkNew<vtkMeshReader> reader;
-    reader->SetFileName(options->Mesh.c_str());
-    vtkNew<vtkGeodesicFans> fans;
-    fans->SetInputConnection(reader->GetOutputPort());
-    Configure(fans, options->Fan);
-    ShowProgress(fans, "fans", options->Quiet);
-    if (!Run(fans))
+    FanPipeline pipeline(options->Mesh, options->Fan, options->Quiet);
+    if (!Run(pipeline.Fans))
     {
       return 1;
     }
-    return WriteMesh(fans, options->Output, options->Quiet);
+    return WriteMesh(pipeline.Fans, options->Output, options->Quiet);
   };
 }
 
@@ -175,14 +180,9 @@ Runner AddEditCommand(CLI::App& parent)
     {
       return 2;
     }
-    vtkNew<vtkMeshReader> reader;
-    reader->SetFileName(options->Mesh.c_str());
-    vtkNew<vtkGeodesicFans> fans;
-    fans->SetInputConnection(reader->GetOutputPort());
-    Configure(fans, options->Fan);
-    ShowProgress(fans, "fans", options->Quiet);
+    FanPipeline pipeline(options->Mesh, options->Fan, options->Quiet);
     vtkNew<vtkFanSimilarityMap> map;
-    map->SetInputConnection(fans->GetOutputPort());
+    map->SetInputConnection(pipeline.Fans->GetOutputPort());
     map->SetSourceVertex(static_cast<vtkIdType>(options->At));
     map->SetAlpha(options->Alpha);
     vtkSmartPointer<vtkPolyDataAlgorithm> edit;

@@ -42,7 +42,9 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkDescriptorSensitivity", "vtkCurvePropagation",
                      "vtkCurveGeometryTransfer", "vtkCurveImprint", "vtkSurfaceCurveReader",
                      "vtkSurfaceCurveWriter", "vtkLabelBrushWidget", "vtkLabelBrushRepresentation",
-                     "vtkSurfaceCurveWidget", "vtkSurfaceCurveRepresentation"):
+                     "vtkSurfaceCurveWidget", "vtkSurfaceCurveRepresentation",
+                     "vtkGeodesicFans", "vtkFanSimilarityMap", "vtkSimilarityPaint",
+                     "vtkSimilarityDeform", "vtkSimilarityFilter"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
@@ -147,6 +149,36 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(session.Commit(), 1)
         self.assertEqual(session.GetNumberOfCommittedSets(), 1)
         self.assertEqual(session.GetModel().GetNumberOfCommittedSets(), 1)
+
+    def test_fans_and_editing(self):
+        # Fans of the joint, one vertex's similarity, then paint and push what is similar.
+        reader = selfsim.vtkMeshReader()
+        reader.SetFileName(os.path.join(DATA, "joint.off"))
+        fans = selfsim.vtkGeodesicFans()
+        fans.SetInputConnection(reader.GetOutputPort())
+        fans.SetNumberOfSpokes(10)
+        fans.SetExtent(0.05)
+        similarity = selfsim.vtkFanSimilarityMap()
+        similarity.SetInputConnection(fans.GetOutputPort())
+        similarity.SetSourceVertex(10)
+        paint = selfsim.vtkSimilarityPaint()
+        paint.SetInputConnection(similarity.GetOutputPort())
+        deform = selfsim.vtkSimilarityDeform()
+        deform.SetInputConnection(paint.GetOutputPort())
+        similarity.Update()
+        self.assertEqual(similarity.GetErrorCode(), 0)
+        out = similarity.GetOutput()
+        self.assertEqual(out.GetPointData().GetArray("FanValues").GetNumberOfComponents(),
+                         10 * 8 * 3)
+        self.assertEqual(out.GetPointData().GetArray("FanDistance").GetValue(10), 0.0)
+        self.assertEqual(out.GetPointData().GetArray("FanSimilarity").GetValue(10), 1.0)
+        normal = out.GetPointData().GetArray("FanNormal").GetTuple3(10)
+        deform.SetDisplacement(0.01 * normal[0], 0.01 * normal[1], 0.01 * normal[2])
+        deform.Update()
+        self.assertEqual(deform.GetErrorCode(), 0)
+        moved = deform.GetOutput().GetPointData().GetArray("SimilarityDisplacement")
+        self.assertAlmostEqual(sum(c * c for c in moved.GetTuple3(10)) ** 0.5, 0.01, places=9)
+        self.assertIsNotNone(deform.GetOutput().GetPointData().GetArray("Colour"))
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()

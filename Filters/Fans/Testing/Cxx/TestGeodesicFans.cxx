@@ -598,23 +598,40 @@ TEST(GeodesicFans, FilterArraysAndRigidInvariance)
 #include "selfsimFanQuantization.h"
 #include "selfsimPolyDataConversion.h"
 
+namespace
+{
+/// The fans (12 × 8, geometry, extent 2%) of the bundled scan of a man (6,890 vertices), once.
+const FanSet& ManFans()
+{
+  static const FanSet fans = []
+  {
+    TriangleMesh man;
+    FanSet result;
+    if (!test::LoadCleanMesh(test::DataFile("human_man.obj"), man))
+    {
+      return result;
+    }
+    FaceMatrix oriented;
+    OrientFaces(man.Vertices, man.Faces, ComputeEdgeTopology(man.Faces), oriented, false);
+    const StraightestGeodesics geodesics(man.Vertices, oriented);
+    FanOptions options;
+    options.Extent = 0.02 * PrincipalBoxDiagonal(man.Vertices);
+    FanSignal geometry;
+    geometry.Geometry = true;
+    ComputeFans(geodesics, VertexNormals(man.Vertices, oriented, VertexNormalWeighting::Area),
+      { geometry }, options, result);
+    return result;
+  }();
+  return fans;
+}
+} // namespace
+
 TEST(SpokeQuantizer, TableLookupsFollowTheExactComparison)
 {
   // A real mesh (the bundled scan of a man, 6,890 vertices): the quantised distances against
   // the exact ones over many pairs, and the same best match for most of the nearest ones.
-  TriangleMesh man;
-  ASSERT_TRUE(test::LoadCleanMesh(test::DataFile("human_man.obj"), man));
-  FaceMatrix oriented;
-  OrientFaces(man.Vertices, man.Faces, ComputeEdgeTopology(man.Faces), oriented, false);
-  const StraightestGeodesics geodesics(man.Vertices, oriented);
-  FanOptions options;
-  options.Extent = 0.02 * PrincipalBoxDiagonal(man.Vertices);
-  FanSignal geometry;
-  geometry.Geometry = true;
-  FanSet fans;
-  ASSERT_TRUE(
-    ComputeFans(geodesics, VertexNormals(man.Vertices, oriented, VertexNormalWeighting::Area),
-      { geometry }, options, fans));
+  const FanSet& fans = ManFans();
+  ASSERT_GT(fans.NumberOfFans(), 0);
   const FanView view = ViewOf(fans);
   SpokeQuantizer quantizer;
   quantizer.Train(view, 1024);
@@ -706,20 +723,11 @@ TEST(SpokeQuantizer, TableLookupsFollowTheExactComparison)
 
 TEST(FanNeighbours, TreeFindsTheExactNearestFans)
 {
-  TriangleMesh man;
-  ASSERT_TRUE(test::LoadCleanMesh(test::DataFile("human_man.obj"), man));
-  FaceMatrix oriented;
-  OrientFaces(man.Vertices, man.Faces, ComputeEdgeTopology(man.Faces), oriented, false);
-  const StraightestGeodesics geodesics(man.Vertices, oriented);
-  FanOptions options;
-  options.Extent = 0.02 * PrincipalBoxDiagonal(man.Vertices);
-  FanSignal geometry;
-  geometry.Geometry = true;
-  FanSet fans;
-  ASSERT_TRUE(
-    ComputeFans(geodesics, VertexNormals(man.Vertices, oriented, VertexNormalWeighting::Area),
-      { geometry }, options, fans));
+  const FanSet& fans = ManFans();
+  ASSERT_GT(fans.NumberOfFans(), 0);
   const FanView view = ViewOf(fans);
+  FanSignal geometry; // for the plane below
+  geometry.Geometry = true;
   FanNeighbours tree;
   tree.Build(view, 16);
   EXPECT_GT(tree.NumberOfPoints(), 12 * view.Count * 9 / 10); // most fans are complete
