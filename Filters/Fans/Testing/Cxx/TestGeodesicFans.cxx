@@ -784,3 +784,43 @@ TEST(FanNeighbours, TreeFindsTheExactNearestFans)
   }
   EXPECT_THROW(tree.Build(view, 0), Error);
 }
+
+TEST(GeodesicFans, ExtentBeyondTheMeshIsMaskedNotInvented)
+{
+  // Spokes half the diagonal long on a small open sheet: most samples fall off it and are
+  // masked; what remains compares, and the filter at its largest extent still succeeds.
+  const TriangleMesh plane = test::TriangularGrid(0.5, 0.05);
+  const StraightestGeodesics geodesics(plane.Vertices, plane.Faces);
+  FanOptions options;
+  options.Extent = 0.5 * PrincipalBoxDiagonal(plane.Vertices);
+  FanSignal geometry;
+  geometry.Geometry = true;
+  FanSet fans;
+  ASSERT_TRUE(ComputeFans(
+    geodesics, VertexNormals(plane.Vertices, plane.Faces), { geometry }, options, fans));
+  const double available = fans.Mask.cast<double>().mean();
+  EXPECT_GT(available, 0.05);
+  EXPECT_LT(available, 0.75); // measured 0.51: about half of every fan is off the sheet
+  // Masked samples carry no value.
+  for (Eigen::Index v = 0; v < fans.Mask.rows(); ++v)
+  {
+    for (Eigen::Index j = 0; j < fans.Mask.cols(); ++j)
+    {
+      if (!fans.Mask(v, j))
+      {
+        for (int c = 0; c < fans.Dimension; ++c)
+        {
+          ASSERT_EQ(fans.Values(v, j * fans.Dimension + c), 0.0f);
+        }
+      }
+    }
+  }
+  std::vector<double> work;
+  const FanMatch self = CompareFans(ViewOf(fans), 0, 0, work);
+  EXPECT_EQ(self.Distance, 0.0);
+  vtkNew<vtkGeodesicFans> filter;
+  filter->SetInputData(test::ToPolyData(plane));
+  filter->SetExtent(0.5);
+  filter->Update();
+  EXPECT_EQ(filter->GetErrorCode(), 0u);
+}
