@@ -97,7 +97,8 @@ def main():
     print("wrote", path)
 
     # The fan mode: click finger 1's tip (its farthest points, the one nearest the camera),
-    # paint, push, smooth, undo the smoothing, save the edited mesh.
+    # paint, drag up from the tip (a push along its normal), push with a key, smooth, undo the
+    # smoothing, save the edited mesh.
     eye = camera.GetPosition()
     finger = [mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints()) if part.GetValue(i) == 1]
     far = max(abs(p[0]) for p in finger)
@@ -110,7 +111,11 @@ def main():
     fans += key("f", 102)
     fans += ["MouseMoveEvent %d %d 0 0 0 0" % at, "LeftButtonPressEvent %d %d 0 0 0 0" % at,
              "LeftButtonReleaseEvent %d %d 0 0 0 0" % at]
-    fans += key("b", 98) + key("Up", 0) + key("o", 111) + key("u", 117) + key("e", 101)
+    fans += key("b", 98)
+    fans += ["LeftButtonPressEvent %d %d 0 0 0 0" % at]
+    fans += ["MouseMoveEvent %d %d 0 0 0 0" % (at[0], at[1] + dy) for dy in (10, 20, 30)]
+    fans += ["LeftButtonReleaseEvent %d %d 0 0 0 0" % (at[0], at[1] + 30)]
+    fans += key("Up", 0) + key("o", 111) + key("u", 117) + key("e", 101)
     path = os.path.join(HERE, "..", "Testing", "Data", "studio_fans.txt")
     with open(path, "w") as out:
         out.write("\n".join(fans) + "\n")

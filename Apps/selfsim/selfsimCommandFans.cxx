@@ -53,7 +53,8 @@ void AddFanOptions(CLI::App* command, FanOptionValues& values)
         DefaultText(defaults->GetExtent()))
     ->check(CLI::Range(1e-4, 0.5));
   command->add_option("--signal", values.Signals,
-    "Signals: 'geometry' and point arrays, each with an optional :weight, comma-separated " +
+    "Signals: 'geometry', point arrays and NAME@SCALE (one scale of a multi-scale signature), "
+    "each with an optional :weight, comma-separated " +
       DefaultText(defaults->GetSignals()));
 }
 

@@ -12,8 +12,10 @@
 #define selfsimStudio_h
 
 #include "vtkFanSimilarityMap.h"
+#include "vtkFanSpokes.h"
 #include "vtkGeodesicFans.h"
 #include "vtkLabelBrushWidget.h"
+#include "vtkSimilarityDeform.h"
 #include "vtkSimilaritySession.h"
 #include "vtkSurfaceCurveWidget.h"
 
@@ -82,11 +84,20 @@ private:
   void Export();
   // selfsimStudioFans.cxx
   void ToggleFanMode();
-  void FanPick(int x, int y);
+  /// Picks the vertex at display (x, y) and shows its map; false when nothing is there.
+  bool FanPick(int x, int y);
   void ShowFanSimilarity();
   void ShowEdited();
   /// A key in fan mode; true when the fan mode took it.
   bool OnFanKey(const std::string& key);
+  /// The mouse in fan mode: a left press picks and starts a drag, moving with the button down
+  /// previews a push along the normal, the release commits it; without a button, the live map.
+  /// True when the fan mode took the event (a press beside the mesh turns the camera).
+  bool OnFanMouse(unsigned long event, int x, int y);
+  /// A push by dy pixels along the picked vertex's normal, previewed (not yet an edit).
+  bool PreviewFanPush(int dy);
+  /// The edit's output becomes the edited mesh (points and colours), one undo step.
+  void CommitFanEdit(vtkPolyData* edited, const std::string& what);
 
   Options Opts;
   vtkNew<vtkPolyData> Mesh; // the signature and the session's Label array live here
@@ -121,6 +132,13 @@ private:
   std::vector<vtkSmartPointer<vtkPolyData>> FanUndo;
   vtkNew<vtkCallbackCommand> FanClick;
   vtkNew<vtkLookupTable> FanColours;
+  // The picked fan's spokes on the surface, the drag along the normal, the live map on hover.
+  vtkNew<vtkFanSpokes> Spokes;
+  vtkNew<vtkPolyDataMapper> SpokeMapper;
+  vtkNew<vtkActor> SpokeActor;
+  vtkNew<vtkSimilarityDeform> FanPush;
+  bool FanDragging = false, FanDragMoved = false, FanLive = false;
+  int FanDragY = 0;
 };
 } // namespace studio
 } // namespace selfsim

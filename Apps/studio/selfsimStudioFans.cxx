@@ -18,10 +18,14 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkProperty.h>
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 namespace selfsim
 {
@@ -39,40 +43,127 @@ void Studio::ToggleFanMode()
     this->FanMap->SetInputConnection(this->Fans->GetOutputPort());
     this->FanClick->SetClientData(this);
     this->FanClick->SetCallback(
-      [](vtkObject* caller, unsigned long, void* client, void*)
+      [](vtkObject* caller, unsigned long event, void* client, void*)
       {
         auto* studio = static_cast<Studio*>(client);
         if (studio->FanMode)
         {
           const int* at = static_cast<vtkRenderWindowInteractor*>(caller)->GetEventPosition();
-          studio->FanPick(at[0], at[1]);
-          studio->FanClick->AbortFlagOn(); // a click picks; it does not turn the camera
+          // A press on the mesh picks and a drag from it pushes: neither turns the camera.
+          if (studio->OnFanMouse(event, at[0], at[1]))
+          {
+            studio->FanClick->AbortFlagOn();
+          }
         }
       });
-    this->Interactor->AddObserver(vtkCommand::LeftButtonPressEvent, this->FanClick, 10.0);
+    for (unsigned long event : { vtkCommand::LeftButtonPressEvent, vtkCommand::MouseMoveEvent,
+           vtkCommand::LeftButtonReleaseEvent })
+    {
+      this->Interactor->AddObserver(event, this->FanClick, 10.0);
+    }
+    this->Spokes->SetInputConnection(this->Fans->GetOutputPort());
+    this->SpokeMapper->SetInputConnection(this->Spokes->GetOutputPort());
+    this->SpokeMapper->ScalarVisibilityOff();
+    // Drawn over the surface they lie on.
+    this->SpokeMapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -8.0);
+    this->SpokeMapper->SetRelativeCoincidentTopologyPointOffsetParameter(-8.0);
+    this->SpokeActor->SetMapper(this->SpokeMapper);
+    this->SpokeActor->GetProperty()->SetColor(0.1, 0.25, 0.6);
+    this->SpokeActor->GetProperty()->SetLineWidth(2.0);
+    this->SpokeActor->GetProperty()->SetPointSize(5.0);
+    this->SpokeActor->GetProperty()->LightingOff();
+    this->SpokeActor->VisibilityOff();
+    this->Renderer->AddActor(this->SpokeActor);
+    this->FanPush->SetInputConnection(this->FanMap->GetOutputPort());
   }
   this->Brush->SetEnabled(!this->FanMode && !this->CurveMode);
   this->CurveWidget->SetEnabled(!this->FanMode && this->CurveMode);
   if (this->FanMode)
   {
     this->ShowEdited();
-    this->SetStatus("fan mode: click a vertex; b paints, Up/Down push, o smooths every similar "
-                    "place, u undoes, f leaves");
+    this->SetStatus("fan mode: click a vertex; drag or Up/Down push, b paints, o smooths every "
+                    "similar place, u undoes, l live, f leaves");
     this->Render();
   }
   else
   {
+    this->SpokeActor->VisibilityOff();
     this->Recolour();
   }
 }
 
-void Studio::FanPick(int x, int y)
+bool Studio::OnFanMouse(unsigned long event, int x, int y)
+{
+  if (event == vtkCommand::LeftButtonPressEvent)
+  {
+    this->FanDragging = this->FanPick(x, y);
+    this->FanDragMoved = false;
+    this->FanDragY = y;
+    return this->FanDragging;
+  }
+  if (event == vtkCommand::MouseMoveEvent && this->FanDragging)
+  {
+    this->PreviewFanPush(y - this->FanDragY);
+    return true;
+  }
+  if (event == vtkCommand::MouseMoveEvent && this->FanLive)
+  {
+    this->FanPick(x, y); // shows the map only when the vertex under the mouse changes
+    return false;
+  }
+  if (event == vtkCommand::LeftButtonReleaseEvent && this->FanDragging)
+  {
+    this->FanDragging = false;
+    if (this->FanDragMoved && this->PreviewFanPush(y - this->FanDragY))
+    {
+      this->CommitFanEdit(this->FanPush->GetOutput(), "drag");
+    }
+    return true;
+  }
+  return false;
+}
+
+bool Studio::PreviewFanPush(int dy)
+{
+  // A few pixels of jitter is still a click; beyond, the whole window's height pushes by a tenth
+  // of the mesh's diagonal.
+  if (!this->FanDragMoved && std::abs(dy) < 3)
+  {
+    return false;
+  }
+  this->FanDragMoved = true;
+  vtkDataArray* normals = this->FanMap->GetOutput()->GetPointData()->GetArray("FanNormal");
+  if (!normals || this->FanVertex >= normals->GetNumberOfTuples())
+  {
+    return false;
+  }
+  const double* n = normals->GetTuple3(this->FanVertex);
+  const double step =
+    0.1 * this->Edited->GetLength() * dy / std::max(1, this->Window->GetSize()[1]);
+  this->FanPush->SetDisplacement(step * n[0], step * n[1], step * n[2]);
+  this->FanPush->Update();
+  if (this->FanPush->GetErrorCode() != 0)
+  {
+    return false;
+  }
+  this->MeshMapper->SetInputData(this->FanPush->GetOutput());
+  this->SpokeActor->VisibilityOff();
+  char line[120];
+  std::snprintf(line, sizeof(line), "pushing every similar place by %.3g (release to apply)", step);
+  this->SetStatus(line);
+  this->Render();
+  return true;
+}
+
+bool Studio::FanPick(int x, int y)
 {
   vtkNew<vtkCellPicker> picker;
   picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  picker->AddPickList(this->MeshActor); // not the spokes drawn over it
   if (!picker->Pick(x, y, 0.0, this->Renderer) || picker->GetCellId() < 0)
   {
-    return;
+    return false;
   }
   // The picked cell's corner nearest to the hit.
   vtkNew<vtkIdList> corners;
@@ -80,6 +171,7 @@ void Studio::FanPick(int x, int y)
   double hit[3];
   picker->GetPickPosition(hit);
   double best = 1e300;
+  const vtkIdType before = this->FanVertex;
   for (vtkIdType id : *corners)
   {
     double p[3];
@@ -91,7 +183,11 @@ void Studio::FanPick(int x, int y)
       this->FanVertex = id;
     }
   }
-  this->ShowFanSimilarity();
+  if (!this->FanLive || this->FanDragging || this->FanVertex != before)
+  {
+    this->ShowFanSimilarity();
+  }
+  return true;
 }
 
 void Studio::ShowFanSimilarity()
@@ -112,6 +208,9 @@ void Studio::ShowFanSimilarity()
     return;
   }
   vtkPolyData* map = this->FanMap->GetOutput();
+  this->Spokes->SetVertex(this->FanVertex);
+  this->Spokes->Update();
+  this->SpokeActor->SetVisibility(this->Spokes->GetErrorCode() == 0);
   vtkDataArray* similarity = map->GetPointData()->GetArray("FanSimilarity");
   vtkIdType similar = 0;
   for (vtkIdType v = 0; v < similarity->GetNumberOfTuples(); ++v)
@@ -131,7 +230,7 @@ void Studio::ShowFanSimilarity()
   std::fflush(stdout);
   char line[200];
   std::snprintf(line, sizeof(line),
-    "fan vertex %lld: %lld similar (map %.1f ms); b paint, Up/Down push, o smooth, u undo",
+    "fan vertex %lld: %lld similar (map %.1f ms); drag or Up/Down push, b paint, o smooth, u undo",
     static_cast<long long>(this->FanVertex), static_cast<long long>(similar), ms);
   this->SetStatus(line);
   this->Render();
@@ -139,6 +238,7 @@ void Studio::ShowFanSimilarity()
 
 void Studio::ShowEdited()
 {
+  this->SpokeActor->VisibilityOff(); // traced on the geometry before the edit
   this->MeshMapper->SetInputData(this->Edited);
   vtkDataArray* colours = this->Edited->GetPointData()->GetArray("Colour");
   if (colours)
@@ -196,6 +296,14 @@ bool Studio::OnFanKey(const std::string& key)
     }
     return true;
   }
+  else if (key == "l")
+  {
+    this->FanLive = !this->FanLive;
+    this->SetStatus(this->FanLive ? "live fan map: move the mouse over the surface"
+                                  : "live fan map off: click a vertex");
+    this->Render();
+    return true;
+  }
   else if (key == "e")
   {
     vtkNew<vtkMeshWriter> writer;
@@ -223,11 +331,15 @@ bool Studio::OnFanKey(const std::string& key)
   {
     return true;
   }
-  // The edit's result becomes the edited mesh (its points and colours), one undo step.
+  this->CommitFanEdit(edit->GetOutput(), key);
+  return true;
+}
+
+void Studio::CommitFanEdit(vtkPolyData* out, const std::string& what)
+{
   auto before = vtkSmartPointer<vtkPolyData>::New();
   before->DeepCopy(this->Edited);
   this->FanUndo.push_back(before);
-  vtkPolyData* out = edit->GetOutput();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->DeepCopy(out->GetPoints());
   this->Edited->SetPoints(points);
@@ -236,12 +348,12 @@ bool Studio::OnFanKey(const std::string& key)
     this->Edited->GetPointData()->AddArray(colours);
   }
   this->Edited->Modified();
-  std::printf("fan edit %s at vertex %lld\n", key.c_str(), static_cast<long long>(this->FanVertex));
+  std::printf(
+    "fan edit %s at vertex %lld\n", what.c_str(), static_cast<long long>(this->FanVertex));
   std::fflush(stdout);
   this->ShowEdited();
-  this->SetStatus("fan edit " + key + "; click again to see the new similarity, u undoes");
+  this->SetStatus("fan edit " + what + "; click again to see the new similarity, u undoes");
   this->Render();
-  return true;
 }
 } // namespace studio
 } // namespace selfsim

@@ -2,11 +2,11 @@
 #include "vtkSimilarityFilter.h"
 
 #include "selfsimEditingInputs.h"
+#include "selfsimFanArrays.h"
+#include "selfsimFanSurface.h"
 #include "selfsimGeodesicFans.h"
 #include "selfsimMeshOperators.h"
-#include "selfsimMeshTopology.h"
 #include "selfsimPolyDataConversion.h"
-#include "selfsimStraightestGeodesics.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -25,7 +25,13 @@
 
 vtkStandardNewMacro(vtkSimilarityFilter);
 
+struct vtkSimilarityFilter::Internals
+{
+  selfsim::FanSurfaceCache Surface;
+};
+
 vtkSimilarityFilter::vtkSimilarityFilter()
+  : Cache(new Internals)
 {
   this->SetSimilarityArrayName("FanSimilarity");
 }
@@ -60,17 +66,7 @@ int vtkSimilarityFilter::RequestData(
   options.Spokes = this->NumberOfSpokes;
   options.Samples = this->SamplesPerSpoke;
   options.Extent = this->Extent * selfsim::PrincipalBoxDiagonal(mesh.Vertices);
-  vtkFieldData* field = input->GetFieldData();
-  vtkDataArray* spokes = field->GetArray("FanSpokes");
-  vtkDataArray* samples = field->GetArray("FanSamplesPerSpoke");
-  vtkDataArray* extent = field->GetArray("FanExtent");
-  if (spokes && samples && extent && spokes->GetNumberOfTuples() > 0 &&
-    samples->GetNumberOfTuples() > 0 && extent->GetNumberOfTuples() > 0)
-  {
-    options.Spokes = static_cast<int>(spokes->GetComponent(0, 0));
-    options.Samples = static_cast<int>(samples->GetComponent(0, 0));
-    options.Extent = extent->GetComponent(0, 0);
-  }
+  selfsim::ReadFanOptions(input->GetFieldData(), options);
   this->UpdateProgress(0.05);
 
   std::vector<unsigned char> selected(static_cast<size_t>(mesh.NumberOfVertices()), 0);
@@ -81,12 +77,10 @@ int vtkSimilarityFilter::RequestData(
   Eigen::MatrixXd means;
   try
   {
-    selfsim::FaceMatrix oriented;
-    selfsim::OrientFaces(
-      mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
-    const selfsim::StraightestGeodesics geodesics(mesh.Vertices, oriented);
+    const std::shared_ptr<const selfsim::FanSurface> surface =
+      this->Cache->Surface.Get(selfsim::GeometryKeyOf(input), mesh.Vertices, mesh.Faces);
     selfsim::FanGaussianMeans(
-      geodesics, options, this->KernelWidth * options.Extent, selected, means);
+      *surface->Geodesics, options, this->KernelWidth * options.Extent, selected, means);
   }
   catch (const std::exception& error) // not only selfsim::Error
   {

@@ -29,6 +29,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <memory>
+
 class SELFSIMEDITING_EXPORT vtkSimilarityFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -83,6 +85,11 @@ protected:
 private:
   vtkSimilarityFilter(const vtkSimilarityFilter&) = delete;
   void operator=(const vtkSimilarityFilter&) = delete;
+
+  /// The traced surface, kept while the input's points and cells stay the same (a new
+  /// similarity or strength then only averages again).
+  struct Internals;
+  std::unique_ptr<Internals> Cache;
 };
 
 #endif

@@ -1,14 +1,19 @@
 set(classes
+  vtkFanSpokes
   vtkGeodesicFans)
 
 set(private_sources
+  selfsimFanArrays.cxx
   selfsimFanNeighbours.cxx
   selfsimFanQuantization.cxx
+  selfsimFanSurface.cxx
   selfsimGeodesicFans.cxx
   selfsimStraightestGeodesics.cxx)
 set(private_headers
+  selfsimFanArrays.h
   selfsimFanNeighbours.h
   selfsimFanQuantization.h
+  selfsimFanSurface.h
   selfsimGeodesicFans.h
   selfsimStraightestGeodesics.h)
 

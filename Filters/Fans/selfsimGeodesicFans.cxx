@@ -45,17 +45,23 @@ void CheckOptions(const FanOptions& options)
 } // namespace
 
 void FanPoints(const StraightestGeodesics& geodesics, int v, const FanOptions& options,
-  std::vector<SurfacePoint>& points, std::vector<unsigned char>& mask)
+  std::vector<SurfacePoint>& points, std::vector<unsigned char>& mask,
+  std::vector<std::vector<SurfacePoint>>* paths)
 {
   CheckOptions(options);
   const int S = options.Spokes, R = options.Samples;
   const std::vector<double> lengths = SampleLengths(options);
   points.assign(static_cast<size_t>(S * R), SurfacePoint());
   mask.assign(static_cast<size_t>(S * R), 0);
+  if (paths)
+  {
+    paths->assign(static_cast<size_t>(S), {});
+  }
   for (int s = 0; s < S; ++s)
   {
-    const int reached = geodesics.Trace(
-      v, TwoPi * s / S, lengths.data(), R, points.data() + static_cast<size_t>(s * R));
+    const int reached = geodesics.Trace(v, TwoPi * s / S, lengths.data(), R,
+      points.data() + static_cast<size_t>(s * R), nullptr,
+      paths ? &(*paths)[static_cast<size_t>(s)] : nullptr);
     std::fill_n(mask.begin() + s * R, reached, 1);
   }
 }
@@ -235,7 +241,15 @@ void FanGaussianMeans(const StraightestGeodesics& geodesics, const FanOptions& o
   }
 }
 
-FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& work)
+namespace
+{
+bool AllAvailable(const unsigned char* mask, int count)
+{
+  return std::all_of(mask, mask + count, [](unsigned char m) { return m != 0; });
+}
+
+/// CompareFans with p's completeness known (CompareToAll checks it once, not once per q).
+FanMatch CompareWith(const FanView& fans, int p, bool pComplete, int q, std::vector<double>& work)
 {
   const int S = fans.Spokes, R = fans.Samples, d = fans.Dimension, per = R * d;
   work.resize(static_cast<size_t>(S));
@@ -244,8 +258,7 @@ FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& wor
   const unsigned char* maskP = fans.Mask + static_cast<size_t>(p) * S * R;
   const unsigned char* maskQ = fans.Mask + static_cast<size_t>(q) * S * R;
   using Row = Eigen::Map<const Eigen::VectorXf>;
-  const bool complete = std::all_of(maskP, maskP + S * R, [](unsigned char m) { return m != 0; }) &&
-    std::all_of(maskQ, maskQ + S * R, [](unsigned char m) { return m != 0; });
+  const bool complete = pComplete && AllAvailable(maskQ, S * R);
   if (complete)
   {
     // q's spokes turned by k are two contiguous runs, Q[k..S) then Q[0..k): two long vector
@@ -284,6 +297,14 @@ FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& wor
     }
   }
   return BestShift(work);
+}
+} // namespace
+
+FanMatch CompareFans(const FanView& fans, int p, int q, std::vector<double>& work)
+{
+  const int perFan = fans.Spokes * fans.Samples;
+  return CompareWith(
+    fans, p, AllAvailable(fans.Mask + static_cast<size_t>(p) * perFan, perFan), q, work);
 }
 
 FanMatch BestShift(const std::vector<double>& shifts)
@@ -324,13 +345,15 @@ void CompareToAll(const FanView& fans, int p, Eigen::VectorXd& distance, Eigen::
   distance.resize(n);
   shift.resize(n);
   rotation.resize(n);
+  const int perFan = fans.Spokes * fans.Samples;
+  const bool pComplete = AllAvailable(fans.Mask + static_cast<size_t>(p) * perFan, perFan);
 #pragma omp parallel
   {
     std::vector<double> work;
 #pragma omp for schedule(static, 1024)
     for (int q = 0; q < n; ++q)
     {
-      const FanMatch match = CompareFans(fans, p, q, work);
+      const FanMatch match = CompareWith(fans, p, pComplete, q, work);
       distance[q] = match.Distance;
       shift[q] = match.Shift;
       rotation[q] = match.Rotation;

@@ -88,9 +88,11 @@ inline FanView ViewOf(const FanSet& fans)
     fans.Mask.data() };
 }
 
-/// The sample points of vertex v's fan (S·R, spoke-major) and which were reached.
+/// The sample points of vertex v's fan (S·R, spoke-major) and which were reached; paths
+/// (optional) receives every spoke's polyline (S, see StraightestGeodesics::Trace).
 SELFSIMFANS_EXPORT void FanPoints(const StraightestGeodesics& geodesics, int v,
-  const FanOptions& options, std::vector<SurfacePoint>& points, std::vector<unsigned char>& mask);
+  const FanOptions& options, std::vector<SurfacePoint>& points, std::vector<unsigned char>& mask,
+  std::vector<std::vector<SurfacePoint>>* paths = nullptr);
 
 /**
  * The fans of every vertex with the signals concatenated in order (normals #V×3 unit: the

@@ -247,8 +247,12 @@ bool StraightestGeodesics::Direction(int v, double phi, Eigen::Vector3d& directi
 }
 
 int StraightestGeodesics::Trace(int v, double phi, const double* lengths, int count,
-  SurfacePoint* points, Eigen::Vector3d* direction) const
+  SurfacePoint* points, Eigen::Vector3d* direction, std::vector<SurfacePoint>* path) const
 {
+  if (path)
+  {
+    path->clear();
+  }
   Eigen::Vector3d start;
   if (count <= 0 || !this->Direction(v, phi, start))
   {
@@ -271,6 +275,10 @@ int StraightestGeodesics::Trace(int v, double phi, const double* lengths, int co
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d heading(std::cos(beta), std::sin(beta));
   int atCorner = this->RingCorner[static_cast<size_t>(entry)];
+  if (path)
+  {
+    path->push_back(SurfacePoint::AtCorner(layout.Face, atCorner));
+  }
   int entryEdge = -1;
   double travelled = 0.0;
   int recorded = 0;
@@ -327,6 +335,7 @@ int StraightestGeodesics::Trace(int v, double phi, const double* lengths, int co
     {
       return recorded; // a degenerate face: the path cannot go on
     }
+    const Eigen::Vector2d exitPoint = position + exitT * heading;
     while (recorded < count && lengths[recorded] <= travelled + exitT)
     {
       const Eigen::Vector2d q = position + (lengths[recorded] - travelled) * heading;
@@ -336,7 +345,15 @@ int StraightestGeodesics::Trace(int v, double phi, const double* lengths, int co
     }
     if (recorded == count)
     {
+      if (path)
+      {
+        path->push_back(points[count - 1]);
+      }
       return recorded;
+    }
+    if (path)
+    {
+      path->push_back({ layout.Face, Barycentric(layout.Corner, exitPoint) });
     }
     travelled += exitT;
     const int f = layout.Face;

@@ -60,10 +60,12 @@ public:
    * Traces from vertex v at conformal angle phi and records the surface points at the arc
    * lengths lengths[0..count) (increasing, > 0) into points. Returns how many were reached
    * (the rest lie beyond a boundary, or v has no such direction). direction (optional) receives
-   * the unit 3-D start direction. Thread-safe (const, no shared state).
+   * the unit 3-D start direction; path (optional) the polyline of the walk: v, every point
+   * where it crosses an edge or passes a vertex, and its end (the last sample reached, or where
+   * it stopped). Thread-safe (const, no shared state).
    */
   int Trace(int v, double phi, const double* lengths, int count, SurfacePoint* points,
-    Eigen::Vector3d* direction = nullptr) const;
+    Eigen::Vector3d* direction = nullptr, std::vector<SurfacePoint>* path = nullptr) const;
 
   const VertexMatrix& GetVertices() const { return this->Vertices; }
   const FaceMatrix& GetFaces() const { return this->Faces; }

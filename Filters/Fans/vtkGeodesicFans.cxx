@@ -2,9 +2,11 @@
 #include "vtkGeodesicFans.h"
 
 #include "selfsimError.h"
+#include "selfsimFanSurface.h"
 #include "selfsimGeodesicFans.h"
 #include "selfsimMeshOperators.h"
 #include "selfsimMeshTopology.h"
+#include "selfsimMultiScaleArrays.h"
 #include "selfsimPolyDataConversion.h"
 #include "selfsimStraightestGeodesics.h"
 
@@ -24,7 +26,9 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,6 +41,8 @@ struct SignalSpec
 {
   std::string Name;
   double Weight = 1.0;
+  /// `Name@scale`: one scale of a multi-scale signature (NaN: the whole array).
+  double Scale = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// "a,b:0.5" into names and weights; "" when it parses, else why not.
@@ -66,6 +72,18 @@ std::string ParseSignals(const std::string& text, std::vector<SignalSpec>& specs
         return "the signal '" + item + "' has no weight > 0 after its ':'";
       }
     }
+    const size_t at = spec.Name.rfind('@');
+    if (at != std::string::npos)
+    {
+      const std::string scale = spec.Name.substr(at + 1);
+      char* end = nullptr;
+      spec.Scale = std::strtod(scale.c_str(), &end);
+      spec.Name.resize(at);
+      if (scale.empty() || *end != '\0' || !std::isfinite(spec.Scale) || spec.Name.empty())
+      {
+        return "the signal '" + item + "' has no scale (a number) after its '@'";
+      }
+    }
     specs.push_back(spec);
   }
   if (specs.empty())
@@ -76,7 +94,13 @@ std::string ParseSignals(const std::string& text, std::vector<SignalSpec>& specs
 }
 } // namespace
 
+struct vtkGeodesicFans::Internals
+{
+  selfsim::FanSurfaceCache Surface;
+};
+
 vtkGeodesicFans::vtkGeodesicFans()
+  : Cache(new Internals)
 {
   this->SetSignals("geometry");
 }
@@ -120,6 +144,39 @@ int vtkGeodesicFans::RequestData(
     {
       signal.Geometry = true;
     }
+    else if (!std::isnan(spec.Scale))
+    {
+      // One column of a multi-scale signature, interpolated at the scale as every other
+      // filter reads one (the grid's own variable, clamped at the ends).
+      selfsim::MultiScaleArrays arrays;
+      std::string problem = selfsim::GetMultiScaleArrays(input, spec.Name, true, arrays);
+      Eigen::VectorXd column;
+      double usedScale = 0.0;
+      if (problem.empty())
+      {
+        problem = selfsim::MultiScaleColumnAt(arrays, spec.Scale, column, usedScale);
+      }
+      if (problem.empty() && column.size() != input->GetNumberOfPoints())
+      {
+        problem = "the signature has one value per point of another mesh";
+      }
+      if (!problem.empty())
+      {
+        std::ostringstream what;
+        what << "No fans: the signal '" << spec.Name << "@" << spec.Scale << "': " << problem
+             << ".";
+        return fail(what.str());
+      }
+      signal.Values.resize(n, 1);
+      for (int v = 0; v < n; ++v)
+      {
+        signal.Values(v, 0) = column[mesh.InputPointIds[v]];
+      }
+      if (!signal.Values.allFinite())
+      {
+        return fail("No fans: the signature '" + spec.Name + "' has values that are not finite.");
+      }
+    }
     else
     {
       vtkDataArray* array = input->GetPointData()->GetArray(spec.Name.c_str());
@@ -159,12 +216,10 @@ int vtkGeodesicFans::RequestData(
   try // not only selfsim::Error: nothing may escape into VTK
   {
     // Counter-clockwise angles need consistently oriented faces (closed components outward).
-    selfsim::FaceMatrix oriented;
-    selfsim::OrientFaces(
-      mesh.Vertices, mesh.Faces, selfsim::ComputeEdgeTopology(mesh.Faces), oriented, false);
-    const selfsim::StraightestGeodesics geodesics(mesh.Vertices, oriented);
-    const Eigen::MatrixXd normals =
-      selfsim::VertexNormals(mesh.Vertices, oriented, selfsim::VertexNormalWeighting::Area);
+    const std::shared_ptr<const selfsim::FanSurface> surface =
+      this->Cache->Surface.Get(selfsim::GeometryKeyOf(input), mesh.Vertices, mesh.Faces);
+    const selfsim::StraightestGeodesics& geodesics = *surface->Geodesics;
+    const Eigen::MatrixXd& normals = surface->Normals;
     for (int v = 0; v < n; ++v)
     {
       nonManifold += geodesics.HasFaces(v) && !geodesics.IsManifold(v);
@@ -250,7 +305,12 @@ int vtkGeodesicFans::RequestData(
   for (const SignalSpec& spec : specs)
   {
     std::ostringstream text;
-    text << spec.Name << ":" << spec.Weight;
+    text << spec.Name;
+    if (!std::isnan(spec.Scale))
+    {
+      text << "@" << spec.Scale;
+    }
+    text << ":" << spec.Weight;
     names->InsertNextValue(text.str());
   }
   field->AddArray(names);

@@ -10,12 +10,15 @@
  * conformal tangent plane, spoke 0 along its first incident edge (connectivity only, so the
  * fans do not depend on the pose); each is sampled at SamplesPerSpoke points evenly in arc
  * length up to Extent; the Signals are read at the samples and normalised. This is the
- * expensive step: compute it once, then compare fans as often as needed (vtkFanSimilarityMap).
+ * expensive step: compute it once, then compare fans as often as needed (vtkFanSimilarityMap);
+ * vtkFanSpokes draws one fan's spokes.
  *
  * Signals: a comma-separated list of `geometry` (each sample's offset from the centre in the
- * frame of its own spoke) and point arrays of the input, each optionally with `:weight`
- * (default 1), e.g. `geometry,Curvature:0.5`. An array's components are normalised by their
- * range over the mesh.
+ * frame of its own spoke), point arrays of the input, and `Name@scale`, one scale of a
+ * multi-scale signature (the convention of Algorithms.md §1.1: `Name` with the field array
+ * `NameScales`; read between the bracketing scales as every SelfSim filter reads one), each
+ * optionally with `:weight` (default 1), e.g. `geometry,Curvature:0.5,SSDS@0.4:2`. An array's
+ * components are normalised by their range over the mesh.
  *
  * Output: the input with
  * - point `FanValues` (float, S·R·d components; sample j of spoke s at (s·R + j)·d: the d
@@ -35,7 +38,7 @@
  * an all-masked fan and a warning. Extent is a fraction of the bounding-box diagonal in the
  * mesh's principal axes, at most 0.5.
  *
- * @sa vtkFanSimilarityMap vtkRingDescriptors
+ * @sa vtkFanSimilarityMap vtkFanSpokes vtkRingDescriptors
  */
 #ifndef vtkGeodesicFans_h
 #define vtkGeodesicFans_h
@@ -43,6 +46,8 @@
 #include "SelfSimFansModule.h"
 
 #include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
 
 class SELFSIMFANS_EXPORT vtkGeodesicFans : public vtkPolyDataAlgorithm
 {
@@ -90,6 +95,11 @@ protected:
 private:
   vtkGeodesicFans(const vtkGeodesicFans&) = delete;
   void operator=(const vtkGeodesicFans&) = delete;
+
+  /// The traced surface, kept while the input's points and cells stay the same (new signals or
+  /// parameters then only sample again).
+  struct Internals;
+  std::unique_ptr<Internals> Cache;
 };
 
 #endif

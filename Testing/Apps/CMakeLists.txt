@@ -352,7 +352,7 @@ add_test(NAME studio.fans
     --output-dir "${scratch}" --screenshot "${scratch}/studio_fans.png")
 set_tests_properties(studio.fans PROPERTIES LABELS "app;render"
   FIXTURES_REQUIRED studio.scenario_a FIXTURES_SETUP studio.fans
-  PASS_REGULAR_EXPRESSION "fan vertex [0-9]+: [0-9]+ similar vertices.*fan edit b.*fan edit Up.*fan edit o.*wrote [^\n]*creature_edited.vtp.*screenshot")
+  PASS_REGULAR_EXPRESSION "fan vertex [0-9]+: [0-9]+ similar vertices.*fan edit b.*fan edit drag.*fan edit Up.*fan edit o.*wrote [^\n]*creature_edited.vtp.*screenshot")
 add_test(NAME studio.fans.image COMMAND selfsimImageRegression
     "${scratch}/studio_fans.png"
     -V "${baselines}/studio_fans.png"

@@ -4,8 +4,11 @@
 // comparisons per second and the similarity map of one vertex against all (the studio's step
 // after a click). Peers in the same run: the paper's numbers are of 2004 hardware, so the peer
 // measured here is the naive construction the issue names, fans from geodesic-distance
-// isolines: its cost is at least one heat-method distance solve per fan (factorisation done
-// once, outside the time), which is what is timed for a few centres.
+// isolines, built in full for a few centres: one heat-method distance solve from the centre
+// (factorisation done once, outside the time), the isoline of every sample radius cut from the
+// faces within the extent, and on each isoline the point at each spoke's polar angle in the
+// centre's tangent plane (spoke 0 along the same polar base). Its samples are compared with the
+// straightest-geodesic ones (the mean distance, as a fraction of the extent).
 //
 // Usage: BenchFans [--quick]   (without ../shared/data: the icosphere only)
 #include "selfsimBenchTiming.h"
@@ -22,7 +25,10 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -32,6 +38,81 @@ namespace
 {
 using selfsim::bench::Median;
 using selfsim::bench::Seconds;
+constexpr double TwoPi = 6.28318530717958647692;
+
+/// The naive fan of centre p from its geodesic distances d (#V): sample (s, j) is where the
+/// isoline d = r·(j+1)/R meets the half-line of polar angle 2πs/S in p's tangent plane (t the
+/// polar base, n the normal; angles counter-clockwise about n); NaN where no isoline segment
+/// spans that angle. Returns the S·R positions, spoke-major.
+std::vector<Eigen::Vector3d> IsolineFan(const selfsim::TriangleMesh& mesh, const Eigen::VectorXd& d,
+  int p, const Eigen::Vector3d& t, const Eigen::Vector3d& n, const selfsim::FanOptions& options)
+{
+  const int S = options.Spokes, R = options.Samples;
+  const Eigen::Vector3d centre = mesh.Vertices.row(p).transpose(), side = n.cross(t);
+  std::vector<Eigen::Vector3d> samples(
+    static_cast<size_t>(S * R), Eigen::Vector3d::Constant(std::nan("")));
+  std::vector<double> best(static_cast<size_t>(S * R), std::numeric_limits<double>::infinity());
+  std::vector<int> near; // the faces that reach inside the extent
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const Eigen::RowVector3i face = mesh.Faces.row(f);
+    if (std::min({ d[face[0]], d[face[1]], d[face[2]] }) < options.Extent)
+    {
+      near.push_back(f);
+    }
+  }
+  auto angleOf = [&](const Eigen::Vector3d& x)
+  {
+    const double a = std::atan2((x - centre).dot(side), (x - centre).dot(t));
+    return a < 0.0 ? a + TwoPi : a;
+  };
+  for (int j = 0; j < R; ++j)
+  {
+    const double radius = options.Extent * (j + 1) / R;
+    for (int f : near)
+    {
+      // The isoline's segment in face f: where d = radius on two of its edges.
+      Eigen::Vector3d ends[2];
+      int count = 0;
+      for (int e = 0; e < 3 && count < 2; ++e)
+      {
+        const int a = mesh.Faces(f, e), b = mesh.Faces(f, (e + 1) % 3);
+        if ((d[a] - radius) * (d[b] - radius) < 0.0)
+        {
+          const double w = (radius - d[a]) / (d[b] - d[a]);
+          ends[count++] =
+            (1.0 - w) * mesh.Vertices.row(a).transpose() + w * mesh.Vertices.row(b).transpose();
+        }
+      }
+      if (count < 2)
+      {
+        continue;
+      }
+      const double a0 = angleOf(ends[0]);
+      double span = angleOf(ends[1]) - a0;
+      span = span > TwoPi / 2 ? span - TwoPi : span < -TwoPi / 2 ? span + TwoPi : span;
+      for (int s = 0; s < S; ++s)
+      {
+        double offset = TwoPi * s / S - a0;
+        offset = offset > TwoPi / 2 ? offset - TwoPi
+          : offset < -TwoPi / 2     ? offset + TwoPi
+                                    : offset;
+        if (span == 0.0 || offset / span < 0.0 || offset / span > 1.0)
+        {
+          continue;
+        }
+        const Eigen::Vector3d x = ends[0] + (offset / span) * (ends[1] - ends[0]);
+        const size_t i = static_cast<size_t>(s * R + j);
+        if ((x - centre).norm() < best[i]) // the nearest crossing of that half-line
+        {
+          best[i] = (x - centre).norm();
+          samples[i] = x;
+        }
+      }
+    }
+  }
+  return samples;
+}
 
 void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool peer)
 {
@@ -135,18 +216,38 @@ void Report(const char* name, selfsim::TriangleMesh mesh, int repetitions, bool 
     return;
   }
   const double factor = Seconds(factorStart);
-  std::vector<double> solves;
-  for (int centre = 0; centre < 5; ++centre)
+  std::vector<double> peerFans;
+  double offsets = 0.0;
+  int compared = 0, missing = 0;
+  for (int c = 0; c < 5; ++c)
   {
+    const int centre = c * 997 % n;
     const auto start = std::chrono::steady_clock::now();
-    const Eigen::VectorXd d = heat.Compute({ centre * 997 % n });
-    solves.push_back(Seconds(start));
-    sink += d[0];
+    const Eigen::VectorXd d = heat.Compute({ centre });
+    const std::vector<Eigen::Vector3d> naive = IsolineFan(mesh, d, centre,
+      fans.PolarBase.row(centre).transpose(), fans.Normals.row(centre).transpose(), options);
+    peerFans.push_back(Seconds(start));
+    std::vector<selfsim::SurfacePoint> points;
+    std::vector<unsigned char> reached;
+    selfsim::FanPoints(geodesics, centre, options, points, reached);
+    for (size_t i = 0; i < naive.size(); ++i)
+    {
+      if (!reached[i] || !naive[i].allFinite())
+      {
+        missing += 1;
+        continue;
+      }
+      offsets += (naive[i] - selfsim::SurfacePosition(mesh.Vertices, mesh.Faces, points[i])).norm();
+      compared += 1;
+    }
   }
-  const double perFan = Median(solves);
-  std::printf("  peer, fans from heat-geodesic isolines: at least one distance solve per fan, "
-              "%.1f ms (factorisation %.2f s once): %.1f fans/s; ratio fans/s SelfSim/peer %.0f\n",
-    1e3 * perFan, factor, 1.0 / perFan, (n / Median(build)) * perFan);
+  const double perFan = Median(peerFans);
+  std::printf("  peer, fans from heat-geodesic isolines (a solve, the isolines within the extent "
+              "and their points at the spokes' angles): %.1f ms a fan (factorisation %.2f s "
+              "once): %.1f fans/s; ratio fans/s SelfSim/peer %.0f; its samples %.3g of the "
+              "extent from ours on average (%d compared, %d missing in one of the two)\n",
+    1e3 * perFan, factor, 1.0 / perFan, (n / Median(build)) * perFan,
+    compared ? offsets / compared / options.Extent : 0.0, compared, missing);
 }
 } // namespace
 

@@ -179,6 +179,14 @@ class SelfSimPythonTest(unittest.TestCase):
         moved = deform.GetOutput().GetPointData().GetArray("SimilarityDisplacement")
         self.assertAlmostEqual(sum(c * c for c in moved.GetTuple3(10)) ** 0.5, 0.01, places=9)
         self.assertIsNotNone(deform.GetOutput().GetPointData().GetArray("Colour"))
+        # The picked fan's spokes, traced again from the fans' own parameters.
+        spokes = selfsim.vtkFanSpokes()
+        spokes.SetInputConnection(similarity.GetOutputPort())
+        spokes.SetVertex(10)
+        spokes.Update()
+        self.assertEqual(spokes.GetErrorCode(), 0)
+        self.assertEqual(spokes.GetOutput().GetNumberOfLines(), 10)
+        self.assertEqual(spokes.GetOutput().GetCellData().GetArray("SpokeId").GetRange()[1], 9)
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()

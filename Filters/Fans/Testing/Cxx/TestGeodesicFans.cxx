@@ -7,20 +7,28 @@
 #include "selfsimMeshOperators.h"
 #include "selfsimStraightestGeodesics.h"
 #include "selfsimTestMeshes.h"
+#include "vtkFanSpokes.h"
 #include "vtkGeodesicFans.h"
 
 #include <gtest/gtest.h>
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 #include <vector>
 
 using namespace selfsim;
@@ -593,6 +601,193 @@ TEST(GeodesicFans, FilterArraysAndRigidInvariance)
   fans->SetSignals("");
   fans->Update();
   EXPECT_NE(fans->GetErrorCode(), 0u);
+}
+
+TEST(GeodesicFans, OneScaleOfAMultiScaleSignature)
+{
+  // A three-scale signature Wave (z, x, z at scales 0, 1, 2): Wave@0.5 is read between the
+  // first two scales, (z + x)/2, so its fans equal those of a point array holding exactly that.
+  vtkSmartPointer<vtkPolyData> mesh = test::ToPolyData(test::Torus(30, 15, 1.0, 0.4));
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> wave, mix, scales;
+  wave->SetName("Wave");
+  wave->SetNumberOfComponents(3);
+  wave->SetNumberOfTuples(n);
+  mix->SetName("Mix");
+  mix->SetNumberOfTuples(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    const double* x = mesh->GetPoint(v);
+    wave->SetTuple3(v, x[2], x[0], x[2]);
+    mix->SetValue(v, 0.5 * (x[2] + x[0]));
+  }
+  scales->SetName("WaveScales");
+  for (double scale : { 0.0, 1.0, 2.0 })
+  {
+    scales->InsertNextValue(scale);
+  }
+  mesh->GetPointData()->AddArray(wave);
+  mesh->GetPointData()->AddArray(mix);
+  mesh->GetFieldData()->AddArray(scales);
+  auto fansOf = [&mesh](const char* signals)
+  {
+    vtkNew<vtkGeodesicFans> fans;
+    fans->SetInputData(mesh);
+    fans->SetSignals(signals);
+    fans->SetNumberOfSpokes(6);
+    fans->SetSamplesPerSpoke(3);
+    fans->Update();
+    vtkSmartPointer<vtkPolyData> out = fans->GetErrorCode() == 0 ? fans->GetOutput() : nullptr;
+    return out;
+  };
+  vtkSmartPointer<vtkPolyData> scaled = fansOf("geometry,Wave@0.5:2");
+  vtkSmartPointer<vtkPolyData> direct = fansOf("geometry,Mix:2");
+  ASSERT_TRUE(scaled && direct);
+  vtkDataArray* a = scaled->GetPointData()->GetArray("FanValues");
+  vtkDataArray* b = direct->GetPointData()->GetArray("FanValues");
+  ASSERT_EQ(a->GetNumberOfComponents(), 6 * 3 * 4);
+  double worst = 0.0;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+    {
+      worst = std::max(worst, std::abs(a->GetComponent(v, c) - b->GetComponent(v, c)));
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+  auto* names =
+    vtkStringArray::SafeDownCast(scaled->GetFieldData()->GetAbstractArray("FanSignals"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(1), "Wave@0.5:2");
+  // At a scale beyond the last, the last column (z): the same fans as at scale 0.
+  vtkSmartPointer<vtkPolyData> last = fansOf("Wave@7");
+  vtkSmartPointer<vtkPolyData> first = fansOf("Wave@0");
+  ASSERT_TRUE(last && first);
+  EXPECT_EQ(last->GetPointData()->GetArray("FanValues")->GetRange(5)[1],
+    first->GetPointData()->GetArray("FanValues")->GetRange(5)[1]);
+  // Errors: a scale that is no number, a plain array without scales, an unknown signature.
+  EXPECT_FALSE(fansOf("Wave@"));
+  EXPECT_FALSE(fansOf("Wave@large"));
+  EXPECT_FALSE(fansOf("Mix@0.5"));
+  EXPECT_FALSE(fansOf("Nothing@0.5"));
+  EXPECT_FALSE(fansOf("@0.5"));
+}
+
+TEST(FanSpokes, StraightPolylinesOnAPlaneAndCutAtTheBoundary)
+{
+  // A plane 2 × 2 (centre at the origin): the spokes of the centre are straight segments of the
+  // extent's length; those of a vertex 0.1 from the edge stop at the boundary.
+  const TriangleMesh plane = test::TriangularGrid(2.0, 0.05);
+  vtkSmartPointer<vtkPolyData> mesh = test::ToPolyData(plane);
+  vtkNew<vtkGeodesicFans> fans;
+  fans->SetInputData(mesh);
+  fans->SetNumberOfSpokes(8);
+  fans->SetSamplesPerSpoke(4);
+  fans->SetExtent(0.1);
+  fans->Update();
+  ASSERT_EQ(fans->GetErrorCode(), 0u);
+  const double extent = fans->GetOutput()->GetFieldData()->GetArray("FanExtent")->GetTuple1(0);
+  vtkNew<vtkFanSpokes> spokes;
+  spokes->SetInputConnection(fans->GetOutputPort());
+  const int centre = Nearest(plane.Vertices, Eigen::Vector3d::Zero());
+  spokes->SetVertex(centre);
+  spokes->Update();
+  ASSERT_EQ(spokes->GetErrorCode(), 0u);
+  vtkPolyData* out = spokes->GetOutput();
+  EXPECT_EQ(out->GetNumberOfLines(), 8);
+  EXPECT_EQ(out->GetNumberOfVerts(), 8 * 4);
+  vtkDataArray* arc = out->GetPointData()->GetArray("ArcLength");
+  vtkDataArray* spoke = out->GetCellData()->GetArray("SpokeId");
+  ASSERT_TRUE(arc && spoke && out->GetPointData()->GetArray("FanSample"));
+  EXPECT_EQ(spoke->GetRange()[0], 0.0);
+  EXPECT_EQ(spoke->GetRange()[1], 7.0);
+  const Eigen::Vector3d p = plane.Vertices.row(centre).transpose();
+  vtkCellArray* lines = out->GetLines();
+  lines->InitTraversal();
+  vtkNew<vtkIdList> ids;
+  while (lines->GetNextCell(ids))
+  {
+    ASSERT_GE(ids->GetNumberOfIds(), 2);
+    Eigen::Vector3d first, last;
+    out->GetPoint(ids->GetId(0), first.data());
+    out->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), last.data());
+    EXPECT_LT((first - p).norm(), 1e-12);
+    EXPECT_NEAR((last - p).norm(), extent, 1e-9); // straight: the chord is the arc
+    EXPECT_NEAR(arc->GetTuple1(ids->GetId(ids->GetNumberOfIds() - 1)), extent, 1e-9);
+    for (vtkIdType i = 1; i < ids->GetNumberOfIds(); ++i) // every point on the segment
+    {
+      Eigen::Vector3d x;
+      out->GetPoint(ids->GetId(i), x.data());
+      EXPECT_LT(((x - p).cross(last - p)).norm(), 1e-9 * extent);
+      EXPECT_NEAR((x - p).norm(), arc->GetTuple1(ids->GetId(i)), 1e-9);
+    }
+  }
+  // Near the edge x = 1: the spokes towards it end on the boundary, and their samples beyond it
+  // are missing (as FanMask says).
+  const int edge = Nearest(plane.Vertices, Eigen::Vector3d(0.95, 0.0, 0.0));
+  spokes->SetVertex(edge);
+  spokes->Update();
+  out = spokes->GetOutput();
+  EXPECT_EQ(out->GetNumberOfLines(), 8);
+  auto* mask =
+    vtkUnsignedCharArray::SafeDownCast(fans->GetOutput()->GetPointData()->GetArray("FanMask"));
+  int available = 0;
+  for (int c = 0; c < 32; ++c)
+  {
+    available += mask->GetTypedComponent(edge, c);
+  }
+  EXPECT_LT(available, 32);
+  EXPECT_EQ(out->GetNumberOfVerts(), available);
+  // Every spoke shorter than the extent ends on a boundary edge (an edge of one face).
+  std::map<std::pair<int, int>, int> edgeFaces;
+  for (Eigen::Index f = 0; f < plane.Faces.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = plane.Faces(f, c), b = plane.Faces(f, (c + 1) % 3);
+      edgeFaces[{ std::min(a, b), std::max(a, b) }] += 1;
+    }
+  }
+  auto onBoundary = [&](const Eigen::Vector3d& x)
+  {
+    for (const auto& [edge, count] : edgeFaces)
+    {
+      const Eigen::Vector3d a = plane.Vertices.row(edge.first).transpose();
+      const Eigen::Vector3d b = plane.Vertices.row(edge.second).transpose();
+      const double t = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      if (count == 1 && (a + t * (b - a) - x).norm() < 1e-9)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  int cut = 0;
+  arc = out->GetPointData()->GetArray("ArcLength");
+  lines = out->GetLines();
+  lines->InitTraversal();
+  while (lines->GetNextCell(ids))
+  {
+    const vtkIdType last = ids->GetId(ids->GetNumberOfIds() - 1);
+    if (arc->GetTuple1(last) < extent - 1e-9)
+    {
+      Eigen::Vector3d x;
+      out->GetPoint(last, x.data());
+      EXPECT_TRUE(onBoundary(x)) << x.transpose();
+      cut += 1;
+    }
+  }
+  EXPECT_GT(cut, 0); // some spokes reach the boundary and stop there
+
+  // Errors: a vertex beyond the mesh; an input that is no fans output.
+  spokes->SetVertex(mesh->GetNumberOfPoints());
+  spokes->Update();
+  EXPECT_NE(spokes->GetErrorCode(), 0u);
+  vtkNew<vtkFanSpokes> bare;
+  bare->SetInputData(mesh);
+  bare->Update();
+  EXPECT_NE(bare->GetErrorCode(), 0u);
+  EXPECT_EQ(bare->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 #include "selfsimFanQuantization.h"
