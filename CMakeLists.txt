@@ -44,6 +44,8 @@ find_package(Spectra 1.0 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The fan kd-tree (header-only nanoflann, Debian's libnanoflann-dev).
 find_path(SELFSIM_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+# Exact polyhedral geodesics for the semantic descriptor (header-only CGAL 5.5, GPL).
+find_package(CGAL 5.5 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 

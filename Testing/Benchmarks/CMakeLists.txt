@@ -74,3 +74,10 @@ target_link_libraries(BenchFans PRIVATE selfsimTestSupport SelfSim::Fans SelfSim
   OpenMP::OpenMP_CXX VTK::CommonCore)
 add_test(NAME bench.fans.smoke COMMAND BenchFans --quick)
 set_tests_properties(bench.fans.smoke PROPERTIES LABELS "bench" PASS_REGULAR_EXPRESSION "fans/s")
+
+add_executable(BenchSemantic BenchSemantic.cxx)
+target_link_libraries(BenchSemantic PRIVATE selfsimTestSupport SelfSim::Semantic SelfSim::Mesh
+  VTK::CommonCore VTK::CommonDataModel)
+add_test(NAME bench.semantic.smoke COMMAND BenchSemantic --quick)
+set_tests_properties(bench.semantic.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "icosphere +[0-9]+ +[0-9]+ +3 ")

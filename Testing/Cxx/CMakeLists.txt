@@ -12,7 +12,8 @@ target_include_directories(selfsimRegressionImage PUBLIC "${CMAKE_CURRENT_SOURCE
 add_library(selfsimTestSupport STATIC selfsimTestMeshes.cxx)
 target_link_libraries(selfsimTestSupport PUBLIC SelfSim::Core SelfSim::Mesh SelfSim::Signatures
   SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves SelfSim::Session
-  SelfSim::Fans SelfSim::Editing Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+  SelfSim::Fans SelfSim::Editing SelfSim::Semantic Eigen3::Eigen VTK::CommonCore
+  VTK::CommonDataModel
   VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral)
 target_compile_definitions(selfsimTestSupport PUBLIC
   SELFSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"

@@ -1,0 +1,1 @@
+selfsim_add_gtests(TestSemanticSignature)

@@ -1,0 +1,402 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The semantic descriptor (SelfSim::Semantic): label samples (counts, determinism), heat-method
+// distances against great circles on a sphere, labels files and their errors, the filter's
+// arrays, invariance under rigid motion and scale, and its errors.
+#include "selfsimError.h"
+#include "selfsimExactGeodesics.h"
+#include "selfsimHeatGeodesics.h"
+#include "selfsimMeshOperators.h"
+#include "selfsimSemanticDescriptor.h"
+#include "selfsimTestMeshes.h"
+#include "vtkSemanticLabelReader.h"
+#include "vtkSemanticSignature.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace selfsim;
+
+namespace
+{
+/// Faces of the northern hemisphere (centroid z > 0) label 0, the southern label 1.
+std::vector<int> Hemispheres(const TriangleMesh& mesh)
+{
+  std::vector<int> labels(static_cast<size_t>(mesh.NumberOfFaces()));
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    double z = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      z += mesh.Vertices(mesh.Faces(f, c), 2);
+    }
+    labels[static_cast<size_t>(f)] = z > 0.0 ? 0 : 1;
+  }
+  return labels;
+}
+
+/// A polydata of mesh with the cell labels and their names.
+vtkSmartPointer<vtkPolyData> Labelled(
+  const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<std::string>& names)
+{
+  vtkSmartPointer<vtkPolyData> polydata = test::ToPolyData(mesh);
+  vtkNew<vtkIntArray> array;
+  array->SetName("SemanticLabel");
+  for (int label : labels)
+  {
+    array->InsertNextValue(label);
+  }
+  polydata->GetCellData()->AddArray(array);
+  vtkNew<vtkStringArray> nameArray;
+  nameArray->SetName("SemanticLabelNames");
+  for (const std::string& name : names)
+  {
+    nameArray->InsertNextValue(name);
+  }
+  polydata->GetFieldData()->AddArray(nameArray);
+  return polydata;
+}
+} // namespace
+
+TEST(SemanticDescriptor, SampleCountsAndDeterminism)
+{
+  EXPECT_EQ(SemanticSampleCount(0.0, 1.0), 0);
+  EXPECT_EQ(SemanticSampleCount(1.0, 1.0), 110);
+  EXPECT_EQ(SemanticSampleCount(0.25, 1.0), 35);
+  const TriangleMesh sphere = test::Icosphere(4);
+  std::vector<int> labels = Hemispheres(sphere);
+  const auto samples = SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 7);
+  ASSERT_EQ(samples.size(), 3u);
+  EXPECT_TRUE(samples[2].empty()); // a label with no face
+  const Eigen::VectorXd area = FaceAreas(sphere.Vertices, sphere.Faces);
+  double north = 0.0;
+  for (size_t f = 0; f < labels.size(); ++f)
+  {
+    north += labels[f] == 0 ? area[static_cast<Eigen::Index>(f)] : 0.0;
+  }
+  EXPECT_EQ(static_cast<int>(samples[0].size()), SemanticSampleCount(north, area.sum()));
+  EXPECT_NEAR(static_cast<double>(samples[0].size() + samples[1].size()), 120.0, 1.0);
+  for (size_t l = 0; l < 2; ++l)
+  {
+    for (const SurfacePoint& point : samples[l])
+    {
+      EXPECT_EQ(labels[static_cast<size_t>(point.Face)], static_cast<int>(l));
+      EXPECT_EQ(CheckSurfacePoint(sphere.Faces, point), "");
+    }
+  }
+  // The same seed, the same samples; another seed, others; a label split off another leaves
+  // the untouched label's samples as they were.
+  const auto again = SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 7);
+  const auto other = SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 8);
+  ASSERT_EQ(again[0].size(), samples[0].size());
+  int moved = 0;
+  for (size_t i = 0; i < samples[0].size(); ++i)
+  {
+    EXPECT_EQ(again[0][i].Face, samples[0][i].Face);
+    EXPECT_EQ(again[0][i].Barycentric, samples[0][i].Barycentric);
+    moved += other[0][i].Face != samples[0][i].Face;
+  }
+  EXPECT_GT(moved, static_cast<int>(samples[0].size()) / 2);
+  for (size_t f = 0; f < labels.size(); ++f)
+  {
+    if (labels[f] == 1 && sphere.Vertices(sphere.Faces(static_cast<Eigen::Index>(f), 0), 0) > 0.5)
+    {
+      labels[f] = 2;
+    }
+  }
+  const auto split = SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 7);
+  ASSERT_EQ(split[0].size(), samples[0].size());
+  for (size_t i = 0; i < samples[0].size(); ++i)
+  {
+    EXPECT_EQ(split[0][i].Face, samples[0][i].Face);
+  }
+  // Bad labelings.
+  labels[0] = 3;
+  EXPECT_THROW(SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 7), Error);
+  labels.pop_back();
+  EXPECT_THROW(SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 7), Error);
+}
+
+TEST(SemanticDescriptor, ExactDistancesOnAPlane)
+{
+  // A flat square, left and right halves: inside the square's inner part (convex, well away
+  // from the grid's staggered boundary), the exact distance to a label's samples is the
+  // Euclidean distance to the nearest one.
+  const TriangleMesh plane = test::TriangularGrid(2.0, 0.1);
+  std::vector<int> labels(static_cast<size_t>(plane.NumberOfFaces()));
+  for (int f = 0; f < plane.NumberOfFaces(); ++f)
+  {
+    labels[static_cast<size_t>(f)] = plane.Vertices(plane.Faces(f, 0), 0) +
+        plane.Vertices(plane.Faces(f, 1), 0) + plane.Vertices(plane.Faces(f, 2), 0) >
+      0.0;
+  }
+  const auto samples = SampleLabels(plane.Vertices, plane.Faces, labels, 2, 3);
+  const Eigen::MatrixXd exact = ExactSemanticDistances(plane.Vertices, plane.Faces, samples);
+  HeatGeodesicSolver solver;
+  ASSERT_TRUE(solver.Precompute(plane.Vertices, plane.Faces));
+  const Eigen::MatrixXd heat =
+    HeatSemanticDistances(solver, plane.Faces, samples, plane.NumberOfVertices());
+  double worst = 0.0, heatSum = 0.0;
+  int compared = 0;
+  for (int v = 0; v < plane.NumberOfVertices(); ++v)
+  {
+    for (int l = 0; l < 2; ++l)
+    {
+      double nearest = 1e300;
+      Eigen::Vector3d at = Eigen::Vector3d::Zero();
+      const Eigen::Vector3d x = plane.Vertices.row(v).transpose();
+      for (const SurfacePoint& point : samples[static_cast<size_t>(l)])
+      {
+        const Eigen::Vector3d s = SurfacePosition(plane.Vertices, plane.Faces, point);
+        if ((s - x).norm() < nearest)
+        {
+          nearest = (s - x).norm();
+          at = s;
+        }
+      }
+      if (x.head<2>().cwiseAbs().maxCoeff() > 0.8 || at.head<2>().cwiseAbs().maxCoeff() > 0.8)
+      {
+        continue;
+      }
+      ++compared;
+      worst = std::max(worst, std::abs(exact(v, l) - nearest));
+      heatSum += std::abs(heat(v, l) - nearest);
+    }
+  }
+  EXPECT_GT(compared, plane.NumberOfVertices() / 2);
+  EXPECT_LT(worst, 1e-9);
+  std::printf(
+    "plane: exact max error %.2g, heat mean error %.4f (side 2)\n", worst, heatSum / compared);
+}
+
+TEST(SemanticDescriptor, DistancesFollowGreatCircles)
+{
+  // The unit sphere, two hemispheres: d_ℓ(v) against the great-circle distance from v to the
+  // nearest of ℓ's samples (projected onto the sphere), at two resolutions. Exact polyhedral
+  // distances differ from great circles by the polyhedron's own error (second order in h); the
+  // heat method adds its smoothing (first order: the heat time is h²).
+  double previousHeat = 0.0, previousExact = 0.0;
+  for (int level : { 4, 5 })
+  {
+    const TriangleMesh sphere = test::Icosphere(level);
+    const std::vector<int> labels = Hemispheres(sphere);
+    const auto samples = SampleLabels(sphere.Vertices, sphere.Faces, labels, 2, 1);
+    HeatGeodesicSolver solver;
+    ASSERT_TRUE(solver.Precompute(sphere.Vertices, sphere.Faces));
+    const Eigen::MatrixXd heat =
+      HeatSemanticDistances(solver, sphere.Faces, samples, sphere.NumberOfVertices());
+    const Eigen::MatrixXd exact = ExactSemanticDistances(sphere.Vertices, sphere.Faces, samples);
+    ASSERT_EQ(heat.cols(), 2);
+    double heatSum = 0.0, exactSum = 0.0, heatWorst = 0.0, exactWorst = 0.0;
+    for (int v = 0; v < sphere.NumberOfVertices(); ++v)
+    {
+      const Eigen::Vector3d x = sphere.Vertices.row(v).transpose().normalized();
+      for (int l = 0; l < 2; ++l)
+      {
+        double arc = 1e300;
+        for (const SurfacePoint& point : samples[static_cast<size_t>(l)])
+        {
+          const Eigen::Vector3d s =
+            SurfacePosition(sphere.Vertices, sphere.Faces, point).normalized();
+          arc = std::min(arc, std::acos(std::clamp(x.dot(s), -1.0, 1.0)));
+        }
+        heatSum += std::abs(heat(v, l) - arc);
+        exactSum += std::abs(exact(v, l) - arc);
+        heatWorst = std::max(heatWorst, std::abs(heat(v, l) - arc));
+        exactWorst = std::max(exactWorst, std::abs(exact(v, l) - arc));
+      }
+    }
+    const double heatMean = heatSum / (2.0 * sphere.NumberOfVertices());
+    const double exactMean = exactSum / (2.0 * sphere.NumberOfVertices());
+    std::printf("icosphere level %d: |d - great circle| heat mean %.4f max %.4f, exact mean %.5f "
+                "max %.5f\n",
+      level, heatMean, heatWorst, exactMean, exactWorst);
+    // Measured: heat 0.090 / 0.045 (mean), exact 0.00025 / 0.00006.
+    EXPECT_LT(heatMean, level == 4 ? 0.10 : 0.05);
+    EXPECT_LT(exactMean, level == 4 ? 0.0005 : 0.00015);
+    if (level == 5)
+    {
+      EXPECT_LT(heatMean, 0.6 * previousHeat);    // first order
+      EXPECT_LT(exactMean, 0.35 * previousExact); // second order
+    }
+    previousHeat = heatMean;
+    previousExact = exactMean;
+  }
+}
+
+TEST(SemanticDescriptor, LabelsFilesAndTheirErrors)
+{
+  std::vector<std::string> names;
+  std::vector<int> labels;
+  std::istringstream good("head\n1 2\nbody\n3 5\n\nhead\n4\n");
+  EXPECT_EQ(ReadKalogerakisLabels(good, 5, names, labels), "");
+  EXPECT_EQ(names, (std::vector<std::string>{ "head", "body" }));
+  EXPECT_EQ(labels, (std::vector<int>{ 0, 0, 1, 0, 1 }));
+  auto problem = [&](const std::string& text, int faces)
+  {
+    std::istringstream in(text);
+    return ReadKalogerakisLabels(in, faces, names, labels);
+  };
+  EXPECT_NE(problem("head\n1 2\nbody\n3\n", 4), "");   // face 4 has no label
+  EXPECT_NE(problem("head\n1 2\nbody\n2 3\n", 3), ""); // face 2 twice
+  EXPECT_NE(problem("head\n1 2 9\n", 3), "");          // face 9 beyond the mesh
+  EXPECT_NE(problem("head\n0 1 2\n", 3), "");          // ids are 1-based
+  EXPECT_NE(problem("head\n1 x 2\n", 3), "");          // not a number
+  EXPECT_NE(problem("head\n1 2 3\nbody\n", 3), "");    // a name without its face line
+  EXPECT_NE(problem("1 2 3\n", 3), "");                // ids where a name belongs
+  EXPECT_NE(problem("", 3), "");                       // nothing
+  EXPECT_EQ(problem("head\n1 2 3\n", 3), "");
+}
+
+TEST(SemanticSignature, FilterArraysInvarianceAndErrors)
+{
+  const TriangleMesh sphere = test::Icosphere(4);
+  vtkSmartPointer<vtkPolyData> mesh = Labelled(sphere, Hemispheres(sphere), { "north", "south" });
+  vtkNew<vtkSemanticSignature> signature;
+  signature->SetInputData(mesh);
+  signature->SetLabelSet("south, north, east");
+  signature->Update();
+  ASSERT_EQ(signature->GetErrorCode(), 0u);
+  vtkPolyData* out = signature->GetOutput();
+  vtkDataArray* d = out->GetPointData()->GetArray("SemanticDistance");
+  ASSERT_NE(d, nullptr);
+  ASSERT_EQ(d->GetNumberOfComponents(), 3);
+  EXPECT_STREQ(d->GetComponentName(0), "south");
+  EXPECT_STREQ(d->GetComponentName(2), "east");
+  auto* set =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("SemanticLabelSet"));
+  ASSERT_NE(set, nullptr);
+  EXPECT_EQ(set->GetValue(1), "north");
+  EXPECT_EQ(out->GetFieldData()->GetArray("SemanticSampleCount")->GetComponent(2, 0), 0.0);
+  const double normalization =
+    out->GetFieldData()->GetArray("SemanticNormalization")->GetComponent(0, 0);
+  EXPECT_NEAR(normalization, std::sqrt(FaceAreas(sphere.Vertices, sphere.Faces).sum()), 1e-12);
+  // The north pole: far from the south (about π/2 over √(4π)), near the north; east absent.
+  const vtkIdType pole = 0;
+  double top[3];
+  mesh->GetPoint(pole, top);
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    const double* x = mesh->GetPoint(v);
+    EXPECT_TRUE(std::isnan(d->GetComponent(v, 2)));
+    if (x[2] > 0.5)
+    {
+      EXPECT_LT(d->GetComponent(v, 1), d->GetComponent(v, 0)) << v;
+    }
+    if (x[2] < -0.5)
+    {
+      EXPECT_LT(d->GetComponent(v, 0), d->GetComponent(v, 1)) << v;
+    }
+  }
+  // Moved rigidly and scaled by 3: the normalised descriptor stays (the same samples, the heat
+  // time scales with the mesh).
+  vtkSmartPointer<vtkPolyData> moved =
+    Labelled({ test::RigidMotion(sphere.Vertices, 3.0), sphere.Faces, {}, {} }, Hemispheres(sphere),
+      { "north", "south" });
+  vtkNew<vtkSemanticSignature> again;
+  again->SetInputData(moved);
+  again->SetLabelSet("south, north, east");
+  again->Update();
+  ASSERT_EQ(again->GetErrorCode(), 0u);
+  vtkDataArray* movedD = again->GetOutput()->GetPointData()->GetArray("SemanticDistance");
+  double worst = 0.0;
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    for (int l = 0; l < 2; ++l)
+    {
+      worst = std::max(worst, std::abs(d->GetComponent(v, l) - movedD->GetComponent(v, l)));
+    }
+  }
+  EXPECT_LT(worst, 1e-8);
+  // Without normalisation, mesh units: three times the distances.
+  again->NormalizeBySizeOff();
+  again->Update();
+  movedD = again->GetOutput()->GetPointData()->GetArray("SemanticDistance");
+  EXPECT_NEAR(movedD->GetComponent(5, 0), 3.0 * normalization * d->GetComponent(5, 0), 1e-6);
+
+  // Errors leave no output: no label array, no names, a label out of range, a repeated name,
+  // a set that no face has.
+  auto fails = [](vtkPolyData* input, const char* set)
+  {
+    vtkNew<vtkSemanticSignature> filter;
+    filter->SetInputData(input);
+    filter->SetLabelSet(set);
+    filter->Update();
+    return filter->GetErrorCode() != 0 && filter->GetOutput()->GetNumberOfPoints() == 0;
+  };
+  EXPECT_TRUE(fails(test::ToPolyData(sphere), ""));
+  vtkSmartPointer<vtkPolyData> unnamed = Labelled(sphere, Hemispheres(sphere), {});
+  unnamed->GetFieldData()->RemoveArray("SemanticLabelNames");
+  EXPECT_TRUE(fails(unnamed, ""));
+  std::vector<int> wrong = Hemispheres(sphere);
+  wrong[3] = 2;
+  EXPECT_TRUE(fails(Labelled(sphere, wrong, { "north", "south" }), ""));
+  EXPECT_TRUE(fails(Labelled(sphere, Hemispheres(sphere), { "north", "north" }), ""));
+  EXPECT_TRUE(fails(mesh, "north,north"));
+  EXPECT_TRUE(fails(mesh, "east,west"));
+  EXPECT_TRUE(fails(mesh, "north,,south"));
+}
+
+TEST(SemanticLabelReader, AttachesLabelsAndRejectsBadFiles)
+{
+  const TriangleMesh sphere = test::Icosphere(1); // 80 faces
+  vtkSmartPointer<vtkPolyData> mesh = test::ToPolyData(sphere);
+  const std::string path = std::string(SELFSIM_SCRATCH_DIR) + "/semantic_labels.txt";
+  {
+    std::ofstream out(path);
+    out << "top\n";
+    for (int f = 1; f <= 40; ++f)
+    {
+      out << f << (f < 40 ? " " : "\n");
+    }
+    out << "bottom\n";
+    for (int f = 41; f <= 80; ++f)
+    {
+      out << f << (f < 80 ? " " : "\n");
+    }
+  }
+  vtkNew<vtkSemanticLabelReader> reader;
+  reader->SetInputData(mesh);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0u);
+  vtkDataArray* labels = reader->GetOutput()->GetCellData()->GetArray("SemanticLabel");
+  ASSERT_NE(labels, nullptr);
+  EXPECT_EQ(labels->GetComponent(0, 0), 0.0);
+  EXPECT_EQ(labels->GetComponent(79, 0), 1.0);
+  auto* names = vtkStringArray::SafeDownCast(
+    reader->GetOutput()->GetFieldData()->GetAbstractArray("SemanticLabelNames"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(1), "bottom");
+  // Into the descriptor directly.
+  vtkNew<vtkSemanticSignature> signature;
+  signature->SetInputConnection(reader->GetOutputPort());
+  signature->Update();
+  EXPECT_EQ(signature->GetErrorCode(), 0u);
+  // A mesh with more faces than the file lists, a missing file, no file name.
+  vtkSmartPointer<vtkPolyData> bigger = test::ToPolyData(test::Icosphere(2));
+  reader->SetInputData(bigger);
+  reader->Update();
+  EXPECT_NE(reader->GetErrorCode(), 0u);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  reader->SetInputData(mesh);
+  reader->SetFileName((path + ".missing").c_str());
+  reader->Update();
+  EXPECT_NE(reader->GetErrorCode(), 0u);
+  reader->SetFileName(nullptr);
+  reader->Update();
+  EXPECT_NE(reader->GetErrorCode(), 0u);
+}
