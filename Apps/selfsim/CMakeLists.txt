@@ -10,12 +10,13 @@ add_executable(selfsim
   selfsimCommandReduce.cxx
   selfsimCommandRings.cxx
   selfsimCommandSegment.cxx
+  selfsimCommandSemantic.cxx
   selfsimCommandSignatures.cxx
   selfsimCommandSimilar.cxx
   selfsimCommandStudy.cxx)
 target_link_libraries(selfsim PRIVATE
   SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
-  SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing
+  SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing SelfSim::Semantic
   VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType

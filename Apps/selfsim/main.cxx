@@ -26,6 +26,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner curves = selfsim::app::AddCurvesCommand(app);
   selfsim::app::Runner fans = selfsim::app::AddFansCommand(app);
   selfsim::app::Runner edit = selfsim::app::AddEditCommand(app);
+  selfsim::app::Runner semantic = selfsim::app::AddSemanticCommand(app);
 
   try
   {
@@ -71,6 +72,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("edit"))
   {
     return edit();
+  }
+  if (app.got_subcommand("semantic"))
+  {
+    return semantic();
   }
   if (app.got_subcommand("rings"))
   {

@@ -36,6 +36,7 @@ Runner AddStudyCommand(CLI::App& parent);
 Runner AddCurvesCommand(CLI::App& parent);
 Runner AddFansCommand(CLI::App& parent);
 Runner AddEditCommand(CLI::App& parent);
+Runner AddSemanticCommand(CLI::App& parent);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput

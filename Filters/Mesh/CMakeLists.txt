@@ -16,10 +16,12 @@ set(bridge_classes
 # Numerical kernels of this module (namespace selfsim, Eigen types, no VTK): private.
 set(private_sources
   selfsimHeatGeodesics.cxx
+  selfsimIntrinsicDelaunay.cxx
   selfsimMeshValidation.cxx
   selfsimRayCaster.cxx)
 set(private_headers
   selfsimHeatGeodesics.h
+  selfsimIntrinsicDelaunay.h
   selfsimMeshValidation.h
   selfsimRayCaster.h)
 

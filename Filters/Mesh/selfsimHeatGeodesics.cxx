@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimHeatGeodesics.h"
 
+#include "selfsimIntrinsicDelaunay.h"
 #include "selfsimMeshOperators.h"
 #include "selfsimMeshTopology.h"
 
+#include <cmath>
 #include <limits>
 
 namespace selfsim
@@ -13,6 +15,8 @@ using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
 struct HeatGeodesicSolver::Internals
 {
   SparseMatrix G;
+  /// The gradient's components per face: 3 (extrinsic) or 2 (each intrinsic face's layout).
+  int Dimension = 3;
   Eigen::VectorXd FaceAreas;
   Eigen::VectorXi VertexComponent; // -1 for unreferenced vertices
   int NumberOfComponents = 0;
@@ -60,15 +64,39 @@ double HeatGeodesicSolver::GetTime() const
   return this->Impl ? this->Impl->Time : 0.0;
 }
 
-bool HeatGeodesicSolver::Precompute(const VertexMatrix& V, const FaceMatrix& F, double timeFactor)
+bool HeatGeodesicSolver::Precompute(
+  const VertexMatrix& V, const FaceMatrix& F, double timeFactor, bool intrinsicDelaunay)
 {
   this->Impl.reset();
   auto impl = std::make_unique<Internals>();
   const int numberOfVertices = static_cast<int>(V.rows());
   const double h = MeanEdgeLength(V, F);
   impl->Time = timeFactor * h * h;
-  impl->G = Gradient(V, F);
-  impl->FaceAreas = FaceAreas(V, F);
+  SparseMatrix L;
+  Eigen::VectorXd areas;
+  if (intrinsicDelaunay)
+  {
+    const IntrinsicTriangulation triangulation = IntrinsicDelaunay(V, F);
+    impl->G = IntrinsicGradient(triangulation, numberOfVertices);
+    impl->Dimension = 2;
+    impl->FaceAreas = IntrinsicFaceAreas(triangulation);
+    L = IntrinsicCotangentLaplacian(triangulation, numberOfVertices);
+    areas = Eigen::VectorXd::Zero(numberOfVertices);
+    for (Eigen::Index f = 0; f < triangulation.Faces.rows(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        areas[triangulation.Faces(f, c)] += impl->FaceAreas[f] / 3.0;
+      }
+    }
+  }
+  else
+  {
+    impl->G = Gradient(V, F);
+    impl->FaceAreas = FaceAreas(V, F);
+    L = CotangentLaplacian(V, F);
+    areas = VertexAreas(V, F, MassMatrixType::Voronoi);
+  }
 
   const EdgeTopology topology = ComputeEdgeTopology(F);
   impl->Boundary = BoundaryVertexMask(F, topology, numberOfVertices);
@@ -85,8 +113,6 @@ bool HeatGeodesicSolver::Precompute(const VertexMatrix& V, const FaceMatrix& F, 
     }
   }
 
-  const SparseMatrix L = CotangentLaplacian(V, F);
-  const Eigen::VectorXd areas = VertexAreas(V, F, MassMatrixType::Voronoi);
   // Vertices without area (unreferenced, or only on degenerate faces) take no part.
   Eigen::VectorXi isolated(numberOfVertices);
   for (int v = 0; v < numberOfVertices; ++v)
@@ -193,16 +219,20 @@ Eigen::VectorXd HeatGeodesicSolver::Compute(const std::vector<int>& sources) con
 
   // Unit field pointing away from the sources, then its integrated divergence.
   const Eigen::VectorXd gradient = impl.G * u;
-  Eigen::VectorXd field(3 * numberOfFaces);
+  const int dimension = impl.Dimension;
+  Eigen::VectorXd field(dimension * numberOfFaces);
   for (Eigen::Index f = 0; f < numberOfFaces; ++f)
   {
-    const Eigen::Vector3d g(
-      gradient[f], gradient[f + numberOfFaces], gradient[f + 2 * numberOfFaces]);
-    const double length = g.norm();
-    const Eigen::Vector3d x = length > 0.0 ? Eigen::Vector3d(-g / length) : Eigen::Vector3d::Zero();
-    for (int d = 0; d < 3; ++d)
+    double length = 0.0;
+    for (int d = 0; d < dimension; ++d)
     {
-      field[f + d * numberOfFaces] = impl.FaceAreas[f] * x[d];
+      length += gradient[f + d * numberOfFaces] * gradient[f + d * numberOfFaces];
+    }
+    length = std::sqrt(length);
+    for (int d = 0; d < dimension; ++d)
+    {
+      field[f + d * numberOfFaces] =
+        length > 0.0 ? -impl.FaceAreas[f] * gradient[f + d * numberOfFaces] / length : 0.0;
     }
   }
   Eigen::VectorXd divergence = impl.G.transpose() * field;

@@ -33,10 +33,14 @@ public:
   /**
    * Factorises the systems for the mesh (V #V×3, F #F×3). The heat time is
    * timeFactor · h², h the mean edge length (Crane et al.: timeFactor = 1). On meshes with
-   * boundary the heat flows with Neumann and Dirichlet conditions are averaged. Returns false
-   * (and leaves the solver empty) when a factorisation fails.
+   * boundary the heat flows with Neumann and Dirichlet conditions are averaged. With
+   * intrinsicDelaunay, the operators are those of the mesh's intrinsic Delaunay triangulation
+   * (selfsimIntrinsicDelaunay.h; barycentric vertex areas): the same surface and vertices,
+   * but no negative cotangent weights, which keeps the method accurate on poor triangles.
+   * Returns false (and leaves the solver empty) when a factorisation fails.
    */
-  bool Precompute(const VertexMatrix& V, const FaceMatrix& F, double timeFactor = 1.0);
+  bool Precompute(const VertexMatrix& V, const FaceMatrix& F, double timeFactor = 1.0,
+    bool intrinsicDelaunay = false);
 
   bool IsReady() const;
 

@@ -1,13 +1,17 @@
 set(classes
+  vtkSemanticCorrespondence
+  vtkSemanticDistanceMap
   vtkSemanticLabelReader
   vtkSemanticSignature)
 
 set(private_sources
   selfsimExactGeodesics.cxx
-  selfsimSemanticDescriptor.cxx)
+  selfsimSemanticDescriptor.cxx
+  selfsimSemanticMetric.cxx)
 set(private_headers
   selfsimExactGeodesics.h
-  selfsimSemanticDescriptor.h)
+  selfsimSemanticDescriptor.h
+  selfsimSemanticMetric.h)
 
 vtk_module_add_module(SelfSim::Semantic
   CLASSES ${classes}

@@ -37,6 +37,7 @@ struct vtkSemanticSignature::Internals
   selfsim::HeatGeodesicSolver Solver;
   selfsim::GeometryKey Geometry;
   double TimeFactor = 0.0;
+  bool Intrinsic = false;
 };
 
 vtkSemanticSignature::vtkSemanticSignature()
@@ -183,10 +184,11 @@ int vtkSemanticSignature::RequestData(
       const selfsim::GeometryKey geometry = selfsim::GeometryKeyOf(input);
       Internals& cache = *this->Cache;
       if (!cache.Solver.IsReady() || cache.Geometry != geometry || geometry.IsEmpty() ||
-        cache.TimeFactor != this->HeatTimeFactor)
+        cache.TimeFactor != this->HeatTimeFactor || cache.Intrinsic != this->IntrinsicDelaunay)
       {
         cache.Geometry = selfsim::GeometryKey();
-        if (!cache.Solver.Precompute(mesh.Vertices, mesh.Faces, this->HeatTimeFactor))
+        if (!cache.Solver.Precompute(
+              mesh.Vertices, mesh.Faces, this->HeatTimeFactor, this->IntrinsicDelaunay))
         {
           return fail("No semantic descriptor: the heat-method systems could not be factorised; "
                       "the mesh is probably badly degenerate (run vtkMeshValidator with "
@@ -194,6 +196,7 @@ int vtkSemanticSignature::RequestData(
         }
         cache.Geometry = geometry;
         cache.TimeFactor = this->HeatTimeFactor;
+        cache.Intrinsic = this->IntrinsicDelaunay;
       }
       this->UpdateProgress(0.5);
       if (this->GetAbortExecute())
@@ -270,4 +273,5 @@ void vtkSemanticSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "Method: " << (this->Method == Exact ? "Exact" : "Heat") << "\n";
   os << indent << "HeatTimeFactor: " << this->HeatTimeFactor << "\n";
+  os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
 }

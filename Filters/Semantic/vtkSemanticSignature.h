@@ -87,6 +87,15 @@ public:
   ///@}
 
   ///@{
+  /// Run the heat method on the mesh's intrinsic Delaunay triangulation (the same surface and
+  /// vertices, no negative cotangent weights; Algorithms.md §2.4). Default on: PSB-like meshes
+  /// with slivers otherwise give distances far from the exact ones (Performance.md).
+  vtkSetMacro(IntrinsicDelaunay, bool);
+  vtkGetMacro(IntrinsicDelaunay, bool);
+  vtkBooleanMacro(IntrinsicDelaunay, bool);
+  ///@}
+
+  ///@{
   /// The heat method's time as a multiple of the squared mean edge length. Default 1 (Crane et
   /// al.'s choice), range [0.01, 100]: smaller is closer to the exact distances on good meshes.
   vtkSetClampMacro(HeatTimeFactor, double, 0.01, 100.0);
@@ -111,6 +120,7 @@ protected:
   vtkTypeUInt64 Seed = 0;
   int Method = Heat;
   double HeatTimeFactor = 1.0;
+  bool IntrinsicDelaunay = true;
 
 private:
   vtkSemanticSignature(const vtkSemanticSignature&) = delete;

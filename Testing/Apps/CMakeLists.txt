@@ -188,6 +188,20 @@ selfsim_app_test(edit.badvertex FAIL COMMAND edit paint "${data}/joint.off" --at
 selfsim_app_test(edit.badoperation FAIL COMMAND edit twist "${data}/joint.off" --at 1
   -o "${scratch}/bad_edit.vtp" STDERR "twist")
 
+# The semantic descriptor of the joint in three labelled parts (Testing/Data/joint_labels.txt),
+# with the metric from one point; a labels file for another mesh is refused.
+selfsim_app_test(semantic.run COMMAND semantic "${data}/joint.off"
+  --labels "${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels.txt" --from 5 -q
+  -o "${scratch}/joint_semantic.vtp" CHECK_FILE "${scratch}/joint_semantic.vtp"
+  CHECK_REGEX "Name=\"SemanticDistance\" NumberOfComponents=\"3\".*Name=\"SemanticMetric\"")
+selfsim_app_test(semantic.exact COMMAND semantic "${data}/joint.off"
+  --labels "${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels.txt" --exact --label-set "joint,first"
+  -q -o "${scratch}/joint_semantic_exact.vtp" CHECK_FILE "${scratch}/joint_semantic_exact.vtp"
+  CHECK_REGEX "ComponentName0=\"joint\"")
+selfsim_app_test(semantic.badlabels FAIL COMMAND semantic "${data}/human_man.obj"
+  --labels "${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels.txt" -o "${scratch}/bad_semantic.vtp"
+  STDERR "faces have no label")
+
 # Reduction: fit and save a transform, apply it from the file; a transform for another
 # descriptor is refused.
 selfsim_app_test(reduce.fit COMMAND reduce "${scratch}/joint_rings.vtp" --descriptor ND_HIST

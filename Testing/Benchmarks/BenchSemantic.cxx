@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The semantic descriptor (vtkSemanticSignature) on labeled PSB models, one per category: the
-// heat method (the default, time factor 1, and 0.25) against exact polyhedral distances (CGAL's
-// Surface_mesh_shortest_path, the peer and the reference) in the same run: the time of each
-// (the heat method's with its factorisation) and the heat method's mean difference from the
-// exact distances, as a fraction of their mean.
+// heat method (the default: on the intrinsic Delaunay triangulation, time factor 1; then on the
+// mesh's own triangles, and at a quarter of the time) against exact polyhedral distances
+// (CGAL's Surface_mesh_shortest_path, the peer and the reference) in the same run: the time of
+// each (the heat method's with its factorisation) and the heat method's mean difference from
+// the exact distances, as a fraction of their mean.
 //
 // Usage: BenchSemantic [--quick]   (--quick, or without ../shared/data: an icosphere only)
 #include "selfsimBenchTiming.h"
@@ -42,12 +43,13 @@ struct Run
   vtkSmartPointer<vtkDataArray> Distances;
 };
 
-Run Describe(vtkPolyData* mesh, int method, double timeFactor)
+Run Describe(vtkPolyData* mesh, int method, double timeFactor, bool intrinsic)
 {
   vtkNew<vtkSemanticSignature> signature;
   signature->SetInputData(mesh);
   signature->SetMethod(method);
   signature->SetHeatTimeFactor(timeFactor);
+  signature->SetIntrinsicDelaunay(intrinsic);
   const auto start = std::chrono::steady_clock::now();
   signature->Update();
   Run run;
@@ -80,18 +82,20 @@ double RelativeDifference(vtkDataArray* a, vtkDataArray* b)
 
 void Report(const std::string& name, vtkPolyData* mesh, int labels)
 {
-  const Run heat = Describe(mesh, vtkSemanticSignature::Heat, 1.0);
-  const Run finer = Describe(mesh, vtkSemanticSignature::Heat, 0.25);
-  const Run exact = Describe(mesh, vtkSemanticSignature::Exact, 1.0);
-  if (!heat.Distances || !finer.Distances || !exact.Distances)
+  const Run heat = Describe(mesh, vtkSemanticSignature::Heat, 1.0, true);
+  const Run extrinsic = Describe(mesh, vtkSemanticSignature::Heat, 1.0, false);
+  const Run finer = Describe(mesh, vtkSemanticSignature::Heat, 0.25, true);
+  const Run exact = Describe(mesh, vtkSemanticSignature::Exact, 1.0, false);
+  if (!heat.Distances || !extrinsic.Distances || !finer.Distances || !exact.Distances)
   {
     std::printf("%-22s failed\n", name.c_str());
     return;
   }
-  std::printf("%-22s %6lld %6lld %3d   %7.3f %7.3f %8.2f   %6.0f   %6.2f%% %6.2f%%\n", name.c_str(),
-    static_cast<long long>(mesh->GetNumberOfPoints()),
-    static_cast<long long>(mesh->GetNumberOfCells()), labels, heat.Time, finer.Time, exact.Time,
+  std::printf("%-22s %6lld %6lld %3d   %6.3f %6.3f %7.2f %6.0f   %6.2f%% %6.2f%% %6.2f%%\n",
+    name.c_str(), static_cast<long long>(mesh->GetNumberOfPoints()),
+    static_cast<long long>(mesh->GetNumberOfCells()), labels, heat.Time, extrinsic.Time, exact.Time,
     exact.Time / heat.Time, 100.0 * RelativeDifference(heat.Distances, exact.Distances),
+    100.0 * RelativeDifference(extrinsic.Distances, exact.Distances),
     100.0 * RelativeDifference(finer.Distances, exact.Distances));
   std::fflush(stdout);
 }
@@ -100,10 +104,12 @@ void Report(const std::string& name, vtkPolyData* mesh, int labels)
 int main(int argc, char** argv)
 {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  std::printf("%-22s %6s %6s %3s   %7s %7s %8s   %6s   %7s %7s\n", "model", "verts", "faces", "L",
-    "heat s", "heat/4", "exact s", "ratio", "heat", "heat/4");
-  std::printf("(heat s: time factor 1 with the factorisation; heat/4: factor 0.25; ratio: "
-              "exact / heat time; the last two: mean |heat - exact| / mean exact)\n");
+  std::printf("%-22s %6s %6s %3s   %6s %6s %7s %6s   %7s %7s %7s\n", "model", "verts", "faces", "L",
+    "iDT s", "ext s", "exact s", "ratio", "iDT", "ext", "iDT t/4");
+  std::printf("(times with the factorisation: heat on the intrinsic Delaunay triangulation (the "
+              "default), heat on the mesh's own triangles, exact; ratio: exact / default heat "
+              "time; then mean |heat - exact| / mean exact for the default, the extrinsic heat "
+              "method and the default at a quarter of the time)\n");
   {
     const selfsim::TriangleMesh sphere = selfsim::test::Icosphere(quick ? 3 : 5);
     vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(sphere);

@@ -44,7 +44,9 @@ class SelfSimPythonTest(unittest.TestCase):
                      "vtkSurfaceCurveWriter", "vtkLabelBrushWidget", "vtkLabelBrushRepresentation",
                      "vtkSurfaceCurveWidget", "vtkSurfaceCurveRepresentation",
                      "vtkGeodesicFans", "vtkFanSimilarityMap", "vtkSimilarityPaint",
-                     "vtkSimilarityDeform", "vtkSimilarityFilter"):
+                     "vtkSimilarityDeform", "vtkSimilarityFilter", "vtkFanSpokes",
+                     "vtkSemanticSignature", "vtkSemanticLabelReader",
+                     "vtkSemanticDistanceMap", "vtkSemanticCorrespondence"):
             self.assertTrue(hasattr(selfsim, name), name)
 
     def test_validator_pipeline(self):
@@ -187,6 +189,47 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(spokes.GetErrorCode(), 0)
         self.assertEqual(spokes.GetOutput().GetNumberOfLines(), 10)
         self.assertEqual(spokes.GetOutput().GetCellData().GetArray("SpokeId").GetRange()[1], 9)
+
+    def test_semantic_descriptor(self):
+        # A sphere in two labels: distances to each, the metric from a point, a correspondence
+        # of the sphere with itself.
+        from vtkmodules.vtkCommonCore import vtkIntArray, vtkStringArray
+        from vtkmodules.vtkFiltersSources import vtkSphereSource
+        sphere = vtkSphereSource()
+        sphere.SetThetaResolution(24)
+        sphere.SetPhiResolution(24)
+        sphere.Update()
+        mesh = sphere.GetOutput()
+        labels = vtkIntArray()
+        labels.SetName("SemanticLabel")
+        for c in range(mesh.GetNumberOfCells()):
+            bounds = mesh.GetCell(c).GetBounds()
+            labels.InsertNextValue(0 if bounds[4] + bounds[5] > 0 else 1)
+        mesh.GetCellData().AddArray(labels)
+        names = vtkStringArray()
+        names.SetName("SemanticLabelNames")
+        names.InsertNextValue("top")
+        names.InsertNextValue("bottom")
+        mesh.GetFieldData().AddArray(names)
+        signature = selfsim.vtkSemanticSignature()
+        signature.SetInputData(mesh)
+        metric = selfsim.vtkSemanticDistanceMap()
+        metric.SetInputConnection(signature.GetOutputPort())
+        metric.SetSourceVertex(3)
+        metric.Update()
+        self.assertEqual(metric.GetErrorCode(), 0)
+        out = metric.GetOutput()
+        d = out.GetPointData().GetArray("SemanticDistance")
+        self.assertEqual(d.GetNumberOfComponents(), 2)
+        self.assertEqual(d.GetComponentName(1), "bottom")
+        self.assertEqual(out.GetPointData().GetArray("SemanticMetric").GetValue(3), 0.0)
+        match = selfsim.vtkSemanticCorrespondence()
+        match.SetInputConnection(signature.GetOutputPort())
+        match.SetTargetConnection(signature.GetOutputPort())
+        match.Update()
+        self.assertEqual(match.GetErrorCode(), 0)
+        gap = match.GetOutput().GetPointData().GetArray("SemanticMatchDistance")
+        self.assertLess(max(gap.GetValue(i) for i in range(gap.GetNumberOfTuples())), 1e-12)
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()

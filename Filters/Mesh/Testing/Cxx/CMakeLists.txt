@@ -1,2 +1,3 @@
-selfsim_add_gtests(TestHeatGeodesicDistance TestHeatGeodesics TestMeshIO TestMeshValidator
+selfsim_add_gtests(TestHeatGeodesicDistance TestHeatGeodesics TestIntrinsicDelaunay TestMeshIO
+  TestMeshValidator
   TestRayCaster)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The semantic descriptor (SelfSim::Semantic): label samples (counts, determinism), heat-method
 // distances against great circles on a sphere, labels files and their errors, the filter's
-// arrays, invariance under rigid motion and scale, and its errors.
+// arrays, invariance under rigid motion and scale, its errors, the metric from a point and the
+// correspondence between two descriptions.
 #include "selfsimError.h"
 #include "selfsimExactGeodesics.h"
 #include "selfsimHeatGeodesics.h"
@@ -22,6 +23,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -399,4 +401,105 @@ TEST(SemanticLabelReader, AttachesLabelsAndRejectsBadFiles)
   reader->SetFileName(nullptr);
   reader->Update();
   EXPECT_NE(reader->GetErrorCode(), 0u);
+}
+
+#include "vtkSemanticCorrespondence.h"
+#include "vtkSemanticDistanceMap.h"
+
+namespace
+{
+/// The semantic descriptor of a hemisphere-labeled sphere (levels of refinement), with a set.
+vtkSmartPointer<vtkPolyData> DescribedSphere(int level, double scale, const char* set)
+{
+  TriangleMesh sphere = test::Icosphere(level);
+  sphere.Vertices *= scale;
+  vtkNew<vtkSemanticSignature> signature;
+  signature->SetInputData(Labelled(sphere, Hemispheres(sphere), { "north", "south" }));
+  signature->SetLabelSet(set);
+  signature->Update();
+  vtkSmartPointer<vtkPolyData> out = signature->GetOutput();
+  return out;
+}
+} // namespace
+
+TEST(SemanticDistanceMap, MetricFromAPoint)
+{
+  vtkSmartPointer<vtkPolyData> mesh = DescribedSphere(3, 1.0, "north,south,east");
+  vtkNew<vtkSemanticDistanceMap> map;
+  map->SetInputData(mesh);
+  map->SetSourceVertex(7);
+  map->Update();
+  ASSERT_EQ(map->GetErrorCode(), 0u);
+  vtkDataArray* metric = map->GetOutput()->GetPointData()->GetArray("SemanticMetric");
+  vtkDataArray* d = mesh->GetPointData()->GetArray("SemanticDistance");
+  ASSERT_NE(metric, nullptr);
+  EXPECT_EQ(metric->GetComponent(7, 0), 0.0);
+  for (vtkIdType q = 0; q < mesh->GetNumberOfPoints(); ++q) // east (absent) left out
+  {
+    const double a = d->GetComponent(q, 0) - d->GetComponent(7, 0);
+    const double b = d->GetComponent(q, 1) - d->GetComponent(7, 1);
+    EXPECT_NEAR(metric->GetComponent(q, 0), std::hypot(a, b), 1e-12);
+  }
+  EXPECT_EQ(
+    map->GetOutput()->GetFieldData()->GetArray("SemanticSourceVertex")->GetComponent(0, 0), 7.0);
+  map->SetSourceVertex(mesh->GetNumberOfPoints());
+  map->Update();
+  EXPECT_NE(map->GetErrorCode(), 0u);
+  vtkNew<vtkSemanticDistanceMap> bare;
+  bare->SetInputData(test::ToPolyData(test::Icosphere(1)));
+  bare->Update();
+  EXPECT_NE(bare->GetErrorCode(), 0u);
+}
+
+TEST(SemanticCorrespondence, FollowsThePartsAcrossScaleAndTessellation)
+{
+  vtkSmartPointer<vtkPolyData> a = DescribedSphere(4, 1.0, "north,south");
+  // The same mesh scaled: the normalised descriptors are the same, every point finds itself.
+  vtkNew<vtkSemanticCorrespondence> same;
+  same->SetInputData(a);
+  same->SetTargetData(DescribedSphere(4, 2.0, "north,south"));
+  same->Update();
+  ASSERT_EQ(same->GetErrorCode(), 0u);
+  vtkDataArray* match = same->GetOutput()->GetPointData()->GetArray("SemanticMatch");
+  vtkDataArray* gap = same->GetOutput()->GetPointData()->GetArray("SemanticMatchDistance");
+  ASSERT_TRUE(match && gap);
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    EXPECT_LT(gap->GetComponent(p, 0), 1e-8);
+  }
+  // Another tessellation (and other samples): matches land near the same latitude. Two labels
+  // give a 2-D descriptor, so a match is only known up to a curve (the points as far from
+  // both hemispheres' samples), and each hemisphere's 60 samples lie about 0.32 rad apart, so the
+  // distance to the nearest one differs between the two sample sets by up to that: measured,
+  // 0.118 rad of latitude on average; nothing farther than 0.5 from the equator crosses it.
+  vtkSmartPointer<vtkPolyData> b = DescribedSphere(5, 1.0, "north,south");
+  vtkNew<vtkSemanticCorrespondence> other;
+  other->SetInputData(a);
+  other->SetTargetData(b);
+  other->Update();
+  ASSERT_EQ(other->GetErrorCode(), 0u);
+  match = other->GetOutput()->GetPointData()->GetArray("SemanticMatch");
+  double latitude = 0.0;
+  int wrongSide = 0;
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    const double* x = a->GetPoint(p);
+    const double* y = b->GetPoint(static_cast<vtkIdType>(match->GetComponent(p, 0)));
+    latitude +=
+      std::abs(std::asin(std::clamp(x[2], -1.0, 1.0)) - std::asin(std::clamp(y[2], -1.0, 1.0)));
+    wrongSide += std::abs(x[2]) > 0.5 && x[2] * y[2] < 0.0;
+  }
+  latitude /= static_cast<double>(a->GetNumberOfPoints());
+  std::printf(
+    "correspondence across tessellations: mean latitude error %.4f rad, %d on the wrong side\n",
+    latitude, wrongSide);
+  EXPECT_EQ(wrongSide, 0);
+  EXPECT_LT(latitude, 0.15);
+  // Different label sets: an error, no output.
+  vtkNew<vtkSemanticCorrespondence> mismatched;
+  mismatched->SetInputData(a);
+  mismatched->SetTargetData(DescribedSphere(4, 1.0, "south,north"));
+  mismatched->Update();
+  EXPECT_NE(mismatched->GetErrorCode(), 0u);
+  EXPECT_EQ(mismatched->GetOutput()->GetNumberOfPoints(), 0);
 }
