@@ -52,6 +52,14 @@ StraightestGeodesics::StraightestGeodesics(const VertexMatrix& V, const FaceMatr
   , Topology(ComputeEdgeTopology(F))
 {
   const int n = static_cast<int>(V.rows());
+  this->EdgeLengths.resize(F.rows(), 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->EdgeLengths(f, c) = (V.row(F(f, (c + 1) % 3)) - V.row(F(f, (c + 2) % 3))).norm();
+    }
+  }
   const VertexFaceIncidence incidence = ComputeVertexFaceIncidence(F, n);
   this->RingStart.assign(static_cast<size_t>(n) + 1, 0);
   this->Sum.assign(static_cast<size_t>(n), 0.0);
@@ -169,9 +177,7 @@ StraightestGeodesics::Layout StraightestGeodesics::StartLayout(int entry) const
   const int c = this->RingCorner[static_cast<size_t>(entry)];
   const int a = this->RingFirst[static_cast<size_t>(entry)];
   const int b = 3 - c - a;
-  const Eigen::Vector3d origin = this->Vertices.row(this->Faces(f, c)).transpose();
-  const double toA = (this->Vertices.row(this->Faces(f, a)).transpose() - origin).norm();
-  const double toB = (this->Vertices.row(this->Faces(f, b)).transpose() - origin).norm();
+  const double toA = this->EdgeLengths(f, b), toB = this->EdgeLengths(f, a);
   const double angle = this->RingAngle[static_cast<size_t>(entry)];
   layout.Face = f;
   layout.Corner[c] = Eigen::Vector2d::Zero();
@@ -192,9 +198,8 @@ StraightestGeodesics::Layout StraightestGeodesics::UnfoldAcross(
   const Eigen::Vector2d s0 = from.Corner[i0], s1 = from.Corner[i1];
   layout.Corner[n0] = s0;
   layout.Corner[n1] = s1;
-  const Eigen::Vector3d x = this->Vertices.row(this->Faces(next, lone)).transpose();
-  const double d0 = (x - this->Vertices.row(this->Faces(next, n0)).transpose()).norm();
-  const double d1 = (x - this->Vertices.row(this->Faces(next, n1)).transpose()).norm();
+  // The lone corner's distances to the edge's ends: the edges opposite n1 and n0.
+  const double d0 = this->EdgeLengths(next, n1), d1 = this->EdgeLengths(next, n0);
   const Eigen::Vector2d e = s1 - s0;
   const double length = e.norm();
   if (!(length > 0.0))
@@ -289,11 +294,8 @@ int StraightestGeodesics::Trace(int v, double phi, const double* lengths, int co
     // edge; failing that (rounding in a sliver), the candidate that misses by the least.
     int exit = -1, closest = -1;
     double exitT = 0.0, exitU = 0.0, closestMiss = std::numeric_limits<double>::infinity();
-    double closestT = 0.0, closestU = 0.0, scale = 0.0;
-    for (int j = 0; j < 3; ++j)
-    {
-      scale = std::max(scale, (layout.Corner[(j + 1) % 3] - layout.Corner[(j + 2) % 3]).norm());
-    }
+    double closestT = 0.0, closestU = 0.0;
+    const double scale = this->EdgeLengths.row(layout.Face).maxCoeff();
     for (int j = 0; j < 3; ++j)
     {
       if ((atCorner >= 0 && j != atCorner) || j == entryEdge)

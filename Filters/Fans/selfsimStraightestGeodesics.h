@@ -87,6 +87,8 @@ private:
 
   VertexMatrix Vertices;
   FaceMatrix Faces;
+  /// #F×3: the length of the edge opposite each corner (the unfolding needs only lengths).
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> EdgeLengths;
   EdgeTopology Topology;
   /// Per vertex, its ring (CSR): faces in counter-clockwise order, each with v's corner, the
   /// corner of its first edge's far vertex, its corner angle and the angle before it.

@@ -96,8 +96,10 @@ public:
   ///@}
 
   ///@{
-  /// The heat method's time as a multiple of the squared mean edge length. Default 1 (Crane et
-  /// al.'s choice), range [0.01, 100]: smaller is closer to the exact distances on good meshes.
+  /// The heat method's time as a multiple of the squared mean edge length. Default 0.25, range
+  /// [0.01, 100]: on the intrinsic Delaunay triangulation a quarter of Crane et al.'s h² came
+  /// closer to the exact distances on 18 of 19 PSB categories (median 2.3% against 6.5%;
+  /// Performance.md); without it, keep 1.
   vtkSetClampMacro(HeatTimeFactor, double, 0.01, 100.0);
   vtkGetMacro(HeatTimeFactor, double);
   ///@}
@@ -119,7 +121,7 @@ protected:
   bool NormalizeBySize = true;
   vtkTypeUInt64 Seed = 0;
   int Method = Heat;
-  double HeatTimeFactor = 1.0;
+  double HeatTimeFactor = 0.25;
   bool IntrinsicDelaunay = true;
 
 private:

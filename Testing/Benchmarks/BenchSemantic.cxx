@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The semantic descriptor (vtkSemanticSignature) on labeled PSB models, one per category: the
-// heat method (the default: on the intrinsic Delaunay triangulation, time factor 1; then on the
-// mesh's own triangles, and at a quarter of the time) against exact polyhedral distances
+// heat method (the default: on the intrinsic Delaunay triangulation, a quarter of h²; then at
+// h², and at h² on the mesh's own triangles) against exact polyhedral distances
 // (CGAL's Surface_mesh_shortest_path, the peer and the reference) in the same run: the time of
 // each (the heat method's with its factorisation) and the heat method's mean difference from
 // the exact distances, as a fraction of their mean.
@@ -82,21 +82,21 @@ double RelativeDifference(vtkDataArray* a, vtkDataArray* b)
 
 void Report(const std::string& name, vtkPolyData* mesh, int labels)
 {
-  const Run heat = Describe(mesh, vtkSemanticSignature::Heat, 1.0, true);
+  const Run heat = Describe(mesh, vtkSemanticSignature::Heat, 0.25, true);
+  const Run crane = Describe(mesh, vtkSemanticSignature::Heat, 1.0, true);
   const Run extrinsic = Describe(mesh, vtkSemanticSignature::Heat, 1.0, false);
-  const Run finer = Describe(mesh, vtkSemanticSignature::Heat, 0.25, true);
   const Run exact = Describe(mesh, vtkSemanticSignature::Exact, 1.0, false);
-  if (!heat.Distances || !extrinsic.Distances || !finer.Distances || !exact.Distances)
+  if (!heat.Distances || !crane.Distances || !extrinsic.Distances || !exact.Distances)
   {
     std::printf("%-22s failed\n", name.c_str());
     return;
   }
-  std::printf("%-22s %6lld %6lld %3d   %6.3f %6.3f %7.2f %6.0f   %6.2f%% %6.2f%% %6.2f%%\n",
-    name.c_str(), static_cast<long long>(mesh->GetNumberOfPoints()),
-    static_cast<long long>(mesh->GetNumberOfCells()), labels, heat.Time, extrinsic.Time, exact.Time,
+  std::printf("%-22s %6lld %6lld %3d   %6.3f %7.2f %6.0f   %6.2f%% %6.2f%% %6.2f%%\n", name.c_str(),
+    static_cast<long long>(mesh->GetNumberOfPoints()),
+    static_cast<long long>(mesh->GetNumberOfCells()), labels, heat.Time, exact.Time,
     exact.Time / heat.Time, 100.0 * RelativeDifference(heat.Distances, exact.Distances),
-    100.0 * RelativeDifference(extrinsic.Distances, exact.Distances),
-    100.0 * RelativeDifference(finer.Distances, exact.Distances));
+    100.0 * RelativeDifference(crane.Distances, exact.Distances),
+    100.0 * RelativeDifference(extrinsic.Distances, exact.Distances));
   std::fflush(stdout);
 }
 } // namespace
@@ -104,12 +104,13 @@ void Report(const std::string& name, vtkPolyData* mesh, int labels)
 int main(int argc, char** argv)
 {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  std::printf("%-22s %6s %6s %3s   %6s %6s %7s %6s   %7s %7s %7s\n", "model", "verts", "faces", "L",
-    "iDT s", "ext s", "exact s", "ratio", "iDT", "ext", "iDT t/4");
-  std::printf("(times with the factorisation: heat on the intrinsic Delaunay triangulation (the "
-              "default), heat on the mesh's own triangles, exact; ratio: exact / default heat "
-              "time; then mean |heat - exact| / mean exact for the default, the extrinsic heat "
-              "method and the default at a quarter of the time)\n");
+  std::printf("%-22s %6s %6s %3s   %6s %7s %6s   %7s %7s %7s\n", "model", "verts", "faces", "L",
+    "heat s", "exact s", "ratio", "default", "iDT t=1", "ext t=1");
+  std::printf("(times with the factorisation: the heat method as vtkSemanticSignature's defaults "
+              "run it (intrinsic Delaunay, a quarter of h^2), exact; ratio: exact / heat time; "
+              "then mean |heat - exact| / mean exact for the default, for the intrinsic Delaunay "
+              "triangulation at t = h^2 and for the mesh's own triangles at t = h^2 (Crane et "
+              "al.'s choice))\n");
   {
     const selfsim::TriangleMesh sphere = selfsim::test::Icosphere(quick ? 3 : 5);
     vtkSmartPointer<vtkPolyData> mesh = selfsim::test::ToPolyData(sphere);
