@@ -10,7 +10,7 @@ Usage (Debian's python3-vtk9; rendering needs a display, e.g. under xvfb-run):
 
 Defaults: PSB human 1 of the shared collection (../shared/data/psb, with the part labels of
 Kalogerakis et al. 2010), the distance to its head, and the metric from the outermost point of
-one upper arm. Writes OUTDIR/semantic_distance.png, OUTDIR/semantic_metric.png and
+one upper arm: its isolines circle both arms alike. Writes OUTDIR/semantic_distance.png, OUTDIR/semantic_metric.png and
 OUTDIR/semantic.vtp, and prints which labels the picked point's isoline crosses.
 """
 import argparse
@@ -66,12 +66,14 @@ def render(polydata, scalars, value_range, png_file, size, lines=None):
     window.SetOffScreenRendering(1)
     window.AddRenderer(renderer)
     window.SetSize(size, size)
+    # Looking along the mesh's thinnest side, its longest side up.
+    up, view, _ = axes(polydata)
     camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.0, 0.0, 1.0)
     camera.SetFocalPoint(0.0, 0.0, 0.0)
-    camera.SetViewUp(0.0, 1.0, 0.0)
+    camera.SetPosition(*[1.0 if d == view else 0.0 for d in range(3)])
+    camera.SetViewUp(*[1.0 if d == up else 0.0 for d in range(3)])
     renderer.ResetCamera()
-    camera.Zoom(1.2)
+    camera.Zoom(1.05)
     window.Render()
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
@@ -79,6 +81,15 @@ def render(polydata, scalars, value_range, png_file, size, lines=None):
     writer.SetFileName(png_file)
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
+
+
+def axes(polydata):
+    """The mesh's longest extent (up), its thinnest (the view) and the third (sideways)."""
+    bounds = polydata.GetBounds()
+    extent = [bounds[2 * d + 1] - bounds[2 * d] for d in range(3)]
+    up = max(range(3), key=lambda d: extent[d])
+    view = min(range(3), key=lambda d: extent[d])
+    return up, view, 3 - up - view
 
 
 def run(mesh_file, labels_file, label, pick_label):
@@ -98,8 +109,8 @@ def run(mesh_file, labels_file, label, pick_label):
     label_names = [names.GetValue(i) for i in range(names.GetNumberOfValues())]
     if label not in label_names or pick_label not in label_names:
         raise RuntimeError("the labels are %s" % ", ".join(label_names))
-    # The picked point: of the vertices of pick_label's faces, the farthest from the centroid
-    # sideways (x), i.e. the outer side of one of them.
+    # The picked point: of the vertices of pick_label's faces, the farthest sideways (the axis
+    # neither longest nor thinnest), i.e. the outer side of one of them.
     cell_labels = described.GetCellData().GetArray("SemanticLabel")
     wanted = label_names.index(pick_label)
     own = set()
@@ -108,7 +119,8 @@ def run(mesh_file, labels_file, label, pick_label):
             cell = described.GetCell(c)
             for k in range(cell.GetNumberOfPoints()):
                 own.add(cell.GetPointId(k))
-    pick = max(own, key=lambda v: described.GetPoint(v)[0])
+    sideways = axes(described)[2]
+    pick = max(own, key=lambda v: described.GetPoint(v)[sideways])
     metric = selfsim.vtkSemanticDistanceMap()
     metric.SetInputData(described)
     metric.SetSourceVertex(pick)
@@ -160,17 +172,25 @@ def main():
     contour.Update()
     render(result, "SemanticMetric", (0.0, top), os.path.join(args.outdir, "semantic_metric.png"),
            args.size, contour.GetOutput())
-    # Which labels the region within the first isoline covers: the picked part and its twin.
+    # Which labels the region within the first isoline covers, on the pick's side and on the
+    # other: the picked part and its twin.
     cell_labels = result.GetCellData().GetArray("SemanticLabel")
-    near = {}
-    for c in range(result.GetNumberOfCells()):
-        cell = result.GetCell(c)
-        if all(metric.GetValue(cell.GetPointId(k)) < levels[0] * top
-               for k in range(cell.GetNumberOfPoints())):
-            name = label_names[cell_labels.GetValue(c)]
-            near[name] = near.get(name, 0) + 1
-    print("picked vertex %d on %s; faces within the first isoline by label: %s" % (
-        pick, args.pick, ", ".join("%s %d" % item for item in sorted(near.items()))))
+    sideways = axes(result)[2]
+    bounds = result.GetBounds()
+    centre = 0.5 * (bounds[2 * sideways] + bounds[2 * sideways + 1])
+    side = result.GetPoint(pick)[sideways] > centre
+    for level in levels[:2]:
+        near = {}
+        for c in range(result.GetNumberOfCells()):
+            cell = result.GetCell(c)
+            if all(metric.GetValue(cell.GetPointId(k)) < level * top
+                   for k in range(cell.GetNumberOfPoints())):
+                x = result.GetPoint(cell.GetPointId(0))[sideways]
+                where = "pick's side" if (x > centre) == side else "other side"
+                key = "%s (%s)" % (label_names[cell_labels.GetValue(c)], where)
+                near[key] = near.get(key, 0) + 1
+        print("picked vertex %d on %s; faces within the isoline at %.0f%% of the largest: %s" % (
+            pick, args.pick, 100 * level, ", ".join("%s %d" % item for item in sorted(near.items()))))
     writer = vtkXMLPolyDataWriter()
     writer.SetFileName(os.path.join(args.outdir, "semantic.vtp"))
     writer.SetInputData(result)

@@ -231,6 +231,38 @@ class SelfSimPythonTest(unittest.TestCase):
         gap = match.GetOutput().GetPointData().GetArray("SemanticMatchDistance")
         self.assertLess(max(gap.GetValue(i) for i in range(gap.GetNumberOfTuples())), 1e-12)
 
+    def test_semantic_example(self):
+        """Documentation/examples/semantic_metric.py on PSB human 1 (skipped without the data):
+        the metric from one upper arm comes back low on the other upper arm."""
+        psb = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "psb")
+        mesh = os.path.join(psb, "off", "1.off")
+        labels = os.path.join(psb, "labels_kalogerakis2010", "Human", "1_labels.txt")
+        if not (os.path.exists(mesh) and os.path.exists(labels)):
+            self.skipTest("PSB human 1 is not in ../shared/data")
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Documentation",
+                                        "examples"))
+        import semantic_metric
+        described, result, pick, names = semantic_metric.run(mesh, labels, "head", "upperarm")
+        metric = result.GetPointData().GetArray("SemanticMetric")
+        cell_labels = result.GetCellData().GetArray("SemanticLabel")
+        sideways = semantic_metric.axes(result)[2]
+        bounds = result.GetBounds()
+        centre = 0.5 * (bounds[2 * sideways] + bounds[2 * sideways + 1])
+        mine = result.GetPoint(pick)[sideways] > centre
+        top = max(metric.GetValue(v) for v in range(metric.GetNumberOfTuples()))
+        # The mean metric over each upper arm's vertices, and over the legs'.
+        totals = {}
+        for c in range(result.GetNumberOfCells()):
+            name = names[cell_labels.GetValue(c)]
+            x = result.GetPoint(result.GetCell(c).GetPointId(0))[sideways]
+            key = (name, (x > centre) == mine) if name == "upperarm" else (name, None)
+            value = metric.GetValue(result.GetCell(c).GetPointId(0)) / top
+            total, count = totals.get(key, (0.0, 0))
+            totals[key] = (total + value, count + 1)
+        mean = {key: total / count for key, (total, count) in totals.items()}
+        self.assertLess(mean[("upperarm", False)], 0.15)  # the other arm: near in the metric
+        self.assertGreater(mean[("lowerleg", None)], 3 * mean[("upperarm", False)])
+
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
         from vtkmodules.vtkCommonDataModel import vtkPolyData
