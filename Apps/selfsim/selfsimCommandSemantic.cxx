@@ -46,7 +46,8 @@ Runner AddSemanticCommand(CLI::App& parent)
   command->add_flag("--exact", options->Exact,
     "Exact polyhedral distances (CGAL; slower) instead of the heat method");
   command->add_flag("--extrinsic", options->Extrinsic,
-    "Heat method on the mesh's own triangles, not its intrinsic Delaunay triangulation");
+    "Heat method on the mesh's own triangles (at Crane et al.'s time h^2), not its intrinsic "
+    "Delaunay triangulation");
   command->add_flag("--raw", options->Raw, "Distances in mesh units (not divided by sqrt(area))");
   command->add_option("--seed", options->Seed, "Seed of the label samples (default 0)");
   command->add_option(
@@ -81,6 +82,10 @@ Runner AddSemanticCommand(CLI::App& parent)
       signature->SetMethodToExact();
     }
     signature->SetIntrinsicDelaunay(!options->Extrinsic);
+    if (options->Extrinsic)
+    {
+      signature->SetHeatTimeFactor(1.0); // the shorter default time is for intrinsic operators
+    }
     signature->SetNormalizeBySize(!options->Raw);
     signature->SetSeed(options->Seed);
     ShowProgress(signature, "semantic", options->Quiet);

@@ -16,6 +16,7 @@
 #include "vtkGeodesicFans.h"
 #include "vtkLabelBrushWidget.h"
 #include "vtkSimilarityDeform.h"
+#include "vtkSimilarityFilter.h"
 #include "vtkSimilaritySession.h"
 #include "vtkSurfaceCurveWidget.h"
 
@@ -84,8 +85,9 @@ private:
   void Export();
   // selfsimStudioFans.cxx
   void ToggleFanMode();
-  /// Picks the vertex at display (x, y) and shows its map; false when nothing is there.
-  bool FanPick(int x, int y);
+  /// Picks the vertex at display (x, y) and shows its map (hovering: only when the vertex or the
+  /// edited mesh changed since the map shown; force: always); false when nothing is there.
+  bool FanPick(int x, int y, bool force);
   void ShowFanSimilarity();
   void ShowEdited();
   /// A key in fan mode; true when the fan mode took it.
@@ -139,6 +141,10 @@ private:
   vtkNew<vtkSimilarityDeform> FanPush;
   bool FanDragging = false, FanDragMoved = false, FanLive = false;
   int FanDragY = 0;
+  /// The edited mesh's modification time when the shown map was computed.
+  vtkMTimeType FanShownTime = 0;
+  /// One smoothing filter, so that its traced surface stays cached between uses.
+  vtkNew<vtkSimilarityFilter> FanSmooth;
 };
 } // namespace studio
 } // namespace selfsim

@@ -34,6 +34,7 @@ namespace studio
 void Studio::ToggleFanMode()
 {
   this->FanMode = !this->FanMode;
+  this->FanDragging = this->FanDragMoved = false; // a drag never survives leaving the mode
   if (this->FanMode && !this->Edited)
   {
     // The edits change a copy: the signature, labels and session keep the mesh as loaded.
@@ -96,7 +97,7 @@ bool Studio::OnFanMouse(unsigned long event, int x, int y)
 {
   if (event == vtkCommand::LeftButtonPressEvent)
   {
-    this->FanDragging = this->FanPick(x, y);
+    this->FanDragging = this->FanPick(x, y, true);
     this->FanDragMoved = false;
     this->FanDragY = y;
     return this->FanDragging;
@@ -108,15 +109,24 @@ bool Studio::OnFanMouse(unsigned long event, int x, int y)
   }
   if (event == vtkCommand::MouseMoveEvent && this->FanLive)
   {
-    this->FanPick(x, y); // shows the map only when the vertex under the mouse changes
+    this->FanPick(x, y, false); // shows the map when the vertex or the mesh changed
     return false;
   }
   if (event == vtkCommand::LeftButtonReleaseEvent && this->FanDragging)
   {
     this->FanDragging = false;
-    if (this->FanDragMoved && this->PreviewFanPush(y - this->FanDragY))
+    if (!this->FanDragMoved)
+    {
+      return true; // a click
+    }
+    // Back where it started (or a failed preview): nothing to apply, the map shown again.
+    if (std::abs(y - this->FanDragY) >= 3 && this->PreviewFanPush(y - this->FanDragY))
     {
       this->CommitFanEdit(this->FanPush->GetOutput(), "drag");
+    }
+    else
+    {
+      this->ShowFanSimilarity();
     }
     return true;
   }
@@ -155,7 +165,7 @@ bool Studio::PreviewFanPush(int dy)
   return true;
 }
 
-bool Studio::FanPick(int x, int y)
+bool Studio::FanPick(int x, int y, bool force)
 {
   vtkNew<vtkCellPicker> picker;
   picker->SetTolerance(0.0005);
@@ -183,7 +193,7 @@ bool Studio::FanPick(int x, int y)
       this->FanVertex = id;
     }
   }
-  if (!this->FanLive || this->FanDragging || this->FanVertex != before)
+  if (force || this->FanVertex != before || this->Edited->GetMTime() != this->FanShownTime)
   {
     this->ShowFanSimilarity();
   }
@@ -199,6 +209,7 @@ void Studio::ShowFanSimilarity()
   const auto start = std::chrono::steady_clock::now();
   this->FanMap->SetSourceVertex(this->FanVertex);
   this->FanMap->Update();
+  this->FanShownTime = this->Edited->GetMTime();
   const double ms =
     1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (this->FanMap->GetErrorCode() != 0)
@@ -282,10 +293,11 @@ bool Studio::OnFanKey(const std::string& key)
   }
   else if (key == "o")
   {
-    edit = vtkSmartPointer<vtkSimilarityFilter>::New();
+    edit = this->FanSmooth.Get();
   }
   else if (key == "u")
   {
+    this->FanDragging = this->FanDragMoved = false;
     if (!this->FanUndo.empty())
     {
       this->Edited->DeepCopy(this->FanUndo.back());
@@ -340,9 +352,22 @@ void Studio::CommitFanEdit(vtkPolyData* out, const std::string& what)
   auto before = vtkSmartPointer<vtkPolyData>::New();
   before->DeepCopy(this->Edited);
   this->FanUndo.push_back(before);
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->DeepCopy(out->GetPoints());
-  this->Edited->SetPoints(points);
+  // New points only when they moved: painting keeps the geometry, so the traced surfaces of the
+  // fan filters stay cached.
+  bool moved = out->GetNumberOfPoints() != this->Edited->GetNumberOfPoints();
+  for (vtkIdType p = 0; !moved && p < out->GetNumberOfPoints(); ++p)
+  {
+    const double* a = out->GetPoint(p);
+    double b[3];
+    this->Edited->GetPoint(p, b);
+    moved = a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+  }
+  if (moved)
+  {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->DeepCopy(out->GetPoints());
+    this->Edited->SetPoints(points);
+  }
   if (vtkDataArray* colours = out->GetPointData()->GetArray("Colour"))
   {
     this->Edited->GetPointData()->AddArray(colours);

@@ -27,7 +27,8 @@ bool ReadFanOptions(vtkFieldData* field, FanOptions& options)
   const double S = spokes->GetComponent(0, 0), R = samples->GetComponent(0, 0);
   const double r = extent->GetComponent(0, 0);
   // The ranges vtkGeodesicFans allows.
-  if (!(S >= 3 && S <= 64 && R >= 1 && R <= 64 && r > 0.0 && std::isfinite(r)))
+  if (!(S >= 3 && S <= 64 && R >= 1 && R <= 64 && S == std::floor(S) && R == std::floor(R) &&
+        r > 0.0 && std::isfinite(r)))
   {
     return false;
   }

@@ -16,7 +16,8 @@ class vtkFieldData;
 namespace selfsim
 {
 /// The spokes, samples and extent (mesh units) of the fans whose field data this is; false
-/// (options unchanged) when one of the three arrays is missing, empty or out of range.
+/// (options unchanged) when one of the three arrays is missing, empty, out of range or (the
+/// counts) not an integer.
 SELFSIMFANS_EXPORT bool ReadFanOptions(vtkFieldData* field, FanOptions& options);
 } // namespace selfsim
 

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -43,10 +44,14 @@ struct SignalSpec
   double Weight = 1.0;
   /// `Name@scale`: one scale of a multi-scale signature (NaN: the whole array).
   double Scale = std::numeric_limits<double>::quiet_NaN();
+  /// The signal as given, with its weight ("1" when none was given): what FanSignals records.
+  std::string Typed;
 };
 
-/// "a,b:0.5" into names and weights; "" when it parses, else why not.
-std::string ParseSignals(const std::string& text, std::vector<SignalSpec>& specs)
+/// "a,b:0.5,S@0.4" into names, weights and scales; "" when it parses, else why not. A name
+/// that is a point array as it stands (isArray) is never split at its '@'.
+std::string ParseSignals(const std::string& text,
+  const std::function<bool(const std::string&)>& isArray, std::vector<SignalSpec>& specs)
 {
   specs.clear();
   std::stringstream stream(text);
@@ -62,6 +67,7 @@ std::string ParseSignals(const std::string& text, std::vector<SignalSpec>& specs
     SignalSpec spec;
     const size_t colon = item.rfind(':');
     spec.Name = item.substr(0, colon);
+    spec.Typed = spec.Name + ":" + (colon == std::string::npos ? "1" : item.substr(colon + 1));
     if (colon != std::string::npos)
     {
       const std::string weight = item.substr(colon + 1);
@@ -73,7 +79,7 @@ std::string ParseSignals(const std::string& text, std::vector<SignalSpec>& specs
       }
     }
     const size_t at = spec.Name.rfind('@');
-    if (at != std::string::npos)
+    if (at != std::string::npos && !isArray(spec.Name))
     {
       const std::string scale = spec.Name.substr(at + 1);
       char* end = nullptr;
@@ -82,6 +88,10 @@ std::string ParseSignals(const std::string& text, std::vector<SignalSpec>& specs
       if (scale.empty() || *end != '\0' || !std::isfinite(spec.Scale) || spec.Name.empty())
       {
         return "the signal '" + item + "' has no scale (a number) after its '@'";
+      }
+      if (spec.Name == "geometry")
+      {
+        return "the signal '" + item + "': geometry has no scales";
       }
     }
     specs.push_back(spec);
@@ -123,7 +133,11 @@ int vtkGeodesicFans::RequestData(
     return 0;
   };
   std::vector<SignalSpec> specs;
-  const std::string parseProblem = ParseSignals(this->Signals ? this->Signals : "", specs);
+  const std::string parseProblem = ParseSignals(
+    this->Signals ? this->Signals : "",
+    [input](const std::string& name)
+    { return input && input->GetPointData()->GetArray(name.c_str()) != nullptr; },
+    specs);
   if (!parseProblem.empty())
   {
     return fail("No fans: " + parseProblem + ".");
@@ -304,14 +318,7 @@ int vtkGeodesicFans::RequestData(
   names->SetName("FanSignals");
   for (const SignalSpec& spec : specs)
   {
-    std::ostringstream text;
-    text << spec.Name;
-    if (!std::isnan(spec.Scale))
-    {
-      text << "@" << spec.Scale;
-    }
-    text << ":" << spec.Weight;
-    names->InsertNextValue(text.str());
+    names->InsertNextValue(spec.Typed);
   }
   field->AddArray(names);
   this->UpdateProgress(1.0);

@@ -17,8 +17,10 @@
  * frame of its own spoke), point arrays of the input, and `Name@scale`, one scale of a
  * multi-scale signature (the convention of Algorithms.md §1.1: `Name` with the field array
  * `NameScales`; read between the bracketing scales as every SelfSim filter reads one), each
- * optionally with `:weight` (default 1), e.g. `geometry,Curvature:0.5,SSDS@0.4:2`. An array's
- * components are normalised by their range over the mesh.
+ * optionally with `:weight` (default 1), e.g. `geometry,Curvature:0.5,SSDS@0.4:2` (a point
+ * array whose own name holds an '@' is read as it stands; names cannot hold ',' or ':'). An
+ * array's components are normalised by their range over the mesh. `FanSignals` records each
+ * signal as given, with its weight.
  *
  * Output: the input with
  * - point `FanValues` (float, S·R·d components; sample j of spoke s at (s·R + j)·d: the d

@@ -22,6 +22,14 @@ double TriangleArea(double a, double b, double c)
   return product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
 }
 
+/// A face too flat for its cotangents: twice its area at most 1e-14 of its longest side squared
+/// (the extrinsic operators' threshold; Heron's formula cannot resolve flatter ones).
+bool Degenerate(double a, double b, double c, double area)
+{
+  const double longest = std::max({ a, b, c });
+  return !(2.0 * area > 1e-14 * longest * longest);
+}
+
 /// The cotangent of the angle opposite side a in a triangle of sides a, b, c (area > 0).
 double CotangentOpposite(double a, double b, double c, double area)
 {
@@ -188,6 +196,7 @@ IntrinsicTriangulation IntrinsicDelaunay(const VertexMatrix& V, const FaceMatrix
       }
     }
   }
+  result.Delaunay = queue.empty();
   result.Faces = mesh.F;
   result.Lengths = mesh.L;
   return result;
@@ -209,11 +218,17 @@ SparseMatrix IntrinsicCotangentLaplacian(const IntrinsicTriangulation& triangula
   const FaceMatrix& F = triangulation.Faces;
   const Eigen::MatrixXd& L = triangulation.Lengths;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<size_t>(F.rows()) * 12);
+  entries.reserve(static_cast<size_t>(F.rows()) * 12 + static_cast<size_t>(vertices));
+  // Every diagonal entry stored, also of vertices in no (or only degenerate) faces: the heat
+  // method replaces such rows by the identity and needs the entry there.
+  for (int v = 0; v < vertices; ++v)
+  {
+    entries.emplace_back(v, v, 0.0);
+  }
   for (Eigen::Index f = 0; f < F.rows(); ++f)
   {
     const double area = TriangleArea(L(f, 0), L(f, 1), L(f, 2));
-    if (!(area > 0.0))
+    if (Degenerate(L(f, 0), L(f, 1), L(f, 2), area))
     {
       continue;
     }
@@ -243,7 +258,7 @@ SparseMatrix IntrinsicGradient(const IntrinsicTriangulation& triangulation, int 
   for (Eigen::Index f = 0; f < faces; ++f)
   {
     const double area = TriangleArea(L(f, 0), L(f, 1), L(f, 2));
-    if (!(area > 0.0))
+    if (Degenerate(L(f, 0), L(f, 1), L(f, 2), area))
     {
       continue;
     }

@@ -29,17 +29,22 @@ struct IntrinsicTriangulation
   FaceMatrix Faces;
   /// #F×3: Lengths(f, c) is the length of the edge opposite corner c of face f.
   Eigen::MatrixXd Lengths;
-  /// How many flips made it Delaunay.
+  /// How many edges were flipped.
   int Flips = 0;
+  /// False when the flips stopped at their cap (100 per face) before every flippable edge was
+  /// Delaunay (only rounding between nearly co-circular diagonals could cause it).
+  bool Delaunay = true;
 };
 
 /// The intrinsic Delaunay triangulation of (V #V×3, F #F×3). Boundary edges, edges of more than
-/// two faces, edges between faces of opposite orientation and degenerate faces are not flipped.
+/// two faces, edges between faces that run along them in the same direction and edges of
+/// degenerate faces are not flipped, so the weights of those edges may stay negative.
 SELFSIMMESH_EXPORT IntrinsicTriangulation IntrinsicDelaunay(
   const VertexMatrix& V, const FaceMatrix& F);
 
 /// The cotangent Laplacian of a triangulation given by its edge lengths (#V×#V; negative
-/// semi-definite, the convention of selfsim::CotangentLaplacian).
+/// semi-definite, the convention of selfsim::CotangentLaplacian; every diagonal entry stored;
+/// degenerate faces, as the extrinsic operators define them, left out).
 SELFSIMMESH_EXPORT SparseMatrix IntrinsicCotangentLaplacian(
   const IntrinsicTriangulation& triangulation, int vertices);
 

@@ -53,6 +53,7 @@ Eigen::MatrixXd ExactSemanticDistances(const VertexMatrix& V, const FaceMatrix& 
   Eigen::MatrixXd distances(V.rows(), sets);
   std::atomic<int> done{ 0 };
   std::atomic<bool> stop{ false };
+  std::string failure; // the first error of a worker (an exception must not leave the loop)
   // A set per thread: each has its own sequence tree over the shared (read-only) mesh.
 #pragma omp parallel for schedule(dynamic, 1)
   for (int set = 0; set < sets; ++set)
@@ -63,23 +64,36 @@ Eigen::MatrixXd ExactSemanticDistances(const VertexMatrix& V, const FaceMatrix& 
       distances.col(set).setConstant(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
-    ShortestPaths paths(mesh);
-    for (const SurfacePoint& point : own)
+    try
     {
-      const Eigen::Vector3d x = SurfacePosition(V, F, point);
-      // Located again in CGAL's own corner order of the face.
-      const auto location = CGAL::Polygon_mesh_processing::locate_in_face(
-        Kernel::Point_3(x[0], x[1], x[2]), faces[static_cast<size_t>(point.Face)], mesh);
-      paths.add_source_point(location.first, location.second);
+      ShortestPaths paths(mesh);
+      for (const SurfacePoint& point : own)
+      {
+        const Eigen::Vector3d x = SurfacePosition(V, F, point);
+        // Located again in CGAL's own corner order of the face.
+        const auto location = CGAL::Polygon_mesh_processing::locate_in_face(
+          Kernel::Point_3(x[0], x[1], x[2]), faces[static_cast<size_t>(point.Face)], mesh);
+        paths.add_source_point(location.first, location.second);
+      }
+      paths.build_sequence_tree();
+      for (Eigen::Index v = 0; v < V.rows(); ++v)
+      {
+        const Mesh::Vertex_index vertex = vertices[static_cast<size_t>(v)];
+        const double d = mesh.is_isolated(vertex)
+          ? -1.0
+          : CGAL::to_double(paths.shortest_distance_to_source_points(vertex).first);
+        distances(v, set) = d >= 0.0 ? d : std::numeric_limits<double>::infinity();
+      }
     }
-    paths.build_sequence_tree();
-    for (Eigen::Index v = 0; v < V.rows(); ++v)
+    catch (const std::exception& error) // CGAL's failed preconditions throw, as may allocation
     {
-      const Mesh::Vertex_index vertex = vertices[static_cast<size_t>(v)];
-      const double d = mesh.is_isolated(vertex)
-        ? -1.0
-        : CGAL::to_double(paths.shortest_distance_to_source_points(vertex).first);
-      distances(v, set) = d >= 0.0 ? d : std::numeric_limits<double>::infinity();
+#pragma omp critical(selfsimExactGeodesicsFailure)
+      if (failure.empty())
+      {
+        failure = error.what();
+      }
+      stop = true;
+      continue;
     }
     const int finished = ++done;
     if (progress && omp_get_thread_num() == 0) // progress only from the calling thread
@@ -89,6 +103,10 @@ Eigen::MatrixXd ExactSemanticDistances(const VertexMatrix& V, const FaceMatrix& 
         stop = true;
       }
     }
+  }
+  if (!failure.empty())
+  {
+    throw Error("exact distances failed: " + failure);
   }
   if (stop)
   {

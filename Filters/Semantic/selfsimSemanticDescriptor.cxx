@@ -109,6 +109,7 @@ Eigen::MatrixXd HeatSemanticDistances(const HeatGeodesicSolver& solver, const Fa
   }
   const int labels = static_cast<int>(samples.size());
   Eigen::MatrixXd distances(vertices, labels);
+  std::string failure; // the first error of a worker (an exception must not leave the loop)
   // A label per thread: the solves are independent back-substitutions of one factorisation.
 #pragma omp parallel for schedule(dynamic, 1)
   for (int label = 0; label < labels; ++label)
@@ -119,16 +120,31 @@ Eigen::MatrixXd HeatSemanticDistances(const HeatGeodesicSolver& solver, const Fa
       distances.col(label).setConstant(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
-    std::vector<int> sources;
-    for (const SurfacePoint& point : own)
+    try
     {
-      Eigen::Index corner = 0;
-      point.Barycentric.maxCoeff(&corner);
-      sources.push_back(F(point.Face, static_cast<int>(corner)));
+      std::vector<int> sources;
+      for (const SurfacePoint& point : own)
+      {
+        Eigen::Index corner = 0;
+        point.Barycentric.maxCoeff(&corner);
+        sources.push_back(F(point.Face, static_cast<int>(corner)));
+      }
+      std::sort(sources.begin(), sources.end());
+      sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+      distances.col(label) = solver.Compute(sources);
     }
-    std::sort(sources.begin(), sources.end());
-    sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
-    distances.col(label) = solver.Compute(sources);
+    catch (const std::exception& error)
+    {
+#pragma omp critical(selfsimHeatSemanticFailure)
+      if (failure.empty())
+      {
+        failure = error.what();
+      }
+    }
+  }
+  if (!failure.empty())
+  {
+    throw Error("heat-method distances failed: " + failure);
   }
   return distances;
 }

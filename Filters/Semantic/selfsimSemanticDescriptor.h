@@ -6,7 +6,8 @@
  * Bonneel, Lavoué and Vandeborre, "Continuous semantic description of 3D meshes", 2016).
  *
  * No VTK inside. A labeling gives every face a label in [0, L) or −1 (unlabeled). Label ℓ gets
- * round(10 + 100·area(ℓ)/area(mesh)) samples (none when it has no face): faces drawn with
+ * round(10 + 100·area(ℓ)/area(mesh)) samples (none when it has no face, or its faces have no
+ * area): faces drawn with
  * probability proportional to their area among ℓ's faces, a uniform point inside each, from a
  * generator seeded with (seed, ℓ) and implemented here, so the samples are the same on every
  * platform and do not change when another label is added. d_ℓ(v) is the geodesic distance
@@ -54,8 +55,9 @@ SELFSIMSEMANTIC_EXPORT Eigen::MatrixXd HeatSemanticDistances(const HeatGeodesicS
  * Reads part labels in the text format of Kalogerakis et al. 2010 (the PSB labels): a label
  * name on a line, the next line its 1-based face ids, repeated. Into names (in the order of
  * first appearance; a name repeated later adds faces to the same label) and faceLabels (#faces
- * entries, the index into names). Returns "" or what is wrong: a face id outside [1, faces], a
- * face listed twice, faces that no label lists, an empty name, a name without a face line.
+ * entries, the index into names). Blank lines are skipped. Returns "" or what is wrong: a face id
+ * outside [1, faces] or not a number, a face listed twice, faces that no label lists, face ids
+ * where a name belongs, a name without a face line, no label at all.
  */
 SELFSIMSEMANTIC_EXPORT std::string ReadKalogerakisLabels(
   std::istream& in, int faces, std::vector<std::string>& names, std::vector<int>& faceLabels);

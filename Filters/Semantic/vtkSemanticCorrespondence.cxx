@@ -67,7 +67,12 @@ int vtkSemanticCorrespondence::RequestData(
     return fail("No correspondence: both meshes need the point array SemanticDistance (run "
                 "vtkSemanticSignature on each, with the same LabelSet).");
   }
-  if (LabelSetOf(input) != LabelSetOf(target) || LabelSetOf(input).empty())
+  if (LabelSetOf(input).empty() || LabelSetOf(target).empty())
+  {
+    return fail("No correspondence: a descriptor has no field SemanticLabelSet (the labels of its "
+                "components); make both with vtkSemanticSignature.");
+  }
+  if (LabelSetOf(input) != LabelSetOf(target))
   {
     return fail("No correspondence: the two descriptors were made with different label sets "
                 "(field SemanticLabelSet); describe both meshes with the same LabelSet.");

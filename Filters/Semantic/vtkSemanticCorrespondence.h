@@ -11,7 +11,8 @@
  *
  * Inputs: port 0, the mesh to match from; port 1 (SetTargetData / SetTargetConnection), the
  * mesh to match to. Both need `SemanticDistance` and the same field `SemanticLabelSet` (the
- * components' labels, in order: describe both with the same LabelSet).
+ * components' labels, in order: describe both with the same LabelSet), and should be described
+ * alike otherwise (both normalised by size, the default, or both raw: not checked).
  *
  * Output: input 0 with
  * - point `SemanticMatch` (vtkIdType): the target's point nearest in descriptor space, −1 for

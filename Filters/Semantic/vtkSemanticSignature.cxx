@@ -229,7 +229,7 @@ int vtkSemanticSignature::RequestData(
   descriptor->SetName("SemanticDistance");
   descriptor->SetNumberOfComponents(labels);
   descriptor->SetNumberOfTuples(points);
-  // Points in no triangle have no distance.
+  // Every point is a vertex of the converted mesh; this fill only guards the copy below.
   descriptor->Fill(std::numeric_limits<double>::quiet_NaN());
   for (int l = 0; l < labels; ++l)
   {

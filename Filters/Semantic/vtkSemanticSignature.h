@@ -10,7 +10,8 @@
  * inside a face, seeded: the same samples on every run and platform), and d_ℓ(p) is the
  * geodesic distance from p to the nearest sample: by the heat method (Method Heat, the default:
  * one factorisation of the mesh, cached while its points and cells stay the same, one solve per
- * label; samples enter at their face's nearest corner), or exactly on the polyhedron (Method
+ * label; each sample enters as the corner of its face with its largest barycentric weight), or
+ * exactly on the polyhedron (Method
  * Exact: CGAL's Surface_mesh_shortest_path, samples inside their faces; much slower, for
  * reference and small meshes; it needs a manifold surface). Sparse samples
  * keep the descriptor robust to segment boundaries drawn a little off: inside its own region
@@ -25,7 +26,8 @@
  * Output: the input with
  * - point `SemanticDistance` (double, one component per label of the set, each named after its
  *   label): d_ℓ, divided by √area(mesh) when NormalizeBySize is on (unitless; else mesh units);
- *   +∞ on a connected component that holds no sample of ℓ; NaN for a label the mesh lacks;
+ *   +∞ on a connected component that holds no sample of ℓ (and at points in no triangle); NaN
+ *   for a label the mesh lacks;
  * - field `SemanticLabelSet` (strings: the components' labels in order), `SemanticSampleCount`
  *   (int per label of the set) and `SemanticNormalization` (double: the length d_ℓ was divided
  *   by, 1 without normalisation).

@@ -8,7 +8,9 @@
 // (factorisation done once, outside the time), the isoline of every sample radius cut from the
 // faces within the extent, and on each isoline the point at each spoke's polar angle in the
 // centre's tangent plane (spoke 0 along the same polar base). Its samples are compared with the
-// straightest-geodesic ones (the mean distance, as a fraction of the extent).
+// straightest-geodesic ones (the mean distance, as a fraction of the extent); that offset mixes
+// the two constructions' parametrisations (projected tangent-plane angles, interpolated linearly
+// along each isoline segment, against conformal angles) with the heat method's own error.
 //
 // Usage: BenchFans [--quick]   (without ../shared/data: the icosphere only)
 #include "selfsimBenchTiming.h"

@@ -663,14 +663,42 @@ TEST(GeodesicFans, OneScaleOfAMultiScaleSignature)
   vtkSmartPointer<vtkPolyData> last = fansOf("Wave@7");
   vtkSmartPointer<vtkPolyData> first = fansOf("Wave@0");
   ASSERT_TRUE(last && first);
-  EXPECT_EQ(last->GetPointData()->GetArray("FanValues")->GetRange(5)[1],
-    first->GetPointData()->GetArray("FanValues")->GetRange(5)[1]);
+  vtkDataArray* lastValues = last->GetPointData()->GetArray("FanValues");
+  vtkDataArray* firstValues = first->GetPointData()->GetArray("FanValues");
+  double apart = 0.0;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    for (int c = 0; c < lastValues->GetNumberOfComponents(); ++c)
+    {
+      apart =
+        std::max(apart, std::abs(lastValues->GetComponent(v, c) - firstValues->GetComponent(v, c)));
+    }
+  }
+  EXPECT_EQ(apart, 0.0);
+  // A point array whose own name holds an '@' is read as it stands.
+  vtkNew<vtkDoubleArray> literal;
+  literal->DeepCopy(mix);
+  literal->SetName("Mix@2");
+  mesh->GetPointData()->AddArray(literal);
+  vtkSmartPointer<vtkPolyData> named = fansOf("geometry,Mix@2:2");
+  ASSERT_TRUE(named);
+  vtkDataArray* c = named->GetPointData()->GetArray("FanValues");
+  double worstNamed = 0.0;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    for (int k = 0; k < c->GetNumberOfComponents(); ++k)
+    {
+      worstNamed = std::max(worstNamed, std::abs(c->GetComponent(v, k) - b->GetComponent(v, k)));
+    }
+  }
+  EXPECT_EQ(worstNamed, 0.0);
   // Errors: a scale that is no number, a plain array without scales, an unknown signature.
   EXPECT_FALSE(fansOf("Wave@"));
   EXPECT_FALSE(fansOf("Wave@large"));
   EXPECT_FALSE(fansOf("Mix@0.5"));
   EXPECT_FALSE(fansOf("Nothing@0.5"));
   EXPECT_FALSE(fansOf("@0.5"));
+  EXPECT_FALSE(fansOf("geometry@0.5")); // geometry has no scales
 }
 
 TEST(FanSpokes, StraightPolylinesOnAPlaneAndCutAtTheBoundary)
@@ -722,6 +750,38 @@ TEST(FanSpokes, StraightPolylinesOnAPlaneAndCutAtTheBoundary)
       EXPECT_NEAR((x - p).norm(), arc->GetTuple1(ids->GetId(i)), 1e-9);
     }
   }
+  // Every sample lies on the polyline of its own spoke (the SpokeId of vertex cells and lines).
+  std::vector<std::vector<Eigen::Vector3d>> polylines(8);
+  const vtkIdType vertexCells = out->GetNumberOfVerts();
+  lines->InitTraversal();
+  for (vtkIdType line = 0; lines->GetNextCell(ids); ++line)
+  {
+    const int s = static_cast<int>(spoke->GetComponent(vertexCells + line, 0));
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      Eigen::Vector3d x;
+      out->GetPoint(ids->GetId(i), x.data());
+      polylines[static_cast<size_t>(s)].push_back(x);
+    }
+  }
+  vtkCellArray* verts = out->GetVerts();
+  verts->InitTraversal();
+  for (vtkIdType cell = 0; verts->GetNextCell(ids); ++cell)
+  {
+    Eigen::Vector3d x;
+    out->GetPoint(ids->GetId(0), x.data());
+    const std::vector<Eigen::Vector3d>& own =
+      polylines[static_cast<size_t>(spoke->GetComponent(cell, 0))];
+    double nearest = 1e300;
+    for (size_t i = 1; i < own.size(); ++i)
+    {
+      const Eigen::Vector3d a = own[i - 1], e = own[i] - own[i - 1];
+      const double t = std::clamp((x - a).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+      nearest = std::min(nearest, (a + t * e - x).norm());
+    }
+    EXPECT_LT(nearest, 1e-9) << "sample cell " << cell;
+  }
+
   // Near the edge x = 1: the spokes towards it end on the boundary, and their samples beyond it
   // are missing (as FanMask says).
   const int edge = Nearest(plane.Vertices, Eigen::Vector3d(0.95, 0.0, 0.0));
@@ -1018,4 +1078,57 @@ TEST(GeodesicFans, ExtentBeyondTheMeshIsMaskedNotInvented)
   filter->SetExtent(0.5);
   filter->Update();
   EXPECT_EQ(filter->GetErrorCode(), 0u);
+}
+
+TEST(GeodesicFans, CachedSurfaceFollowsTheGeometry)
+{
+  // The traced surface is cached on the points and cells: moving the points in place (and
+  // saying so) must give new fans, changing only an attribute must not change them.
+  TriangleMesh torus = test::Torus(24, 12, 1.0, 0.4);
+  torus.Vertices.col(0) *= 1.3;
+  vtkSmartPointer<vtkPolyData> mesh = test::ToPolyData(torus);
+  vtkNew<vtkGeodesicFans> fans;
+  fans->SetInputData(mesh);
+  fans->SetNumberOfSpokes(6);
+  fans->SetSamplesPerSpoke(3);
+  fans->Update();
+  vtkNew<vtkFloatArray> before;
+  before->DeepCopy(fans->GetOutput()->GetPointData()->GetArray("FanValues"));
+  vtkNew<vtkDoubleArray> colour;
+  colour->SetName("Unused");
+  colour->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  colour->Fill(1.0);
+  mesh->GetPointData()->AddArray(colour);
+  mesh->Modified();
+  fans->Update();
+  vtkDataArray* same = fans->GetOutput()->GetPointData()->GetArray("FanValues");
+  double unchanged = 0.0;
+  for (vtkIdType i = 0; i < before->GetNumberOfValues(); ++i)
+  {
+    unchanged = std::max(unchanged,
+      std::abs(before->GetValue(i) -
+        same->GetComponent(
+          i / same->GetNumberOfComponents(), static_cast<int>(i % same->GetNumberOfComponents()))));
+  }
+  EXPECT_EQ(unchanged, 0.0);
+  // Squash the torus in z in place: the geometry signal's normal components change.
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    mesh->GetPoint(v, x);
+    x[2] *= 0.5;
+    mesh->GetPoints()->SetPoint(v, x);
+  }
+  mesh->GetPoints()->Modified();
+  fans->Update();
+  vtkDataArray* after = fans->GetOutput()->GetPointData()->GetArray("FanValues");
+  double changed = 0.0;
+  for (vtkIdType i = 0; i < before->GetNumberOfValues(); ++i)
+  {
+    changed = std::max(changed,
+      std::abs(before->GetValue(i) -
+        after->GetComponent(i / after->GetNumberOfComponents(),
+          static_cast<int>(i % after->GetNumberOfComponents()))));
+  }
+  EXPECT_GT(changed, 1e-3);
 }

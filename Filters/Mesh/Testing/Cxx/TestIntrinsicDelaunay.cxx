@@ -88,16 +88,20 @@ TEST(IntrinsicDelaunay, ObtuseGridBecomesDelaunay)
   const Eigen::VectorXd areas = IntrinsicFaceAreas(triangulation);
   EXPECT_NEAR(areas.sum(), FaceAreas(grid.Vertices, grid.Faces).sum(), 1e-12);
   EXPECT_GT(areas.minCoeff(), 0.0);
-  // Flat: u = x has a unit gradient on every intrinsic face (in its own layout).
+  // Flat: u = x and u = y have orthogonal unit gradients on every intrinsic face (in its own
+  // layout), which a layout that is not isometric would not give.
   const SparseMatrix G = IntrinsicGradient(triangulation, n);
-  const Eigen::VectorXd gradient = G * grid.Vertices.col(0);
+  const Eigen::VectorXd gx = G * grid.Vertices.col(0), gy = G * grid.Vertices.col(1);
   const Eigen::Index faces = triangulation.Faces.rows();
   double worst = 0.0;
   for (Eigen::Index f = 0; f < faces; ++f)
   {
-    worst = std::max(worst, std::abs(std::hypot(gradient[f], gradient[f + faces]) - 1.0));
+    worst = std::max(worst, std::abs(std::hypot(gx[f], gx[f + faces]) - 1.0));
+    worst = std::max(worst, std::abs(std::hypot(gy[f], gy[f + faces]) - 1.0));
+    worst = std::max(worst, std::abs(gx[f] * gy[f] + gx[f + faces] * gy[f + faces]));
   }
   EXPECT_LT(worst, 1e-9);
+  EXPECT_TRUE(triangulation.Delaunay);
   // Every intrinsic edge is no longer than the straight segment between its ends could be: in
   // the plane, an intrinsic edge is that segment.
   double lengthError = 0.0;
@@ -134,5 +138,34 @@ TEST(IntrinsicDelaunay, ObtuseGridBecomesDelaunay)
   std::printf("sheared grid: worst relative heat error beyond 0.2: extrinsic %.4f, intrinsic "
               "Delaunay %.4f (%d flips)\n",
     worstExtrinsic, worstIntrinsic, triangulation.Flips);
+  EXPECT_LT(worstIntrinsic, 0.1); // measured 0.032 (extrinsic: 0.94)
   EXPECT_LT(worstIntrinsic, worstExtrinsic);
+}
+
+TEST(IntrinsicDelaunay, StrayPointsAndBoundariesKeepTheHeatMethodWorking)
+{
+  // An unreferenced point, and an open sheared grid (its boundary edges are never flipped): the
+  // intrinsic operators still store every diagonal entry, so the factorisations succeed and the
+  // stray point is unreachable.
+  TriangleMesh grid = ShearedGrid(10, 10, 0.05, 0.02, 0.045);
+  const int n = grid.NumberOfVertices();
+  grid.Vertices.conservativeResize(n + 1, 3);
+  grid.Vertices.row(n) << 5.0, 5.0, 5.0;
+  HeatGeodesicSolver solver;
+  ASSERT_TRUE(solver.Precompute(grid.Vertices, grid.Faces, 1.0, true));
+  const Eigen::VectorXd d = solver.Compute({ 0 });
+  EXPECT_EQ(d[0], 0.0);
+  EXPECT_TRUE(std::isinf(d[n]));
+  EXPECT_TRUE(d.head(n).allFinite());
+  const SparseMatrix L =
+    IntrinsicCotangentLaplacian(IntrinsicDelaunay(grid.Vertices, grid.Faces), n + 1);
+  for (int v = 0; v <= n; ++v)
+  {
+    bool stored = false;
+    for (SparseMatrix::InnerIterator it(L, v); it; ++it)
+    {
+      stored = stored || it.row() == v;
+    }
+    EXPECT_TRUE(stored) << v;
+  }
 }

@@ -112,18 +112,22 @@ TEST(SemanticDescriptor, SampleCountsAndDeterminism)
     moved += other[0][i].Face != samples[0][i].Face;
   }
   EXPECT_GT(moved, static_cast<int>(samples[0].size()) / 2);
+  // Split label 0 (sampled first): label 1's samples must not move, which a single random stream
+  // shared by the labels would not give.
   for (size_t f = 0; f < labels.size(); ++f)
   {
-    if (labels[f] == 1 && sphere.Vertices(sphere.Faces(static_cast<Eigen::Index>(f), 0), 0) > 0.5)
+    if (labels[f] == 0 && sphere.Vertices(sphere.Faces(static_cast<Eigen::Index>(f), 0), 0) > 0.5)
     {
       labels[f] = 2;
     }
   }
   const auto split = SampleLabels(sphere.Vertices, sphere.Faces, labels, 3, 7);
-  ASSERT_EQ(split[0].size(), samples[0].size());
-  for (size_t i = 0; i < samples[0].size(); ++i)
+  ASSERT_FALSE(split[2].empty());
+  ASSERT_EQ(split[1].size(), samples[1].size());
+  for (size_t i = 0; i < samples[1].size(); ++i)
   {
-    EXPECT_EQ(split[0][i].Face, samples[0][i].Face);
+    EXPECT_EQ(split[1][i].Face, samples[1][i].Face);
+    EXPECT_EQ(split[1][i].Barycentric, samples[1][i].Barycentric);
   }
   // Bad labelings.
   labels[0] = 3;
@@ -180,6 +184,7 @@ TEST(SemanticDescriptor, ExactDistancesOnAPlane)
   }
   EXPECT_GT(compared, plane.NumberOfVertices() / 2);
   EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(heatSum / compared, 0.15); // measured 0.123: the heat method's smoothing at t = h²
   std::printf(
     "plane: exact max error %.2g, heat mean error %.4f (side 2)\n", worst, heatSum / compared);
 }
@@ -201,6 +206,12 @@ TEST(SemanticDescriptor, DistancesFollowGreatCircles)
     const Eigen::MatrixXd heat =
       HeatSemanticDistances(solver, sphere.Faces, samples, sphere.NumberOfVertices());
     const Eigen::MatrixXd exact = ExactSemanticDistances(sphere.Vertices, sphere.Faces, samples);
+    // The filter's default: intrinsic Delaunay operators, a quarter of h².
+    HeatGeodesicSolver defaults;
+    ASSERT_TRUE(defaults.Precompute(sphere.Vertices, sphere.Faces, 0.25, true));
+    const Eigen::MatrixXd filterDefault =
+      HeatSemanticDistances(defaults, sphere.Faces, samples, sphere.NumberOfVertices());
+    double defaultSum = 0.0;
     ASSERT_EQ(heat.cols(), 2);
     double heatSum = 0.0, exactSum = 0.0, heatWorst = 0.0, exactWorst = 0.0;
     for (int v = 0; v < sphere.NumberOfVertices(); ++v)
@@ -217,18 +228,23 @@ TEST(SemanticDescriptor, DistancesFollowGreatCircles)
         }
         heatSum += std::abs(heat(v, l) - arc);
         exactSum += std::abs(exact(v, l) - arc);
+        defaultSum += std::abs(filterDefault(v, l) - arc);
         heatWorst = std::max(heatWorst, std::abs(heat(v, l) - arc));
         exactWorst = std::max(exactWorst, std::abs(exact(v, l) - arc));
       }
     }
     const double heatMean = heatSum / (2.0 * sphere.NumberOfVertices());
     const double exactMean = exactSum / (2.0 * sphere.NumberOfVertices());
+    const double defaultMean = defaultSum / (2.0 * sphere.NumberOfVertices());
+    std::printf("icosphere level %d: the filter's default (intrinsic, t = h^2/4) mean %.4f\n",
+      level, defaultMean);
     std::printf("icosphere level %d: |d - great circle| heat mean %.4f max %.4f, exact mean %.5f "
                 "max %.5f\n",
       level, heatMean, heatWorst, exactMean, exactWorst);
     // Measured: heat 0.090 / 0.045 (mean), exact 0.00025 / 0.00006.
     EXPECT_LT(heatMean, level == 4 ? 0.10 : 0.05);
     EXPECT_LT(exactMean, level == 4 ? 0.0005 : 0.00015);
+    EXPECT_LT(defaultMean, 0.6 * heatMean); // the shorter time is closer
     if (level == 5)
     {
       EXPECT_LT(heatMean, 0.6 * previousHeat);    // first order
@@ -286,10 +302,8 @@ TEST(SemanticSignature, FilterArraysInvarianceAndErrors)
   const double normalization =
     out->GetFieldData()->GetArray("SemanticNormalization")->GetComponent(0, 0);
   EXPECT_NEAR(normalization, std::sqrt(FaceAreas(sphere.Vertices, sphere.Faces).sum()), 1e-12);
-  // The north pole: far from the south (about π/2 over √(4π)), near the north; east absent.
-  const vtkIdType pole = 0;
-  double top[3];
-  mesh->GetPoint(pole, top);
+  // Far in the north, nearer the north's samples than the south's, and the other way round;
+  // east (absent) NaN everywhere.
   for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
   {
     const double* x = mesh->GetPoint(v);
@@ -454,7 +468,8 @@ TEST(SemanticDistanceMap, MetricFromAPoint)
 TEST(SemanticCorrespondence, FollowsThePartsAcrossScaleAndTessellation)
 {
   vtkSmartPointer<vtkPolyData> a = DescribedSphere(4, 1.0, "north,south");
-  // The same mesh scaled: the normalised descriptors are the same, every point finds itself.
+  // The same mesh scaled: the normalised descriptors are the same, so every point finds a match
+  // at distance 0 (itself, or a point with the very same descriptor).
   vtkNew<vtkSemanticCorrespondence> same;
   same->SetInputData(a);
   same->SetTargetData(DescribedSphere(4, 2.0, "north,south"));
