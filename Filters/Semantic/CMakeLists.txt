@@ -7,11 +7,13 @@ set(classes
 set(private_sources
   selfsimExactGeodesics.cxx
   selfsimSemanticDescriptor.cxx
-  selfsimSemanticMetric.cxx)
+  selfsimSemanticMetric.cxx
+  selfsimSemanticSegments.cxx)
 set(private_headers
   selfsimExactGeodesics.h
   selfsimSemanticDescriptor.h
-  selfsimSemanticMetric.h)
+  selfsimSemanticMetric.h
+  selfsimSemanticSegments.h)
 
 vtk_module_add_module(SelfSim::Semantic
   CLASSES ${classes}

@@ -518,3 +518,94 @@ TEST(SemanticCorrespondence, FollowsThePartsAcrossScaleAndTessellation)
   EXPECT_NE(mismatched->GetErrorCode(), 0u);
   EXPECT_EQ(mismatched->GetOutput()->GetNumberOfPoints(), 0);
 }
+
+#include "selfsimSemanticSegments.h"
+
+TEST(SemanticSegments, SegmentsOfLabelsAreConnectedPieces)
+{
+  // Caps (label 0) and an equatorial band (label 1): three segments, labels 0, 1, 0.
+  const TriangleMesh sphere = test::Icosphere(3);
+  std::vector<int> labels(static_cast<size_t>(sphere.NumberOfFaces()));
+  for (int f = 0; f < sphere.NumberOfFaces(); ++f)
+  {
+    const double z =
+      (sphere.Vertices(sphere.Faces(f, 0), 2) + sphere.Vertices(sphere.Faces(f, 1), 2) +
+        sphere.Vertices(sphere.Faces(f, 2), 2)) /
+      3.0;
+    labels[static_cast<size_t>(f)] = std::abs(z) < 0.3 ? 1 : 0;
+  }
+  labels[0] = -1; // an unlabeled face belongs to no segment
+  std::vector<int> segmentLabels;
+  const auto segments = SegmentsOfLabels(sphere.Faces, labels, segmentLabels);
+  ASSERT_EQ(segments.size(), 3u);
+  std::vector<int> sorted = segmentLabels;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<int>{ 0, 0, 1 }));
+  size_t faces = 0;
+  for (const auto& segment : segments)
+  {
+    faces += segment.size();
+  }
+  EXPECT_EQ(faces, labels.size() - 1);
+  labels.pop_back();
+  EXPECT_THROW(SegmentsOfLabels(sphere.Faces, labels, segmentLabels), Error);
+}
+
+TEST(SemanticSegments, FeaturesOfTwoHalvesOfAStrip)
+{
+  // A flat strip [-1, 1] × [-0.5, 0.5] cut at x = 0: from the left half's samples the distance to
+  // the right half is about the distance to the cut (uniform in [0, 1]: mean 1/2, standard
+  // deviation 1/√12, no skew, excess kurtosis −1.2) plus the gap to the nearest sample; to its
+  // own half, about the gap between its samples.
+  TriangleMesh strip = test::TriangularGrid(2.0, 0.02);
+  std::vector<int> keep;
+  for (int f = 0; f < strip.NumberOfFaces(); ++f)
+  {
+    bool inside = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      inside = inside && std::abs(strip.Vertices(strip.Faces(f, c), 1)) <= 0.5 + 1e-9;
+    }
+    if (inside)
+    {
+      keep.push_back(f);
+    }
+  }
+  FaceMatrix faces(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t i = 0; i < keep.size(); ++i)
+  {
+    faces.row(static_cast<Eigen::Index>(i)) = strip.Faces.row(keep[i]);
+  }
+  std::vector<int> labels(keep.size());
+  for (size_t f = 0; f < keep.size(); ++f)
+  {
+    const double x = (strip.Vertices(faces(f, 0), 0) + strip.Vertices(faces(f, 1), 0) +
+                       strip.Vertices(faces(f, 2), 0)) /
+      3.0;
+    labels[f] = x > 0.0;
+  }
+  std::vector<int> segmentLabels;
+  const auto segments = SegmentsOfLabels(faces, labels, segmentLabels);
+  ASSERT_EQ(segments.size(), 2u);
+  HeatGeodesicSolver solver;
+  ASSERT_TRUE(solver.Precompute(strip.Vertices, faces, 0.25, true));
+  const SegmentDistances distances =
+    MeasureSegments(strip.Vertices, faces, segments, solver, 3, false);
+  ASSERT_EQ(distances.NumberOfSegments(), 2);
+  const int left = segmentLabels[0] == 0 ? 0 : 1;
+  double features[8];
+  SegmentFeatures(distances, segmentLabels, 2, left, features);
+  std::printf("left half: own label mean %.3f; other label mean %.3f sd %.3f skew %.2f kurtosis "
+              "%.2f\n",
+    features[0], features[4], features[5], features[6], features[7]);
+  EXPECT_LT(features[0], 0.12);        // to its own samples
+  EXPECT_NEAR(features[4], 0.5, 0.12); // to the cut, plus a gap
+  EXPECT_NEAR(features[5], 1.0 / std::sqrt(12.0), 0.08);
+  EXPECT_NEAR(features[6], 0.0, 0.6);
+  EXPECT_NEAR(features[7], -1.2, 0.6);
+  // Both segments labeled 0: label 1 has no segment (NaN), label 0 is near everywhere.
+  SegmentFeatures(distances, { 0, 0 }, 2, left, features);
+  EXPECT_TRUE(std::isnan(features[4]) && std::isnan(features[7]));
+  EXPECT_LT(features[0], 0.12);
+  EXPECT_THROW(SegmentFeatures(distances, { 0 }, 2, left, features), Error);
+}
