@@ -22,11 +22,10 @@ import sys
 import selfsim
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
-from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+
+import picture
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 HAND = os.path.join(HERE, "..", "..", "..", "shared", "data", "odedstein-meshes",
@@ -61,24 +60,7 @@ def render(polydata, png_file, size, scalars=None, direct=False):
     actor.SetMapper(mapper)
     renderer = vtkRenderer()
     renderer.AddActor(actor)
-    renderer.SetBackground(1.0, 1.0, 1.0)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.AddRenderer(renderer)
-    window.SetSize(size, size)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.0, 0.0, 1.0)
-    camera.SetFocalPoint(0.0, 0.0, 0.0)
-    camera.SetViewUp(0.0, 1.0, 0.0)
-    renderer.ResetCamera()
-    camera.Zoom(1.3)
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    writer = vtkPNGWriter()
-    writer.SetFileName(png_file)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    picture.write_png(renderer, png_file, size, view_axis=2, up_axis=1, zoom=1.3)
 
 
 def main():

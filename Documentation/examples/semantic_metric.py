@@ -20,11 +20,10 @@ import sys
 import selfsim
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkFiltersCore import vtkContourFilter, vtkPolyDataNormals, vtkTubeFilter
-from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+
+import picture
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PSB = os.path.join(HERE, "..", "..", "..", "shared", "data", "psb")
@@ -61,26 +60,9 @@ def render(polydata, scalars, value_range, png_file, size, lines=None):
         line_actor.SetMapper(line_mapper)
         line_actor.GetProperty().SetColor(0.05, 0.05, 0.05)
         renderer.AddActor(line_actor)
-    renderer.SetBackground(1.0, 1.0, 1.0)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.AddRenderer(renderer)
-    window.SetSize(size, size)
     # Looking along the mesh's thinnest side, its longest side up.
     up, view, _ = axes(polydata)
-    camera = renderer.GetActiveCamera()
-    camera.SetFocalPoint(0.0, 0.0, 0.0)
-    camera.SetPosition(*[1.0 if d == view else 0.0 for d in range(3)])
-    camera.SetViewUp(*[1.0 if d == up else 0.0 for d in range(3)])
-    renderer.ResetCamera()
-    camera.Zoom(1.05)
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    writer = vtkPNGWriter()
-    writer.SetFileName(png_file)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    picture.write_png(renderer, png_file, size, view_axis=view, up_axis=up, zoom=1.05)
 
 
 def axes(polydata):
