@@ -46,6 +46,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(SELFSIM_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 # Exact polyhedral geodesics for the semantic descriptor (header-only CGAL 5.5, GPL).
 find_package(CGAL 5.5 REQUIRED)
+# The semantic labeling's classifier (XGBoost's C API, Debian's libxgboost-dev, Apache-2.0).
+# Not find_package(xgboost): Debian 12's XGBoost CMake package also declares the xgboost command
+# line tool, which is in another package (xgboost), and fails when that is not installed.
+find_path(SELFSIM_XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
+find_library(SELFSIM_XGBOOST_LIBRARY xgboost REQUIRED)
+add_library(xgboost::xgboost UNKNOWN IMPORTED)
+set_target_properties(xgboost::xgboost PROPERTIES IMPORTED_LOCATION "${SELFSIM_XGBOOST_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_XGBOOST_INCLUDE_DIR}")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 

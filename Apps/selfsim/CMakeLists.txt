@@ -7,6 +7,7 @@ add_executable(selfsim
   selfsimCommandCurves.cxx
   selfsimCommandFans.cxx
   selfsimCommandInfo.cxx
+  selfsimCommandLabel.cxx
   selfsimCommandReduce.cxx
   selfsimCommandRings.cxx
   selfsimCommandSegment.cxx

@@ -27,6 +27,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner fans = selfsim::app::AddFansCommand(app);
   selfsim::app::Runner edit = selfsim::app::AddEditCommand(app);
   selfsim::app::Runner semantic = selfsim::app::AddSemanticCommand(app);
+  selfsim::app::Runner label = selfsim::app::AddLabelCommand(app);
 
   try
   {
@@ -76,6 +77,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("semantic"))
   {
     return semantic();
+  }
+  if (app.got_subcommand("label"))
+  {
+    return label();
   }
   if (app.got_subcommand("rings"))
   {

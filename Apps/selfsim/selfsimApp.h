@@ -37,6 +37,7 @@ Runner AddCurvesCommand(CLI::App& parent);
 Runner AddFansCommand(CLI::App& parent);
 Runner AddEditCommand(CLI::App& parent);
 Runner AddSemanticCommand(CLI::App& parent);
+Runner AddLabelCommand(CLI::App& parent);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput

@@ -1,17 +1,26 @@
 set(classes
+  vtkSemanticClassifier
   vtkSemanticCorrespondence
   vtkSemanticDistanceMap
+  vtkSemanticLabeling
   vtkSemanticLabelReader
   vtkSemanticSignature)
 
 set(private_sources
   selfsimExactGeodesics.cxx
+  selfsimSemanticClassifier.cxx
   selfsimSemanticDescriptor.cxx
+  selfsimSemanticLabeling.cxx
+  selfsimSemanticMeshProblem.cxx
   selfsimSemanticMetric.cxx
   selfsimSemanticSegments.cxx)
 set(private_headers
   selfsimExactGeodesics.h
+  selfsimSemanticClassifier.h
   selfsimSemanticDescriptor.h
+  selfsimSemanticLabeling.h
+  selfsimSemanticMeshProblem.h
+  vtkSemanticClassifierInternals.h
   selfsimSemanticMetric.h
   selfsimSemanticSegments.h)
 
@@ -19,4 +28,5 @@ vtk_module_add_module(SelfSim::Semantic
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SelfSim::Semantic PRIVATE Eigen3::Eigen CGAL::CGAL OpenMP::OpenMP_CXX)
+vtk_module_link(SelfSim::Semantic PRIVATE Eigen3::Eigen CGAL::CGAL nlohmann_json::nlohmann_json
+  xgboost::xgboost OpenMP::OpenMP_CXX)

@@ -102,8 +102,49 @@ SegmentDistances MeasureSegments(const VertexMatrix& V, const FaceMatrix& F,
   return result;
 }
 
+void DistanceMoments(const std::vector<double>& values, double* out)
+{
+  // Moments over the finite values (a sample another component's segment cannot reach has +∞
+  // and is left out; none finite: NaN).
+  double sum = 0.0;
+  int count = 0;
+  for (double x : values)
+  {
+    if (std::isfinite(x))
+    {
+      sum += x;
+      ++count;
+    }
+  }
+  if (count == 0)
+  {
+    std::fill(out, out + 4, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  const double mean = sum / count;
+  double m2 = 0.0, m3 = 0.0, m4 = 0.0;
+  for (double x : values)
+  {
+    if (std::isfinite(x))
+    {
+      const double d = x - mean;
+      m2 += d * d;
+      m3 += d * d * d;
+      m4 += d * d * d * d;
+    }
+  }
+  m2 /= count;
+  m3 /= count;
+  m4 /= count;
+  out[0] = mean;
+  out[1] = std::sqrt(m2);
+  const double tiny = 1e-24 * std::max(1.0, mean * mean);
+  out[2] = m2 > tiny ? m3 / std::pow(m2, 1.5) : 0.0;
+  out[3] = m2 > tiny ? m4 / (m2 * m2) - 3.0 : 0.0;
+}
+
 void SegmentFeatures(const SegmentDistances& distances, const std::vector<int>& labeling,
-  int labels, int i, double* features)
+  int labels, int i, double* features, bool includeOwnSegment)
 {
   const int m = distances.NumberOfSegments();
   if (static_cast<int>(labeling.size()) != m || i < 0 || i >= m)
@@ -121,7 +162,7 @@ void SegmentFeatures(const SegmentDistances& distances, const std::vector<int>& 
     std::fill(values.begin(), values.end(), std::numeric_limits<double>::infinity());
     for (int j = 0; j < m; ++j)
     {
-      if (labeling[static_cast<size_t>(j)] != label)
+      if (labeling[static_cast<size_t>(j)] != label || (j == i && !includeOwnSegment))
       {
         continue;
       }
@@ -136,43 +177,34 @@ void SegmentFeatures(const SegmentDistances& distances, const std::vector<int>& 
       std::fill(out, out + 4, nan);
       continue;
     }
-    // Moments over the finite values (a sample another component's segment cannot reach has
-    // +∞ and is left out; none finite: NaN).
-    double sum = 0.0;
-    int count = 0;
-    for (double x : values)
-    {
-      if (std::isfinite(x))
-      {
-        sum += x;
-        ++count;
-      }
-    }
-    if (count == 0)
-    {
-      std::fill(out, out + 4, nan);
-      continue;
-    }
-    const double mean = sum / count;
-    double m2 = 0.0, m3 = 0.0, m4 = 0.0;
-    for (double x : values)
-    {
-      if (std::isfinite(x))
-      {
-        const double d = x - mean;
-        m2 += d * d;
-        m3 += d * d * d;
-        m4 += d * d * d * d;
-      }
-    }
-    m2 /= count;
-    m3 /= count;
-    m4 /= count;
-    out[0] = mean;
-    out[1] = std::sqrt(m2);
-    const double tiny = 1e-24 * std::max(1.0, mean * mean);
-    out[2] = m2 > tiny ? m3 / std::pow(m2, 1.5) : 0.0;
-    out[3] = m2 > tiny ? m4 / (m2 * m2) - 3.0 : 0.0;
+    DistanceMoments(values, out);
   }
+}
+
+Eigen::MatrixXd SegmentSignalMoments(
+  const SegmentDistances& distances, const FaceMatrix& F, const Eigen::MatrixXd& pointValues)
+{
+  const int m = distances.NumberOfSegments();
+  Eigen::MatrixXd moments(m, 4 * pointValues.cols());
+  for (Eigen::Index s = 0; s < pointValues.cols(); ++s)
+  {
+    const Eigen::VectorXd signal = pointValues.col(s);
+    for (int i = 0; i < m; ++i)
+    {
+      const std::vector<SurfacePoint>& samples = distances.Samples[static_cast<size_t>(i)];
+      std::vector<double> values(samples.size());
+      for (size_t k = 0; k < samples.size(); ++k)
+      {
+        values[k] = InterpolateAt(F, signal, samples[k]);
+      }
+      double out[4];
+      DistanceMoments(values, out);
+      for (int q = 0; q < 4; ++q)
+      {
+        moments(i, 4 * s + q) = out[q];
+      }
+    }
+  }
+  return moments;
 }
 } // namespace selfsim

@@ -69,10 +69,25 @@ inline int SegmentFeatureCount(int labels)
  * Segment i's features under labeling (a label in [0, labels) per segment): for each label ℓ,
  * at 4ℓ .. 4ℓ+3, the mean, standard deviation, skewness and excess kurtosis of its samples'
  * distances to ℓ (NaN ×4 for a label no segment has; skewness and kurtosis 0 when the
- * distances do not vary). features receives SegmentFeatureCount(labels) values.
+ * distances do not vary). features receives SegmentFeatureCount(labels) values. Without
+ * includeOwnSegment, segment i's distances to its own label are to the other segments of that
+ * label only (NaN when it has none).
  */
 SELFSIMSEMANTIC_EXPORT void SegmentFeatures(const SegmentDistances& distances,
-  const std::vector<int>& labeling, int labels, int i, double* features);
+  const std::vector<int>& labeling, int labels, int i, double* features,
+  bool includeOwnSegment = true);
+
+/// The mean, standard deviation, skewness and excess kurtosis (population moments) of the
+/// finite values into out[0..3]; NaN ×4 when none is finite; skewness and kurtosis 0 when the
+/// values do not vary.
+SELFSIMSEMANTIC_EXPORT void DistanceMoments(const std::vector<double>& values, double* out);
+/**
+ * Label-independent features of every segment from per-vertex signals (pointValues #V×c, e.g.
+ * the shape diameter): per signal, at 4s .. 4s+3, the moments (DistanceMoments) of its values
+ * interpolated at the segment's samples. Returns #segments × 4c.
+ */
+SELFSIMSEMANTIC_EXPORT Eigen::MatrixXd SegmentSignalMoments(
+  const SegmentDistances& distances, const FaceMatrix& F, const Eigen::MatrixXd& pointValues);
 } // namespace selfsim
 
 #endif

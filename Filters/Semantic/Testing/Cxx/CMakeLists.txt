@@ -1,1 +1,3 @@
-selfsim_add_gtests(TestSemanticSignature)
+selfsim_add_gtests(TestSemanticSignature TestSemanticLabeling)
+# The labeling tests check the trees against XGBoost's own predictions and read the file's JSON.
+target_link_libraries(TestSemanticLabeling PRIVATE xgboost::xgboost nlohmann_json::nlohmann_json)

@@ -1,0 +1,601 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimSemanticLabeling.h"
+
+#include "selfsimError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace selfsim
+{
+namespace
+{
+using Box = TreeEnsemble::FeatureBox;
+const double Infinity = std::numeric_limits<double>::infinity();
+
+// log p_c <= high_c - log(exp(high_c) + sum_{c' != c} exp(low_c')): increasing in c's margin,
+// decreasing in the others'; the exact log-softmax when low == high.
+double LogProbabilityBound(const double* low, const double* high, int classes, int c)
+{
+  double top = high[c];
+  for (int k = 0; k < classes; ++k)
+  {
+    if (k != c)
+    {
+      top = std::max(top, low[k]);
+    }
+  }
+  double sum = std::exp(high[c] - top);
+  for (int k = 0; k < classes; ++k)
+  {
+    if (k != c)
+    {
+      sum += std::exp(low[k] - top);
+    }
+  }
+  return high[c] - top - std::log(sum);
+}
+
+void Validate(const LabelingProblem& problem)
+{
+  if (!problem.Distances || !problem.Trees || problem.Labels < 1)
+  {
+    throw Error("a labeling problem needs segment distances, a classifier and labels");
+  }
+  const int m = problem.Distances->NumberOfSegments();
+  if (m < 1)
+  {
+    throw Error("a labeling problem needs at least one segment");
+  }
+  if (problem.Geometric.cols() > 0 && problem.Geometric.rows() != m)
+  {
+    throw Error("the geometric features have " + std::to_string(problem.Geometric.rows()) +
+      " rows for " + std::to_string(m) + " segments");
+  }
+  if (problem.Trees->NumberOfClasses() != problem.Labels ||
+    problem.Trees->NumberOfFeatures() != 4 * problem.Labels + problem.Geometric.cols())
+  {
+    throw Error("the classifier has " + std::to_string(problem.Trees->NumberOfClasses()) +
+      " labels and " + std::to_string(problem.Trees->NumberOfFeatures()) +
+      " features, the segments " + std::to_string(problem.Labels) + " and " +
+      std::to_string(4 * problem.Labels + problem.Geometric.cols()));
+  }
+}
+
+int FeatureCount(const LabelingProblem& problem)
+{
+  return 4 * problem.Labels + static_cast<int>(problem.Geometric.cols());
+}
+
+bool SameBox(const Box& a, const Box& b)
+{
+  return a.Presence == b.Presence && a.Low == b.Low && a.High == b.High;
+}
+
+// The branch and bound of SearchLabeling (see the header).
+class BranchAndBound
+{
+public:
+  BranchAndBound(const LabelingProblem& problem, long long limit)
+    : Problem(problem)
+    , M(problem.Distances->NumberOfSegments())
+    , L(problem.Labels)
+    , Features(FeatureCount(problem))
+    , Limit(limit)
+  {
+    this->OrderSegments();
+    this->PrepareSuffixMinima();
+    this->Nearest.assign(static_cast<size_t>(this->M), {});
+    this->Present.assign(static_cast<size_t>(this->M), std::vector<int>(this->L, 0));
+    for (int i = 0; i < this->M; ++i)
+    {
+      this->Nearest[i].assign(
+        static_cast<size_t>(this->L), std::vector<double>(this->Rows(i), Infinity));
+    }
+    this->Boxes.assign(static_cast<size_t>(this->M + 1),
+      std::vector<std::vector<Box>>(this->M, std::vector<Box>(this->Features)));
+    this->Low.assign(static_cast<size_t>(this->M + 1),
+      std::vector<std::vector<double>>(this->M, std::vector<double>(this->L)));
+    this->High = this->Low;
+    this->Labeling.assign(static_cast<size_t>(this->M), -1);
+  }
+
+  LabelingResult Run()
+  {
+    this->Visit(0);
+    LabelingResult result;
+    result.Labels = this->BestLabeling;
+    result.LogScore = this->Best;
+    result.Work = this->Nodes;
+    result.Complete = !this->Stopped;
+    return result;
+  }
+
+private:
+  int Rows(int i) const
+  {
+    return static_cast<int>(this->Problem.Distances->ToSegments[static_cast<size_t>(i)].rows());
+  }
+  const Eigen::MatrixXd& Table(int i) const
+  {
+    return this->Problem.Distances->ToSegments[static_cast<size_t>(i)];
+  }
+  bool Counts(int i, int j) const { return j != i || this->Problem.IncludeOwnSegment; }
+
+  // Neighbours together: start at the segment with the most samples (the largest), then take
+  // the segment nearest to those taken, so a segment's surroundings are labeled soon after it
+  // and its features become exact early.
+  void OrderSegments()
+  {
+    std::vector<char> taken(static_cast<size_t>(this->M), 0);
+    int first = 0;
+    for (int i = 1; i < this->M; ++i)
+    {
+      if (this->Rows(i) > this->Rows(first))
+      {
+        first = i;
+      }
+    }
+    std::vector<double> gap(static_cast<size_t>(this->M), Infinity);
+    int next = first;
+    for (int step = 0; step < this->M; ++step)
+    {
+      this->Order.push_back(next);
+      taken[next] = 1;
+      for (int i = 0; i < this->M; ++i)
+      {
+        if (!taken[i])
+        {
+          const double d = this->Rows(i) > 0 ? this->Table(i).col(next).minCoeff() : Infinity;
+          gap[i] = std::min(gap[i], d);
+        }
+      }
+      next = -1;
+      for (int i = 0; i < this->M; ++i)
+      {
+        if (!taken[i] &&
+          (next < 0 || gap[i] < gap[next] ||
+            (gap[i] == gap[next] && this->Rows(i) > this->Rows(next))))
+        {
+          next = i;
+        }
+      }
+    }
+    this->Position.assign(static_cast<size_t>(this->M), 0);
+    for (int k = 0; k < this->M; ++k)
+    {
+      this->Position[this->Order[k]] = k;
+    }
+  }
+
+  // Suffix[i][k]: per sample of i, the distance to the nearest segment among Order[k..m-1].
+  void PrepareSuffixMinima()
+  {
+    this->Suffix.assign(static_cast<size_t>(this->M), {});
+    this->SuffixAny.assign(static_cast<size_t>(this->M), std::vector<char>(this->M + 1, 0));
+    for (int i = 0; i < this->M; ++i)
+    {
+      std::vector<std::vector<double>>& suffix = this->Suffix[i];
+      suffix.assign(static_cast<size_t>(this->M + 1), std::vector<double>(this->Rows(i), Infinity));
+      for (int k = this->M - 1; k >= 0; --k)
+      {
+        suffix[k] = suffix[k + 1];
+        this->SuffixAny[i][k] = this->SuffixAny[i][k + 1];
+        const int j = this->Order[k];
+        if (!this->Counts(i, j))
+        {
+          continue;
+        }
+        this->SuffixAny[i][k] = 1;
+        for (int r = 0; r < this->Rows(i); ++r)
+        {
+          suffix[k][r] = std::min(suffix[k][r], this->Table(i)(r, j));
+        }
+      }
+    }
+  }
+
+  // Boxes of segment i's descriptor features at depth k (Order[0..k-1] labeled).
+  void DescriptorBoxes(int i, int k, Box* boxes)
+  {
+    const std::vector<double>& suffix = this->Suffix[i][k];
+    const bool unlabeled = this->SuffixAny[i][k] != 0;
+    std::vector<double>& lower = this->Scratch;
+    lower.resize(suffix.size());
+    for (int l = 0; l < this->L; ++l)
+    {
+      Box* out = boxes + 4 * l;
+      const std::vector<double>& nearest = this->Nearest[i][l];
+      const bool present = this->Present[i][l] > 0;
+      if (!present && !unlabeled)
+      {
+        std::fill(out, out + 4, Box{ 0.0, 0.0, Box::Missing });
+        continue;
+      }
+      bool determined = present;
+      for (size_t r = 0; r < suffix.size(); ++r)
+      {
+        lower[r] = std::min(nearest[r], suffix[r]);
+        determined = determined && lower[r] == nearest[r];
+      }
+      if (determined)
+      {
+        double moments[4];
+        DistanceMoments(nearest, moments);
+        for (int q = 0; q < 4; ++q)
+        {
+          out[q] = std::isnan(moments[q]) ? Box{ 0.0, 0.0, Box::Missing }
+                                          : Box{ moments[q], moments[q], Box::Present };
+        }
+        continue;
+      }
+      // Few unlabeled segments can come nearer than the labeled ones: try every subset of them
+      // taking label l, which bounds all four moments tightly.
+      if (this->SubsetBox(i, k, l, present, out))
+      {
+        continue;
+      }
+      // The values to come lie in [lower, nearest]; only finite ones count.
+      double lowerSum = 0.0, upperSum = 0.0, lowerMinimum = Infinity;
+      int lowerCount = 0, upperCount = 0;
+      bool sameFinite = true;
+      for (size_t r = 0; r < suffix.size(); ++r)
+      {
+        const bool finiteLower = std::isfinite(lower[r]);
+        const bool finiteUpper = std::isfinite(nearest[r]);
+        sameFinite = sameFinite && finiteLower == finiteUpper;
+        if (finiteLower)
+        {
+          lowerSum += lower[r];
+          ++lowerCount;
+          lowerMinimum = std::min(lowerMinimum, lower[r]);
+        }
+        if (finiteUpper)
+        {
+          upperSum += nearest[r];
+          ++upperCount;
+        }
+      }
+      if (lowerCount == 0)
+      {
+        // No segment reaches any sample: every completion has no finite value.
+        std::fill(out, out + 4, Box{ 0.0, 0.0, Box::Missing });
+        continue;
+      }
+      const Box::State presence = upperCount > 0 ? Box::Present : Box::MaybeMissing;
+      out[0] = sameFinite ? Box{ lowerSum / lowerCount, upperSum / upperCount, presence }
+                          : Box{ lowerMinimum, Infinity, presence };
+      out[1] = Box{ 0.0, Infinity, presence };
+      out[2] = Box{ -Infinity, Infinity, presence };
+      out[3] = Box{ -Infinity, Infinity, presence };
+    }
+  }
+
+  // The boxes of label l's moments for segment i at depth k from every subset of the unlabeled
+  // segments that come nearer than the labeled ones somewhere (false when there are more than
+  // MaximumRelevant of them).
+  bool SubsetBox(int i, int k, int l, bool present, Box* out)
+  {
+    static constexpr int MaximumRelevant = 5;
+    const std::vector<double>& nearest = this->Nearest[i][l];
+    int relevant[MaximumRelevant];
+    int count = 0;
+    for (int p = k; p < this->M; ++p)
+    {
+      const int j = this->Order[p];
+      if (!this->Counts(i, j))
+      {
+        continue;
+      }
+      bool nearer = false;
+      for (int r = 0; r < this->Rows(i) && !nearer; ++r)
+      {
+        nearer = this->Table(i)(r, j) < nearest[r];
+      }
+      if (!nearer)
+      {
+        continue; // it cannot change a single distance
+      }
+      if (count == MaximumRelevant)
+      {
+        return false;
+      }
+      relevant[count++] = j;
+    }
+    double low[4], high[4];
+    std::fill(low, low + 4, Infinity);
+    std::fill(high, high + 4, -Infinity);
+    bool anyMissing = false, anyPresent = false;
+    std::vector<double>& values = this->Scratch2;
+    for (int subset = 0; subset < (1 << count); ++subset)
+    {
+      if (subset == 0 && !present)
+      {
+        anyMissing = true; // no segment takes l
+        continue;
+      }
+      values = nearest;
+      for (int q = 0; q < count; ++q)
+      {
+        if (subset & (1 << q))
+        {
+          for (int r = 0; r < this->Rows(i); ++r)
+          {
+            values[r] = std::min(values[r], this->Table(i)(r, relevant[q]));
+          }
+        }
+      }
+      double moments[4];
+      DistanceMoments(values, moments);
+      if (std::isnan(moments[0]))
+      {
+        anyMissing = true;
+        continue;
+      }
+      anyPresent = true;
+      for (int q = 0; q < 4; ++q)
+      {
+        low[q] = std::min(low[q], moments[q]);
+        high[q] = std::max(high[q], moments[q]);
+      }
+    }
+    for (int q = 0; q < 4; ++q)
+    {
+      out[q] = !anyPresent ? Box{ 0.0, 0.0, Box::Missing }
+                           : Box{ low[q], high[q], anyMissing ? Box::MaybeMissing : Box::Present };
+    }
+    return true;
+  }
+
+  // Fills the boxes and margin bounds of every segment at depth k; returns the score bound.
+  double Bound(int k)
+  {
+    double bound = 0.0;
+    for (int i = 0; i < this->M; ++i)
+    {
+      std::vector<Box>& boxes = this->Boxes[k][i];
+      this->DescriptorBoxes(i, k, boxes.data());
+      for (Eigen::Index g = 0; g < this->Problem.Geometric.cols(); ++g)
+      {
+        const double x = this->Problem.Geometric(i, g);
+        boxes[4 * this->L + g] =
+          std::isnan(x) ? Box{ 0.0, 0.0, Box::Missing } : Box{ x, x, Box::Present };
+      }
+      const bool unchanged =
+        k > 0 && std::equal(boxes.begin(), boxes.end(), this->Boxes[k - 1][i].begin(), SameBox);
+      if (unchanged)
+      {
+        this->Low[k][i] = this->Low[k - 1][i];
+        this->High[k][i] = this->High[k - 1][i];
+      }
+      else
+      {
+        this->Problem.Trees->MarginBounds(
+          boxes.data(), this->Low[k][i].data(), this->High[k][i].data());
+      }
+      const double* low = this->Low[k][i].data();
+      const double* high = this->High[k][i].data();
+      if (this->Position[i] < k)
+      {
+        bound += LogProbabilityBound(low, high, this->L, this->Labeling[i]);
+      }
+      else
+      {
+        double term = -Infinity;
+        for (int c = 0; c < this->L; ++c)
+        {
+          term = std::max(term, LogProbabilityBound(low, high, this->L, c));
+        }
+        bound += term;
+      }
+    }
+    return bound;
+  }
+
+  void Visit(int k)
+  {
+    if (this->Limit > 0 && this->Nodes >= this->Limit)
+    {
+      this->Stopped = true;
+      return;
+    }
+    ++this->Nodes;
+    const double bound = this->Bound(k);
+    if (!(bound > this->Best))
+    {
+      return;
+    }
+    if (k == this->M)
+    {
+      // Every feature is exact here: the bound is the labeling's score.
+      this->Best = bound;
+      this->BestLabeling = this->Labeling;
+      return;
+    }
+    const int s = this->Order[k];
+    // Children best first, by the bound of s's own term: the first descent is a greedy
+    // labeling, which gives the cuts something to beat.
+    std::vector<std::pair<double, int>> children;
+    for (int c = 0; c < this->L; ++c)
+    {
+      children.emplace_back(
+        -LogProbabilityBound(this->Low[k][s].data(), this->High[k][s].data(), this->L, c), c);
+    }
+    std::sort(children.begin(), children.end());
+    std::vector<std::vector<double>> saved(static_cast<size_t>(this->M));
+    for (const auto& child : children)
+    {
+      const int c = child.second;
+      for (int i = 0; i < this->M; ++i)
+      {
+        if (!this->Counts(i, s))
+        {
+          continue;
+        }
+        saved[i] = this->Nearest[i][c];
+        std::vector<double>& nearest = this->Nearest[i][c];
+        for (int r = 0; r < this->Rows(i); ++r)
+        {
+          nearest[r] = std::min(nearest[r], this->Table(i)(r, s));
+        }
+        ++this->Present[i][c];
+      }
+      this->Labeling[s] = c;
+      this->Visit(k + 1);
+      this->Labeling[s] = -1;
+      for (int i = 0; i < this->M; ++i)
+      {
+        if (this->Counts(i, s))
+        {
+          this->Nearest[i][c].swap(saved[i]);
+          --this->Present[i][c];
+        }
+      }
+      if (this->Stopped)
+      {
+        return;
+      }
+    }
+  }
+
+  const LabelingProblem& Problem;
+  const int M, L, Features;
+  const long long Limit;
+  std::vector<int> Order, Position;
+  std::vector<std::vector<std::vector<double>>> Suffix;
+  std::vector<std::vector<char>> SuffixAny;
+  std::vector<std::vector<std::vector<double>>> Nearest;   // [segment][label][sample]
+  std::vector<std::vector<int>> Present;                   // [segment][label]: segments counted
+  std::vector<std::vector<std::vector<Box>>> Boxes;        // [depth][segment][feature]
+  std::vector<std::vector<std::vector<double>>> Low, High; // [depth][segment][class]
+  std::vector<int> Labeling;
+  std::vector<double> Scratch, Scratch2;
+  double Best = -Infinity;
+  std::vector<int> BestLabeling;
+  long long Nodes = 0;
+  bool Stopped = false;
+};
+} // namespace
+
+LabelingProblem MakeLabelingProblem(
+  const SemanticMeshProblem& mesh, const SemanticClassifier& classifier)
+{
+  const SemanticFeatureLayout& layout = classifier.Layout();
+  if (!layout.Geometric.empty() &&
+    mesh.Geometric.cols() != static_cast<Eigen::Index>(layout.Geometric.size()))
+  {
+    throw Error("the classifier uses geometric features the mesh was not measured with");
+  }
+  LabelingProblem problem;
+  problem.Distances = &mesh.Distances;
+  problem.Trees = &classifier.Trees();
+  problem.Labels = static_cast<int>(layout.Labels.size());
+  problem.IncludeOwnSegment = layout.IncludeOwnSegment;
+  if (!layout.Geometric.empty())
+  {
+    problem.Geometric = mesh.Geometric;
+  }
+  return problem;
+}
+
+void LabelingFeatures(
+  const LabelingProblem& problem, const std::vector<int>& labeling, int i, double* features)
+{
+  SegmentFeatures(
+    *problem.Distances, labeling, problem.Labels, i, features, problem.IncludeOwnSegment);
+  for (Eigen::Index g = 0; g < problem.Geometric.cols(); ++g)
+  {
+    features[4 * problem.Labels + g] = problem.Geometric(i, g);
+  }
+}
+
+double LabelingLogScore(const LabelingProblem& problem, const std::vector<int>& labeling)
+{
+  Validate(problem);
+  const int m = problem.Distances->NumberOfSegments();
+  std::vector<double> features(static_cast<size_t>(FeatureCount(problem)));
+  std::vector<double> margins(static_cast<size_t>(problem.Labels));
+  double score = 0.0;
+  for (int i = 0; i < m; ++i)
+  {
+    if (labeling[static_cast<size_t>(i)] < 0 || labeling[static_cast<size_t>(i)] >= problem.Labels)
+    {
+      throw Error("a labeling gives a segment a label out of range");
+    }
+    LabelingFeatures(problem, labeling, i, features.data());
+    problem.Trees->Margins(features.data(), margins.data());
+    score += LogProbabilityBound(
+      margins.data(), margins.data(), problem.Labels, labeling[static_cast<size_t>(i)]);
+  }
+  return score;
+}
+
+Eigen::MatrixXd LabelingProbabilities(
+  const LabelingProblem& problem, const std::vector<int>& labeling)
+{
+  Validate(problem);
+  const int m = problem.Distances->NumberOfSegments();
+  if (static_cast<int>(labeling.size()) != m)
+  {
+    throw Error("the labeling does not have a label per segment");
+  }
+  Eigen::MatrixXd probabilities(m, problem.Labels);
+  std::vector<double> features(static_cast<size_t>(FeatureCount(problem)));
+  std::vector<double> p(static_cast<size_t>(problem.Labels));
+  for (int i = 0; i < m; ++i)
+  {
+    LabelingFeatures(problem, labeling, i, features.data());
+    problem.Trees->Probabilities(features.data(), p.data());
+    for (int c = 0; c < problem.Labels; ++c)
+    {
+      probabilities(i, c) = p[static_cast<size_t>(c)];
+    }
+  }
+  return probabilities;
+}
+
+LabelingResult ExhaustiveLabeling(const LabelingProblem& problem, long long limit)
+{
+  Validate(problem);
+  const int m = problem.Distances->NumberOfSegments();
+  std::vector<int> labeling(static_cast<size_t>(m), 0);
+  LabelingResult result;
+  result.LogScore = -Infinity;
+  while (true)
+  {
+    if (limit > 0 && result.Work >= limit)
+    {
+      result.Complete = false;
+      break;
+    }
+    ++result.Work;
+    const double score = LabelingLogScore(problem, labeling);
+    if (score > result.LogScore)
+    {
+      result.LogScore = score;
+      result.Labels = labeling;
+    }
+    int digit = m - 1;
+    while (digit >= 0 && ++labeling[static_cast<size_t>(digit)] == problem.Labels)
+    {
+      labeling[static_cast<size_t>(digit)] = 0;
+      --digit;
+    }
+    if (digit < 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimit)
+{
+  Validate(problem);
+  BranchAndBound search(problem, nodeLimit);
+  return search.Run();
+}
+} // namespace selfsim
