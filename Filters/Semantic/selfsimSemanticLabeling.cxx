@@ -100,7 +100,15 @@ public:
     this->Low.assign(static_cast<size_t>(this->M + 1),
       std::vector<std::vector<double>>(this->M, std::vector<double>(this->L)));
     this->High = this->Low;
+    this->Terms = this->Low;
     this->Labeling.assign(static_cast<size_t>(this->M), -1);
+  }
+
+  /// A labeling to beat from the start (its exact score).
+  void SetIncumbent(const std::vector<int>& labeling, double score)
+  {
+    this->BestLabeling = labeling;
+    this->Best = score;
   }
 
   LabelingResult Run()
@@ -171,45 +179,64 @@ private:
     }
   }
 
-  // Suffix[i][k]: per sample of i, the distance to the nearest segment among Order[k..m-1].
+  // Suffix[i][k]: per sample of i, the distance to the nearest segment among Order[k..m-1]
+  // (i itself counted as Counts says); Others: i never counted, for a hypothesis on i's label.
   void PrepareSuffixMinima()
   {
-    this->Suffix.assign(static_cast<size_t>(this->M), {});
-    this->SuffixAny.assign(static_cast<size_t>(this->M), std::vector<char>(this->M + 1, 0));
-    for (int i = 0; i < this->M; ++i)
+    for (int others = 0; others < 2; ++others)
     {
-      std::vector<std::vector<double>>& suffix = this->Suffix[i];
-      suffix.assign(static_cast<size_t>(this->M + 1), std::vector<double>(this->Rows(i), Infinity));
-      for (int k = this->M - 1; k >= 0; --k)
+      auto& all = others ? this->Others : this->Suffix;
+      auto& any = others ? this->OthersAny : this->SuffixAny;
+      all.assign(static_cast<size_t>(this->M), {});
+      any.assign(static_cast<size_t>(this->M), std::vector<char>(this->M + 1, 0));
+      for (int i = 0; i < this->M; ++i)
       {
-        suffix[k] = suffix[k + 1];
-        this->SuffixAny[i][k] = this->SuffixAny[i][k + 1];
-        const int j = this->Order[k];
-        if (!this->Counts(i, j))
+        std::vector<std::vector<double>>& suffix = all[i];
+        suffix.assign(
+          static_cast<size_t>(this->M + 1), std::vector<double>(this->Rows(i), Infinity));
+        for (int k = this->M - 1; k >= 0; --k)
         {
-          continue;
-        }
-        this->SuffixAny[i][k] = 1;
-        for (int r = 0; r < this->Rows(i); ++r)
-        {
-          suffix[k][r] = std::min(suffix[k][r], this->Table(i)(r, j));
+          suffix[k] = suffix[k + 1];
+          any[i][k] = any[i][k + 1];
+          const int j = this->Order[k];
+          if (!this->Counts(i, j) || (others && j == i))
+          {
+            continue;
+          }
+          any[i][k] = 1;
+          for (int r = 0; r < this->Rows(i); ++r)
+          {
+            suffix[k][r] = std::min(suffix[k][r], this->Table(i)(r, j));
+          }
         }
       }
     }
   }
 
-  // Boxes of segment i's descriptor features at depth k (Order[0..k-1] labeled).
-  void DescriptorBoxes(int i, int k, Box* boxes)
+  // Boxes of segment i's descriptor features at depth k (Order[0..k-1] labeled); own ≥ 0: i is
+  // unlabeled and supposed to take label own.
+  void DescriptorBoxes(int i, int k, int own, Box* boxes)
   {
-    const std::vector<double>& suffix = this->Suffix[i][k];
-    const bool unlabeled = this->SuffixAny[i][k] != 0;
+    const bool hypothesis = own >= 0;
+    const std::vector<double>& suffix = hypothesis ? this->Others[i][k] : this->Suffix[i][k];
+    const bool unlabeled = (hypothesis ? this->OthersAny[i][k] : this->SuffixAny[i][k]) != 0;
     std::vector<double>& lower = this->Scratch;
     lower.resize(suffix.size());
     for (int l = 0; l < this->L; ++l)
     {
       Box* out = boxes + 4 * l;
-      const std::vector<double>& nearest = this->Nearest[i][l];
-      const bool present = this->Present[i][l] > 0;
+      bool present = this->Present[i][l] > 0;
+      if (hypothesis && l == own)
+      {
+        this->OwnNearest = this->Nearest[i][l];
+        for (int r = 0; r < this->Rows(i); ++r)
+        {
+          this->OwnNearest[r] = std::min(this->OwnNearest[r], this->Table(i)(r, i));
+        }
+        present = true;
+      }
+      const std::vector<double>& nearest =
+        hypothesis && l == own ? this->OwnNearest : this->Nearest[i][l];
       if (!present && !unlabeled)
       {
         std::fill(out, out + 4, Box{ 0.0, 0.0, Box::Missing });
@@ -234,7 +261,7 @@ private:
       }
       // Few unlabeled segments can come nearer than the labeled ones: try every subset of them
       // taking label l, which bounds all four moments tightly.
-      if (this->SubsetBox(i, k, l, present, out))
+      if (this->SubsetBox(i, k, nearest, present, hypothesis, out))
       {
         continue;
       }
@@ -277,16 +304,16 @@ private:
   // The boxes of label l's moments for segment i at depth k from every subset of the unlabeled
   // segments that come nearer than the labeled ones somewhere (false when there are more than
   // MaximumRelevant of them).
-  bool SubsetBox(int i, int k, int l, bool present, Box* out)
+  bool SubsetBox(
+    int i, int k, const std::vector<double>& nearest, bool present, bool skipSelf, Box* out)
   {
     static constexpr int MaximumRelevant = 5;
-    const std::vector<double>& nearest = this->Nearest[i][l];
     int relevant[MaximumRelevant];
     int count = 0;
     for (int p = k; p < this->M; ++p)
     {
       const int j = this->Order[p];
-      if (!this->Counts(i, j))
+      if (!this->Counts(i, j) || (skipSelf && j == i))
       {
         continue;
       }
@@ -350,22 +377,52 @@ private:
     return true;
   }
 
-  // Fills the boxes and margin bounds of every segment at depth k; returns the score bound.
+  void FillGeometric(int i, Box* boxes) const
+  {
+    for (Eigen::Index g = 0; g < this->Problem.Geometric.cols(); ++g)
+    {
+      const double x = this->Problem.Geometric(i, g);
+      boxes[4 * this->L + g] =
+        std::isnan(x) ? Box{ 0.0, 0.0, Box::Missing } : Box{ x, x, Box::Present };
+    }
+  }
+
+  // Fills the boxes, margin bounds and per-label terms of every segment at depth k; returns the
+  // score bound.
   double Bound(int k)
   {
     double bound = 0.0;
     for (int i = 0; i < this->M; ++i)
     {
-      std::vector<Box>& boxes = this->Boxes[k][i];
-      this->DescriptorBoxes(i, k, boxes.data());
-      for (Eigen::Index g = 0; g < this->Problem.Geometric.cols(); ++g)
+      std::vector<double>& terms = this->Terms[k][i];
+      const bool labeled = this->Position[i] < k;
+      if (!labeled && this->Problem.IncludeOwnSegment)
       {
-        const double x = this->Problem.Geometric(i, g);
-        boxes[4 * this->L + g] =
-          std::isnan(x) ? Box{ 0.0, 0.0, Box::Missing } : Box{ x, x, Box::Present };
+        // The features depend on i's own label: bound each label's term under it.
+        std::vector<Box>& boxes = this->HypothesisBoxes;
+        boxes.resize(static_cast<size_t>(this->Features));
+        FillGeometric(i, boxes.data());
+        double term = -Infinity;
+        for (int c = 0; c < this->L; ++c)
+        {
+          this->DescriptorBoxes(i, k, c, boxes.data());
+          this->Problem.Trees->MarginBounds(
+            boxes.data(), this->Low[k][i].data(), this->High[k][i].data());
+          terms[c] =
+            LogProbabilityBound(this->Low[k][i].data(), this->High[k][i].data(), this->L, c);
+          term = std::max(term, terms[c]);
+        }
+        this->Boxes[k][i].assign(1, Box{ 0.0, 0.0, Box::Missing }); // not a cache entry
+        bound += term;
+        continue;
       }
-      const bool unchanged =
-        k > 0 && std::equal(boxes.begin(), boxes.end(), this->Boxes[k - 1][i].begin(), SameBox);
+      std::vector<Box>& boxes = this->Boxes[k][i];
+      boxes.resize(static_cast<size_t>(this->Features));
+      this->DescriptorBoxes(i, k, -1, boxes.data());
+      FillGeometric(i, boxes.data());
+      const std::vector<Box>& before = this->Boxes[k > 0 ? k - 1 : 0][i];
+      const bool unchanged = k > 0 && before.size() == boxes.size() &&
+        std::equal(boxes.begin(), boxes.end(), before.begin(), SameBox);
       if (unchanged)
       {
         this->Low[k][i] = this->Low[k - 1][i];
@@ -378,7 +435,7 @@ private:
       }
       const double* low = this->Low[k][i].data();
       const double* high = this->High[k][i].data();
-      if (this->Position[i] < k)
+      if (labeled)
       {
         bound += LogProbabilityBound(low, high, this->L, this->Labeling[i]);
       }
@@ -387,7 +444,8 @@ private:
         double term = -Infinity;
         for (int c = 0; c < this->L; ++c)
         {
-          term = std::max(term, LogProbabilityBound(low, high, this->L, c));
+          terms[c] = LogProbabilityBound(low, high, this->L, c);
+          term = std::max(term, terms[c]);
         }
         bound += term;
       }
@@ -421,8 +479,7 @@ private:
     std::vector<std::pair<double, int>> children;
     for (int c = 0; c < this->L; ++c)
     {
-      children.emplace_back(
-        -LogProbabilityBound(this->Low[k][s].data(), this->High[k][s].data(), this->L, c), c);
+      children.emplace_back(-this->Terms[k][s][c], c);
     }
     std::sort(children.begin(), children.end());
     std::vector<std::vector<double>> saved(static_cast<size_t>(this->M));
@@ -465,8 +522,11 @@ private:
   const int M, L, Features;
   const long long Limit;
   std::vector<int> Order, Position;
-  std::vector<std::vector<std::vector<double>>> Suffix;
-  std::vector<std::vector<char>> SuffixAny;
+  std::vector<std::vector<std::vector<double>>> Suffix, Others;
+  std::vector<std::vector<char>> SuffixAny, OthersAny;
+  std::vector<std::vector<std::vector<double>>> Terms; // [depth][segment][label]
+  std::vector<Box> HypothesisBoxes;
+  std::vector<double> OwnNearest;
   std::vector<std::vector<std::vector<double>>> Nearest;   // [segment][label][sample]
   std::vector<std::vector<int>> Present;                   // [segment][label]: segments counted
   std::vector<std::vector<std::vector<Box>>> Boxes;        // [depth][segment][feature]
@@ -595,7 +655,48 @@ LabelingResult ExhaustiveLabeling(const LabelingProblem& problem, long long limi
 LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimit)
 {
   Validate(problem);
-  BranchAndBound search(problem, nodeLimit);
-  return search.Run();
+  const int m = problem.Distances->NumberOfSegments();
+  // An incumbent first: the search's own greedy descent, improved one segment at a time
+  // (iterated conditional modes) until no single change raises the score. The better it is,
+  // the more the branch and bound cuts; it does not change the result.
+  BranchAndBound greedy(problem, m + 1);
+  LabelingResult start = greedy.Run();
+  long long work = start.Work;
+  std::vector<int> labeling = start.Labels;
+  double score = start.LogScore;
+  bool improved = !labeling.empty();
+  while (improved)
+  {
+    improved = false;
+    for (int i = 0; i < m; ++i)
+    {
+      const int kept = labeling[static_cast<size_t>(i)];
+      for (int c = 0; c < problem.Labels; ++c)
+      {
+        if (c == kept)
+        {
+          continue;
+        }
+        labeling[static_cast<size_t>(i)] = c;
+        const double changed = LabelingLogScore(problem, labeling);
+        ++work;
+        if (changed > score)
+        {
+          score = changed;
+          improved = true;
+          break;
+        }
+        labeling[static_cast<size_t>(i)] = kept;
+      }
+    }
+  }
+  BranchAndBound search(problem, nodeLimit > 0 ? std::max(1LL, nodeLimit - work) : 0);
+  if (!labeling.empty())
+  {
+    search.SetIncumbent(labeling, score);
+  }
+  LabelingResult result = search.Run();
+  result.Work += work;
+  return result;
 }
 } // namespace selfsim
