@@ -91,7 +91,7 @@ struct SemanticClassifierOptions
     Boosted       ///< NumberOfTrees rounds of gradient boosting
   };
   ModeType Mode = RandomForest;
-  int NumberOfTrees = 200;
+  int NumberOfTrees = 100;
   int MaximumDepth = 8;
   /// Fraction of the rows each tree sees (random forest: bagging without replacement).
   double RowFraction = 0.632;

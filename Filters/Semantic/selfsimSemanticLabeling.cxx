@@ -101,6 +101,7 @@ public:
       std::vector<std::vector<double>>(this->M, std::vector<double>(this->L)));
     this->High = this->Low;
     this->Terms = this->Low;
+    this->Term.assign(static_cast<size_t>(this->M), 0.0);
     this->Labeling.assign(static_cast<size_t>(this->M), -1);
   }
 
@@ -218,10 +219,9 @@ private:
   void DescriptorBoxes(int i, int k, int own, Box* boxes)
   {
     const bool hypothesis = own >= 0;
-    const std::vector<double>& suffix = hypothesis ? this->Others[i][k] : this->Suffix[i][k];
-    const bool unlabeled = (hypothesis ? this->OthersAny[i][k] : this->SuffixAny[i][k]) != 0;
+    const std::vector<double>& everywhere = hypothesis ? this->Others[i][0] : this->Suffix[i][0];
     std::vector<double>& lower = this->Scratch;
-    lower.resize(suffix.size());
+    lower.resize(everywhere.size());
     for (int l = 0; l < this->L; ++l)
     {
       Box* out = boxes + 4 * l;
@@ -237,39 +237,23 @@ private:
       }
       const std::vector<double>& nearest =
         hypothesis && l == own ? this->OwnNearest : this->Nearest[i][l];
-      if (!present && !unlabeled)
-      {
-        std::fill(out, out + 4, Box{ 0.0, 0.0, Box::Missing });
-        continue;
-      }
-      bool determined = present;
-      for (size_t r = 0; r < suffix.size(); ++r)
-      {
-        lower[r] = std::min(nearest[r], suffix[r]);
-        determined = determined && lower[r] == nearest[r];
-      }
-      if (determined)
-      {
-        double moments[4];
-        DistanceMoments(nearest, moments);
-        for (int q = 0; q < 4; ++q)
-        {
-          out[q] = std::isnan(moments[q]) ? Box{ 0.0, 0.0, Box::Missing }
-                                          : Box{ moments[q], moments[q], Box::Present };
-        }
-        continue;
-      }
-      // Few unlabeled segments can come nearer than the labeled ones: try every subset of them
-      // taking label l, which bounds all four moments tightly.
+      // Exact when no unlabeled segment can come nearer than the labeled ones, tight when few
+      // can: every subset of them taking label l.
       if (this->SubsetBox(i, k, nearest, present, hypothesis, out))
       {
         continue;
       }
-      // The values to come lie in [lower, nearest]; only finite ones count.
+      // Many can: the values to come lie in [lower, nearest], lower taken over every segment
+      // (not only the unlabeled ones) so that the box stays the same from depth to depth and
+      // the parent's margins can be reused. Only finite values count.
+      for (size_t r = 0; r < lower.size(); ++r)
+      {
+        lower[r] = std::min(nearest[r], everywhere[r]);
+      }
       double lowerSum = 0.0, upperSum = 0.0, lowerMinimum = Infinity;
       int lowerCount = 0, upperCount = 0;
       bool sameFinite = true;
-      for (size_t r = 0; r < suffix.size(); ++r)
+      for (size_t r = 0; r < lower.size(); ++r)
       {
         const bool finiteLower = std::isfinite(lower[r]);
         const bool finiteUpper = std::isfinite(nearest[r]);
@@ -387,8 +371,31 @@ private:
     }
   }
 
+  // The bound of unlabeled segment i's term when it takes label c, every c, into terms; returns
+  // the largest.
+  double HypothesisTerms(int i, int k, double* terms)
+  {
+    std::vector<Box>& boxes = this->HypothesisBoxes;
+    boxes.resize(static_cast<size_t>(this->Features));
+    FillGeometric(i, boxes.data());
+    double term = -Infinity;
+    for (int c = 0; c < this->L; ++c)
+    {
+      this->DescriptorBoxes(i, k, c, boxes.data());
+      this->Problem.Trees->MarginBounds(
+        boxes.data(), this->Low[k][i].data(), this->High[k][i].data());
+      terms[c] = LogProbabilityBound(this->Low[k][i].data(), this->High[k][i].data(), this->L, c);
+      term = std::max(term, terms[c]);
+    }
+    return term;
+  }
+
   // Fills the boxes, margin bounds and per-label terms of every segment at depth k; returns the
-  // score bound.
+  // score bound, or early a bound that already does not beat the best labeling. First every
+  // segment with one box (an unlabeled one counting itself as a candidate of every label, which
+  // bounds all its labels at once); then, while the bound still beats the best, the unlabeled
+  // segments' own labels one at a time (each label's box with the segment's own label fixed),
+  // the next segment to label first since its terms order the children.
   double Bound(int k)
   {
     double bound = 0.0;
@@ -396,26 +403,6 @@ private:
     {
       std::vector<double>& terms = this->Terms[k][i];
       const bool labeled = this->Position[i] < k;
-      if (!labeled && this->Problem.IncludeOwnSegment)
-      {
-        // The features depend on i's own label: bound each label's term under it.
-        std::vector<Box>& boxes = this->HypothesisBoxes;
-        boxes.resize(static_cast<size_t>(this->Features));
-        FillGeometric(i, boxes.data());
-        double term = -Infinity;
-        for (int c = 0; c < this->L; ++c)
-        {
-          this->DescriptorBoxes(i, k, c, boxes.data());
-          this->Problem.Trees->MarginBounds(
-            boxes.data(), this->Low[k][i].data(), this->High[k][i].data());
-          terms[c] =
-            LogProbabilityBound(this->Low[k][i].data(), this->High[k][i].data(), this->L, c);
-          term = std::max(term, terms[c]);
-        }
-        this->Boxes[k][i].assign(1, Box{ 0.0, 0.0, Box::Missing }); // not a cache entry
-        bound += term;
-        continue;
-      }
       std::vector<Box>& boxes = this->Boxes[k][i];
       boxes.resize(static_cast<size_t>(this->Features));
       this->DescriptorBoxes(i, k, -1, boxes.data());
@@ -437,18 +424,29 @@ private:
       const double* high = this->High[k][i].data();
       if (labeled)
       {
-        bound += LogProbabilityBound(low, high, this->L, this->Labeling[i]);
+        this->Term[i] = LogProbabilityBound(low, high, this->L, this->Labeling[i]);
       }
       else
       {
-        double term = -Infinity;
+        this->Term[i] = -Infinity;
         for (int c = 0; c < this->L; ++c)
         {
           terms[c] = LogProbabilityBound(low, high, this->L, c);
-          term = std::max(term, terms[c]);
+          this->Term[i] = std::max(this->Term[i], terms[c]);
         }
-        bound += term;
       }
+      bound += this->Term[i];
+    }
+    if (!this->Problem.IncludeOwnSegment || k == this->M)
+    {
+      return bound;
+    }
+    for (int p = k; p < this->M && bound > this->Best; ++p)
+    {
+      const int i = this->Order[p];
+      const double refined = this->HypothesisTerms(i, k, this->Terms[k][i].data());
+      bound += refined - this->Term[i];
+      this->Term[i] = refined;
     }
     return bound;
   }
@@ -526,6 +524,7 @@ private:
   std::vector<std::vector<char>> SuffixAny, OthersAny;
   std::vector<std::vector<std::vector<double>>> Terms; // [depth][segment][label]
   std::vector<Box> HypothesisBoxes;
+  std::vector<double> Term; // per segment, its term in the current bound
   std::vector<double> OwnNearest;
   std::vector<std::vector<std::vector<double>>> Nearest;   // [segment][label][sample]
   std::vector<std::vector<int>> Present;                   // [segment][label]: segments counted

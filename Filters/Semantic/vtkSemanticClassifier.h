@@ -58,7 +58,7 @@ public:
   ///@}
 
   ///@{
-  /// Trees per label (random forest) or boosting rounds. Default 200, range 1–10000.
+  /// Trees per label (random forest) or boosting rounds. Default 100, range 1–10000.
   vtkSetClampMacro(NumberOfTrees, int, 1, 10000);
   vtkGetMacro(NumberOfTrees, int);
   ///@}
@@ -166,7 +166,7 @@ protected:
   ~vtkSemanticClassifier() override;
 
   int Mode = RandomForest;
-  int NumberOfTrees = 200;
+  int NumberOfTrees = 100;
   int MaximumDepth = 8;
   double RowFraction = 0.632;
   double FeatureFraction = 0.0;

@@ -202,6 +202,30 @@ selfsim_app_test(semantic.badlabels FAIL COMMAND semantic "${data}/human_man.obj
   --labels "${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels.txt" -o "${scratch}/bad_semantic.vtp"
   STDERR "faces have no label")
 
+# The semantic labeling: a classifier trained on the labelled joint, the joint's segments
+# labelled with it and evaluated; a file that is not a classifier, and leave-one-out with one
+# mesh, are refused.
+set(joint_labels "${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels.txt")
+selfsim_app_test(label.train COMMAND label train --manifest "${scratch}/joint_manifest.csv"
+  -o "${scratch}/joint_classifier.json" --trees 20 -q
+  WRITE_FILE "${scratch}/joint_manifest.csv" WRITE_CONTENT "${data}/joint.off,${joint_labels},Joint"
+  CHECK_FILE "${scratch}/joint_classifier.json" CHECK_REGEX "selfsim-semantic-classifier"
+  FIXTURES_SETUP label.train)
+selfsim_app_test(label.infer COMMAND label infer "${data}/joint.off"
+  --segments "labels:${joint_labels}" --classifier "${scratch}/joint_classifier.json" -q
+  -o "${scratch}/joint_labeled.vtp" CHECK_FILE "${scratch}/joint_labeled.vtp"
+  CHECK_REGEX "Name=\"SemanticSegmentProbabilities\""
+  FIXTURES_REQUIRED label.train)
+selfsim_app_test(label.evaluate COMMAND label evaluate --manifest "${scratch}/joint_manifest.csv"
+  --classifier "${scratch}/joint_classifier.json" -q STDOUT "Joint +1 +[0-9.]+ +[0-9.]+"
+  FIXTURES_REQUIRED label.train)
+selfsim_app_test(label.badclassifier FAIL COMMAND label infer "${data}/joint.off"
+  --segments "labels:${joint_labels}" --classifier "${joint_labels}" -o "${scratch}/bad_label.vtp"
+  STDERR "not a SelfSim classifier")
+selfsim_app_test(label.leaveoneout.onemesh FAIL COMMAND label evaluate --leave-one-out
+  --manifest "${scratch}/joint_manifest.csv" -q STDERR "at least two training meshes"
+  FIXTURES_REQUIRED label.train)
+
 # Reduction: fit and save a transform, apply it from the file; a transform for another
 # descriptor is refused.
 selfsim_app_test(reduce.fit COMMAND reduce "${scratch}/joint_rings.vtp" --descriptor ND_HIST

@@ -2,10 +2,11 @@
 """The selfsim Python package: import, run filters in a VTK pipeline, read the results."""
 import os
 import sys
+import tempfile
 import unittest
 
 import selfsim
-from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonCore import vtkIdList, vtkObject
 
 DATA = os.environ.get("SELFSIM_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 
@@ -230,6 +231,66 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertEqual(match.GetErrorCode(), 0)
         gap = match.GetOutput().GetPointData().GetArray("SemanticMatchDistance")
         self.assertLess(max(gap.GetValue(i) for i in range(gap.GetNumberOfTuples())), 1e-12)
+
+    def test_semantic_labeling(self):
+        # Spheres with two caps and a band: a classifier trained on two tessellations labels the
+        # segments of a third, is written and read back, and refuses a file that is not one.
+        from vtkmodules.vtkCommonCore import vtkIntArray, vtkStringArray
+        from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+        def banded(resolution):
+            sphere = vtkSphereSource()
+            sphere.SetThetaResolution(resolution)
+            sphere.SetPhiResolution(resolution)
+            sphere.Update()
+            mesh = sphere.GetOutput()
+            labels = vtkIntArray()
+            labels.SetName("SemanticLabel")
+            for c in range(mesh.GetNumberOfCells()):
+                bounds = mesh.GetCell(c).GetBounds()
+                labels.InsertNextValue(0 if abs(bounds[4] + bounds[5]) > 0.5 else 1)
+            mesh.GetCellData().AddArray(labels)
+            names = vtkStringArray()
+            names.SetName("SemanticLabelNames")
+            names.InsertNextValue("cap")
+            names.InsertNextValue("band")
+            mesh.GetFieldData().AddArray(names)
+            return mesh
+
+        classifier = selfsim.vtkSemanticClassifier()
+        classifier.SetNumberOfTrees(30)
+        for resolution in (20, 28):
+            self.assertEqual(classifier.AddTrainingMesh(banded(resolution), "r%d" % resolution), 1)
+        self.assertEqual(classifier.Train(), 1)
+        self.assertEqual(classifier.GetNumberOfLabels(), 2)
+        self.assertEqual(classifier.GetLabelName(1), "band")
+        path = os.path.join(tempfile.mkdtemp(), "classifier.json")
+        self.assertEqual(classifier.Write(path), 1)
+        read = selfsim.vtkSemanticClassifier()
+        self.assertEqual(read.Read(path), 1)
+        target = banded(24)
+        labeling = selfsim.vtkSemanticLabeling()
+        labeling.SetInputData(target)
+        labeling.SetClassifier(read)
+        labeling.SetSegmentArrayName("SemanticLabel")
+        labeling.Update()
+        self.assertEqual(labeling.GetErrorCode(), 0)
+        out = labeling.GetOutput()
+        found = out.GetCellData().GetArray("SemanticLabel")
+        truth = target.GetCellData().GetArray("SemanticLabel")
+        right = sum(found.GetValue(c) == truth.GetValue(c) for c in range(out.GetNumberOfCells()))
+        self.assertEqual(right, out.GetNumberOfCells())
+        self.assertEqual(out.GetFieldData().GetArray("SemanticSegmentProbabilities")
+                         .GetNumberOfTuples(), 3)
+        self.assertEqual(out.GetFieldData().GetArray("SemanticSearchComplete").GetValue(0), 1)
+        bad = selfsim.vtkSemanticClassifier()
+        with open(path + ".bad", "w") as f:
+            f.write("{}")
+        silence = vtkObject.GetGlobalWarningDisplay()
+        vtkObject.GlobalWarningDisplayOff()
+        self.assertEqual(bad.Read(path + ".bad"), 0)
+        vtkObject.SetGlobalWarningDisplay(silence)
+        self.assertFalse(bad.IsReady())
 
     def test_semantic_example(self):
         """Documentation/examples/semantic_metric.py on PSB human 1 (skipped without the data):
