@@ -333,7 +333,7 @@ int RunLeaveOneOut(const LabelOptions& options, const std::vector<ManifestEntry>
       std::cerr << "selfsim: leave-one-out on " << category.first << " (" << category.second.size()
                 << " models)\n";
     }
-    if (!classifier->EvaluateLeaveOneOut(options.CheckExhaustive))
+    if (!classifier->EvaluateLeaveOneOut(options.CheckExhaustive, options.NodeLimit))
     {
       return 1;
     }

@@ -102,6 +102,8 @@ public:
     this->High = this->Low;
     this->Terms = this->Low;
     this->Term.assign(static_cast<size_t>(this->M), 0.0);
+    this->HypothesisLow.assign(static_cast<size_t>(this->L), 0.0);
+    this->HypothesisHigh.assign(static_cast<size_t>(this->L), 0.0);
     this->Labeling.assign(static_cast<size_t>(this->M), -1);
   }
 
@@ -382,9 +384,12 @@ private:
     for (int c = 0; c < this->L; ++c)
     {
       this->DescriptorBoxes(i, k, c, boxes.data());
+      // Scratch margins: Low[k][i] and High[k][i] belong to Boxes[k][i], which the children
+      // compare their boxes with to reuse them.
       this->Problem.Trees->MarginBounds(
-        boxes.data(), this->Low[k][i].data(), this->High[k][i].data());
-      terms[c] = LogProbabilityBound(this->Low[k][i].data(), this->High[k][i].data(), this->L, c);
+        boxes.data(), this->HypothesisLow.data(), this->HypothesisHigh.data());
+      terms[c] =
+        LogProbabilityBound(this->HypothesisLow.data(), this->HypothesisHigh.data(), this->L, c);
       term = std::max(term, terms[c]);
     }
     return term;
@@ -524,6 +529,7 @@ private:
   std::vector<std::vector<char>> SuffixAny, OthersAny;
   std::vector<std::vector<std::vector<double>>> Terms; // [depth][segment][label]
   std::vector<Box> HypothesisBoxes;
+  std::vector<double> HypothesisLow, HypothesisHigh;
   std::vector<double> Term; // per segment, its term in the current bound
   std::vector<double> OwnNearest;
   std::vector<std::vector<std::vector<double>>> Nearest;   // [segment][label][sample]

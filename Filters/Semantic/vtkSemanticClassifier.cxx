@@ -351,7 +351,7 @@ int vtkSemanticClassifier::Read(const char* fileName)
   return 1;
 }
 
-int vtkSemanticClassifier::EvaluateLeaveOneOut(double exhaustiveLimit)
+int vtkSemanticClassifier::EvaluateLeaveOneOut(double exhaustiveLimit, double nodeLimit)
 {
   const std::vector<TrainingMesh>& meshes = this->Internal->Meshes;
   if (meshes.size() < 2)
@@ -374,8 +374,8 @@ int vtkSemanticClassifier::EvaluateLeaveOneOut(double exhaustiveLimit)
       result.TrainingSeconds = SecondsSince(start);
       const TrainingMesh& mesh = meshes[m];
       start = std::chrono::steady_clock::now();
-      const selfsim::semantic::LabelingOutcome outcome =
-        selfsim::semantic::Label(classifier, mesh.Problem, 0, false);
+      const selfsim::semantic::LabelingOutcome outcome = selfsim::semantic::Label(
+        classifier, mesh.Problem, static_cast<long long>(std::max(0.0, nodeLimit)), false);
       result.Seconds = mesh.MeasureSeconds + SecondsSince(start);
       result.Segments = mesh.Problem.Distances.NumberOfSegments();
       result.Nodes = outcome.Result.Work;

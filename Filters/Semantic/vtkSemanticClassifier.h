@@ -145,9 +145,10 @@ public:
    * (these options) labels its ground-truth segments (vtkSemanticLabeling's search). Returns 1,
    * or 0 with an error. Results per mesh: GetLeaveOneOut*. When exhaustiveLimit > 0, meshes
    * with |L|^m ≤ exhaustiveLimit are also labeled by exhaustive enumeration and its score
-   * compared (GetLeaveOneOutExhaustiveAgrees: 1 same maximum, 0 not, -1 not run).
+   * compared (GetLeaveOneOutExhaustiveAgrees: 1 same maximum, 0 not, -1 not run). nodeLimit > 0
+   * stops each search after that many nodes (GetLeaveOneOutSearchComplete then says 0).
    */
-  int EvaluateLeaveOneOut(double exhaustiveLimit = 0.0);
+  int EvaluateLeaveOneOut(double exhaustiveLimit = 0.0, double nodeLimit = 0.0);
   /// Percentage of faces labeled as the ground truth says.
   double GetLeaveOneOutFaceAccuracy(int mesh);
   /// Percentage of the area labeled as the ground truth says.

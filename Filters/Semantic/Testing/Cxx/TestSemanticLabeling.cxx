@@ -314,8 +314,11 @@ TEST(SemanticLabeling, BranchAndBoundFindsTheExhaustiveMaximum)
               Eigen::RowVectorXd row(layout.Count());
               LabelingFeatures(problem, labeling, i, row.data());
               rows.row(r * pieces + i) = row;
-              classes.push_back(random() % 3 == 0 ? static_cast<int>(random() % labels)
-                                                  : labeling[static_cast<size_t>(i)]);
+              // Half the classifiers learn the labels as given (strong, structured: the search
+              // cuts much and reuses bounds), half with a third of the classes scrambled.
+              const bool scramble = problems % 4 < 2 && random() % 3 == 0;
+              classes.push_back(
+                scramble ? static_cast<int>(random() % labels) : labeling[static_cast<size_t>(i)]);
             }
           }
           SemanticClassifierOptions options;
