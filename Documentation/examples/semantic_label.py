@@ -8,8 +8,8 @@ Usage (Debian's python3-vtk9; the picture needs a display, e.g. under xvfb-run):
     xvfb-run -a /usr/bin/python3 Documentation/examples/semantic_label.py OUTDIR \\
         [--category NAME] [--model ID] [--geometric] [--size PIXELS]
 
-Defaults: the Human category of the shared collection (../shared/data/psb, Kalogerakis et al.'s
-labels), model 2 held out. The held-out model's segments are its ground-truth parts (the
+Defaults: the Airplane category of the shared collection (../shared/data/psb, Kalogerakis et
+al.'s labels), model 62 held out. The held-out model's segments are its ground-truth parts (the
 paper's protocol) with their labels hidden; the classifier is trained on the category's other
 models. Writes OUTDIR/semantic_label.png (the labels found; faces labeled wrongly drawn dark)
 and OUTDIR/semantic_label.vtp, and prints the accuracy and every segment's label and probability.
@@ -23,7 +23,7 @@ import selfsim
 from vtkmodules.vtkCommonCore import vtkLookupTable, vtkUnsignedCharArray
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import picture
 
@@ -109,6 +109,15 @@ def render(out, names, truth_per_cell, png_file, size):
     actor.SetMapper(mapper)
     renderer = vtkRenderer()
     renderer.AddActor(actor)
+    # A legend: each label in its colour, and the dark shade of a wrong label.
+    for row, name in enumerate(names + ["(dark: wrong)"]):
+        text = vtkTextActor()
+        text.SetInput(name)
+        text.GetTextProperty().SetFontSize(max(12, size // 30))
+        rgb = palette[row % len(palette)] if row < len(names) else (40, 40, 40)
+        text.GetTextProperty().SetColor(*[v / 255.0 for v in rgb])
+        text.SetDisplayPosition(10, size - (row + 1) * (max(12, size // 30) + 6))
+        renderer.AddViewProp(text)
     bounds = out.GetBounds()
     extent = [bounds[2 * d + 1] - bounds[2 * d] for d in range(3)]
     up = max(range(3), key=lambda d: extent[d])
@@ -119,8 +128,8 @@ def render(out, names, truth_per_cell, png_file, size):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("outdir")
-    parser.add_argument("--category", default="Human")
-    parser.add_argument("--model", default="2")
+    parser.add_argument("--category", default="Airplane")
+    parser.add_argument("--model", default="62")
     parser.add_argument("--geometric", action="store_true")
     parser.add_argument("--size", type=int, default=600)
     args = parser.parse_args()

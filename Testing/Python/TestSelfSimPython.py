@@ -324,6 +324,20 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertLess(mean[("upperarm", False)], 0.15)  # the other arm: near in the metric
         self.assertGreater(mean[("lowerleg", None)], 3 * mean[("upperarm", False)])
 
+    def test_semantic_label_example(self):
+        """Documentation/examples/semantic_label.py on the PSB glasses (skipped without the data):
+        trained on the other models, it labels held-out model 42 nearly as the ground truth."""
+        psb = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "psb")
+        if not os.path.isdir(os.path.join(psb, "labels_kalogerakis2010", "Glasses")):
+            self.skipTest("the PSB glasses are not in ../shared/data")
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Documentation",
+                                        "examples"))
+        import semantic_label
+        out, accuracy, names, truth = semantic_label.run("Glasses", "42")
+        self.assertEqual(sorted(names), ["lens", "middle", "skeleton"])
+        self.assertGreater(accuracy, 90.0)
+        self.assertEqual(out.GetFieldData().GetArray("SemanticSearchComplete").GetValue(0), 1)
+
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
         from vtkmodules.vtkCommonDataModel import vtkPolyData
