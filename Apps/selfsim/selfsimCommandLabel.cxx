@@ -93,6 +93,7 @@ bool ReadManifest(const std::string& path, std::vector<ManifestEntry>& entries)
   const std::string folder = FolderOf(path);
   std::string line;
   int number = 0;
+  bool first = true; // the first line that is not a comment may be a header
   while (std::getline(in, line))
   {
     ++number;
@@ -108,7 +109,9 @@ bool ReadManifest(const std::string& path, std::vector<ManifestEntry>& entries)
     {
       fields.push_back(Trim(field));
     }
-    if (number == 1 && !fields.empty() && fields[0] == "mesh")
+    const bool header = first && !fields.empty() && fields[0] == "mesh";
+    first = false;
+    if (header)
     {
       continue;
     }
@@ -322,6 +325,13 @@ int RunLeaveOneOut(const LabelOptions& options, const std::vector<ManifestEntry>
   std::vector<ModelResult> results;
   for (const auto& category : byCategory)
   {
+    if (category.second.size() < 2)
+    {
+      // Nothing to train on when its one model is left out: say so, evaluate the others.
+      PrintError("category '" + category.first +
+        "' is skipped: leave-one-out needs at least two training meshes per category");
+      continue;
+    }
     vtkNew<vtkSemanticClassifier> classifier;
     Configure(classifier, options.Training);
     if (!AddAll(classifier, category.second, options.Quiet))
@@ -352,6 +362,11 @@ int RunLeaveOneOut(const LabelOptions& options, const std::vector<ManifestEntry>
       r.Exhaustive = classifier->GetLeaveOneOutExhaustiveAgrees(m);
       results.push_back(r);
     }
+  }
+  if (results.empty())
+  {
+    PrintError("no category was evaluated");
+    return 1;
   }
   return Report(results, options.Csv);
 }
@@ -401,9 +416,9 @@ int RunEvaluate(const LabelOptions& options, const std::vector<ManifestEntry>& e
     {
       const int t = static_cast<int>(truth->GetComponent(c, 0));
       const int l = static_cast<int>(found->GetComponent(c, 0));
-      if (t < 0)
+      if (t < 0 || t >= truthNames->GetNumberOfValues())
       {
-        continue;
+        continue; // unlabeled (the labels reader has checked the range)
       }
       out->GetCellPoints(c, points);
       double area = 0.0;

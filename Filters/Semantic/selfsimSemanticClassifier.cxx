@@ -99,6 +99,18 @@ double NumberOf(const Json& value, const char* what)
   throw Error(std::string("the tree model's ") + what + " is not a number");
 }
 
+// A whole number in [-1, 2^31): what every count and index of the tree model must be, checked
+// before it becomes an int.
+int IntegerOf(const Json& value, const char* what)
+{
+  const double x = NumberOf(value, what);
+  if (!(x == std::floor(x)) || x < -1.0 || x > 2147483647.0)
+  {
+    throw Error(std::string("the tree model's ") + what + " is not a whole number in range");
+  }
+  return static_cast<int>(x);
+}
+
 const Json& Member(const Json& object, const char* key, const char* where)
 {
   if (!object.is_object() || !object.contains(key))
@@ -231,10 +243,15 @@ TreeEnsemble TreeEnsemble::FromXGBoostJson(const std::string& text)
   const Json& learner = Member(model, "learner", "the model");
   const Json& parameters = Member(learner, "learner_model_param", "the learner");
   TreeEnsemble ensemble;
-  ensemble.Classes =
-    static_cast<int>(NumberOf(Member(parameters, "num_class", "the learner"), "num_class"));
-  ensemble.Features =
-    static_cast<int>(NumberOf(Member(parameters, "num_feature", "the learner"), "num_feature"));
+  ensemble.Classes = IntegerOf(Member(parameters, "num_class", "the learner"), "num_class");
+  ensemble.Features = IntegerOf(Member(parameters, "num_feature", "the learner"), "num_feature");
+  // One scalar base score (softmax cancels it); a per-class intercept would change the
+  // probabilities, and SelfSim's trees have one value per leaf.
+  if (parameters.contains("base_score") && !parameters.at("base_score").is_string() &&
+    !parameters.at("base_score").is_number())
+  {
+    throw Error("the tree model has a base score per class, which SelfSim does not read");
+  }
   const Json& objective = Member(learner, "objective", "the learner");
   if (Member(objective, "name", "the objective") != "multi:softprob")
   {
@@ -259,7 +276,7 @@ TreeEnsemble TreeEnsemble::FromXGBoostJson(const std::string& text)
   for (size_t t = 0; t < trees.size(); ++t)
   {
     const Json& tree = trees[t];
-    const int treeClass = static_cast<int>(NumberOf(treeInfo[t], "tree class"));
+    const int treeClass = IntegerOf(treeInfo[t], "tree class");
     if (treeClass < 0 || treeClass >= ensemble.Classes)
     {
       throw Error("a tree of the model belongs to no class");
@@ -275,6 +292,11 @@ TreeEnsemble TreeEnsemble::FromXGBoostJson(const std::string& text)
     {
       throw Error("a tree of the model has arrays of different lengths");
     }
+    if (tree.contains("tree_param") && tree.at("tree_param").contains("size_leaf_vector") &&
+      NumberOf(tree.at("tree_param").at("size_leaf_vector"), "leaf vector size") > 1)
+    {
+      throw Error("the tree model has vector leaves, which SelfSim does not read");
+    }
     if (tree.contains("split_type"))
     {
       for (const Json& type : tree.at("split_type"))
@@ -289,8 +311,8 @@ TreeEnsemble TreeEnsemble::FromXGBoostJson(const std::string& text)
     for (size_t k = 0; k < nodes; ++k)
     {
       Node node;
-      const int l = static_cast<int>(NumberOf(left[k], "child"));
-      const int r = static_cast<int>(NumberOf(right[k], "child"));
+      const int l = IntegerOf(left[k], "child");
+      const int r = IntegerOf(right[k], "child");
       node.Threshold = static_cast<float>(NumberOf(conditions[k], "split condition"));
       if (l == -1)
       {
@@ -307,7 +329,7 @@ TreeEnsemble TreeEnsemble::FromXGBoostJson(const std::string& text)
         {
           throw Error("a node of the model's trees has a child out of range");
         }
-        node.Feature = static_cast<int>(NumberOf(indices[k], "split feature"));
+        node.Feature = IntegerOf(indices[k], "split feature");
         if (node.Feature < 0 || node.Feature >= ensemble.Features)
         {
           throw Error("a split of the model's trees reads a feature out of range");
@@ -474,6 +496,10 @@ SemanticClassifier SemanticClassifier::FromJson(const std::string& text, const s
   SemanticClassifier classifier;
   try
   {
+    if (!file.at("version").is_number_integer())
+    {
+      throw Error(prefix + "the classifier's format version is not a whole number");
+    }
     const int version = file.at("version").get<int>();
     if (version > FormatVersion)
     {

@@ -50,6 +50,17 @@ void Validate(const LabelingProblem& problem)
   {
     throw Error("a labeling problem needs at least one segment");
   }
+  if (problem.Distances->ToSegments.size() != static_cast<size_t>(m))
+  {
+    throw Error("the segment distances have no table for every segment");
+  }
+  for (const Eigen::MatrixXd& table : problem.Distances->ToSegments)
+  {
+    if (table.cols() != m)
+    {
+      throw Error("a segment's distance table does not have a column per segment");
+    }
+  }
   if (problem.Geometric.cols() > 0 && problem.Geometric.rows() != m)
   {
     throw Error("the geometric features have " + std::to_string(problem.Geometric.rows()) +
@@ -446,14 +457,23 @@ private:
     {
       return bound;
     }
-    for (int p = k; p < this->M && bound > this->Best; ++p)
+    for (int p = k; p < this->M && !this->Cut(bound); ++p)
     {
       const int i = this->Order[p];
       const double refined = this->HypothesisTerms(i, k, this->Terms[k][i].data());
       bound += refined - this->Term[i];
       this->Term[i] = refined;
     }
-    return bound;
+    // Summed afresh: the running updates above may drift by a few ulps.
+    return std::accumulate(this->Term.begin(), this->Term.end(), 0.0);
+  }
+
+  // A bound cuts its branch when it is below the best score found by more than rounding can
+  // explain (the bounds are sums of logarithms in another order than the scores): the slack
+  // only costs visits, it never cuts the maximum.
+  bool Cut(double bound) const
+  {
+    return bound < this->Best - 1e-12 * std::max(1.0, std::abs(this->Best));
   }
 
   void Visit(int k)
@@ -465,15 +485,18 @@ private:
     }
     ++this->Nodes;
     const double bound = this->Bound(k);
-    if (!(bound > this->Best))
+    if (this->Cut(bound))
     {
       return;
     }
     if (k == this->M)
     {
       // Every feature is exact here: the bound is the labeling's score.
-      this->Best = bound;
-      this->BestLabeling = this->Labeling;
+      if (bound > this->Best)
+      {
+        this->Best = bound;
+        this->BestLabeling = this->Labeling;
+      }
       return;
     }
     const int s = this->Order[k];
@@ -581,6 +604,10 @@ double LabelingLogScore(const LabelingProblem& problem, const std::vector<int>& 
 {
   Validate(problem);
   const int m = problem.Distances->NumberOfSegments();
+  if (static_cast<int>(labeling.size()) != m)
+  {
+    throw Error("the labeling does not have a label per segment");
+  }
   std::vector<double> features(static_cast<size_t>(FeatureCount(problem)));
   std::vector<double> margins(static_cast<size_t>(problem.Labels));
   double score = 0.0;
