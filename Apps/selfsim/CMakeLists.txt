@@ -2,6 +2,7 @@
 add_executable(selfsim
   main.cxx
   selfsimAppChart.cxx
+  selfsimAppCsv.cxx
   selfsimAppOutput.cxx
   selfsimCommandConvert.cxx
   selfsimCommandCurves.cxx

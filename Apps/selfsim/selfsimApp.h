@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,18 @@ struct BarChart
 
 /// Renders chart off screen (needs an X display, e.g. xvfb-run) into a PNG; "" or why not.
 std::string WriteBarChart(const std::string& path, const BarChart& chart);
+
+/// A row of a CSV file: its 1-based line number and its fields, trimmed.
+struct CsvRow
+{
+  int Line = 0;
+  std::vector<std::string> Fields;
+};
+
+/// The rows of a CSV stream: fields split at commas and trimmed of spaces, tabs and carriage
+/// returns; blank lines and '#' comments left out (no quoting: SelfSim's CSVs hold paths, ids
+/// and names).
+std::vector<CsvRow> ReadCsvRows(std::istream& in);
 
 /// Prints an error to stderr.
 void PrintError(const std::string& message);

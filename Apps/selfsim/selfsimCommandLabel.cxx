@@ -10,6 +10,8 @@
 #include "vtkSemanticLabeling.h"
 
 #include <vtkCellData.h>
+#include <vtkPolygon.h>
+#include <vtkTriangle.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -61,13 +63,6 @@ bool IsFile(const std::string& path)
   return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
 }
 
-std::string Trim(const std::string& text)
-{
-  const size_t first = text.find_first_not_of(" \t\r");
-  const size_t last = text.find_last_not_of(" \t\r");
-  return first == std::string::npos ? "" : text.substr(first, last - first + 1);
-}
-
 std::string FolderOf(const std::string& path)
 {
   const size_t slash = path.find_last_of('/');
@@ -91,24 +86,11 @@ bool ReadManifest(const std::string& path, std::vector<ManifestEntry>& entries)
     return false;
   }
   const std::string folder = FolderOf(path);
-  std::string line;
-  int number = 0;
-  bool first = true; // the first line that is not a comment may be a header
-  while (std::getline(in, line))
+  bool first = true; // the first row may be a header
+  for (const CsvRow& row : ReadCsvRows(in))
   {
-    ++number;
-    line = Trim(line);
-    if (line.empty() || line[0] == '#')
-    {
-      continue;
-    }
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    std::string field;
-    while (std::getline(stream, field, ','))
-    {
-      fields.push_back(Trim(field));
-    }
+    const std::vector<std::string>& fields = row.Fields;
+    const int number = row.Line;
     const bool header = first && !fields.empty() && fields[0] == "mesh";
     first = false;
     if (header)
@@ -235,6 +217,21 @@ bool AddAll(
     }
   }
   return true;
+}
+
+// A face's area by VTK's own cell measure (0 for cells that are not triangles or polygons).
+double CellArea(vtkPolyData* mesh, vtkIdType cell)
+{
+  vtkCell* shape = mesh->GetCell(cell);
+  if (auto* triangle = vtkTriangle::SafeDownCast(shape))
+  {
+    return triangle->ComputeArea();
+  }
+  if (auto* polygon = vtkPolygon::SafeDownCast(shape))
+  {
+    return polygon->ComputeArea();
+  }
+  return 0.0;
 }
 
 double Median(std::vector<double> values)
@@ -411,7 +408,6 @@ int RunEvaluate(const LabelOptions& options, const std::vector<ManifestEntry>& e
     vtkPolyData* out = labeling->GetOutput();
     vtkDataArray* found = out->GetCellData()->GetArray("SemanticLabel");
     double right = 0.0, total = 0.0, rightArea = 0.0, totalArea = 0.0;
-    vtkNew<vtkIdList> points;
     for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
     {
       const int t = static_cast<int>(truth->GetComponent(c, 0));
@@ -420,23 +416,7 @@ int RunEvaluate(const LabelOptions& options, const std::vector<ManifestEntry>& e
       {
         continue; // unlabeled (the labels reader has checked the range)
       }
-      out->GetCellPoints(c, points);
-      double area = 0.0;
-      if (points->GetNumberOfIds() >= 3)
-      {
-        double a[3], b[3], d[3];
-        out->GetPoint(points->GetId(0), a);
-        for (vtkIdType k = 1; k + 1 < points->GetNumberOfIds(); ++k)
-        {
-          out->GetPoint(points->GetId(k), b);
-          out->GetPoint(points->GetId(k + 1), d);
-          const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-          const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
-          const double cross[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0] };
-          area += 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-        }
-      }
+      const double area = CellArea(out, c);
       const bool ok = l >= 0 && truthNames->GetValue(t) == classifier->GetLabelName(l);
       total += 1.0;
       totalArea += area;

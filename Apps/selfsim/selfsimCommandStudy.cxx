@@ -48,13 +48,6 @@ bool IsInteger(const std::string& text)
     std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-std::string Trim(std::string text)
-{
-  text.erase(0, text.find_first_not_of(" \t\r"));
-  text.erase(text.find_last_not_of(" \t\r") + 1);
-  return text;
-}
-
 std::string BaseName(const std::string& path)
 {
   const size_t slash = path.find_last_of('/');
@@ -79,24 +72,10 @@ std::string ReadPoints(
   vertexColumn->SetName("Vertex");
   setColumn->SetName("Set");
   std::map<std::string, int> setIds;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line))
+  for (const CsvRow& row : ReadCsvRows(in))
   {
-    ++number;
-    line = Trim(line);
-    if (line.empty() || line[0] == '#')
-    {
-      continue;
-    }
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    std::string field;
-    while (std::getline(row, field, ','))
-    {
-      fields.push_back(Trim(field));
-    }
-    const std::string where = path + ":" + std::to_string(number);
+    const std::vector<std::string>& fields = row.Fields;
+    const std::string where = path + ":" + std::to_string(row.Line);
     if (fields.size() != 3)
     {
       return where + ": expected mesh,vertex,set";

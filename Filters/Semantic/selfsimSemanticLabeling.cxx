@@ -98,7 +98,7 @@ public:
     , Limit(limit)
   {
     this->OrderSegments();
-    this->PrepareSuffixMinima();
+    this->PrepareNearestOfAll();
     this->Nearest.assign(static_cast<size_t>(this->M), {});
     this->Present.assign(static_cast<size_t>(this->M), std::vector<int>(this->L, 0));
     for (int i = 0; i < this->M; ++i)
@@ -193,34 +193,29 @@ private:
     }
   }
 
-  // Suffix[i][k]: per sample of i, the distance to the nearest segment among Order[k..m-1]
-  // (i itself counted as Counts says); Others: i never counted, for a hypothesis on i's label.
-  void PrepareSuffixMinima()
+  // Nearest[i]: per sample of i, the distance to the nearest of all segments (i itself counted
+  // as Counts says); NearestOther[i]: i never counted, for a hypothesis on i's label. Lower
+  // values for every depth (the fallback boxes of DescriptorBoxes).
+  void PrepareNearestOfAll()
   {
-    for (int others = 0; others < 2; ++others)
+    this->NearestAll.assign(static_cast<size_t>(this->M), {});
+    this->NearestOther.assign(static_cast<size_t>(this->M), {});
+    for (int i = 0; i < this->M; ++i)
     {
-      auto& all = others ? this->Others : this->Suffix;
-      auto& any = others ? this->OthersAny : this->SuffixAny;
-      all.assign(static_cast<size_t>(this->M), {});
-      any.assign(static_cast<size_t>(this->M), std::vector<char>(this->M + 1, 0));
-      for (int i = 0; i < this->M; ++i)
+      this->NearestAll[i].assign(static_cast<size_t>(this->Rows(i)), Infinity);
+      this->NearestOther[i].assign(static_cast<size_t>(this->Rows(i)), Infinity);
+      for (int j = 0; j < this->M; ++j)
       {
-        std::vector<std::vector<double>>& suffix = all[i];
-        suffix.assign(
-          static_cast<size_t>(this->M + 1), std::vector<double>(this->Rows(i), Infinity));
-        for (int k = this->M - 1; k >= 0; --k)
+        if (!this->Counts(i, j))
         {
-          suffix[k] = suffix[k + 1];
-          any[i][k] = any[i][k + 1];
-          const int j = this->Order[k];
-          if (!this->Counts(i, j) || (others && j == i))
+          continue;
+        }
+        for (int r = 0; r < this->Rows(i); ++r)
+        {
+          this->NearestAll[i][r] = std::min(this->NearestAll[i][r], this->Table(i)(r, j));
+          if (j != i)
           {
-            continue;
-          }
-          any[i][k] = 1;
-          for (int r = 0; r < this->Rows(i); ++r)
-          {
-            suffix[k][r] = std::min(suffix[k][r], this->Table(i)(r, j));
+            this->NearestOther[i][r] = std::min(this->NearestOther[i][r], this->Table(i)(r, j));
           }
         }
       }
@@ -232,7 +227,8 @@ private:
   void DescriptorBoxes(int i, int k, int own, Box* boxes)
   {
     const bool hypothesis = own >= 0;
-    const std::vector<double>& everywhere = hypothesis ? this->Others[i][0] : this->Suffix[i][0];
+    const std::vector<double>& everywhere =
+      hypothesis ? this->NearestOther[i] : this->NearestAll[i];
     std::vector<double>& lower = this->Scratch;
     lower.resize(everywhere.size());
     for (int l = 0; l < this->L; ++l)
@@ -548,9 +544,8 @@ private:
   const int M, L, Features;
   const long long Limit;
   std::vector<int> Order, Position;
-  std::vector<std::vector<std::vector<double>>> Suffix, Others;
-  std::vector<std::vector<char>> SuffixAny, OthersAny;
-  std::vector<std::vector<std::vector<double>>> Terms; // [depth][segment][label]
+  std::vector<std::vector<double>> NearestAll, NearestOther; // [segment][sample]
+  std::vector<std::vector<std::vector<double>>> Terms;       // [depth][segment][label]
   std::vector<Box> HypothesisBoxes;
   std::vector<double> HypothesisLow, HypothesisHigh;
   std::vector<double> Term; // per segment, its term in the current bound
