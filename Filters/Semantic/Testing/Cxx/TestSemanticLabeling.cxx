@@ -22,9 +22,11 @@ using namespace selfsim;
 
 namespace
 {
-// Rows of three noisy classes in four features (the last often missing).
-void ThreeClasses(int rows, unsigned seed, Eigen::MatrixXd& X, std::vector<int>& y)
+// Rows of three noisy classes in four features (the last often missing), padded with zero
+// columns to `columns` (a classifier's layout: 4 per label, then the geometric ones).
+Eigen::MatrixXd ThreeClasses(int rows, unsigned seed, int columns, std::vector<int>& y)
 {
+  Eigen::MatrixXd X;
   std::mt19937 random(seed);
   std::normal_distribution<double> noise(0.0, 0.6);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -39,6 +41,9 @@ void ThreeClasses(int rows, unsigned seed, Eigen::MatrixXd& X, std::vector<int>&
     X(r, 2) = noise(random);
     X(r, 3) = uniform(random) < 0.3 ? std::nan("") : c * 0.5 + noise(random);
   }
+  Eigen::MatrixXd padded = Eigen::MatrixXd::Zero(rows, columns);
+  padded.leftCols(4) = X;
+  return padded;
 }
 
 SemanticFeatureLayout LayoutOf(int labels, int geometric, bool includeOwn)
@@ -85,19 +90,16 @@ std::vector<float> XGBoostProbabilities(const std::string& file, const Eigen::Ma
 
 TEST(SemanticClassifier, TreesPredictAsXGBoostInBothModes)
 {
-  Eigen::MatrixXd X;
+  // Three labels: 12 features, the informative ones first, and one a multiple of another.
   std::vector<int> y;
-  ThreeClasses(150, 1, X, y);
+  Eigen::MatrixXd rows = ThreeClasses(150, 1, 12, y);
+  rows.col(5) = rows.col(0) * 2.0;
   for (auto mode : { SemanticClassifierOptions::RandomForest, SemanticClassifierOptions::Boosted })
   {
     SemanticClassifierOptions options;
     options.Mode = mode;
     options.NumberOfTrees = mode == SemanticClassifierOptions::Boosted ? 30 : 60;
-    // Three labels: 12 features, the informative ones first.
     const SemanticFeatureLayout layout = LayoutOf(3, 0, true);
-    Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(X.rows(), 12);
-    rows.leftCols(4) = X;
-    rows.col(5) = X.col(0) * 2.0;
     const SemanticClassifier classifier = SemanticClassifier::Train(rows, y, layout, options);
     EXPECT_EQ(classifier.Trees().NumberOfClasses(), 3);
     EXPECT_EQ(classifier.Trees().NumberOfFeatures(), 12);
@@ -126,11 +128,8 @@ TEST(SemanticClassifier, TreesPredictAsXGBoostInBothModes)
 
 TEST(SemanticClassifier, FileRoundTripAndItsErrors)
 {
-  Eigen::MatrixXd X;
   std::vector<int> y;
-  ThreeClasses(90, 2, X, y);
-  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(X.rows(), 13);
-  rows.leftCols(4) = X;
+  const Eigen::MatrixXd rows = ThreeClasses(90, 2, 13, y);
   SemanticClassifierOptions options;
   options.NumberOfTrees = 20;
   const SemanticClassifier classifier =
@@ -193,11 +192,8 @@ TEST(SemanticClassifier, FileRoundTripAndItsErrors)
 
 TEST(SemanticClassifier, MarginBoundsHoldEveryPointOfTheBox)
 {
-  Eigen::MatrixXd X;
   std::vector<int> y;
-  ThreeClasses(120, 3, X, y);
-  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(X.rows(), 12);
-  rows.leftCols(4) = X;
+  const Eigen::MatrixXd rows = ThreeClasses(120, 3, 12, y);
   SemanticClassifierOptions options;
   options.NumberOfTrees = 40;
   const SemanticClassifier classifier =
@@ -355,11 +351,8 @@ TEST(SemanticLabeling, ProblemsThatDoNotFit)
   ASSERT_TRUE(solver.Precompute(sphere.Vertices, sphere.Faces, 0.25, true));
   const SegmentDistances distances =
     MeasureSegments(sphere.Vertices, sphere.Faces, Pieces(sphere, 4), solver, 1, true);
-  Eigen::MatrixXd X;
   std::vector<int> y;
-  ThreeClasses(60, 6, X, y);
-  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(X.rows(), 12);
-  rows.leftCols(4) = X;
+  const Eigen::MatrixXd rows = ThreeClasses(60, 6, 12, y);
   SemanticClassifierOptions options;
   options.NumberOfTrees = 5;
   const SemanticClassifier classifier =
