@@ -2,12 +2,15 @@ set(classes
   vtkFanSimilarityMap
   vtkSimilarityDeform
   vtkSimilarityFilter
-  vtkSimilarityPaint)
+  vtkSimilarityPaint
+  vtkWeightedEdit)
 
 set(private_sources
-  selfsimEditingInputs.cxx)
+  selfsimEditingInputs.cxx
+  selfsimWeightedEdit.cxx)
 set(private_headers
-  selfsimEditingInputs.h)
+  selfsimEditingInputs.h
+  selfsimWeightedEdit.h)
 
 vtk_module_add_module(SelfSim::Editing
   CLASSES ${classes}

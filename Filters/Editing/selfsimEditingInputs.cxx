@@ -22,7 +22,7 @@ std::string ReadSimilarity(vtkPolyData* input, const char* name, Eigen::VectorXd
   if (!array || array->GetNumberOfComponents() != 1)
   {
     return "the input has no one-component point array '" + arrayName +
-      "' (run vtkFanSimilarityMap, or set SimilarityArrayName)";
+      "' (run vtkFanSimilarityMap or vtkSemanticWeight, or set SimilarityArrayName)";
   }
   similarity.resize(array->GetNumberOfTuples());
   for (vtkIdType v = 0; v < array->GetNumberOfTuples(); ++v)

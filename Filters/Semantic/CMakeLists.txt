@@ -4,7 +4,8 @@ set(classes
   vtkSemanticDistanceMap
   vtkSemanticLabeling
   vtkSemanticLabelReader
-  vtkSemanticSignature)
+  vtkSemanticSignature
+  vtkSemanticWeight)
 
 set(private_sources
   selfsimExactGeodesics.cxx

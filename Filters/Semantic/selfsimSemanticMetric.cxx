@@ -153,4 +153,49 @@ void SemanticCorrespondence(const Eigen::MatrixXd& from, const Eigen::MatrixXd& 
     distance[r] = std::sqrt(squared);
   }
 }
+Eigen::VectorXd SemanticLabelExcess(const Eigen::MatrixXd& descriptors, int label)
+{
+  if (label < 0 || label >= descriptors.cols())
+  {
+    throw Error("the label " + std::to_string(label) + " is not one of the " +
+      std::to_string(descriptors.cols()) + " components");
+  }
+  const std::vector<int> present = PresentLabels(descriptors);
+  if (std::find(present.begin(), present.end(), label) == present.end())
+  {
+    throw Error("the mesh has no region of the picked label (its distances are NaN)");
+  }
+  Eigen::VectorXd excess(descriptors.rows());
+  for (Eigen::Index q = 0; q < descriptors.rows(); ++q)
+  {
+    const double own = descriptors(q, label);
+    double smallest = own;
+    for (int c : present)
+    {
+      smallest = std::min(smallest, descriptors(q, c));
+    }
+    excess[q] = std::isfinite(own) ? own - smallest : std::numeric_limits<double>::infinity();
+  }
+  return excess;
+}
+
+int PresentLabelCount(const Eigen::MatrixXd& descriptors)
+{
+  return static_cast<int>(PresentLabels(descriptors).size());
+}
+
+Eigen::VectorXd GaussianFalloff(const Eigen::VectorXd& x, double variance, double plateau)
+{
+  if (!(variance > 0.0) || !(plateau >= 0.0))
+  {
+    throw Error("the variance must be positive and the plateau not negative");
+  }
+  Eigen::VectorXd weights(x.size());
+  for (Eigen::Index q = 0; q < x.size(); ++q)
+  {
+    const double beyond = std::max(0.0, x[q] - plateau);
+    weights[q] = std::isfinite(x[q]) ? std::exp(-beyond * beyond / (2.0 * variance)) : 0.0;
+  }
+  return weights;
+}
 } // namespace selfsim

@@ -32,6 +32,26 @@ SELFSIMSEMANTIC_EXPORT Eigen::VectorXd SemanticMetricFrom(
  */
 SELFSIMSEMANTIC_EXPORT void SemanticCorrespondence(const Eigen::MatrixXd& from,
   const Eigen::MatrixXd& to, Eigen::VectorXi& match, Eigen::VectorXd& distance);
+/**
+ * How far every row is outside the region of label (§11.7 scenario 1): d_label minus the
+ * smallest finite component of the row, 0 on the region where d_label is the smallest; +∞ where
+ * d_label is not finite. descriptors is #points × |L|; NaN columns (labels the mesh lacks) are
+ * ignored. Throws selfsim::Error when label is not a column or the column is NaN.
+ */
+SELFSIMSEMANTIC_EXPORT Eigen::VectorXd SemanticLabelExcess(
+  const Eigen::MatrixXd& descriptors, int label);
+
+/// The number of columns of descriptors without NaN: the labels the mesh has.
+SELFSIMSEMANTIC_EXPORT int PresentLabelCount(const Eigen::MatrixXd& descriptors);
+
+/**
+ * The edit strength of §11.7 from normalised distances x (#points): 1 where x ≤ plateau, else
+ * exp(−(x − plateau)²/(2·variance)); 0 where x is not finite (NaN or +∞). plateau 0 gives the
+ * Gaussian of scenarios 1 and 2, the picked isoline's value scenario 3. Throws selfsim::Error
+ * when variance ≤ 0 or plateau < 0.
+ */
+SELFSIMSEMANTIC_EXPORT Eigen::VectorXd GaussianFalloff(
+  const Eigen::VectorXd& x, double variance, double plateau);
 } // namespace selfsim
 
 #endif

@@ -338,6 +338,54 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertGreater(accuracy, 90.0)
         self.assertEqual(out.GetFieldData().GetArray("SemanticSearchComplete").GetValue(0), 1)
 
+    def test_semantic_edit_example(self):
+        """Documentation/examples/semantic_edit.py (Figures 13-14; skipped without the PSB data):
+        the label and the torso pick weight the armadillo's parts as the paper shows, and the
+        shoulder isoline of the human takes both shoulders but not the hands or the legs."""
+        psb = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data", "psb")
+        if not (os.path.exists(os.path.join(psb, "off", "281.off"))
+                and os.path.exists(os.path.join(psb, "off", "1.off"))):
+            self.skipTest("PSB models 281 and 1 are not in ../shared/data")
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "Documentation",
+                                        "examples"))
+        import semantic_edit as se
+
+        def mean_and_max(mesh, names, label, array="SemanticWeight"):
+            values = mesh.GetPointData().GetArray(array)
+            ids = se.vertices_of(mesh, names.index(label))
+            return (sum(values.GetValue(v) for v in ids) / len(ids),
+                    max(values.GetValue(v) for v in ids))
+
+        mesh, names, legs, smoothed, spot, noisy, both, pick = se.armadillo()
+        self.assertGreater(mean_and_max(legs, names, "upperLeg")[0], 0.9)
+        for far in ("hand", "head", "ear"):
+            self.assertLess(mean_and_max(legs, names, far)[1], 0.01)
+        self.assertGreater(mean_and_max(spot, names, "torso")[0], 0.3)
+        for far in ("hand", "foot"):
+            self.assertLess(mean_and_max(spot, names, far)[1], 0.05)
+        # The edits move what they weight and nothing far from it.
+        moved = smoothed.GetPointData().GetArray("SimilarityDisplacement")
+        hand = se.vertices_of(mesh, names.index("hand"))
+        self.assertLess(max(sum(c * c for c in moved.GetTuple3(v)) for v in hand), 1e-12)
+        leg = se.vertices_of(mesh, names.index("upperLeg"))
+        self.assertGreater(sum(sum(c * c for c in moved.GetTuple3(v)) > 0 for v in leg),
+                           0.9 * len(leg))
+
+        human, human_names, region, extruded, shoulder, isoline = se.shoulders()
+        weights = region.GetPointData().GetArray("SemanticWeight")
+        up, view = se.view_axes(human)
+        sideways = 3 - up - view
+        bounds = human.GetBounds()
+        centre = 0.5 * (bounds[2 * sideways] + bounds[2 * sideways + 1])
+        picked_side = human.GetPoint(shoulder)[sideways] > centre
+        joint = (se.vertices_of(human, human_names.index("upperarm"))
+                 & se.vertices_of(human, human_names.index("torso")))
+        for side in (picked_side, not picked_side):  # both shoulders
+            ids = [v for v in joint if (human.GetPoint(v)[sideways] > centre) == side]
+            self.assertGreater(sum(weights.GetValue(v) for v in ids) / len(ids), 0.3)
+        for far in ("hand", "foot", "lowerleg"):
+            self.assertLess(mean_and_max(region, human_names, far)[1], 1e-3)
+
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
         from vtkmodules.vtkCommonDataModel import vtkPolyData
