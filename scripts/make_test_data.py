@@ -82,7 +82,34 @@ def write_creature():
     writer.Write()
 
 
+def write_creature_labels():
+    """Part labels of Data/creature.vtp in the PSB's text format (a name line, then the 1-based
+    ids of its faces), for the studio's semantic mode test: a face is "finger" or "toe" when
+    all its corners have a finger's or a toe's Part, else "body"."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(DATA, "creature.vtp"))
+    reader.Update()
+    mesh = reader.GetOutput()
+    part = mesh.GetPointData().GetArray("Part")
+    faces = {"body": [], "finger": [], "toe": []}
+    for c in range(mesh.GetNumberOfCells()):
+        cell = mesh.GetCell(c)
+        parts = [part.GetValue(cell.GetPointId(k)) for k in range(cell.GetNumberOfPoints())]
+        if all(1 <= p <= 4 for p in parts):
+            faces["finger"].append(c + 1)
+        elif all(5 <= p <= 8 for p in parts):
+            faces["toe"].append(c + 1)
+        else:
+            faces["body"].append(c + 1)
+    path = os.path.join(DATA, "..", "Testing", "Data", "creature_labels.txt")
+    with open(path, "w") as out:
+        for name, ids in faces.items():
+            out.write(name + "\n" + " ".join(str(i) for i in ids) + "\n")
+
+
 if __name__ == "__main__":
     write_nonmanifold()
     write_strips()
     write_creature()
+    write_creature_labels()

@@ -5,10 +5,11 @@ add_executable(selfsim-studio
   selfsimStudioChart.cxx
   selfsimStudioFans.cxx
   selfsimStudioKeys.cxx
+  selfsimStudioSemantic.cxx
   selfsimStudioMain.cxx)
 target_link_libraries(selfsim-studio PRIVATE
   SelfSim::Core SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation
-  SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing SelfSim::Widgets
+  SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing SelfSim::Semantic SelfSim::Widgets
   VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::ChartsCore
   VTK::FiltersCore VTK::IOImage VTK::IOXML VTK::InteractionStyle VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2

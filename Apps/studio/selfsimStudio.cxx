@@ -77,6 +77,9 @@ const char* HelpText = "SelfSim Studio\n"
                        "  f                fan mode: click a vertex (its spokes show), then\n"
                        "                   drag up/down or Up/Down push, b paint, o smooth\n"
                        "                   every similar place, u undo, e save, l live map\n"
+                       "  d                semantic mode (--semantic-labels): 1-9 pick a label,\n"
+                       "                   click a point, i + click its isoline; o smooth,\n"
+                       "                   n noise, Up/Down extrude by the weight, u undo\n"
                        "  e                export labelled mesh, segments, accepted curves\n"
                        "  F12 or w         screenshot\n"
                        "  r                reset the camera\n"
@@ -311,7 +314,10 @@ void Studio::Recolour()
 void Studio::SetStatus(const std::string& extra)
 {
   std::ostringstream text;
-  text << (this->FanMode ? "fan" : this->CurveMode ? "curve" : "brush");
+  text << (this->FanMode   ? "fan"
+      : this->SemanticMode ? "semantic"
+      : this->CurveMode    ? "curve"
+                           : "brush");
   text << " | labeled " << this->Session->GetNumberOfLabeledCells(selfsim::SimilarLabel)
        << " similar, " << this->Session->GetNumberOfLabeledCells(selfsim::DissimilarLabel)
        << " dissimilar";

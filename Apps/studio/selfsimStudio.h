@@ -6,8 +6,9 @@
 // Files by concern: selfsimStudio.cxx (scene, colours, status, run), selfsimStudioChart.cxx
 // (the chart), selfsimStudioKeys.cxx (keys and the actions they start), selfsimStudioCache.cxx
 // (the signature, computed with progress or read from its cache), selfsimStudioFans.cxx (the fan
-// mode: pick, fan similarity, paint / push / smooth every similar place), selfsimStudioMain.cxx
-// (options).
+// mode: pick, fan similarity, paint / push / smooth every similar place),
+// selfsimStudioSemantic.cxx (the semantic mode: pick a label, a point or an isoline, see the
+// weight, smooth / add noise / extrude), selfsimStudioMain.cxx (options).
 #ifndef selfsimStudio_h
 #define selfsimStudio_h
 
@@ -17,8 +18,11 @@
 #include "vtkLabelBrushWidget.h"
 #include "vtkSimilarityDeform.h"
 #include "vtkSimilarityFilter.h"
+#include "vtkSemanticSignature.h"
+#include "vtkSemanticWeight.h"
 #include "vtkSimilaritySession.h"
 #include "vtkSurfaceCurveWidget.h"
+#include "vtkWeightedEdit.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -43,7 +47,8 @@ namespace studio
 {
 struct Options
 {
-  std::string Mesh, Signature = "ssds", Model, Template, Play, Screenshot, Save, OutputDirectory;
+  std::string Mesh, Signature = "ssds", Model, Template, Play, Screenshot, Save, OutputDirectory,
+                    SemanticLabels;
   int Width = 1000, Height = 750, Suggestions = 4, Scales = 0;
   bool NoCache = false;
 };
@@ -98,8 +103,22 @@ private:
   bool OnFanMouse(unsigned long event, int x, int y);
   /// A push by dy pixels along the picked vertex's normal, previewed (not yet an edit).
   bool PreviewFanPush(int dy);
-  /// The edit's output becomes the edited mesh (points and colours), one undo step.
-  void CommitFanEdit(vtkPolyData* edited, const std::string& what);
+  /// The edit's output becomes the edited mesh (points and colours), one undo step shared by
+  /// the fan and semantic modes; what is printed ("fan edit b").
+  void CommitEdit(vtkPolyData* edited, const std::string& what);
+  /// The copy that the fan and semantic modes edit, and the mouse observer both use.
+  void EnsureEdited();
+  /// The mesh at display (x, y): the picked cell's corner nearest to the hit, or −1.
+  vtkIdType PickVertex(int x, int y);
+  // selfsimStudioSemantic.cxx
+  void ToggleSemanticMode();
+  /// The descriptor of the edited mesh from its part labels (--semantic-labels, or the cell
+  /// array SemanticLabel); false, with the reason on the status line, without labels.
+  bool DescribeSemantics();
+  /// The weight of the current pick, shown on the edited mesh; false when there is none.
+  bool ShowSemanticWeight();
+  bool OnSemanticKey(const std::string& key);
+  bool OnSemanticMouse(unsigned long event, int x, int y);
 
   Options Opts;
   vtkNew<vtkPolyData> Mesh; // the signature and the session's Label array live here
@@ -132,7 +151,6 @@ private:
   vtkNew<vtkGeodesicFans> Fans;
   vtkNew<vtkFanSimilarityMap> FanMap;
   std::vector<vtkSmartPointer<vtkPolyData>> FanUndo;
-  vtkNew<vtkCallbackCommand> FanClick;
   vtkNew<vtkLookupTable> FanColours;
   // The picked fan's spokes on the surface, the drag along the normal, the live map on hover.
   vtkNew<vtkFanSpokes> Spokes;
@@ -145,6 +163,16 @@ private:
   vtkMTimeType FanShownTime = 0;
   /// One smoothing filter, so that its traced surface stays cached between uses.
   vtkNew<vtkSimilarityFilter> FanSmooth;
+  vtkNew<vtkCallbackCommand> EditClick; // the mouse in the fan and semantic modes
+
+  // The semantic mode (Algorithms.md §11.7): the descriptor of the edited mesh (computed once,
+  // carried through the edits), the pick (a label, a point, a point and an isoline), its weight.
+  bool SemanticMode = false, SemanticIsolineNext = false;
+  std::vector<std::string> SemanticLabelNames;
+  vtkNew<vtkSemanticSignature> SemanticDescriptor;
+  vtkNew<vtkSemanticWeight> SemanticWeight;
+  vtkNew<vtkWeightedEdit> SemanticEdit;
+  vtkNew<vtkLookupTable> SemanticColours;
 };
 } // namespace studio
 } // namespace selfsim

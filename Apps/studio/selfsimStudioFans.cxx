@@ -31,37 +31,80 @@ namespace selfsim
 {
 namespace studio
 {
+void Studio::EnsureEdited()
+{
+  if (this->Edited)
+  {
+    return;
+  }
+  // The edits change a copy: the signature, labels and session keep the mesh as loaded.
+  this->Edited = vtkSmartPointer<vtkPolyData>::New();
+  this->Edited->DeepCopy(this->Mesh);
+  this->EditClick->SetClientData(this);
+  this->EditClick->SetCallback(
+    [](vtkObject* caller, unsigned long event, void* client, void*)
+    {
+      auto* studio = static_cast<Studio*>(client);
+      const int* at = static_cast<vtkRenderWindowInteractor*>(caller)->GetEventPosition();
+      // A press on the mesh picks (and in fan mode a drag from it pushes): neither turns the
+      // camera.
+      if ((studio->FanMode && studio->OnFanMouse(event, at[0], at[1])) ||
+        (studio->SemanticMode && studio->OnSemanticMouse(event, at[0], at[1])))
+      {
+        studio->EditClick->AbortFlagOn();
+      }
+    });
+  for (unsigned long event : { vtkCommand::LeftButtonPressEvent, vtkCommand::MouseMoveEvent,
+         vtkCommand::LeftButtonReleaseEvent })
+  {
+    this->Interactor->AddObserver(event, this->EditClick, 10.0);
+  }
+}
+
+vtkIdType Studio::PickVertex(int x, int y)
+{
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  picker->AddPickList(this->MeshActor); // not the spokes drawn over it
+  if (!picker->Pick(x, y, 0.0, this->Renderer) || picker->GetCellId() < 0)
+  {
+    return -1;
+  }
+  // The picked cell's corner nearest to the hit.
+  vtkNew<vtkIdList> corners;
+  this->Edited->GetCellPoints(picker->GetCellId(), corners);
+  double hit[3];
+  picker->GetPickPosition(hit);
+  double best = 1e300;
+  vtkIdType nearest = -1;
+  for (vtkIdType id : *corners)
+  {
+    double p[3];
+    this->Edited->GetPoint(id, p);
+    const double d = std::hypot(p[0] - hit[0], p[1] - hit[1], p[2] - hit[2]);
+    if (d < best)
+    {
+      best = d;
+      nearest = id;
+    }
+  }
+  return nearest;
+}
+
 void Studio::ToggleFanMode()
 {
+  if (this->SemanticMode)
+  {
+    this->ToggleSemanticMode(); // one editing mode at a time
+  }
   this->FanMode = !this->FanMode;
   this->FanDragging = this->FanDragMoved = false; // a drag never survives leaving the mode
-  if (this->FanMode && !this->Edited)
+  if (this->FanMode && !this->Fans->GetInput())
   {
-    // The edits change a copy: the signature, labels and session keep the mesh as loaded.
-    this->Edited = vtkSmartPointer<vtkPolyData>::New();
-    this->Edited->DeepCopy(this->Mesh);
+    this->EnsureEdited();
     this->Fans->SetInputData(this->Edited);
     this->FanMap->SetInputConnection(this->Fans->GetOutputPort());
-    this->FanClick->SetClientData(this);
-    this->FanClick->SetCallback(
-      [](vtkObject* caller, unsigned long event, void* client, void*)
-      {
-        auto* studio = static_cast<Studio*>(client);
-        if (studio->FanMode)
-        {
-          const int* at = static_cast<vtkRenderWindowInteractor*>(caller)->GetEventPosition();
-          // A press on the mesh picks and a drag from it pushes: neither turns the camera.
-          if (studio->OnFanMouse(event, at[0], at[1]))
-          {
-            studio->FanClick->AbortFlagOn();
-          }
-        }
-      });
-    for (unsigned long event : { vtkCommand::LeftButtonPressEvent, vtkCommand::MouseMoveEvent,
-           vtkCommand::LeftButtonReleaseEvent })
-    {
-      this->Interactor->AddObserver(event, this->FanClick, 10.0);
-    }
     this->Spokes->SetInputConnection(this->Fans->GetOutputPort());
     this->SpokeMapper->SetInputConnection(this->Spokes->GetOutputPort());
     this->SpokeMapper->ScalarVisibilityOff();
@@ -122,7 +165,7 @@ bool Studio::OnFanMouse(unsigned long event, int x, int y)
     // Back where it started (or a failed preview): nothing to apply, the map shown again.
     if (std::abs(y - this->FanDragY) >= 3 && this->PreviewFanPush(y - this->FanDragY))
     {
-      this->CommitFanEdit(this->FanPush->GetOutput(), "drag");
+      this->CommitEdit(this->FanPush->GetOutput(), "fan edit drag");
     }
     else
     {
@@ -167,32 +210,13 @@ bool Studio::PreviewFanPush(int dy)
 
 bool Studio::FanPick(int x, int y, bool force)
 {
-  vtkNew<vtkCellPicker> picker;
-  picker->SetTolerance(0.0005);
-  picker->PickFromListOn();
-  picker->AddPickList(this->MeshActor); // not the spokes drawn over it
-  if (!picker->Pick(x, y, 0.0, this->Renderer) || picker->GetCellId() < 0)
+  const vtkIdType before = this->FanVertex;
+  const vtkIdType picked = this->PickVertex(x, y);
+  if (picked < 0)
   {
     return false;
   }
-  // The picked cell's corner nearest to the hit.
-  vtkNew<vtkIdList> corners;
-  this->Edited->GetCellPoints(picker->GetCellId(), corners);
-  double hit[3];
-  picker->GetPickPosition(hit);
-  double best = 1e300;
-  const vtkIdType before = this->FanVertex;
-  for (vtkIdType id : *corners)
-  {
-    double p[3];
-    this->Edited->GetPoint(id, p);
-    const double d = std::hypot(p[0] - hit[0], p[1] - hit[1], p[2] - hit[2]);
-    if (d < best)
-    {
-      best = d;
-      this->FanVertex = id;
-    }
-  }
+  this->FanVertex = picked;
   if (force || this->FanVertex != before || this->Edited->GetMTime() != this->FanShownTime)
   {
     this->ShowFanSimilarity();
@@ -343,11 +367,11 @@ bool Studio::OnFanKey(const std::string& key)
   {
     return true;
   }
-  this->CommitFanEdit(edit->GetOutput(), key);
+  this->CommitEdit(edit->GetOutput(), "fan edit " + key);
   return true;
 }
 
-void Studio::CommitFanEdit(vtkPolyData* out, const std::string& what)
+void Studio::CommitEdit(vtkPolyData* out, const std::string& what)
 {
   auto before = vtkSmartPointer<vtkPolyData>::New();
   before->DeepCopy(this->Edited);
@@ -373,11 +397,27 @@ void Studio::CommitFanEdit(vtkPolyData* out, const std::string& what)
     this->Edited->GetPointData()->AddArray(colours);
   }
   this->Edited->Modified();
-  std::printf(
-    "fan edit %s at vertex %lld\n", what.c_str(), static_cast<long long>(this->FanVertex));
+  if (this->SemanticMode && this->SemanticWeight->GetMode() == vtkSemanticWeight::Label)
+  {
+    std::printf("%s of label %s\n", what.c_str(), this->SemanticWeight->GetLabelName());
+  }
+  else
+  {
+    std::printf("%s at vertex %lld\n", what.c_str(),
+      static_cast<long long>(
+        this->SemanticMode ? this->SemanticWeight->GetSourceVertex() : this->FanVertex));
+  }
   std::fflush(stdout);
-  this->ShowEdited();
-  this->SetStatus("fan edit " + what + "; click again to see the new similarity, u undoes");
+  if (this->SemanticMode)
+  {
+    this->ShowSemanticWeight();
+    this->SetStatus(what + "; u undoes");
+  }
+  else
+  {
+    this->ShowEdited();
+    this->SetStatus(what + "; click again to see the new similarity, u undoes");
+  }
   this->Render();
 }
 } // namespace studio

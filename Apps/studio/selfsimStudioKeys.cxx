@@ -159,7 +159,12 @@ void Studio::OnKey(const std::string& key)
     this->ToggleFanMode();
     return;
   }
-  if (this->OnFanKey(key))
+  if (key == "d")
+  {
+    this->ToggleSemanticMode();
+    return;
+  }
+  if (this->OnFanKey(key) || this->OnSemanticKey(key))
   {
     return;
   }

@@ -42,6 +42,10 @@ int main(int argc, char* argv[])
     ->check(CLI::Range(200, 8000));
   app.add_option("--output-dir", options.OutputDirectory,
     "Where exports (e) and screenshots (w) go (default: next to the mesh)");
+  app
+    .add_option("--semantic-labels", options.SemanticLabels,
+      "Part labels of the mesh (a PSB labels file) for the semantic mode (d)")
+    ->check(CLI::ExistingFile);
   app.add_flag("--no-cache", options.NoCache,
     "Compute the signature even when a cache exists, and do not write one");
   CLI11_PARSE(app, argc, argv);

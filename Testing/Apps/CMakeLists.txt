@@ -3,6 +3,7 @@
 set(data "${PROJECT_SOURCE_DIR}/Data")
 set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 file(MAKE_DIRECTORY "${scratch}")
+file(MAKE_DIRECTORY "${scratch}/semantic")
 set(run "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
 
 function (selfsim_app_test name)
@@ -396,6 +397,23 @@ add_test(NAME studio.fans.image COMMAND selfsimImageRegression
     -V "${baselines}/studio_fans.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(studio.fans.image PROPERTIES LABELS "app;image" FIXTURES_REQUIRED studio.fans)
+# The semantic mode, headless, with the creature's part labels (body, finger, toe): a fingertip
+# clicked (all four weigh alike), extruded; the isoline through the finger's middle, extruded;
+# the label toe, smoothed; the tip again, noise, undone; the edited mesh saved.
+add_test(NAME studio.semantic
+  COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${scratch}/creature.vtp" --scales 20
+    --play "${PROJECT_SOURCE_DIR}/Testing/Data/studio_semantic.txt" --width 800 --height 600
+    --semantic-labels "${PROJECT_SOURCE_DIR}/Testing/Data/creature_labels.txt"
+    --output-dir "${scratch}/semantic" --screenshot "${scratch}/studio_semantic.png")
+set_tests_properties(studio.semantic PROPERTIES LABELS "app;render"
+  FIXTURES_REQUIRED studio.scenario_a FIXTURES_SETUP studio.semantic
+  PASS_REGULAR_EXPRESSION "semantic descriptor: 3 labels.*semantic weight from vertex [0-9]+: [0-9]+.*semantic edit extrude at vertex.*inside isoline.*semantic edit extrude.*semantic weight of label toe.*semantic edit smooth of label toe.*semantic edit noise at vertex.*semantic edit undone.*wrote [^\n]*creature_edited.vtp.*screenshot")
+add_test(NAME studio.semantic.image COMMAND selfsimImageRegression
+    "${scratch}/studio_semantic.png"
+    -V "${baselines}/studio_semantic.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(studio.semantic.image PROPERTIES LABELS "app;image"
+  FIXTURES_REQUIRED studio.semantic)
 # The other tools, headless: segment and back, save the model, commit, a curve along a finger,
 # four placements, accept one, export the labelled mesh and the accepted curve, the help.
 add_test(NAME studio.tools
