@@ -27,6 +27,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -390,6 +391,50 @@ int RunEvaluate(const LabelOptions& options, const std::vector<ManifestEntry>& e
     {
       PrintError(entry.Mesh + ": no SemanticLabelNames naming the ground-truth labels");
       return 1;
+    }
+    // The ground truth's labels against the classifier's: none in common is a classifier for
+    // another label set (every face would count as wrong); some unknown ones are only warned of.
+    std::set<std::string> known, used, unknown;
+    for (int l = 0; l < classifier->GetNumberOfLabels(); ++l)
+    {
+      known.insert(classifier->GetLabelName(l));
+    }
+    for (vtkIdType c = 0; c < truth->GetNumberOfTuples(); ++c)
+    {
+      const int t = static_cast<int>(truth->GetComponent(c, 0));
+      if (t >= 0 && t < truthNames->GetNumberOfValues())
+      {
+        used.insert(truthNames->GetValue(t));
+      }
+    }
+    std::string usedList, unknownList;
+    for (const std::string& name : used)
+    {
+      usedList += (usedList.empty() ? "" : ", ") + name;
+      if (!known.count(name))
+      {
+        unknownList += (unknownList.empty() ? "" : ", ") + name;
+        unknown.insert(name);
+      }
+    }
+    if (!used.empty() && unknown.size() == used.size())
+    {
+      std::string knownList;
+      for (const std::string& name : known)
+      {
+        knownList += (knownList.empty() ? "" : ", ") + name;
+      }
+      PrintError(entry.Mesh + ": none of its labels (" + usedList +
+        ") is one of the classifier's (" + knownList +
+        "): the classifier was trained for another label set");
+      return 1;
+    }
+    if (!unknown.empty())
+    {
+      std::fprintf(stderr,
+        "selfsim: warning: %s: the classifier does not know the labels %s; "
+        "their faces count as wrong\n",
+        entry.Mesh.c_str(), unknownList.c_str());
     }
     vtkNew<vtkSemanticLabeling> labeling;
     labeling->SetInputData(mesh);

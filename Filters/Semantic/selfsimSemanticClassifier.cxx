@@ -377,6 +377,14 @@ SemanticClassifier SemanticClassifier::Train(const Eigen::MatrixXd& rows,
       throw Error("a training segment's label is out of range");
     }
   }
+  if (std::all_of(classes.begin(), classes.end(), [&](int c) { return c == classes.front(); }))
+  {
+    // One label leaves nothing to choose: every labeling would be that label, with
+    // probability 1, whatever the mesh.
+    throw Error("every training segment has the label '" +
+      layout.Labels[static_cast<size_t>(classes.front())] +
+      "'; a classifier needs segments of at least two labels to choose between");
+  }
   if (options.NumberOfTrees < 1 || options.MaximumDepth < 1 || !(options.RowFraction > 0.0) ||
     options.RowFraction > 1.0 || options.FeatureFraction > 1.0 || !(options.LearningRate > 0.0))
   {

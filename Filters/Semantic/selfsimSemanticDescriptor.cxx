@@ -4,6 +4,7 @@
 #include "selfsimError.h"
 #include "selfsimHeatGeodesics.h"
 #include "selfsimMeshOperators.h"
+#include "selfsimMeshTopology.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,22 @@
 
 namespace selfsim
 {
+void RequireManifoldEdges(const FaceMatrix& F)
+{
+  const EdgeTopology topology = ComputeEdgeTopology(F);
+  int nonManifold = 0;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    nonManifold += topology.EdgeFaceCount(e) > 2;
+  }
+  if (nonManifold > 0)
+  {
+    throw Error("the mesh has " + std::to_string(nonManifold) +
+      " non-manifold edges (shared by more than two faces), across which geodesic distances are "
+      "not defined; split or remove them first (vtkMeshValidator counts them)");
+  }
+}
+
 namespace
 {
 /// SplitMix64 (Steele, Lea and Flood 2014): a small generator with the same sequence on every

@@ -31,6 +31,14 @@ namespace selfsim
 {
 class HeatGeodesicSolver;
 
+/**
+ * Throws selfsim::Error, with the count and what to do, when an edge of F is shared by more than
+ * two faces: geodesic distances (heat or exact) are not defined across such an edge, and the
+ * semantic descriptor and labeling refuse it rather than return distances that depend on how
+ * the solver happens to treat it. Non-manifold vertices (bowties) are accepted.
+ */
+SELFSIMSEMANTIC_EXPORT void RequireManifoldEdges(const FaceMatrix& F);
+
 /// The number of samples of a label of area labelArea on a mesh of area meshArea (0 for none).
 SELFSIMSEMANTIC_EXPORT int SemanticSampleCount(double labelArea, double meshArea);
 

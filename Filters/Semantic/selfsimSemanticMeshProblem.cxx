@@ -6,6 +6,7 @@
 #include "selfsimHeatGeodesics.h"
 #include "selfsimMeshOperators.h"
 #include "selfsimMeshTopology.h"
+#include "selfsimSemanticDescriptor.h"
 #include "selfsimShapeDiameter.h"
 
 #include <algorithm>
@@ -35,6 +36,7 @@ SemanticMeshProblem MeasureSemanticMesh(const VertexMatrix& V, const FaceMatrix&
     throw Error("the segment ids have " + std::to_string(faceIds.size()) + " values for " +
       std::to_string(F.rows()) + " faces");
   }
+  RequireManifoldEdges(F);
   // Ids to dense indices, so SegmentsOfLabels splits each id into its connected pieces.
   std::map<int, int> dense;
   std::vector<int> denseIds(faceIds.size(), -1);

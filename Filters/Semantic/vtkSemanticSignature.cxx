@@ -168,6 +168,7 @@ int vtkSemanticSignature::RequestData(
   double normalization = 1.0;
   try // not only selfsim::Error: nothing may escape into VTK
   {
+    selfsim::RequireManifoldEdges(mesh.Faces);
     samples = selfsim::SampleLabels(mesh.Vertices, mesh.Faces, faceLabels,
       static_cast<int>(set.size()), static_cast<std::uint64_t>(this->Seed));
     if (this->Method == Exact)

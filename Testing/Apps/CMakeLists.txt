@@ -202,6 +202,9 @@ selfsim_app_test(semantic.exact COMMAND semantic "${data}/joint.off"
 selfsim_app_test(semantic.badlabels FAIL COMMAND semantic "${data}/human_man.obj"
   --labels "${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels.txt" -o "${scratch}/bad_semantic.vtp"
   STDERR "faces have no label")
+selfsim_app_test(semantic.nonmanifold FAIL COMMAND semantic "${data}/nonmanifold_tetrahedra.off"
+  --labels "${PROJECT_SOURCE_DIR}/Testing/Data/nonmanifold_labels.txt"
+  -o "${scratch}/nonmanifold_semantic.vtp" STDERR "1 non-manifold edges")
 
 # The semantic labeling: a classifier trained on the labelled joint, the joint's segments
 # labelled with it and evaluated; a file that is not a classifier, and leave-one-out with one
@@ -226,6 +229,18 @@ selfsim_app_test(label.badclassifier FAIL COMMAND label infer "${data}/joint.off
 selfsim_app_test(label.leaveoneout.onemesh FAIL COMMAND label evaluate --leave-one-out
   --manifest "${scratch}/joint_manifest.csv" -q STDERR "at least two training meshes"
   FIXTURES_REQUIRED label.train)
+# One label leaves a classifier nothing to choose; a mesh labelled with another label set is not
+# one the classifier can be evaluated on.
+selfsim_app_test(label.train.onelabel FAIL COMMAND label train
+  --manifest "${scratch}/joint_one_label.csv" -o "${scratch}/one_label_classifier.json" -q
+  WRITE_FILE "${scratch}/joint_one_label.csv"
+  WRITE_CONTENT "${data}/joint.off,${PROJECT_SOURCE_DIR}/Testing/Data/joint_one_label.txt,Joint"
+  STDERR "at least two labels")
+selfsim_app_test(label.evaluate.otherlabels FAIL COMMAND label evaluate
+  --manifest "${scratch}/joint_other_labels.csv" --classifier "${scratch}/joint_classifier.json" -q
+  WRITE_FILE "${scratch}/joint_other_labels.csv"
+  WRITE_CONTENT "${data}/joint.off,${PROJECT_SOURCE_DIR}/Testing/Data/joint_labels_other.txt,Joint"
+  STDERR "another label set" FIXTURES_REQUIRED label.train)
 
 # Reduction: fit and save a transform, apply it from the file; a transform for another
 # descriptor is refused.

@@ -370,3 +370,105 @@ TEST(SemanticLabeling, ProblemsThatDoNotFit)
   EXPECT_FALSE(limited.Complete);
   EXPECT_EQ(ExhaustiveLabeling(problem, 5).Work, 5);
 }
+
+#include "vtkMeshReader.h"
+#include "vtkSemanticClassifier.h"
+#include "vtkSemanticLabeling.h"
+
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+namespace
+{
+/// An icosphere (level) with the cell labels "cap" (|z| of the centroid > 0.5) and "band", or
+/// with every face "cap" when oneLabel.
+vtkSmartPointer<vtkPolyData> Banded(int level, bool oneLabel = false)
+{
+  const TriangleMesh sphere = test::Icosphere(level);
+  vtkSmartPointer<vtkPolyData> mesh = test::ToPolyData(sphere);
+  vtkNew<vtkIntArray> labels;
+  labels->SetName("SemanticLabel");
+  for (int f = 0; f < sphere.NumberOfFaces(); ++f)
+  {
+    double z = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      z += sphere.Vertices(sphere.Faces(f, c), 2) / 3.0;
+    }
+    labels->InsertNextValue(oneLabel || std::abs(z) > 0.5 ? 0 : 1);
+  }
+  mesh->GetCellData()->AddArray(labels);
+  vtkNew<vtkStringArray> names;
+  names->SetName("SemanticLabelNames");
+  names->InsertNextValue("cap");
+  names->InsertNextValue("band");
+  mesh->GetFieldData()->AddArray(names);
+  return mesh;
+}
+} // namespace
+
+TEST(SemanticLabeling, FiltersRefuseBadInputAndLeaveNoOutput)
+{
+  // Training: a mesh without labels is refused; with nothing added, or with segments of one
+  // label only, there is no classifier.
+  vtkNew<vtkSemanticClassifier> empty;
+  EXPECT_FALSE(empty->AddTrainingMesh(test::ToPolyData(test::Icosphere(2)), "bare"));
+  EXPECT_FALSE(empty->Train());
+  EXPECT_FALSE(empty->IsReady());
+  vtkNew<vtkSemanticClassifier> single;
+  single->SetNumberOfTrees(5);
+  ASSERT_TRUE(single->AddTrainingMesh(Banded(2, true), "a"));
+  ASSERT_TRUE(single->AddTrainingMesh(Banded(3, true), "b"));
+  EXPECT_FALSE(single->Train());
+  EXPECT_FALSE(single->IsReady());
+
+  vtkNew<vtkSemanticClassifier> classifier;
+  classifier->SetNumberOfTrees(5);
+  ASSERT_TRUE(classifier->AddTrainingMesh(Banded(2), "a"));
+  ASSERT_TRUE(classifier->AddTrainingMesh(Banded(3), "b"));
+  ASSERT_TRUE(classifier->Train());
+  auto fails = [&](vtkPolyData* input, vtkSemanticClassifier* with, const char* segments)
+  {
+    vtkNew<vtkSemanticLabeling> labeling;
+    labeling->SetInputData(input);
+    labeling->SetClassifier(with);
+    labeling->SetSegmentArrayName(segments);
+    labeling->Update();
+    return labeling->GetErrorCode() != 0 && labeling->GetOutput()->GetNumberOfPoints() == 0;
+  };
+  EXPECT_FALSE(fails(Banded(2), classifier, "SemanticLabel"));
+  EXPECT_TRUE(fails(Banded(2), nullptr, "SemanticLabel")); // no classifier
+  EXPECT_TRUE(fails(Banded(2), empty, "SemanticLabel"));   // not trained
+  EXPECT_TRUE(fails(Banded(2), classifier, "SegmentId"));  // no such segment array
+  // A non-manifold mesh: an edge of three faces has no geodesics across it.
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(SELFSIM_DATA_DIR "/nonmanifold_tetrahedra.off");
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> nonManifold = reader->GetOutput();
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("SegmentId");
+  for (vtkIdType c = 0; c < nonManifold->GetNumberOfCells(); ++c)
+  {
+    ids->InsertNextValue(static_cast<int>(c / 4));
+  }
+  nonManifold->GetCellData()->AddArray(ids);
+  EXPECT_TRUE(fails(nonManifold, classifier, "SegmentId"));
+  vtkNew<vtkSemanticClassifier> fromNonManifold;
+  vtkNew<vtkIntArray> labels;
+  labels->SetName("SemanticLabel");
+  for (vtkIdType c = 0; c < nonManifold->GetNumberOfCells(); ++c)
+  {
+    labels->InsertNextValue(static_cast<int>(c % 2));
+  }
+  nonManifold->GetCellData()->AddArray(labels);
+  vtkNew<vtkStringArray> names;
+  names->SetName("SemanticLabelNames");
+  names->InsertNextValue("cap");
+  names->InsertNextValue("band");
+  nonManifold->GetFieldData()->AddArray(names);
+  EXPECT_FALSE(fromNonManifold->AddTrainingMesh(nonManifold, "nonmanifold"));
+}

@@ -609,3 +609,174 @@ TEST(SemanticSegments, FeaturesOfTwoHalvesOfAStrip)
   EXPECT_LT(features[0], 0.12);
   EXPECT_THROW(SegmentFeatures(distances, { 0 }, 2, left, features), Error);
 }
+
+#include "vtkMeshReader.h"
+
+#include <vtkIdList.h>
+
+namespace
+{
+/// A thin open tube along z (radius 0.15, length 3), its faces labeled by thirds of the
+/// length: "bottom", "middle", "top".
+TriangleMesh Tube()
+{
+  return test::Cylinder(32, 160, 0.15, 3.0, true);
+}
+
+std::vector<int> Thirds(const TriangleMesh& tube)
+{
+  std::vector<int> labels(static_cast<size_t>(tube.NumberOfFaces()));
+  for (int f = 0; f < tube.NumberOfFaces(); ++f)
+  {
+    double z = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      z += tube.Vertices(tube.Faces(f, c), 2) / 3.0;
+    }
+    labels[static_cast<size_t>(f)] = std::min(2, static_cast<int>(z)); // length 3: one per unit
+  }
+  return labels;
+}
+
+/// The descriptor (normalised by size) of a tube with the same faces and labels.
+Eigen::MatrixXd TubeDescriptor(const TriangleMesh& tube, const std::vector<int>& labels)
+{
+  vtkNew<vtkSemanticSignature> signature;
+  signature->SetInputData(Labelled(tube, labels, { "bottom", "middle", "top" }));
+  signature->Update();
+  EXPECT_EQ(signature->GetErrorCode(), 0u);
+  vtkDataArray* d = signature->GetOutput()->GetPointData()->GetArray("SemanticDistance");
+  Eigen::MatrixXd out(d->GetNumberOfTuples(), d->GetNumberOfComponents());
+  for (vtkIdType p = 0; p < d->GetNumberOfTuples(); ++p)
+  {
+    for (int l = 0; l < d->GetNumberOfComponents(); ++l)
+    {
+      out(p, l) = d->GetComponent(p, l);
+    }
+  }
+  return out;
+}
+
+/// A PSB human with its labels, described over the Kalogerakis human label set; null when the
+/// shared data is missing.
+vtkSmartPointer<vtkPolyData> DescribedHuman(const std::string& model)
+{
+  const std::string psb = std::string(SELFSIM_SHARED_DATA_DIR) + "/psb";
+  const std::string mesh = psb + "/off/" + model + ".off";
+  const std::string labels = psb + "/labels_kalogerakis2010/Human/" + model + "_labels.txt";
+  if (!std::ifstream(mesh) || !std::ifstream(labels))
+  {
+    return nullptr;
+  }
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(mesh.c_str());
+  vtkNew<vtkSemanticLabelReader> labelReader;
+  labelReader->SetInputConnection(reader->GetOutputPort());
+  labelReader->SetFileName(labels.c_str());
+  vtkNew<vtkSemanticSignature> signature;
+  signature->SetInputConnection(labelReader->GetOutputPort());
+  signature->SetLabelSet("head,torso,upperarm,lowerarm,hand,upperleg,lowerleg,foot");
+  signature->Update();
+  if (signature->GetErrorCode() != 0)
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPolyData> out = signature->GetOutput();
+  return out;
+}
+
+/// The label name of every point: that of its first cell.
+std::vector<std::string> PointLabels(vtkPolyData* mesh)
+{
+  mesh->BuildLinks();
+  vtkDataArray* labels = mesh->GetCellData()->GetArray("SemanticLabel");
+  auto* names =
+    vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("SemanticLabelNames"));
+  std::vector<std::string> out(static_cast<size_t>(mesh->GetNumberOfPoints()));
+  vtkNew<vtkIdList> cells;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    mesh->GetPointCells(p, cells);
+    out[static_cast<size_t>(p)] = cells->GetNumberOfIds() > 0
+      ? names->GetValue(static_cast<vtkIdType>(labels->GetComponent(cells->GetId(0), 0)))
+      : "";
+  }
+  return out;
+}
+} // namespace
+
+TEST(SemanticSignature, NearlyInvariantUnderBendingATube)
+{
+  // The top half of the tube bent through one radian about an axis 1.5 away (the centre line
+  // keeps its length; the surface stretches by at most r/ρ = 10% on the outer side and shrinks
+  // as much on the inner one, and keeps its area). The descriptor follows the surface's
+  // metric, so it changes by about that distortion of the distances through the bend, while a
+  // stretch of the same half by 1.5 changes it by far more: the test can tell the two apart.
+  const TriangleMesh tube = Tube();
+  const std::vector<int> labels = Thirds(tube);
+  const Eigen::MatrixXd straight = TubeDescriptor(tube, labels);
+  const double rho = 1.5, start = 1.5;
+  TriangleMesh bent = tube;
+  TriangleMesh stretched = tube;
+  for (Eigen::Index v = 0; v < tube.Vertices.rows(); ++v)
+  {
+    const double x = tube.Vertices(v, 0), y = tube.Vertices(v, 1), z = tube.Vertices(v, 2);
+    if (z <= start)
+    {
+      continue;
+    }
+    const double theta = (z - start) / rho;
+    // Centre line (ρ − ρ cos θ, 0, start + ρ sin θ); the section's x axis turns with it.
+    bent.Vertices.row(v) << rho - rho * std::cos(theta) + x * std::cos(theta), y,
+      start + rho * std::sin(theta) - x * std::sin(theta);
+    stretched.Vertices(v, 2) = start + 1.5 * (z - start);
+  }
+  const Eigen::MatrixXd bentD = TubeDescriptor(bent, labels);
+  const Eigen::MatrixXd stretchedD = TubeDescriptor(stretched, labels);
+  double bentWorst = 0.0, stretchedWorst = 0.0, largest = 0.0;
+  for (Eigen::Index p = 0; p < straight.rows(); ++p)
+  {
+    for (Eigen::Index l = 0; l < straight.cols(); ++l)
+    {
+      largest = std::max(largest, straight(p, l));
+      bentWorst = std::max(bentWorst, std::abs(bentD(p, l) - straight(p, l)));
+      stretchedWorst = std::max(stretchedWorst, std::abs(stretchedD(p, l) - straight(p, l)));
+    }
+  }
+  std::printf("bent tube: largest change %.4f, stretched %.4f, of distances up to %.4f (÷√area)\n",
+    bentWorst, stretchedWorst, largest);
+  EXPECT_LT(bentWorst, 0.1 * largest);
+  EXPECT_GT(stretchedWorst, 2.5 * bentWorst); // measured 3.6 times
+}
+
+TEST(SemanticSignature, TwoHumansInDifferentPosesCorrespondByParts)
+{
+  // PSB human 1 stands, human 14 balances on one leg with its arms spread: their descriptors
+  // over the same label set still match part to part (pose changes geodesics little). A point's
+  // match on the other human carries its label for 87.8% of human 1's points (measured); a map
+  // that ignored the parts would agree about as often as two random labels (the sum of the
+  // squared label shares, about 0.2).
+  vtkSmartPointer<vtkPolyData> standing = DescribedHuman("1");
+  vtkSmartPointer<vtkPolyData> balancing = DescribedHuman("14");
+  if (!standing || !balancing)
+  {
+    GTEST_SKIP() << "PSB humans 1 and 14 are not in ../shared/data";
+  }
+  vtkNew<vtkSemanticCorrespondence> correspondence;
+  correspondence->SetInputData(standing);
+  correspondence->SetTargetData(balancing);
+  correspondence->Update();
+  ASSERT_EQ(correspondence->GetErrorCode(), 0u);
+  vtkDataArray* match = correspondence->GetOutput()->GetPointData()->GetArray("SemanticMatch");
+  const std::vector<std::string> from = PointLabels(standing);
+  const std::vector<std::string> to = PointLabels(balancing);
+  vtkIdType agree = 0;
+  for (vtkIdType p = 0; p < standing->GetNumberOfPoints(); ++p)
+  {
+    const auto q = static_cast<vtkIdType>(match->GetComponent(p, 0));
+    agree += q >= 0 && from[static_cast<size_t>(p)] == to[static_cast<size_t>(q)];
+  }
+  const double share = static_cast<double>(agree) / standing->GetNumberOfPoints();
+  std::printf("humans 1 -> 14: %.3f of the points matched within their part\n", share);
+  EXPECT_GT(share, 0.8);
+}
