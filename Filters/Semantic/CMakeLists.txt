@@ -23,7 +23,8 @@ set(private_headers
   selfsimSemanticMeshProblem.h
   vtkSemanticClassifierInternals.h
   selfsimSemanticMetric.h
-  selfsimSemanticSegments.h)
+  selfsimSemanticSegments.h
+  selfsimSplitMix64.h)
 
 vtk_module_add_module(SelfSim::Semantic
   CLASSES ${classes}

@@ -5,6 +5,7 @@
 #include "selfsimHeatGeodesics.h"
 #include "selfsimMeshOperators.h"
 #include "selfsimMeshTopology.h"
+#include "selfsimSplitMix64.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,25 +30,6 @@ void RequireManifoldEdges(const FaceMatrix& F)
       "not defined; split or remove them first (vtkMeshValidator counts them)");
   }
 }
-
-namespace
-{
-/// SplitMix64 (Steele, Lea and Flood 2014): a small generator with the same sequence on every
-/// platform (the standard distributions are not specified bit for bit).
-struct SplitMix64
-{
-  std::uint64_t State;
-  std::uint64_t Next()
-  {
-    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1).
-  double Uniform() { return static_cast<double>(this->Next() >> 11) * 0x1.0p-53; }
-};
-} // namespace
 
 int SemanticSampleCount(double labelArea, double meshArea)
 {

@@ -2,6 +2,7 @@
 #include "selfsimSemanticLabeling.h"
 
 #include "selfsimError.h"
+#include "selfsimSplitMix64.h"
 
 #include <algorithm>
 #include <cmath>
@@ -117,6 +118,12 @@ public:
     this->HypothesisHigh.assign(static_cast<size_t>(this->L), 0.0);
     this->Labeling.assign(static_cast<size_t>(this->M), -1);
   }
+
+  /// Labels the first segments of the search order must take (a greedy descent from there).
+  void SetForced(const std::vector<int>& labels) { this->Forced = labels; }
+
+  /// The segment labeled first (the root's children label it).
+  int First() const { return this->Order.front(); }
 
   /// A labeling to beat from the start (its exact score).
   void SetIncumbent(const std::vector<int>& labeling, double score)
@@ -508,6 +515,10 @@ private:
     for (const auto& child : children)
     {
       const int c = child.second;
+      if (k < static_cast<int>(this->Forced.size()) && c != this->Forced[static_cast<size_t>(k)])
+      {
+        continue;
+      }
       for (int i = 0; i < this->M; ++i)
       {
         if (!this->Counts(i, s))
@@ -555,6 +566,7 @@ private:
   std::vector<std::vector<std::vector<Box>>> Boxes;        // [depth][segment][feature]
   std::vector<std::vector<std::vector<double>>> Low, High; // [depth][segment][class]
   std::vector<int> Labeling;
+  std::vector<int> Forced;
   std::vector<double> Scratch, Scratch2;
   double Best = -Infinity;
   std::vector<int> BestLabeling;
@@ -679,19 +691,66 @@ LabelingResult ExhaustiveLabeling(const LabelingProblem& problem, long long limi
   return result;
 }
 
-LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimit)
+namespace
 {
-  Validate(problem);
-  const int m = problem.Distances->NumberOfSegments();
-  // An incumbent first: the search's own greedy descent, improved one segment at a time
-  // (iterated conditional modes) until no single change raises the score. The better it is,
-  // the more the branch and bound cuts; it does not change the result.
-  BranchAndBound greedy(problem, m + 1);
-  LabelingResult start = greedy.Run();
-  long long work = start.Work;
-  std::vector<int> labeling = start.Labels;
-  double score = start.LogScore;
-  bool improved = !labeling.empty();
+// Scores labelings as LabelingLogScore does, bit for bit, but runs a segment's trees only when
+// its features changed since the last labeling scored: a change of one segment's label moves
+// the features of the segments near it, rarely of all (the local search's case).
+class CachedScore
+{
+public:
+  explicit CachedScore(const LabelingProblem& problem)
+    : Problem(problem)
+    , M(problem.Distances->NumberOfSegments())
+    , F(FeatureCount(problem))
+    , L(problem.Labels)
+    , Features(static_cast<size_t>(M) * static_cast<size_t>(F), 0.0)
+    , Margins(static_cast<size_t>(M) * static_cast<size_t>(L), 0.0)
+    , Known(static_cast<size_t>(M), 0)
+    , Scratch(static_cast<size_t>(F), 0.0)
+  {
+  }
+
+  double operator()(const std::vector<int>& labeling)
+  {
+    double score = 0.0;
+    for (int i = 0; i < this->M; ++i)
+    {
+      LabelingFeatures(this->Problem, labeling, i, this->Scratch.data());
+      double* cached = this->Features.data() + static_cast<size_t>(i) * this->F;
+      double* margins = this->Margins.data() + static_cast<size_t>(i) * this->L;
+      bool same = this->Known[i] != 0;
+      for (int f = 0; same && f < this->F; ++f)
+      {
+        same =
+          cached[f] == this->Scratch[f] || (std::isnan(cached[f]) && std::isnan(this->Scratch[f]));
+      }
+      if (!same)
+      {
+        std::copy(this->Scratch.begin(), this->Scratch.end(), cached);
+        this->Problem.Trees->Margins(cached, margins);
+        this->Known[i] = 1;
+      }
+      score += LogProbabilityBound(margins, margins, this->L, labeling[static_cast<size_t>(i)]);
+    }
+    return score;
+  }
+
+private:
+  const LabelingProblem& Problem;
+  const int M, F, L;
+  std::vector<double> Features, Margins; // [segment][feature], [segment][class]
+  std::vector<char> Known;
+  std::vector<double> Scratch;
+};
+
+// Iterated conditional modes: one segment's label at a time, the first change that raises the
+// score kept, until none does. Counts the labelings scored in work.
+void ImproveOneAtATime(const LabelingProblem& problem, CachedScore& scorer,
+  std::vector<int>& labeling, double& score, long long& work)
+{
+  const int m = static_cast<int>(labeling.size());
+  bool improved = true;
   while (improved)
   {
     improved = false;
@@ -705,7 +764,7 @@ LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimi
           continue;
         }
         labeling[static_cast<size_t>(i)] = c;
-        const double changed = LabelingLogScore(problem, labeling);
+        const double changed = scorer(labeling);
         ++work;
         if (changed > score)
         {
@@ -717,7 +776,183 @@ LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimi
       }
     }
   }
-  BranchAndBound search(problem, nodeLimit > 0 ? std::max(1LL, nodeLimit - work) : 0);
+}
+
+// Each segment's nearest other segments (by the smallest distance from its samples), nearest
+// first, at most count of them.
+std::vector<std::vector<int>> NearestSegments(const LabelingProblem& problem, int count)
+{
+  const int m = problem.Distances->NumberOfSegments();
+  std::vector<std::vector<int>> nearest(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i)
+  {
+    const Eigen::MatrixXd& table = problem.Distances->ToSegments[static_cast<size_t>(i)];
+    std::vector<std::pair<double, int>> gaps;
+    for (int j = 0; j < m; ++j)
+    {
+      if (j != i)
+      {
+        gaps.emplace_back(table.rows() > 0 ? table.col(j).minCoeff() : Infinity, j);
+      }
+    }
+    std::sort(gaps.begin(), gaps.end());
+    for (size_t n = 0; n < gaps.size() && n < static_cast<size_t>(count); ++n)
+    {
+      nearest[static_cast<size_t>(i)].push_back(gaps[n].second);
+    }
+  }
+  return nearest;
+}
+
+// ICM after a kick, on the kicked segments and their surroundings only: a segment is examined
+// (every other label tried, the first that raises the score kept) when it was kicked or a
+// neighbour of it changed; it stops when no segment waits. Faster than sweeping all segments,
+// and the kicks' job is only to find better incumbents.
+void ImproveAround(const LabelingProblem& problem, CachedScore& scorer,
+  const std::vector<std::vector<int>>& nearest, std::vector<int> queue, std::vector<int>& labeling,
+  double& score, long long& work)
+{
+  std::vector<char> waiting(labeling.size(), 0);
+  for (int i : queue)
+  {
+    waiting[static_cast<size_t>(i)] = 1;
+  }
+  for (size_t next = 0; next < queue.size(); ++next)
+  {
+    const int i = queue[next];
+    waiting[static_cast<size_t>(i)] = 0;
+    const int kept = labeling[static_cast<size_t>(i)];
+    for (int c = 0; c < problem.Labels; ++c)
+    {
+      if (c == kept)
+      {
+        continue;
+      }
+      labeling[static_cast<size_t>(i)] = c;
+      const double changed = scorer(labeling);
+      ++work;
+      if (changed > score)
+      {
+        score = changed;
+        for (int j : nearest[static_cast<size_t>(i)])
+        {
+          if (!waiting[static_cast<size_t>(j)])
+          {
+            waiting[static_cast<size_t>(j)] = 1;
+            queue.push_back(j);
+          }
+        }
+        break;
+      }
+      labeling[static_cast<size_t>(i)] = kept;
+    }
+  }
+}
+
+// Iterated local search from the best labeling: a random kick (a segment and its nearest
+// neighbour relabeled at random, three segments anywhere, or two segments' labels exchanged:
+// moves that single changes cannot make), then ICM around the kicked segments; the result
+// replaces the best when it scores higher. A fixed number of kicks with a fixed seed: the same
+// incumbent on every run.
+void ImproveByKicks(const LabelingProblem& problem, CachedScore& scorer, int kicks,
+  std::vector<int>& best, double& bestScore, long long& work)
+{
+  const int m = static_cast<int>(best.size());
+  if (m < 2 || problem.Labels < 2)
+  {
+    return;
+  }
+  const std::vector<std::vector<int>> nearest = NearestSegments(problem, 2);
+  SplitMix64 random{ 0x5E3A47ull + static_cast<std::uint64_t>(m) };
+  for (int kick = 0; kick < kicks; ++kick)
+  {
+    std::vector<int> labeling = best;
+    const int i = random.Below(m);
+    switch (kick % 4)
+    {
+      case 0: // a segment and its nearest neighbours
+        labeling[static_cast<size_t>(i)] = random.Below(problem.Labels);
+        for (int j : nearest[static_cast<size_t>(i)])
+        {
+          labeling[static_cast<size_t>(j)] = random.Below(problem.Labels);
+        }
+        break;
+      case 1: // three segments anywhere
+        for (int n = 0; n < 3; ++n)
+        {
+          labeling[static_cast<size_t>(random.Below(m))] = random.Below(problem.Labels);
+        }
+        break;
+      case 2: // two segments' labels exchanged
+        std::swap(labeling[static_cast<size_t>(i)],
+          labeling[static_cast<size_t>((i + 1 + random.Below(m - 1)) % m)]);
+        break;
+      default: // two labels exchanged everywhere (parts taken for each other)
+      {
+        const int a = labeling[static_cast<size_t>(i)];
+        const int b = (a + 1 + random.Below(problem.Labels - 1)) % problem.Labels;
+        for (int& label : labeling)
+        {
+          label = label == a ? b : (label == b ? a : label);
+        }
+        break;
+      }
+    }
+    double score = scorer(labeling);
+    ++work;
+    ImproveOneAtATime(problem, scorer, labeling, score, work);
+    if (score > bestScore)
+    {
+      bestScore = score;
+      best = labeling;
+    }
+  }
+}
+} // namespace
+
+LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimit)
+{
+  Validate(problem);
+  const int m = problem.Distances->NumberOfSegments();
+  // An incumbent first: the search's own greedy descent, improved one segment at a time
+  // (iterated conditional modes) until no single change raises the score. The better it is,
+  // the more the branch and bound cuts; it does not change the result.
+  BranchAndBound greedy(problem, m + 1);
+  LabelingResult start = greedy.Run();
+  long long work = start.Work;
+  std::vector<int> labeling = start.Labels;
+  double score = start.LogScore;
+  if (!labeling.empty())
+  {
+    CachedScore scorer(problem);
+    ImproveOneAtATime(problem, scorer, labeling, score, work);
+    const double space = m * std::log10(static_cast<double>(problem.Labels));
+    if (space > 5.0)
+    {
+      // Greedy descents from every label of the first segment, each improved by ICM: the first
+      // choice is the one the bounds know least about.
+      for (int c = 0; c < problem.Labels; ++c)
+      {
+        BranchAndBound descent(problem, m + 1);
+        descent.SetForced({ c });
+        LabelingResult forced = descent.Run();
+        work += forced.Work;
+        if (forced.Labels.empty())
+        {
+          continue;
+        }
+        double forcedScore = forced.LogScore;
+        ImproveOneAtATime(problem, scorer, forced.Labels, forcedScore, work);
+        if (forcedScore > score)
+        {
+          score = forcedScore;
+          labeling = forced.Labels;
+        }
+      }
+      ImproveByKicks(problem, scorer, 4 * m, labeling, score, work);
+    }
+  }
+  BranchAndBound search(problem, nodeLimit > 0 ? nodeLimit : 0);
   if (!labeling.empty())
   {
     search.SetIncumbent(labeling, score);

@@ -13,7 +13,9 @@
  * and the nearest of those plus the unlabeled ones; that interval bounds each feature (exact once
  * nothing unlabeled can come nearer), each tree's reachable leaves bound the class margins, and
  * the margins bound each segment's log-probability. A branch whose bound is not above the best
- * complete labeling found is cut, so the result has the exhaustive maximum.
+ * complete labeling found is cut, so the result has the exhaustive maximum. The search starts
+ * from an incumbent found by greedy descents, ICM and (on large problems) an iterated local
+ * search (Algorithms.md §11.6); it is the result when a node limit stops the search.
  */
 #ifndef selfsimSemanticLabeling_h
 #define selfsimSemanticLabeling_h
@@ -70,8 +72,9 @@ SELFSIMSEMANTIC_EXPORT LabelingResult ExhaustiveLabeling(
   const LabelingProblem& problem, long long limit = 0);
 
 /**
- * Branch and bound (see the file comment); stops after nodeLimit nodes (≤ 0: no limit). Its
- * score equals ExhaustiveLabeling's whenever Complete.
+ * Branch and bound (see the file comment); stops after nodeLimit nodes (≤ 0: no limit; the
+ * incumbent's local search is not counted against it). Its score equals ExhaustiveLabeling's
+ * whenever Complete. Work counts the nodes and the labelings the local search scored.
  */
 SELFSIMSEMANTIC_EXPORT LabelingResult SearchLabeling(
   const LabelingProblem& problem, long long nodeLimit = 0);
