@@ -121,10 +121,11 @@ def main():
         out.write("\n".join(fans) + "\n")
     print("wrote", path)
 
-    # The semantic mode (with Testing/Data/creature_labels.txt: body, finger, toe): click the
-    # same fingertip (every fingertip weighs alike), extrude; pick the isoline through the
-    # finger's middle, extrude; pick the label toe (3), smooth; the tip again, noise; undo the
-    # noise; save the edited mesh.
+    # The semantic mode (with Testing/Data/creature_labels.txt: body, finger, toe), after a fan
+    # paint: click the same fingertip (every fingertip weighs alike), extrude; pick the isoline
+    # through the finger's middle, extrude; pick the label toe (3), smooth; the tip again,
+    # noise; undo five times, back past the fan paint (the descriptor is made again); save the
+    # edited mesh.
     middle_x = 0.5 * (min(abs(p[0]) for p in finger) + far)
     middle = min((p for p in finger if abs(abs(p[0]) - middle_x) < 0.05),
                  key=lambda p: sum((p[d] - eye[d]) ** 2 for d in range(3)))
@@ -134,12 +135,13 @@ def main():
                 "scripts/make_studio_events.py"]
     click = ["MouseMoveEvent %d %d 0 0 0 0" % at, "LeftButtonPressEvent %d %d 0 0 0 0" % at,
              "LeftButtonReleaseEvent %d %d 0 0 0 0" % at]
+    semantic += key("f", 102) + click + key("b", 98) + key("f", 102)
     semantic += key("d", 100) + click + key("Up", 0)
     semantic += key("i", 105) + ["MouseMoveEvent %d %d 0 0 0 0" % mid,
                                  "LeftButtonPressEvent %d %d 0 0 0 0" % mid,
                                  "LeftButtonReleaseEvent %d %d 0 0 0 0" % mid]
     semantic += key("Up", 0) + key("3", 51) + key("o", 111) + click + key("n", 110)
-    semantic += key("u", 117) + key("e", 101)
+    semantic += key("u", 117) * 5 + key("e", 101)
     path = os.path.join(HERE, "..", "Testing", "Data", "studio_semantic.txt")
     with open(path, "w") as out:
         out.write("\n".join(semantic) + "\n")

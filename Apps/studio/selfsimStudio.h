@@ -167,7 +167,7 @@ private:
 
   // The semantic mode (Algorithms.md §11.7): the descriptor of the edited mesh (computed once,
   // carried through the edits), the pick (a label, a point, a point and an isoline), its weight.
-  bool SemanticMode = false, SemanticIsolineNext = false;
+  bool SemanticMode = false, SemanticIsolineNext = false, SemanticPointPicked = false;
   std::vector<std::string> SemanticLabelNames;
   vtkNew<vtkSemanticSignature> SemanticDescriptor;
   vtkNew<vtkSemanticWeight> SemanticWeight;

@@ -21,6 +21,7 @@
 #include <vtkPointData.h>
 #include <vtkStringArray.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -190,25 +191,30 @@ bool Studio::OnSemanticMouse(unsigned long event, int x, int y)
   {
     return false; // beside the mesh: the camera turns
   }
-  if (this->SemanticIsolineNext && this->SemanticWeight->GetMode() != vtkSemanticWeight::Label)
+  if (this->SemanticIsolineNext)
   {
     // The isoline through the clicked vertex: its distance from the picked point.
     this->SemanticIsolineNext = false;
     this->SemanticWeight->SetModeToPoint();
     this->SemanticWeight->Update();
-    vtkDataArray* distance =
-      this->SemanticWeight->GetOutput()->GetPointData()->GetArray("SemanticEditDistance");
-    if (!distance)
+    vtkDataArray* distance = this->SemanticWeight->GetErrorCode() == 0
+      ? this->SemanticWeight->GetOutput()->GetPointData()->GetArray("SemanticEditDistance")
+      : nullptr;
+    const double value = distance ? distance->GetComponent(vertex, 0) : 0.0;
+    if (!std::isfinite(value))
     {
+      this->SetStatus("no isoline there: the picked point's distance does not reach it");
+      this->Render();
       return true;
     }
-    this->SemanticWeight->SetIsolineValue(distance->GetComponent(vertex, 0));
+    this->SemanticWeight->SetIsolineValue(value);
     this->SemanticWeight->SetModeToIsoline();
   }
   else
   {
     this->SemanticWeight->SetModeToPoint();
     this->SemanticWeight->SetSourceVertex(vertex);
+    this->SemanticPointPicked = true;
   }
   this->ShowSemanticWeight();
   return true;
@@ -233,8 +239,12 @@ bool Studio::OnSemanticKey(const std::string& key)
   }
   if (key == "i")
   {
-    this->SemanticIsolineNext = true;
-    this->SetStatus("click where the isoline should pass");
+    // The isoline is one of a picked point's distance: a point first.
+    const bool point =
+      this->SemanticPointPicked && this->SemanticWeight->GetMode() != vtkSemanticWeight::Label;
+    this->SemanticIsolineNext = point;
+    this->SetStatus(point ? "click where the isoline should pass"
+                          : "click a point first; i then picks the isoline of its distance");
     this->Render();
     return true;
   }
@@ -246,6 +256,12 @@ bool Studio::OnSemanticKey(const std::string& key)
       this->FanUndo.pop_back();
       std::printf("semantic edit undone\n");
       std::fflush(stdout);
+      // Back past the mode's first entry (a fan edit before it): the copy has no descriptor yet.
+      if (!this->DescribeSemantics())
+      {
+        this->Render();
+        return true;
+      }
       this->ShowSemanticWeight();
     }
     return true;

@@ -24,6 +24,11 @@ std::string ReadSimilarity(vtkPolyData* input, const char* name, Eigen::VectorXd
     return "the input has no one-component point array '" + arrayName +
       "' (run vtkFanSimilarityMap or vtkSemanticWeight, or set SimilarityArrayName)";
   }
+  if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    return "the point array '" + arrayName + "' has " + std::to_string(array->GetNumberOfTuples()) +
+      " values for " + std::to_string(input->GetNumberOfPoints()) + " points";
+  }
   similarity.resize(array->GetNumberOfTuples());
   for (vtkIdType v = 0; v < array->GetNumberOfTuples(); ++v)
   {
@@ -46,10 +51,10 @@ vtkIdType SourceVertexOf(vtkPolyData* input, vtkIdType set)
   return source >= 0 && source < input->GetNumberOfPoints() ? source : -1;
 }
 
-std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals)
+std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals, bool useFanNormals)
 {
   const vtkIdType n = input->GetNumberOfPoints();
-  if (vtkDataArray* fan = input->GetPointData()->GetArray("FanNormal"))
+  if (vtkDataArray* fan = useFanNormals ? input->GetPointData()->GetArray("FanNormal") : nullptr)
   {
     if (fan->GetNumberOfComponents() == 3 && fan->GetNumberOfTuples() == n)
     {

@@ -28,11 +28,12 @@ std::string ReadSimilarity(vtkPolyData* input, const char* name, Eigen::VectorXd
 vtkIdType SourceVertexOf(vtkPolyData* input, vtkIdType set);
 
 /**
- * Unit normals per point (#points×3): the point array `FanNormal` when the input has it, else
- * the area-weighted normals of its consistently oriented triangles (zero rows for points in no
- * triangle). "" on success, else why not.
+ * Unit normals per point (#points×3): the point array `FanNormal` when the input has it and
+ * useFanNormals, else the area-weighted normals of its triangles oriented consistently (closed
+ * parts outwards; open ones keep the orientation of their first face), zero rows for points in no
+ * triangle. "" on success, else why not.
  */
-std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals);
+std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals, bool useFanNormals = true);
 } // namespace selfsim
 
 #endif

@@ -106,7 +106,9 @@ int vtkWeightedEdit::RequestData(
     else
     {
       Eigen::MatrixXd normals;
-      problem = selfsim::PointNormals(input, normals);
+      // The surface's own normals: a FanNormal array passed through an earlier edit (a smoothing)
+      // would be those of the geometry before it.
+      problem = selfsim::PointNormals(input, normals, false);
       if (!problem.empty())
       {
         return fail(problem);

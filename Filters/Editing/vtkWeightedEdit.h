@@ -20,9 +20,10 @@
  * Output: the input with the moved points (the input is not changed) and the point array
  * `SimilarityDisplacement` (double, 3 components, mesh units): q' − q.
  *
- * @warning Triangle meshes; the normals are those of the faces oriented consistently and
- * outwards (or the point array `FanNormal` when present). The weight array must have one
- * component per point; values outside [0, 1] are clamped, non-finite ones count as 0.
+ * @warning Triangle meshes; the normals are the area-weighted normals of the faces oriented
+ * consistently (closed parts outwards; an open part keeps the orientation of its first face),
+ * recomputed from the input's geometry. The weight array must have one component and one value
+ * per point; values outside [0, 1] are clamped, non-finite ones count as 0.
  * @sa vtkSemanticWeight vtkSimilarityPaint vtkSimilarityFilter vtkSimilarityDeform
  */
 #ifndef vtkWeightedEdit_h
@@ -87,8 +88,8 @@ public:
   ///@}
 
   ///@{
-  /// Shift of the noise pattern, in periods (another phase gives another pattern). Default
-  /// (0, 0, 0).
+  /// Shift of the noise pattern, in periods (another phase gives another pattern): any finite
+  /// values. Default (0, 0, 0).
   vtkSetVector3Macro(NoisePhase, double);
   vtkGetVector3Macro(NoisePhase, double);
   ///@}

@@ -122,9 +122,6 @@ public:
   /// Labels the first segments of the search order must take (a greedy descent from there).
   void SetForced(const std::vector<int>& labels) { this->Forced = labels; }
 
-  /// The segment labeled first (the root's children label it).
-  int First() const { return this->Order.front(); }
-
   /// A labeling to beat from the start (its exact score).
   void SetIncumbent(const std::vector<int>& labeling, double score)
   {
@@ -804,54 +801,9 @@ std::vector<std::vector<int>> NearestSegments(const LabelingProblem& problem, in
   return nearest;
 }
 
-// ICM after a kick, on the kicked segments and their surroundings only: a segment is examined
-// (every other label tried, the first that raises the score kept) when it was kicked or a
-// neighbour of it changed; it stops when no segment waits. Faster than sweeping all segments,
-// and the kicks' job is only to find better incumbents.
-void ImproveAround(const LabelingProblem& problem, CachedScore& scorer,
-  const std::vector<std::vector<int>>& nearest, std::vector<int> queue, std::vector<int>& labeling,
-  double& score, long long& work)
-{
-  std::vector<char> waiting(labeling.size(), 0);
-  for (int i : queue)
-  {
-    waiting[static_cast<size_t>(i)] = 1;
-  }
-  for (size_t next = 0; next < queue.size(); ++next)
-  {
-    const int i = queue[next];
-    waiting[static_cast<size_t>(i)] = 0;
-    const int kept = labeling[static_cast<size_t>(i)];
-    for (int c = 0; c < problem.Labels; ++c)
-    {
-      if (c == kept)
-      {
-        continue;
-      }
-      labeling[static_cast<size_t>(i)] = c;
-      const double changed = scorer(labeling);
-      ++work;
-      if (changed > score)
-      {
-        score = changed;
-        for (int j : nearest[static_cast<size_t>(i)])
-        {
-          if (!waiting[static_cast<size_t>(j)])
-          {
-            waiting[static_cast<size_t>(j)] = 1;
-            queue.push_back(j);
-          }
-        }
-        break;
-      }
-      labeling[static_cast<size_t>(i)] = kept;
-    }
-  }
-}
-
 // Iterated local search from the best labeling: a random kick (a segment and its nearest
 // neighbour relabeled at random, three segments anywhere, or two segments' labels exchanged:
-// moves that single changes cannot make), then ICM around the kicked segments; the result
+// moves that single changes cannot make), then ICM over all segments; the result
 // replaces the best when it scores higher. A fixed number of kicks with a fixed seed: the same
 // incumbent on every run.
 void ImproveByKicks(const LabelingProblem& problem, CachedScore& scorer, int kicks,
@@ -910,7 +862,8 @@ void ImproveByKicks(const LabelingProblem& problem, CachedScore& scorer, int kic
 }
 } // namespace
 
-LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimit)
+LabelingResult SearchLabeling(
+  const LabelingProblem& problem, long long nodeLimit, double localSearchAbove)
 {
   Validate(problem);
   const int m = problem.Distances->NumberOfSegments();
@@ -926,8 +879,7 @@ LabelingResult SearchLabeling(const LabelingProblem& problem, long long nodeLimi
   {
     CachedScore scorer(problem);
     ImproveOneAtATime(problem, scorer, labeling, score, work);
-    const double space = m * std::log10(static_cast<double>(problem.Labels));
-    if (space > 5.0)
+    if (std::pow(static_cast<double>(problem.Labels), m) > localSearchAbove)
     {
       // Greedy descents from every label of the first segment, each improved by ICM: the first
       // choice is the one the bounds know least about.

@@ -72,12 +72,14 @@ SELFSIMSEMANTIC_EXPORT LabelingResult ExhaustiveLabeling(
   const LabelingProblem& problem, long long limit = 0);
 
 /**
- * Branch and bound (see the file comment); stops after nodeLimit nodes (≤ 0: no limit; the
- * incumbent's local search is not counted against it). Its score equals ExhaustiveLabeling's
- * whenever Complete. Work counts the nodes and the labelings the local search scored.
+ * Branch and bound (see the file comment); stops after nodeLimit nodes (≤ 0: no limit). Its
+ * score equals ExhaustiveLabeling's whenever Complete. The incumbent's descents and kicks run
+ * when |L|^m > localSearchAbove (10⁵; the tests lower it); they are not counted against the node
+ * limit (their number is fixed: |L| descents and 4m kicks, each with its ICM). Work counts the
+ * nodes and the labelings the local search scored.
  */
 SELFSIMSEMANTIC_EXPORT LabelingResult SearchLabeling(
-  const LabelingProblem& problem, long long nodeLimit = 0);
+  const LabelingProblem& problem, long long nodeLimit = 0, double localSearchAbove = 1e5);
 
 /// Per segment the probability of every label under labeling (#segments × Labels).
 SELFSIMSEMANTIC_EXPORT Eigen::MatrixXd LabelingProbabilities(

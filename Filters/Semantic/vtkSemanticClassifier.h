@@ -22,7 +22,9 @@
  * classifier is left as it was.
  *
  * @warning A training mesh needs a cell label array (LabelArrayName) of indices into a field
- * string array SemanticLabelNames (vtkSemanticLabelReader makes both), -1 for unlabeled faces.
+ * string array SemanticLabelNames (vtkSemanticLabelReader makes both), -1 for unlabeled faces,
+ * and no edge of more than two faces (non-manifold meshes are refused). Training needs segments
+ * of at least two labels.
  *
  * @sa vtkSemanticLabeling vtkSemanticLabelReader vtkSemanticSignature
  */
@@ -125,7 +127,7 @@ public:
   const char* GetTrainingMeshName(int mesh);
 
   /// Trains on every training mesh. Returns 1, or 0 with an error (the previous classifier
-  /// stays).
+  /// stays): no training mesh, or segments of one label only.
   int Train();
   /// True when trained or read.
   bool IsReady();

@@ -28,7 +28,7 @@
  *   SearchNodeLimit stopped it (the labeling is then the best found, not proven best).
  *
  * @warning Needs a classifier that is trained or read (SetClassifier) and a triangle mesh
- * with the segment array.
+ * with the segment array; a mesh with an edge of more than two faces (non-manifold) is refused.
  *
  * @sa vtkSemanticClassifier vtkSemanticSignature vtkMinCutSegmentation
  */
@@ -70,7 +70,9 @@ public:
 
   ///@{
   /// Stop after this many search nodes (or labelings); 0 (default) for no limit. Range
-  /// 0–1e15.
+  /// 0–1e15. The search's incumbent (greedy descents and, when |L|^m > 10⁵, |L| more descents
+  /// and 4m kicks of a local search, Algorithms.md §11.6) is found first and not counted: it is
+  /// a fixed amount of work, and the result when the limit stops the search.
   vtkSetClampMacro(SearchNodeLimit, double, 0.0, 1e15);
   vtkGetMacro(SearchNodeLimit, double);
   ///@}

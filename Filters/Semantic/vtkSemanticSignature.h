@@ -33,7 +33,9 @@
  *   by, 1 without normalisation).
  *
  * @warning The label array must be a one-component cell array whose values are −1 or the index
- * of a name; names must be unique. A label the LabelSet leaves out is not described.
+ * of a name; names must be unique. A label the LabelSet leaves out is not described. A mesh
+ * with an edge of more than two faces (non-manifold) is refused: geodesics are not defined
+ * across it.
  *
  * @sa vtkSemanticLabelReader vtkHeatGeodesicDistance
  */

@@ -85,19 +85,10 @@ int vtkSemanticWeight::RequestData(
       " is not a point of the input (it has " + std::to_string(input->GetNumberOfPoints()) + ")");
   }
 
-  selfsim::TriangleMesh mesh;
-  const unsigned long code = selfsim::ConvertFilterInput(this, input, true, mesh);
-  if (code != 0)
-  {
-    this->SetErrorCode(code);
-    return 0;
-  }
-  const double area = selfsim::FaceAreas(mesh.Vertices, mesh.Faces).sum();
-  if (!(area > 0.0))
-  {
-    return fail("the mesh has no area to normalise the distances by");
-  }
-  double normalization = 1.0; // the length the descriptor was divided by
+  // The descriptor's units: per √area of the mesh it was computed on when it was normalised by
+  // size (then the distances stay as they are through later edits of the mesh), else mesh units,
+  // normalised here by the input's own area.
+  double normalization = 1.0;
   if (vtkDataArray* stored = input->GetFieldData()->GetArray("SemanticNormalization"))
   {
     if (stored->GetNumberOfTuples() > 0 && stored->GetComponent(0, 0) > 0.0)
@@ -105,8 +96,23 @@ int vtkSemanticWeight::RequestData(
       normalization = stored->GetComponent(0, 0);
     }
   }
-  // Mesh units of the stored descriptor, then DistanceScale per √area.
-  const double scale = this->DistanceScale * normalization / std::sqrt(area);
+  double scale = this->DistanceScale;
+  if (normalization == 1.0)
+  {
+    selfsim::TriangleMesh mesh;
+    const unsigned long code = selfsim::ConvertFilterInput(this, input, true, mesh);
+    if (code != 0)
+    {
+      this->SetErrorCode(code);
+      return 0;
+    }
+    const double area = selfsim::FaceAreas(mesh.Vertices, mesh.Faces).sum();
+    if (!(area > 0.0))
+    {
+      return fail("the mesh has no area to normalise the distances by");
+    }
+    scale /= std::sqrt(area);
+  }
 
   Eigen::VectorXd distances; // x, the normalised distance the weight falls with
   Eigen::VectorXd weights;
@@ -123,6 +129,19 @@ int vtkSemanticWeight::RequestData(
       // Per label (root mean square over the labels the mesh has), so that a descriptor-space
       // distance is in the units of one geodesic distance whatever the number of labels.
       const int present = selfsim::PresentLabelCount(descriptors);
+      for (Eigen::Index c = 0; c < descriptors.cols(); ++c)
+      {
+        const double own = descriptors(this->SourceVertex, c);
+        if (std::isinf(own))
+        {
+          return fail("SourceVertex " + std::to_string(this->SourceVertex) +
+            " is on a part of the mesh that the label " +
+            (descriptor->GetComponentName(c) ? descriptor->GetComponentName(c)
+                                             : std::to_string(c)) +
+            " does not reach (another connected component, or a point in no triangle): pick a "
+            "point on the labeled surface");
+        }
+      }
       const Eigen::VectorXd metric =
         selfsim::SemanticMetricFrom(descriptors, static_cast<int>(this->SourceVertex));
       distances = (scale / std::sqrt(static_cast<double>(std::max(present, 1)))) * metric;
@@ -156,7 +175,11 @@ int vtkSemanticWeight::RequestData(
   mode->SetName("SemanticWeightMode");
   mode->InsertNextValue(ModeName(this->Mode));
   output->GetFieldData()->AddArray(mode);
-  if (this->Mode != Label)
+  if (this->Mode == Label)
+  {
+    output->GetFieldData()->RemoveArray("SemanticSourceVertex"); // from an earlier point pick
+  }
+  else
   {
     vtkNew<vtkIdTypeArray> source;
     source->SetName("SemanticSourceVertex");

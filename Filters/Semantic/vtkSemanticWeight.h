@@ -29,9 +29,12 @@
  * - field `SemanticWeightMode` (string: Label, Point or Isoline) and, in the point modes,
  *   `SemanticSourceVertex` (vtkIdType).
  *
- * @warning The input needs the point array `SemanticDistance` of vtkSemanticSignature (with its
- * field `SemanticNormalization`, else the distances are taken as mesh units) and triangles.
- * Mode Label needs LabelName, a component name of `SemanticDistance` the mesh has.
+ * @warning The input needs the point array `SemanticDistance` of vtkSemanticSignature. When it
+ * was normalised by size (field `SemanticNormalization` ≠ 1) it is used as it is, so a
+ * descriptor carried through edits of the mesh keeps giving the same weights; else its values
+ * are mesh units, normalised by the input's own √area (then the input needs triangles). Mode
+ * Label needs LabelName, a component name of `SemanticDistance` the mesh has; the point modes
+ * need a SourceVertex that every present label reaches.
  *
  * @sa vtkSemanticSignature vtkSemanticDistanceMap vtkWeightedEdit vtkSimilarityPaint
  */

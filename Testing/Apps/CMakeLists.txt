@@ -412,9 +412,10 @@ add_test(NAME studio.fans.image COMMAND selfsimImageRegression
     -V "${baselines}/studio_fans.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(studio.fans.image PROPERTIES LABELS "app;image" FIXTURES_REQUIRED studio.fans)
-# The semantic mode, headless, with the creature's part labels (body, finger, toe): a fingertip
-# clicked (all four weigh alike), extruded; the isoline through the finger's middle, extruded;
-# the label toe, smoothed; the tip again, noise, undone; the edited mesh saved.
+# The semantic mode, headless, with the creature's part labels (body, finger, toe), after a fan
+# paint: a fingertip clicked (all four weigh alike), extruded; the isoline through the finger's
+# middle, extruded; the label toe, smoothed; the tip again, noise; five undos, back past the
+# fan paint (the descriptor is made again); the edited mesh saved.
 add_test(NAME studio.semantic
   COMMAND ${studio_launcher} $<TARGET_FILE:selfsim-studio> "${scratch}/creature.vtp" --scales 20
     --play "${PROJECT_SOURCE_DIR}/Testing/Data/studio_semantic.txt" --width 800 --height 600
@@ -422,7 +423,8 @@ add_test(NAME studio.semantic
     --output-dir "${scratch}/semantic" --screenshot "${scratch}/studio_semantic.png")
 set_tests_properties(studio.semantic PROPERTIES LABELS "app;render"
   FIXTURES_REQUIRED studio.scenario_a FIXTURES_SETUP studio.semantic
-  PASS_REGULAR_EXPRESSION "semantic descriptor: 3 labels.*semantic weight from vertex [0-9]+: [0-9]+.*semantic edit extrude at vertex.*inside isoline.*semantic edit extrude.*semantic weight of label toe.*semantic edit smooth of label toe.*semantic edit noise at vertex.*semantic edit undone.*wrote [^\n]*creature_edited.vtp.*screenshot")
+  PASS_REGULAR_EXPRESSION "fan edit b.*semantic descriptor: 3 labels.*semantic weight from vertex [0-9]+: [0-9]+.*semantic edit extrude at vertex.*inside isoline.*semantic edit extrude.*semantic weight of label toe.*semantic edit smooth of label toe.*semantic edit noise at vertex.*semantic edit undone.*semantic edit undone.*semantic edit undone.*semantic edit undone.*semantic edit undone\nsemantic descriptor: 3 labels.*semantic weight from vertex.*wrote [^\n]*creature_edited.vtp.*screenshot"
+  FAIL_REGULAR_EXPRESSION "ERR\\||no semantic weight|no semantic descriptor")
 add_test(NAME studio.semantic.image COMMAND selfsimImageRegression
     "${scratch}/studio_semantic.png"
     -V "${baselines}/studio_semantic.png"

@@ -75,6 +75,13 @@ target_link_libraries(BenchFans PRIVATE selfsimTestSupport SelfSim::Fans SelfSim
 add_test(NAME bench.fans.smoke COMMAND BenchFans --quick)
 set_tests_properties(bench.fans.smoke PROPERTIES LABELS "bench" PASS_REGULAR_EXPRESSION "fans/s")
 
+add_executable(BenchEditing BenchEditing.cxx)
+target_link_libraries(BenchEditing PRIVATE selfsimTestSupport SelfSim::Semantic SelfSim::Editing
+  SelfSim::Mesh VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+add_test(NAME bench.editing.smoke COMMAND BenchEditing --quick)
+set_tests_properties(bench.editing.smoke PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "smooth \\(weight 1.*ratio [0-9.]+.*edit extrude")
+
 add_executable(BenchSemantic BenchSemantic.cxx)
 target_link_libraries(BenchSemantic PRIVATE selfsimTestSupport SelfSim::Semantic SelfSim::Mesh
   VTK::CommonCore VTK::CommonDataModel)

@@ -327,7 +327,13 @@ TEST(SemanticLabeling, BranchAndBoundFindsTheExhaustiveMaximum)
           problem.Trees = &classifier.Trees();
           const LabelingResult exhaustive = ExhaustiveLabeling(problem);
           const LabelingResult search = SearchLabeling(problem);
-          ASSERT_TRUE(exhaustive.Complete && search.Complete);
+          // With the incumbent's descents and kicks (which run only on large problems in use):
+          // the same maximum, whatever incumbent the search starts from.
+          const LabelingResult kicked = SearchLabeling(problem, 0, 0.0);
+          ASSERT_TRUE(exhaustive.Complete && search.Complete && kicked.Complete);
+          EXPECT_NEAR(kicked.LogScore, exhaustive.LogScore, 1e-9)
+            << pieces << " segments, " << labels << " labels, with the local search";
+          EXPECT_NEAR(LabelingLogScore(problem, kicked.Labels), kicked.LogScore, 1e-9);
           EXPECT_EQ(exhaustive.Work, static_cast<long long>(std::pow(labels, pieces) + 0.5));
           EXPECT_NEAR(search.LogScore, exhaustive.LogScore, 1e-9)
             << pieces << " segments, " << labels << " labels";
@@ -368,6 +374,10 @@ TEST(SemanticLabeling, ProblemsThatDoNotFit)
   problem.Geometric.resize(0, 0);
   const LabelingResult limited = SearchLabeling(problem, 3);
   EXPECT_FALSE(limited.Complete);
+  // Stopped at once after the local search: its labeling is the result, with its exact score
+  // (the local search's cached scores are LabelingLogScore's, bit for bit).
+  const LabelingResult incumbent = SearchLabeling(problem, 1, 0.0);
+  EXPECT_EQ(LabelingLogScore(problem, incumbent.Labels), incumbent.LogScore);
   EXPECT_EQ(ExhaustiveLabeling(problem, 5).Work, 5);
 }
 

@@ -657,30 +657,31 @@ Eigen::MatrixXd TubeDescriptor(const TriangleMesh& tube, const std::vector<int>&
   return out;
 }
 
-/// A PSB human with its labels, described over the Kalogerakis human label set; null when the
-/// shared data is missing.
+/// Whether PSB human model's mesh and labels are in the shared data.
+bool HaveHuman(const std::string& model)
+{
+  const std::string psb = std::string(SELFSIM_SHARED_DATA_DIR) + "/psb";
+  return std::ifstream(psb + "/off/" + model + ".off") &&
+    std::ifstream(psb + "/labels_kalogerakis2010/Human/" + model + "_labels.txt");
+}
+
+/// A PSB human with its labels, described over the Kalogerakis human label set (the test fails
+/// when any step does).
 vtkSmartPointer<vtkPolyData> DescribedHuman(const std::string& model)
 {
   const std::string psb = std::string(SELFSIM_SHARED_DATA_DIR) + "/psb";
-  const std::string mesh = psb + "/off/" + model + ".off";
-  const std::string labels = psb + "/labels_kalogerakis2010/Human/" + model + "_labels.txt";
-  if (!std::ifstream(mesh) || !std::ifstream(labels))
-  {
-    return nullptr;
-  }
   vtkNew<vtkMeshReader> reader;
-  reader->SetFileName(mesh.c_str());
+  reader->SetFileName((psb + "/off/" + model + ".off").c_str());
   vtkNew<vtkSemanticLabelReader> labelReader;
   labelReader->SetInputConnection(reader->GetOutputPort());
-  labelReader->SetFileName(labels.c_str());
+  labelReader->SetFileName(
+    (psb + "/labels_kalogerakis2010/Human/" + model + "_labels.txt").c_str());
   vtkNew<vtkSemanticSignature> signature;
   signature->SetInputConnection(labelReader->GetOutputPort());
   signature->SetLabelSet("head,torso,upperarm,lowerarm,hand,upperleg,lowerleg,foot");
   signature->Update();
-  if (signature->GetErrorCode() != 0)
-  {
-    return nullptr;
-  }
+  EXPECT_EQ(labelReader->GetErrorCode(), 0u) << model;
+  EXPECT_EQ(signature->GetErrorCode(), 0u) << model;
   vtkSmartPointer<vtkPolyData> out = signature->GetOutput();
   return out;
 }
@@ -756,12 +757,14 @@ TEST(SemanticSignature, TwoHumansInDifferentPosesCorrespondByParts)
   // match on the other human carries its label for 87.8% of human 1's points (measured); a map
   // that ignored the parts would agree about as often as two random labels (the sum of the
   // squared label shares, about 0.2).
-  vtkSmartPointer<vtkPolyData> standing = DescribedHuman("1");
-  vtkSmartPointer<vtkPolyData> balancing = DescribedHuman("14");
-  if (!standing || !balancing)
+  if (!HaveHuman("1") || !HaveHuman("14"))
   {
     GTEST_SKIP() << "PSB humans 1 and 14 are not in ../shared/data";
   }
+  vtkSmartPointer<vtkPolyData> standing = DescribedHuman("1");
+  vtkSmartPointer<vtkPolyData> balancing = DescribedHuman("14");
+  ASSERT_GT(standing->GetNumberOfPoints(), 0);
+  ASSERT_GT(balancing->GetNumberOfPoints(), 0);
   vtkNew<vtkSemanticCorrespondence> correspondence;
   correspondence->SetInputData(standing);
   correspondence->SetTargetData(balancing);
