@@ -1,5 +1,7 @@
 # Public VTK classes (wrapped for Python, installed).
 set(classes
+  vtkFreeSurferMorphometryReader
+  vtkFreeSurferSurfaceReader
   vtkHeatGeodesicDistance
   vtkMeshReader
   vtkMeshValidator
@@ -15,11 +17,13 @@ set(bridge_classes
 
 # Numerical kernels of this module (namespace selfsim, Eigen types, no VTK): private.
 set(private_sources
+  selfsimFreeSurfer.cxx
   selfsimHeatGeodesics.cxx
   selfsimIntrinsicDelaunay.cxx
   selfsimMeshValidation.cxx
   selfsimRayCaster.cxx)
 set(private_headers
+  selfsimFreeSurfer.h
   selfsimHeatGeodesics.h
   selfsimIntrinsicDelaunay.h
   selfsimMeshValidation.h

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMeshReader.h"
 
+#include "vtkFreeSurferSurfaceReader.h"
 #include "vtkOFFReader.h"
 
 #include <vtkErrorCode.h>
@@ -42,7 +43,7 @@ vtkMeshReader::~vtkMeshReader()
 
 const char* vtkMeshReader::GetSupportedExtensions()
 {
-  return ".vtp .vtk .ply .obj .stl .off";
+  return ".vtp .vtk .ply .obj .stl .off, and FreeSurfer surfaces by content";
 }
 
 bool vtkMeshReader::CanReadFileExtension(const char* fileName)
@@ -113,6 +114,13 @@ int vtkMeshReader::RequestData(
     auto off = vtkSmartPointer<vtkOFFReader>::New();
     off->SetFileName(this->FileName);
     reader = off;
+  }
+  else if (vtkFreeSurferSurfaceReader::CanReadFile(this->FileName))
+  {
+    // FreeSurfer surfaces have no extension of their own (lh.white, lh.pial): by content.
+    auto freeSurfer = vtkSmartPointer<vtkFreeSurferSurfaceReader>::New();
+    freeSurfer->SetFileName(this->FileName);
+    reader = freeSurfer;
   }
   else
   {

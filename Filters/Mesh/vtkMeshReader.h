@@ -5,13 +5,15 @@
  *
  * Extensions (case-insensitive): `.vtp` (VTK XML PolyData), `.vtk` (legacy VTK polydata),
  * `.ply`, `.obj` (Wavefront), `.stl` (ASCII or binary; coincident points merged) and `.off`
- * (vtkOFFReader). The output is whatever the format's reader produces, point and cell data
- * included; run vtkMeshValidator on it to check and repair.
+ * (vtkOFFReader). A file with another extension is read when its content is a FreeSurfer
+ * triangle surface (lh.white, lh.pial, …: vtkFreeSurferSurfaceReader, tkregister coordinates).
+ * The output is whatever the format's reader produces, point and cell data included; run
+ * vtkMeshValidator on it to check and repair.
  *
  * @warning PLY files that store triangle strips (element `tristrips`) are not read by
  * VTK 9.1's PLY reader: convert them first. `.vtk` files must hold polydata.
  *
- * @sa vtkMeshWriter vtkMeshValidator vtkOFFReader
+ * @sa vtkMeshWriter vtkMeshValidator vtkOFFReader vtkFreeSurferSurfaceReader
  */
 #ifndef vtkMeshReader_h
 #define vtkMeshReader_h

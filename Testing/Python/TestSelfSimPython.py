@@ -386,6 +386,67 @@ class SelfSimPythonTest(unittest.TestCase):
         for far in ("hand", "foot", "lowerleg"):
             self.assertLess(mean_and_max(region, human_names, far)[1], 1e-3)
 
+    def test_freesurfer_nibabel(self):
+        """FreeSurfer files written by nibabel (the peer) read bit for bit: the fsaverage5 left
+        pial surface and its sulcal depth (shared GIfTI, converted by nibabel), with a volume
+        geometry footer whose c_ras SelfSim applies on request. Skipped without nibabel or the
+        shared data."""
+        try:
+            import nibabel
+            import numpy
+            from nibabel.freesurfer import io as fsio
+        except ImportError:
+            self.skipTest("nibabel (python3-nibabel) is not installed")
+        fsaverage = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data",
+                                 "nilearn-fsaverage5")
+        if not os.path.exists(os.path.join(fsaverage, "pial_left.gii.gz")):
+            self.skipTest("fsaverage5 is not in ../shared/data")
+        pial = nibabel.load(os.path.join(fsaverage, "pial_left.gii.gz"))
+        coords = pial.darrays[0].data.astype(numpy.float32)
+        faces = pial.darrays[1].data.astype(numpy.int32)
+        sulc = nibabel.load(os.path.join(fsaverage, "sulc_left.gii.gz")).darrays[0].data
+        directory = tempfile.mkdtemp()
+        surface_file = os.path.join(directory, "lh.pial")
+        sulc_file = os.path.join(directory, "lh.sulc")
+        volume_info = {"head": [2, 0, 20], "valid": "1  # volume info valid",
+                       "filename": "orig.mgz", "volume": [256, 256, 256],
+                       "voxelsize": [1.0, 1.0, 1.0], "xras": [-1.0, 0.0, 0.0],
+                       "yras": [0.0, 0.0, -1.0], "zras": [0.0, 1.0, 0.0],
+                       "cras": [2.5, -18.0, 11.25]}
+        fsio.write_geometry(surface_file, coords, faces, create_stamp="created by nibabel",
+                            volume_info=volume_info)
+        fsio.write_morph_data(sulc_file, sulc, fnum=faces.shape[0])
+        reader = selfsim.vtkFreeSurferSurfaceReader()
+        reader.SetFileName(surface_file)
+        morphometry = selfsim.vtkFreeSurferMorphometryReader()
+        morphometry.SetInputConnection(reader.GetOutputPort())
+        morphometry.SetFileName(sulc_file)
+        morphometry.Update()
+        self.assertEqual(morphometry.GetErrorCode(), 0)
+        out = morphometry.GetOutput()
+        self.assertEqual((out.GetNumberOfPoints(), out.GetNumberOfCells()), (10242, 20480))
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        self.assertTrue(numpy.array_equal(vtk_to_numpy(out.GetPoints().GetData()), coords))
+        polys = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+        self.assertTrue(numpy.array_equal(polys, faces))
+        self.assertTrue(numpy.array_equal(vtk_to_numpy(out.GetPointData().GetArray("Sulc")),
+                                          sulc.astype(numpy.float32)))
+        self.assertEqual(out.GetFieldData().GetAbstractArray("FreeSurferCreatedBy").GetValue(0),
+                         "created by nibabel")
+        self.assertEqual(out.GetFieldData().GetArray("FreeSurferCenterRAS").GetTuple3(0),
+                         (2.5, -18.0, 11.25))
+        # Scanner coordinates, as nibabel's coordinates plus c_ras.
+        reader.ApplyCenterRASOn()
+        reader.Update()
+        moved = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
+        expected = (coords + numpy.array([2.5, -18.0, 11.25], dtype=numpy.float32))
+        self.assertTrue(numpy.allclose(moved, expected, rtol=0, atol=1e-5))
+        # vtkMeshReader finds the format by content.
+        any_mesh = selfsim.vtkMeshReader()
+        any_mesh.SetFileName(surface_file)
+        any_mesh.Update()
+        self.assertEqual(any_mesh.GetOutput().GetNumberOfCells(), 20480)
+
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
         from vtkmodules.vtkCommonDataModel import vtkPolyData

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// FreeSurfer's binary surfaces and morphometry files (Algorithms.md §12.1): round trips through
+// the project's writer and the readers (coordinates bit for bit), the volume-geometry footer and
+// its c_ras, vtkMeshReader recognising a surface by content, and every bad input. The files
+// written by nibabel, the peer, are read in Testing/Python (test_freesurfer_nibabel).
+#include "selfsimFreeSurfer.h"
+#include "selfsimTestMeshes.h"
+#include "vtkFreeSurferMorphometryReader.h"
+#include "vtkFreeSurferSurfaceReader.h"
+#include "vtkMeshReader.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+using namespace selfsim;
+
+namespace
+{
+std::string Scratch(const std::string& name)
+{
+  return std::string(SELFSIM_SCRATCH_DIR) + "/" + name;
+}
+
+FreeSurferSurface Sphere(bool footer)
+{
+  const TriangleMesh mesh = test::Icosphere(3, 80.0); // millimetres, like a brain
+  FreeSurferSurface surface;
+  surface.Vertices = mesh.Vertices.cast<float>();
+  surface.Faces = mesh.Faces;
+  surface.CreatedBy = "created by selfsim-test on Mon Dec 21 00:00:00 2026";
+  if (footer)
+  {
+    surface.VolumeInfo.Present = true;
+    surface.VolumeInfo.Lines = { "valid = 1  # volume info valid", "filename = orig.mgz",
+      "volume = 256 256 256", "voxelsize = 1 1 1", "xras   = -1 0 0", "yras   = 0 0 -1",
+      "zras   = 0 1 0", "cras   = 1.5 -17.25 20" };
+  }
+  return surface;
+}
+
+std::vector<char> Bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), {});
+}
+
+void Store(const std::string& path, const std::vector<char>& bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+bool ReaderFails(const std::string& path, bool applyCenter = false)
+{
+  vtkNew<vtkFreeSurferSurfaceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetApplyCenterRAS(applyCenter);
+  reader->Update();
+  return reader->GetErrorCode() != 0 && reader->GetOutput()->GetNumberOfPoints() == 0;
+}
+} // namespace
+
+TEST(FreeSurferSurface, RoundTripIsBitExactWithItsFooter)
+{
+  const FreeSurferSurface written = Sphere(true);
+  const std::string path = Scratch("lh.sphere_test");
+  ASSERT_EQ(WriteFreeSurferSurface(written, path), "");
+  EXPECT_TRUE(vtkFreeSurferSurfaceReader::CanReadFile(path.c_str()));
+  vtkNew<vtkFreeSurferSurfaceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0u);
+  vtkPolyData* out = reader->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), written.Vertices.rows());
+  ASSERT_EQ(out->GetNumberOfCells(), written.Faces.rows());
+  EXPECT_EQ(out->GetPoints()->GetDataType(), VTK_FLOAT);
+  for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
+  {
+    const double* x = out->GetPoint(v);
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(static_cast<float>(x[c]), written.Vertices(v, c)) << v;
+    }
+  }
+  for (vtkIdType f = 0; f < out->GetNumberOfCells(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(out->GetCell(f)->GetPointId(c), written.Faces(f, c)) << f;
+    }
+  }
+  auto* createdBy =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("FreeSurferCreatedBy"));
+  ASSERT_NE(createdBy, nullptr);
+  EXPECT_EQ(createdBy->GetValue(0), written.CreatedBy);
+  vtkDataArray* centre = out->GetFieldData()->GetArray("FreeSurferCenterRAS");
+  ASSERT_NE(centre, nullptr);
+  EXPECT_EQ(centre->GetComponent(0, 1), -17.25);
+  EXPECT_EQ(out->GetFieldData()->GetArray("FreeSurferCenterRASApplied")->GetComponent(0, 0), 0);
+  // Read and written again: the same bytes.
+  FreeSurferSurface again;
+  ASSERT_EQ(ReadFreeSurferSurface(path, again), "");
+  EXPECT_TRUE(again.VolumeInfo.Valid);
+  ASSERT_EQ(WriteFreeSurferSurface(again, Scratch("lh.sphere_again")), "");
+  EXPECT_EQ(Bytes(path), Bytes(Scratch("lh.sphere_again")));
+  // Scanner coordinates: moved by c_ras.
+  reader->ApplyCenterRASOn();
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0u);
+  EXPECT_FLOAT_EQ(reader->GetOutput()->GetPoint(7)[0], written.Vertices(7, 0) + 1.5f);
+  EXPECT_FLOAT_EQ(reader->GetOutput()->GetPoint(7)[2], written.Vertices(7, 2) + 20.0f);
+  // vtkMeshReader finds the format by content (the name has no extension it knows).
+  vtkNew<vtkMeshReader> any;
+  any->SetFileName(path.c_str());
+  any->Update();
+  ASSERT_EQ(any->GetErrorCode(), 0u);
+  EXPECT_EQ(any->GetOutput()->GetNumberOfCells(), written.Faces.rows());
+}
+
+TEST(FreeSurferMorphometry, AttachesValuesNamedAfterTheFile)
+{
+  const FreeSurferSurface surface = Sphere(false);
+  const std::string path = Scratch("lh.sphere_plain");
+  ASSERT_EQ(WriteFreeSurferSurface(surface, path), "");
+  std::vector<float> sulc(static_cast<size_t>(surface.Vertices.rows()));
+  for (size_t v = 0; v < sulc.size(); ++v)
+  {
+    sulc[v] = std::sin(0.37f * static_cast<float>(v)) * 3.25f;
+  }
+  const std::string sulcPath = Scratch("lh.sulc");
+  ASSERT_EQ(WriteFreeSurferMorphometry(sulc, static_cast<int>(surface.Faces.rows()), sulcPath), "");
+  vtkNew<vtkFreeSurferSurfaceReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkFreeSurferMorphometryReader> morphometry;
+  morphometry->SetInputConnection(reader->GetOutputPort());
+  morphometry->SetFileName(sulcPath.c_str());
+  morphometry->Update();
+  ASSERT_EQ(morphometry->GetErrorCode(), 0u);
+  vtkDataArray* values = morphometry->GetOutput()->GetPointData()->GetArray("Sulc");
+  ASSERT_NE(values, nullptr);
+  for (size_t v = 0; v < sulc.size(); ++v)
+  {
+    EXPECT_EQ(static_cast<float>(values->GetComponent(static_cast<vtkIdType>(v), 0)), sulc[v]);
+  }
+  EXPECT_EQ(vtkFreeSurferMorphometryReader::DefaultArrayName("/x/lh.thickness"), "Thickness");
+  EXPECT_EQ(vtkFreeSurferMorphometryReader::DefaultArrayName("curvature"), "Morphometry");
+  morphometry->SetArrayName("Depth");
+  morphometry->Update();
+  EXPECT_NE(morphometry->GetOutput()->GetPointData()->GetArray("Depth"), nullptr);
+  // Values for another surface: an error, no output.
+  sulc.pop_back();
+  ASSERT_EQ(WriteFreeSurferMorphometry(sulc, 0, sulcPath), "");
+  morphometry->Modified(); // the same file name: VTK re-reads only when told
+  morphometry->Update();
+  EXPECT_NE(morphometry->GetErrorCode(), 0u);
+  EXPECT_EQ(morphometry->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(FreeSurferSurface, BadFilesAreRefusedWithNoOutput)
+{
+  const std::string good = Scratch("lh.good");
+  ASSERT_EQ(WriteFreeSurferSurface(Sphere(false), good), "");
+  const std::vector<char> bytes = Bytes(good);
+  EXPECT_TRUE(ReaderFails(Scratch("lh.missing")));
+  EXPECT_TRUE(ReaderFails(good, true)); // c_ras asked for, no footer
+  // Truncated in the faces, and in the vertices.
+  std::vector<char> cut(bytes.begin(), bytes.end() - 7);
+  Store(Scratch("lh.cut"), cut);
+  EXPECT_TRUE(ReaderFails(Scratch("lh.cut")));
+  cut.resize(60);
+  Store(Scratch("lh.cut"), cut);
+  EXPECT_TRUE(ReaderFails(Scratch("lh.cut")));
+  // Another magic: a morphometry file read as a surface.
+  ASSERT_EQ(WriteFreeSurferMorphometry({ 1.0f, 2.0f }, 0, Scratch("lh.curv")), "");
+  EXPECT_TRUE(ReaderFails(Scratch("lh.curv")));
+  EXPECT_FALSE(vtkFreeSurferSurfaceReader::CanReadFile(Scratch("lh.curv").c_str()));
+  // A face index out of range (the last face's last corner set to the vertex count).
+  FreeSurferSurface outOfRange = Sphere(false);
+  outOfRange.Faces(outOfRange.Faces.rows() - 1, 2) = static_cast<int>(outOfRange.Vertices.rows());
+  ASSERT_EQ(WriteFreeSurferSurface(outOfRange, Scratch("lh.range")), "");
+  EXPECT_TRUE(ReaderFails(Scratch("lh.range")));
+  // Garbage after the faces.
+  std::vector<char> trailing = bytes;
+  for (char c : std::string("\x00\x00\x00\x07junk", 8))
+  {
+    trailing.push_back(c);
+  }
+  Store(Scratch("lh.trailing"), trailing);
+  EXPECT_TRUE(ReaderFails(Scratch("lh.trailing")));
+  // Morphometry: a surface read as values, more than one value per vertex, truncated.
+  std::vector<float> values;
+  EXPECT_NE(ReadFreeSurferMorphometry(good, values), "");
+  std::vector<char> morph = Bytes(Scratch("lh.curv"));
+  morph[14] = 2; // values per vertex (the low byte of the third int32)
+  Store(Scratch("lh.curv2"), morph);
+  EXPECT_NE(ReadFreeSurferMorphometry(Scratch("lh.curv2"), values), "");
+  morph = Bytes(Scratch("lh.curv"));
+  morph.pop_back();
+  Store(Scratch("lh.curv3"), morph);
+  EXPECT_NE(ReadFreeSurferMorphometry(Scratch("lh.curv3"), values), "");
+}

@@ -1,0 +1,318 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimFreeSurfer.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace selfsim
+{
+namespace
+{
+const unsigned char TriangleMagic[3] = { 0xFF, 0xFF, 0xFE };
+const unsigned char MorphometryMagic[3] = { 0xFF, 0xFF, 0xFF };
+
+// Big-endian int32 and float32, independent of the host's byte order.
+bool ReadInt(std::istream& in, std::int32_t& value)
+{
+  unsigned char b[4];
+  if (!in.read(reinterpret_cast<char*>(b), 4))
+  {
+    return false;
+  }
+  const std::uint32_t u = (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) |
+    (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]);
+  std::memcpy(&value, &u, 4);
+  return true;
+}
+
+bool ReadFloat(std::istream& in, float& value)
+{
+  std::int32_t bits;
+  if (!ReadInt(in, bits))
+  {
+    return false;
+  }
+  std::memcpy(&value, &bits, 4);
+  return true;
+}
+
+void WriteInt(std::ostream& out, std::int32_t value)
+{
+  std::uint32_t u;
+  std::memcpy(&u, &value, 4);
+  const unsigned char b[4] = { static_cast<unsigned char>(u >> 24),
+    static_cast<unsigned char>(u >> 16), static_cast<unsigned char>(u >> 8),
+    static_cast<unsigned char>(u) };
+  out.write(reinterpret_cast<const char*>(b), 4);
+}
+
+void WriteFloat(std::ostream& out, float value)
+{
+  std::int32_t bits;
+  std::memcpy(&bits, &value, 4);
+  WriteInt(out, bits);
+}
+
+bool ReadMagic(std::istream& in, unsigned char magic[3])
+{
+  return static_cast<bool>(in.read(reinterpret_cast<char*>(magic), 3));
+}
+
+bool Is(const unsigned char magic[3], const unsigned char expected[3])
+{
+  return std::memcmp(magic, expected, 3) == 0;
+}
+
+std::string Trim(const std::string& text)
+{
+  const size_t begin = text.find_first_not_of(" \t\r");
+  const size_t end = text.find_last_not_of(" \t\r");
+  return begin == std::string::npos ? std::string() : text.substr(begin, end - begin + 1);
+}
+
+// The footer after the faces: the tag 2, 0, 20 (or the old single 20), then key = value lines.
+std::string ReadFooter(std::istream& in, FreeSurferVolumeInfo& info)
+{
+  std::int32_t tag = 0;
+  if (!ReadInt(in, tag))
+  {
+    return {}; // no footer
+  }
+  if (tag == 2)
+  {
+    std::int32_t zero = 0, twenty = 0;
+    if (!ReadInt(in, zero) || !ReadInt(in, twenty) || zero != 0 || twenty != 20)
+    {
+      return "the volume-geometry footer does not start with the tag 2 0 20";
+    }
+  }
+  else if (tag != 20)
+  {
+    return "unexpected data after the faces (not a volume-geometry footer)";
+  }
+  info.Present = true;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    const size_t equals = line.find('=');
+    if (Trim(line).empty())
+    {
+      continue;
+    }
+    if (equals == std::string::npos)
+    {
+      return "a volume-geometry line without '=': " + line;
+    }
+    info.Lines.push_back(line);
+    const std::string key = Trim(line.substr(0, equals));
+    std::istringstream value(line.substr(equals + 1));
+    if (key == "valid")
+    {
+      int valid = 0;
+      value >> valid;
+      info.Valid = valid == 1;
+    }
+    else if (key == "cras" || key == "c_ras")
+    {
+      if (!(value >> info.CenterRAS[0] >> info.CenterRAS[1] >> info.CenterRAS[2]))
+      {
+        return "the footer's c_ras is not three numbers";
+      }
+    }
+  }
+  return {};
+}
+} // namespace
+
+bool IsFreeSurferSurface(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[3];
+  return in && ReadMagic(in, magic) && Is(magic, TriangleMagic);
+}
+
+std::string ReadFreeSurferSurface(const std::string& path, FreeSurferSurface& surface)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot open " + path;
+  }
+  unsigned char magic[3];
+  if (!ReadMagic(in, magic))
+  {
+    return path + " is too short to be a FreeSurfer surface";
+  }
+  if (!Is(magic, TriangleMagic))
+  {
+    return path + " is not a FreeSurfer triangle surface (its magic is not 0xFFFFFE" +
+      (Is(magic, MorphometryMagic) ? std::string("; 0xFFFFFF is a quad surface or a morphometry "
+                                                 "file, not read as a surface)")
+                                   : std::string(")"));
+  }
+  FreeSurferSurface read;
+  std::string line;
+  if (!std::getline(in, line))
+  {
+    return path + " ends in its 'created by' line";
+  }
+  read.CreatedBy = line;
+  // The line ends with two newlines; the second is an empty line.
+  if (in.peek() == '\n')
+  {
+    in.get();
+  }
+  std::int32_t vertices = 0, faces = 0;
+  if (!ReadInt(in, vertices) || !ReadInt(in, faces))
+  {
+    return path + " ends before its vertex and face counts";
+  }
+  if (vertices < 0 || faces < 0)
+  {
+    return path + " has negative vertex or face counts";
+  }
+  read.Vertices.resize(vertices, 3);
+  for (std::int32_t v = 0; v < vertices; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (!ReadFloat(in, read.Vertices(v, c)))
+      {
+        return path + " is truncated: it ends in vertex " + std::to_string(v) + " of " +
+          std::to_string(vertices);
+      }
+    }
+  }
+  read.Faces.resize(faces, 3);
+  for (std::int32_t f = 0; f < faces; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      std::int32_t index = 0;
+      if (!ReadInt(in, index))
+      {
+        return path + " is truncated: it ends in face " + std::to_string(f) + " of " +
+          std::to_string(faces);
+      }
+      if (index < 0 || index >= vertices)
+      {
+        return path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
+          ", outside 0.." + std::to_string(vertices - 1);
+      }
+      read.Faces(f, c) = index;
+    }
+  }
+  const std::string footer = ReadFooter(in, read.VolumeInfo);
+  if (!footer.empty())
+  {
+    return path + ": " + footer;
+  }
+  surface = std::move(read);
+  return {};
+}
+
+std::string WriteFreeSurferSurface(const FreeSurferSurface& surface, const std::string& path)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    return "cannot write " + path;
+  }
+  out.write(reinterpret_cast<const char*>(TriangleMagic), 3);
+  out << (surface.CreatedBy.empty() ? std::string("created by SelfSim") : surface.CreatedBy)
+      << "\n\n";
+  WriteInt(out, static_cast<std::int32_t>(surface.Vertices.rows()));
+  WriteInt(out, static_cast<std::int32_t>(surface.Faces.rows()));
+  for (Eigen::Index v = 0; v < surface.Vertices.rows(); ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      WriteFloat(out, surface.Vertices(v, c));
+    }
+  }
+  for (Eigen::Index f = 0; f < surface.Faces.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      WriteInt(out, surface.Faces(f, c));
+    }
+  }
+  if (surface.VolumeInfo.Present)
+  {
+    WriteInt(out, 2);
+    WriteInt(out, 0);
+    WriteInt(out, 20);
+    for (const std::string& line : surface.VolumeInfo.Lines)
+    {
+      out << line << "\n";
+    }
+  }
+  return out ? std::string() : "could not write all of " + path;
+}
+
+std::string ReadFreeSurferMorphometry(const std::string& path, std::vector<float>& values)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot open " + path;
+  }
+  unsigned char magic[3];
+  if (!ReadMagic(in, magic))
+  {
+    return path + " is too short to be a FreeSurfer morphometry file";
+  }
+  if (!Is(magic, MorphometryMagic))
+  {
+    return path +
+      " is not a FreeSurfer morphometry file (its magic is not 0xFFFFFF; the old "
+      "format with 3-byte counts is not read)";
+  }
+  std::int32_t vertices = 0, faces = 0, perVertex = 0;
+  if (!ReadInt(in, vertices) || !ReadInt(in, faces) || !ReadInt(in, perVertex))
+  {
+    return path + " ends in its header";
+  }
+  if (vertices < 0)
+  {
+    return path + " has a negative vertex count";
+  }
+  if (perVertex != 1)
+  {
+    return path + " has " + std::to_string(perVertex) +
+      " values per vertex; morphometry files have 1";
+  }
+  std::vector<float> read(static_cast<size_t>(vertices));
+  for (std::int32_t v = 0; v < vertices; ++v)
+  {
+    if (!ReadFloat(in, read[static_cast<size_t>(v)]))
+    {
+      return path + " is truncated: it ends in value " + std::to_string(v) + " of " +
+        std::to_string(vertices);
+    }
+  }
+  values = std::move(read);
+  return {};
+}
+
+std::string WriteFreeSurferMorphometry(
+  const std::vector<float>& values, int faces, const std::string& path)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    return "cannot write " + path;
+  }
+  out.write(reinterpret_cast<const char*>(MorphometryMagic), 3);
+  WriteInt(out, static_cast<std::int32_t>(values.size()));
+  WriteInt(out, faces);
+  WriteInt(out, 1);
+  for (float value : values)
+  {
+    WriteFloat(out, value);
+  }
+  return out ? std::string() : "could not write all of " + path;
+}
+} // namespace selfsim

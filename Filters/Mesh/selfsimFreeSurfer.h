@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file selfsimFreeSurfer.h
+ * @brief FreeSurfer's binary surface and morphometry files (Documentation/Algorithms.md §12.1),
+ * read and written in the project: no VTK inside.
+ *
+ * A triangle surface (`lh.white`, `lh.pial`, `lh.inflated`, `lh.sphere`, …) is, big-endian: the
+ * 3-byte magic 0xFFFFFE, a "created by …" line ended by two newlines, the vertex and face counts
+ * (int32), the vertices (float32 x, y, z in tkregister RAS millimetres), the faces (int32 × 3),
+ * and optionally the volume-geometry footer (the int32 tag 2, 0, 20, then "key = value" lines:
+ * valid, filename, volume, voxelsize, xras, yras, zras, c_ras). A morphometry file (`lh.curv`,
+ * `lh.sulc`, `lh.thickness`, …) is the magic 0xFFFFFF, the vertex and face counts and the number
+ * of values per vertex (int32, 1), then one float32 per vertex.
+ */
+#ifndef selfsimFreeSurfer_h
+#define selfsimFreeSurfer_h
+
+#include "SelfSimMeshModule.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace selfsim
+{
+/// The volume geometry a FreeSurfer surface may carry after its faces.
+struct FreeSurferVolumeInfo
+{
+  bool Present = false;
+  bool Valid = false;
+  /// c_ras: tkregister RAS + CenterRAS = scanner RAS.
+  std::array<double, 3> CenterRAS{ { 0.0, 0.0, 0.0 } };
+  /// The footer's "key = value" lines as read (written back as they are).
+  std::vector<std::string> Lines;
+};
+
+struct FreeSurferSurface
+{
+  /// #V × 3 float32 coordinates as stored (millimetres, tkregister RAS).
+  Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> Vertices;
+  /// #F × 3 zero-based vertex indices.
+  Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> Faces;
+  /// The first line as stored ("created by USER on DATE"); written back as it is ("created by
+  /// SelfSim" when empty).
+  std::string CreatedBy;
+  FreeSurferVolumeInfo VolumeInfo;
+};
+
+/// Whether path starts with the triangle-surface magic (0xFFFFFE).
+SELFSIMMESH_EXPORT bool IsFreeSurferSurface(const std::string& path);
+
+/**
+ * Reads a triangle surface into surface. Returns "" or what is wrong (a message for the user):
+ * no such file, another magic (a quad surface, a morphometry file), a truncated file, a face
+ * index out of range, a malformed footer.
+ */
+SELFSIMMESH_EXPORT std::string ReadFreeSurferSurface(
+  const std::string& path, FreeSurferSurface& surface);
+
+/// Writes surface (with its footer when VolumeInfo.Present); "" or what went wrong.
+SELFSIMMESH_EXPORT std::string WriteFreeSurferSurface(
+  const FreeSurferSurface& surface, const std::string& path);
+
+/**
+ * Reads a morphometry file's per-vertex values (float32 as stored). Returns "" or what is
+ * wrong: no such file, another magic (the old 3-byte-count format is not read), more than one
+ * value per vertex, a truncated file.
+ */
+SELFSIMMESH_EXPORT std::string ReadFreeSurferMorphometry(
+  const std::string& path, std::vector<float>& values);
+
+/// Writes per-vertex values as a morphometry file (faces: the face count stored in its
+/// header, as FreeSurfer does; 0 when unknown); "" or what went wrong.
+SELFSIMMESH_EXPORT std::string WriteFreeSurferMorphometry(
+  const std::vector<float>& values, int faces, const std::string& path);
+} // namespace selfsim
+
+#endif
