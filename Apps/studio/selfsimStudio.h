@@ -108,6 +108,8 @@ private:
   void CommitEdit(vtkPolyData* edited, const std::string& what);
   /// The copy that the fan and semantic modes edit, and the mouse observer both use.
   void EnsureEdited();
+  /// Writes the edited copy to <output base>_edited.vtp (key e in the fan and semantic modes).
+  void WriteEdited();
   /// The mesh at display (x, y): the picked cell's corner nearest to the hit, or −1.
   vtkIdType PickVertex(int x, int y);
   // selfsimStudioSemantic.cxx

@@ -61,6 +61,17 @@ void Studio::EnsureEdited()
   }
 }
 
+void Studio::WriteEdited()
+{
+  vtkNew<vtkMeshWriter> writer;
+  const std::string path = this->OutputBase() + "_edited.vtp";
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(this->Edited);
+  const bool ok = writer->Write() != 0;
+  std::printf("%s %s\n", ok ? "wrote" : "could not write", path.c_str());
+  std::fflush(stdout);
+}
+
 vtkIdType Studio::PickVertex(int x, int y)
 {
   vtkNew<vtkCellPicker> picker;
@@ -342,13 +353,7 @@ bool Studio::OnFanKey(const std::string& key)
   }
   else if (key == "e")
   {
-    vtkNew<vtkMeshWriter> writer;
-    const std::string path = this->OutputBase() + "_edited.vtp";
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(this->Edited);
-    const bool ok = writer->Write() != 0;
-    std::printf("%s %s\n", ok ? "wrote" : "could not write", path.c_str());
-    std::fflush(stdout);
+    this->WriteEdited();
     return true;
   }
   else

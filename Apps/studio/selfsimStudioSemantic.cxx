@@ -7,7 +7,6 @@
 // key); the studio keeps the edited mesh and the undo stack it shares with the fan mode.
 #include "selfsimStudio.h"
 
-#include "vtkMeshWriter.h"
 #include "vtkSemanticLabelReader.h"
 #include "vtkSemanticSignature.h"
 #include "vtkSemanticWeight.h"
@@ -268,13 +267,7 @@ bool Studio::OnSemanticKey(const std::string& key)
   }
   if (key == "e")
   {
-    vtkNew<vtkMeshWriter> writer;
-    const std::string path = this->OutputBase() + "_edited.vtp";
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(this->Edited);
-    const bool ok = writer->Write() != 0;
-    std::printf("%s %s\n", ok ? "wrote" : "could not write", path.c_str());
-    std::fflush(stdout);
+    this->WriteEdited();
     return true;
   }
   std::string what;

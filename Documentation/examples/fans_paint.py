@@ -21,9 +21,8 @@ import sys
 
 import selfsim
 from vtkmodules.vtkCommonCore import vtkLookupTable
-from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
 import picture
 
@@ -34,28 +33,16 @@ HAND = os.path.join(HERE, "..", "..", "..", "shared", "data", "odedstein-meshes"
 
 def render(polydata, png_file, size, scalars=None, direct=False):
     """Renders polydata from the side (looking along −z), coloured by a point array."""
-    normals = vtkPolyDataNormals()
-    normals.SetInputData(polydata)
-    normals.SplittingOff()
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    if scalars:
-        mapper.SetScalarModeToUsePointFieldData()
-        mapper.SelectColorArray(scalars)
-        mapper.ScalarVisibilityOn()
-        if direct:
-            mapper.SetColorModeToDirectScalars()
-        else:
-            table = vtkLookupTable()  # white (dissimilar) to red (as similar as the pick)
-            table.SetHueRange(0.0, 0.0)
-            table.SetSaturationRange(0.0, 1.0)
-            table.SetValueRange(0.95, 0.85)
-            table.Build()
-            mapper.SetLookupTable(table)
-            mapper.SetScalarRange(0.0, 1.0)
-            mapper.UseLookupTableScalarRangeOn()
-    else:
-        mapper.ScalarVisibilityOff()
+    mapper = picture.smooth_mapper(polydata, scalars, direct)
+    if scalars and not direct:
+        table = vtkLookupTable()  # white (dissimilar) to red (as similar as the pick)
+        table.SetHueRange(0.0, 0.0)
+        table.SetSaturationRange(0.0, 1.0)
+        table.SetValueRange(0.95, 0.85)
+        table.Build()
+        mapper.SetLookupTable(table)
+        mapper.SetScalarRange(0.0, 1.0)
+        mapper.UseLookupTableScalarRangeOn()
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer = vtkRenderer()

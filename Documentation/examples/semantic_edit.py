@@ -22,7 +22,7 @@ import os
 import sys
 
 import selfsim
-from vtkmodules.vtkFiltersCore import vtkContourFilter, vtkPolyDataNormals, vtkTubeFilter
+from vtkmodules.vtkFiltersCore import vtkContourFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 
@@ -157,20 +157,9 @@ def shoulders(model="1", isoline=3.0, variance=8.0):
 
 
 def actor_of(polydata, colour_array=None):
-    normals = vtkPolyDataNormals()
-    normals.SetInputData(polydata)
-    normals.SplittingOff()
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    if colour_array:
-        mapper.SetScalarModeToUsePointFieldData()
-        mapper.SelectColorArray(colour_array)
-        mapper.SetColorModeToDirectScalars()
-        mapper.ScalarVisibilityOn()
-    else:
-        mapper.ScalarVisibilityOff()
+    """The mesh, smooth-shaded, in its colour array's colours (else light grey)."""
     actor = vtkActor()
-    actor.SetMapper(mapper)
+    actor.SetMapper(picture.smooth_mapper(polydata, colour_array, direct=True))
     if not colour_array:
         actor.GetProperty().SetColor(0.85, 0.85, 0.85)
     return actor
@@ -242,16 +231,7 @@ def main():
     contour.SetInputArrayToProcess(0, 0, 0, 0, "SemanticEditDistance")
     contour.SetValue(0, isoline)
     contour.Update()
-    tubes = vtkTubeFilter()
-    tubes.SetInputData(contour.GetOutput())
-    tubes.SetRadius(0.003 * human.GetLength())
-    tubes.SetNumberOfSides(8)
-    tube_mapper = vtkPolyDataMapper()
-    tube_mapper.SetInputConnection(tubes.GetOutputPort())
-    tube_mapper.ScalarVisibilityOff()
-    line = vtkActor()
-    line.SetMapper(tube_mapper)
-    line.GetProperty().SetColor(0.85, 0.1, 0.1)
+    line = picture.tube_actor(contour.GetOutput(), 0.003 * human.GetLength(), (0.85, 0.1, 0.1))
     first = vtkRenderer()
     first.AddActor(actor_of(human))
     first.AddActor(line)

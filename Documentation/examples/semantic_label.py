@@ -20,10 +20,9 @@ import os
 import sys
 
 import selfsim
-from vtkmodules.vtkCommonCore import vtkLookupTable, vtkUnsignedCharArray
-from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkTextActor
 
 import picture
 
@@ -96,15 +95,8 @@ def render(out, names, truth_per_cell, png_file, size):
             rgb = tuple(v // 4 for v in rgb)
         colours.InsertNextTuple3(*rgb)
     out.GetCellData().AddArray(colours)
-    normals = vtkPolyDataNormals()
-    normals.SetInputData(out)
-    normals.SplittingOff()
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    mapper.SetScalarModeToUseCellFieldData()
-    mapper.SelectColorArray("Colours")
-    mapper.SetColorModeToDirectScalars()
-    mapper.ScalarVisibilityOn()
+    mapper = picture.smooth_mapper(out, "Colours", direct=True)
+    mapper.SetScalarModeToUseCellFieldData()  # the colours are per face
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer = vtkRenderer()

@@ -19,9 +19,9 @@ import sys
 
 import selfsim
 from vtkmodules.vtkCommonCore import vtkLookupTable
-from vtkmodules.vtkFiltersCore import vtkContourFilter, vtkPolyDataNormals, vtkTubeFilter
+from vtkmodules.vtkFiltersCore import vtkContourFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
 import picture
 
@@ -31,35 +31,19 @@ PSB = os.path.join(HERE, "..", "..", "..", "shared", "data", "psb")
 
 def render(polydata, scalars, value_range, png_file, size, lines=None):
     """The mesh coloured by a point array (blue near, red far), lines (optional) over it."""
-    normals = vtkPolyDataNormals()
-    normals.SetInputData(polydata)
-    normals.SplittingOff()
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    mapper.SetScalarModeToUsePointFieldData()
-    mapper.SelectColorArray(scalars)
+    mapper = picture.smooth_mapper(polydata, scalars)
     table = vtkLookupTable()
     table.SetHueRange(0.66, 0.0)
     table.Build()
     mapper.SetLookupTable(table)
     mapper.SetScalarRange(*value_range)
-    mapper.ScalarVisibilityOn()
     renderer = vtkRenderer()
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer.AddActor(actor)
     if lines is not None:
-        tubes = vtkTubeFilter()
-        tubes.SetInputData(lines)
-        tubes.SetRadius(0.004 * polydata.GetLength())
-        tubes.SetNumberOfSides(8)
-        line_mapper = vtkPolyDataMapper()
-        line_mapper.SetInputConnection(tubes.GetOutputPort())
-        line_mapper.ScalarVisibilityOff()
-        line_actor = vtkActor()
-        line_actor.SetMapper(line_mapper)
-        line_actor.GetProperty().SetColor(0.05, 0.05, 0.05)
-        renderer.AddActor(line_actor)
+        renderer.AddActor(picture.tube_actor(lines, 0.004 * polydata.GetLength(),
+                                             (0.05, 0.05, 0.05)))
     # Looking along the mesh's thinnest side, its longest side up.
     up, view, _ = axes(polydata)
     picture.write_png(renderer, png_file, size, view_axis=view, up_axis=up, zoom=1.05)
