@@ -8,6 +8,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
+#include <vtkMNIObjectReader.h>
 #include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkPLYReader.h>
@@ -98,9 +99,21 @@ int vtkMeshReader::RequestData(
   }
   else if (extension == ".obj")
   {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(this->FileName);
-    reader = obj;
+    // Two formats share the extension: MNI BIC surfaces (CIVET and the other MNI tools) are
+    // recognised by content, the rest is Wavefront.
+    vtkNew<vtkMNIObjectReader> probe;
+    if (probe->CanReadFile(this->FileName))
+    {
+      auto mni = vtkSmartPointer<vtkMNIObjectReader>::New();
+      mni->SetFileName(this->FileName);
+      reader = mni;
+    }
+    else
+    {
+      auto obj = vtkSmartPointer<vtkOBJReader>::New();
+      obj->SetFileName(this->FileName);
+      reader = obj;
+    }
   }
   else if (extension == ".stl")
   {

@@ -4,7 +4,8 @@
  * @brief   Reads a surface mesh from any format SelfSim supports, chosen by file extension.
  *
  * Extensions (case-insensitive): `.vtp` (VTK XML PolyData), `.vtk` (legacy VTK polydata),
- * `.ply`, `.obj` (Wavefront), `.stl` (ASCII or binary; coincident points merged) and `.off`
+ * `.ply`, `.obj` (Wavefront, or an MNI BIC surface as CIVET writes it, told apart by content:
+ * vtkMNIObjectReader), `.stl` (ASCII or binary; coincident points merged) and `.off`
  * (vtkOFFReader). A file with another extension is read when its content is a FreeSurfer
  * triangle surface (lh.white, lh.pial, …: vtkFreeSurferSurfaceReader, tkregister coordinates).
  * The output is whatever the format's reader produces, point and cell data included; run

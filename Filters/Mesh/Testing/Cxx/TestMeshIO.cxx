@@ -16,6 +16,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <gtest/gtest.h>
 
@@ -199,4 +200,26 @@ TEST(MeshReaderWriter, Errors)
   EXPECT_EQ(writer->Write(), 0);
   EXPECT_EQ(
     writer->GetErrorCode(), static_cast<unsigned long>(vtkErrorCode::UnrecognizedFileTypeError));
+}
+
+TEST(MeshReaderWriter, TellsMNIObjFromWavefrontByContent)
+{
+  // The shared MNI BIC surface (vtk-data): a .obj that Wavefront's reader finds empty.
+  const std::string mni = std::string(SELFSIM_SHARED_DATA_DIR) + "/vtk-data/mni-surface-mesh.obj";
+  if (!vtksys::SystemTools::FileExists(mni))
+  {
+    GTEST_SKIP() << "vtk-data/mni-surface-mesh.obj is not in ../shared/data";
+  }
+  vtkNew<vtkMeshReader> reader;
+  reader->SetFileName(mni.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0u);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 1558);
+  EXPECT_GT(reader->GetOutput()->GetNumberOfPolys(), 0);
+  // A Wavefront file still goes to the Wavefront reader.
+  vtkNew<vtkMeshReader> wavefront;
+  wavefront->SetFileName(SELFSIM_DATA_DIR "/hand_lowres.obj");
+  wavefront->Update();
+  ASSERT_EQ(wavefront->GetErrorCode(), 0u);
+  EXPECT_EQ(wavefront->GetOutput()->GetNumberOfPoints(), 810);
 }
