@@ -2,6 +2,7 @@
 set(classes
   vtkFreeSurferMorphometryReader
   vtkFreeSurferSurfaceReader
+  vtkFreeSurferSurfaceWriter
   vtkHeatGeodesicDistance
   vtkMeshReader
   vtkMeshValidator

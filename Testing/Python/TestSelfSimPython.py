@@ -446,6 +446,24 @@ class SelfSimPythonTest(unittest.TestCase):
         any_mesh.SetFileName(surface_file)
         any_mesh.Update()
         self.assertEqual(any_mesh.GetOutput().GetNumberOfCells(), 20480)
+        # And the other way: SelfSim writes what it read (tkregister coordinates), nibabel reads
+        # the same surface, footer and values.
+        writer = selfsim.vtkFreeSurferSurfaceWriter()
+        writer.SetInputData(out)
+        writer.SetFileName(os.path.join(directory, "rh.selfsim"))
+        writer.SetMorphometryArrayName("Sulc")
+        writer.SetMorphometryFileName(os.path.join(directory, "rh.sulc"))
+        self.assertEqual(writer.Write(), 1)
+        read_coords, read_faces, read_info, read_stamp = fsio.read_geometry(
+            os.path.join(directory, "rh.selfsim"), read_metadata=True, read_stamp=True)
+        self.assertTrue(numpy.array_equal(read_coords.astype(numpy.float32), coords))
+        self.assertTrue(numpy.array_equal(read_faces, faces))
+        self.assertEqual(read_stamp, "created by nibabel")
+        self.assertTrue(numpy.array_equal(read_info["cras"], [2.5, -18.0, 11.25]))
+        self.assertTrue(numpy.array_equal(
+            fsio.read_morph_data(os.path.join(directory, "rh.sulc")), sulc.astype(numpy.float32)))
+        with open(surface_file, "rb") as a, open(os.path.join(directory, "rh.selfsim"), "rb") as b:
+            self.assertEqual(a.read(), b.read())  # nibabel's file, written back byte for byte
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()

@@ -212,3 +212,75 @@ TEST(FreeSurferSurface, BadFilesAreRefusedWithNoOutput)
   Store(Scratch("lh.curv3"), morph);
   EXPECT_NE(ReadFreeSurferMorphometry(Scratch("lh.curv3"), values), "");
 }
+
+#include "vtkFreeSurferSurfaceWriter.h"
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+
+TEST(FreeSurferSurfaceWriter, WritesBackWhatWasReadByteForByte)
+{
+  const std::string path = Scratch("lh.written_by_test");
+  ASSERT_EQ(WriteFreeSurferSurface(Sphere(true), path), "");
+  std::vector<float> thickness(642);
+  for (size_t v = 0; v < thickness.size(); ++v)
+  {
+    thickness[v] = 1.5f + 0.001f * static_cast<float>(v);
+  }
+  ASSERT_EQ(WriteFreeSurferMorphometry(thickness, 1280, Scratch("lh.thickness")), "");
+  for (bool applyCenter : { false, true })
+  {
+    vtkNew<vtkFreeSurferSurfaceReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->SetApplyCenterRAS(applyCenter);
+    vtkNew<vtkFreeSurferMorphometryReader> morphometry;
+    morphometry->SetInputConnection(reader->GetOutputPort());
+    morphometry->SetFileName(Scratch("lh.thickness").c_str());
+    vtkNew<vtkFreeSurferSurfaceWriter> writer;
+    writer->SetInputConnection(morphometry->GetOutputPort());
+    writer->SetFileName(Scratch("lh.rewritten").c_str());
+    writer->SetMorphometryArrayName("Thickness");
+    writer->SetMorphometryFileName(Scratch("lh.thickness_rewritten").c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    ASSERT_EQ(writer->GetErrorCode(), 0u);
+    // Back in tkregister coordinates (c_ras taken off again): the same bytes. Float rounding
+    // of x + c − c can differ from x, so with c_ras only the coordinates are compared.
+    if (!applyCenter)
+    {
+      EXPECT_EQ(Bytes(path), Bytes(Scratch("lh.rewritten")));
+    }
+    else
+    {
+      FreeSurferSurface a, b;
+      ASSERT_EQ(ReadFreeSurferSurface(path, a), "");
+      ASSERT_EQ(ReadFreeSurferSurface(Scratch("lh.rewritten"), b), "");
+      EXPECT_LT((a.Vertices - b.Vertices).cwiseAbs().maxCoeff(), 1e-5f);
+      EXPECT_EQ(a.Faces, b.Faces);
+      EXPECT_EQ(a.VolumeInfo.Lines, b.VolumeInfo.Lines);
+    }
+    EXPECT_EQ(Bytes(Scratch("lh.thickness")), Bytes(Scratch("lh.thickness_rewritten")));
+  }
+  // Not triangles: a quad is an error, and so is a missing morphometry array.
+  vtkNew<vtkPolyData> quad;
+  vtkNew<vtkPoints> points;
+  for (int i = 0; i < 4; ++i)
+  {
+    points->InsertNextPoint(i % 2, i / 2, 0.0);
+  }
+  quad->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType ids[4] = { 0, 1, 3, 2 };
+  cells->InsertNextCell(4, ids);
+  quad->SetPolys(cells);
+  vtkNew<vtkFreeSurferSurfaceWriter> writer;
+  writer->SetInputData(quad);
+  writer->SetFileName(Scratch("lh.quad").c_str());
+  writer->Write();
+  EXPECT_NE(writer->GetErrorCode(), 0u);
+  vtkSmartPointer<vtkPolyData> sphere = test::ToPolyData(test::Icosphere(1));
+  writer->SetInputData(sphere);
+  writer->SetMorphometryArrayName("Curv");
+  writer->SetMorphometryFileName(Scratch("lh.nocurv").c_str());
+  writer->Write();
+  EXPECT_NE(writer->GetErrorCode(), 0u);
+}
