@@ -1,5 +1,6 @@
 # Public VTK classes (wrapped for Python, installed).
 set(classes
+  vtkFreeSurferAnnotationReader
   vtkFreeSurferMorphometryReader
   vtkFreeSurferSurfaceReader
   vtkFreeSurferSurfaceWriter

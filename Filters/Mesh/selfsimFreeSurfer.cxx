@@ -315,4 +315,116 @@ std::string WriteFreeSurferMorphometry(
   }
   return out ? std::string() : "could not write all of " + path;
 }
+namespace
+{
+// A length-prefixed string of an annotation's table (the length counts a trailing NUL).
+bool ReadString(std::istream& in, std::string& text)
+{
+  std::int32_t length = 0;
+  if (!ReadInt(in, length) || length < 0 || length > (1 << 20))
+  {
+    return false;
+  }
+  text.assign(static_cast<size_t>(length), '\0');
+  if (length > 0 && !in.read(&text[0], length))
+  {
+    return false;
+  }
+  const size_t end = text.find('\0');
+  if (end != std::string::npos)
+  {
+    text.resize(end);
+  }
+  return true;
+}
+} // namespace
+
+std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotation& annotation)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot open " + path;
+  }
+  std::int32_t vertices = 0;
+  if (!ReadInt(in, vertices) || vertices < 0)
+  {
+    return path + " does not start with a vertex count";
+  }
+  std::vector<std::int32_t> packed(static_cast<size_t>(vertices), 0);
+  for (std::int32_t k = 0; k < vertices; ++k)
+  {
+    std::int32_t vertex = 0, value = 0;
+    if (!ReadInt(in, vertex) || !ReadInt(in, value))
+    {
+      return path + " is truncated in its vertex labels (" + std::to_string(k) + " of " +
+        std::to_string(vertices) + ")";
+    }
+    if (vertex < 0 || vertex >= vertices)
+    {
+      return path + ": a label for vertex " + std::to_string(vertex) + ", outside 0.." +
+        std::to_string(vertices - 1);
+    }
+    packed[static_cast<size_t>(vertex)] = value;
+  }
+  std::int32_t hasTable = 0, version = 0;
+  if (!ReadInt(in, hasTable) || hasTable != 1)
+  {
+    return path + " has no colour table";
+  }
+  if (!ReadInt(in, version) || version >= 0)
+  {
+    return path + " has a colour table in the old format, which is not read";
+  }
+  if (version != -2)
+  {
+    return path + " has a colour table of version " + std::to_string(-version) +
+      " (version 2 is read)";
+  }
+  std::int32_t rows = 0, entries = 0;
+  std::string original;
+  if (!ReadInt(in, rows) || rows < 0 || !ReadString(in, original) || !ReadInt(in, entries) ||
+    entries < 0)
+  {
+    return path + " is truncated in its colour table header";
+  }
+  FreeSurferAnnotation read;
+  read.Names.assign(static_cast<size_t>(rows), std::string());
+  read.Colours.assign(static_cast<size_t>(rows), { { 0, 0, 0, 0 } });
+  std::vector<std::int32_t> rowColour(static_cast<size_t>(rows), -1);
+  for (std::int32_t e = 0; e < entries; ++e)
+  {
+    std::int32_t row = 0, r = 0, g = 0, b = 0, t = 0;
+    std::string name;
+    if (!ReadInt(in, row) || !ReadString(in, name) || !ReadInt(in, r) || !ReadInt(in, g) ||
+      !ReadInt(in, b) || !ReadInt(in, t))
+    {
+      return path + " is truncated in its colour table (entry " + std::to_string(e) + ")";
+    }
+    if (row < 0 || row >= rows)
+    {
+      return path + ": colour table entry " + std::to_string(row) + " is outside its " +
+        std::to_string(rows) + " rows";
+    }
+    auto channel = [](std::int32_t v) { return static_cast<unsigned char>(v & 0xFF); };
+    read.Names[static_cast<size_t>(row)] = name;
+    read.Colours[static_cast<size_t>(row)] = { { channel(r), channel(g), channel(b),
+      static_cast<unsigned char>(255 - (t & 0xFF)) } };
+    rowColour[static_cast<size_t>(row)] = r + 256 * g + 65536 * b;
+  }
+  read.Labels.assign(static_cast<size_t>(vertices), -1);
+  for (std::int32_t v = 0; v < vertices; ++v)
+  {
+    for (std::int32_t row = 0; row < rows; ++row)
+    {
+      if (rowColour[static_cast<size_t>(row)] == packed[static_cast<size_t>(v)])
+      {
+        read.Labels[static_cast<size_t>(v)] = row;
+        break;
+      }
+    }
+  }
+  annotation = std::move(read);
+  return {};
+}
 } // namespace selfsim

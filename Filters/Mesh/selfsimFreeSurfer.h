@@ -75,6 +75,26 @@ SELFSIMMESH_EXPORT std::string ReadFreeSurferMorphometry(
 /// header, as FreeSurfer does; 0 when unknown); "" or what went wrong.
 SELFSIMMESH_EXPORT std::string WriteFreeSurferMorphometry(
   const std::vector<float>& values, int faces, const std::string& path);
+/// A FreeSurfer annotation (lh.aparc.annot): per-vertex structure indices and their table.
+struct FreeSurferAnnotation
+{
+  /// Per vertex the structure index (the row of Names and Colours), −1 where the vertex's
+  /// colour is in no row (unlabeled).
+  std::vector<int> Labels;
+  /// Per structure index its name ("" for an index the table skips).
+  std::vector<std::string> Names;
+  /// Per structure index R, G, B, A (A = 255 − the file's transparency).
+  std::vector<std::array<unsigned char, 4>> Colours;
+};
+
+/**
+ * Reads an annotation with the colour table of version 2 (what FreeSurfer and nibabel write):
+ * the vertex count, (vertex, packed colour) pairs, then the table; a vertex's structure is the
+ * row whose colour R + 256·G + 65536·B it has. Returns "" or what is wrong: no such file, a
+ * truncated file, a vertex index out of range, no colour table, the old table format.
+ */
+SELFSIMMESH_EXPORT std::string ReadFreeSurferAnnotation(
+  const std::string& path, FreeSurferAnnotation& annotation);
 } // namespace selfsim
 
 #endif

@@ -464,6 +464,28 @@ class SelfSimPythonTest(unittest.TestCase):
             fsio.read_morph_data(os.path.join(directory, "rh.sulc")), sulc.astype(numpy.float32)))
         with open(surface_file, "rb") as a, open(os.path.join(directory, "rh.selfsim"), "rb") as b:
             self.assertEqual(a.read(), b.read())  # nibabel's file, written back byte for byte
+        # An annotation nibabel writes (gyri and sulci by the sign of sulc, the first 100
+        # vertices unlabeled) reads as nibabel reads it: labels, names and colours.
+        labels = (sulc > 0).astype(numpy.int32)
+        labels[:100] = -1
+        ctab = numpy.array([[220, 180, 140, 0, 0], [60, 80, 200, 0, 0]], dtype=numpy.int32)
+        annot_file = os.path.join(directory, "lh.gyri.annot")
+        fsio.write_annot(annot_file, labels, ctab, [b"gyrus", b"sulcus"], fill_ctab=True)
+        peer_labels, peer_ctab, peer_names = fsio.read_annot(annot_file)
+        annotation = selfsim.vtkFreeSurferAnnotationReader()
+        annotation.SetInputData(out)
+        annotation.SetFileName(annot_file)
+        annotation.Update()
+        self.assertEqual(annotation.GetErrorCode(), 0)
+        annotated = annotation.GetOutput()
+        self.assertTrue(numpy.array_equal(
+            vtk_to_numpy(annotated.GetPointData().GetArray("Annotation")), peer_labels))
+        names = annotated.GetFieldData().GetAbstractArray("AnnotationNames")
+        self.assertEqual([names.GetValue(i) for i in range(names.GetNumberOfValues())],
+                         [n.decode() for n in peer_names])
+        colours = vtk_to_numpy(annotated.GetFieldData().GetArray("AnnotationColours"))
+        self.assertTrue(numpy.array_equal(colours[:, :3], peer_ctab[:, :3]))
+        self.assertTrue(numpy.array_equal(colours[:, 3], 255 - peer_ctab[:, 3]))
 
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()

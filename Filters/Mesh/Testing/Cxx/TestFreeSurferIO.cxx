@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// FreeSurfer's binary surfaces and morphometry files (Algorithms.md §12.1): round trips through
-// the project's writer and the readers (coordinates bit for bit), the volume-geometry footer and
-// its c_ras, vtkMeshReader recognising a surface by content, and every bad input. The files
-// written by nibabel, the peer, are read in Testing/Python (test_freesurfer_nibabel).
+// FreeSurfer's binary surfaces, morphometry and annotation files (Algorithms.md §12.1): round trips
+// through the project's writer and the readers (coordinates bit for bit), the volume-geometry
+// footer and its c_ras, vtkMeshReader recognising a surface by content, and every bad input. The
+// files written by nibabel, the peer, are read in Testing/Python (test_freesurfer_nibabel).
 #include "selfsimFreeSurfer.h"
 #include "selfsimTestMeshes.h"
 #include "vtkFreeSurferMorphometryReader.h"
@@ -283,4 +283,122 @@ TEST(FreeSurferSurfaceWriter, WritesBackWhatWasReadByteForByte)
   writer->SetMorphometryFileName(Scratch("lh.nocurv").c_str());
   writer->Write();
   EXPECT_NE(writer->GetErrorCode(), 0u);
+}
+
+#include "vtkFreeSurferAnnotationReader.h"
+
+#include <vtkUnsignedCharArray.h>
+
+namespace
+{
+/// Big-endian int32s and strings, to build annotation files by hand.
+struct AnnotationBytes
+{
+  std::vector<char> Bytes;
+  void Int(std::int32_t value)
+  {
+    for (int shift = 24; shift >= 0; shift -= 8)
+    {
+      this->Bytes.push_back(static_cast<char>((static_cast<std::uint32_t>(value) >> shift) & 0xFF));
+    }
+  }
+  void String(const std::string& text)
+  {
+    this->Int(static_cast<std::int32_t>(text.size() + 1));
+    this->Bytes.insert(this->Bytes.end(), text.begin(), text.end());
+    this->Bytes.push_back('\0');
+  }
+};
+
+/// Four vertices: 0 and 2 "gyrus" (colour 10, 20, 30), 1 "sulcus" (200, 0, 5), 3 unlabeled; the
+/// table (version 2) optionally left out.
+std::vector<char> Annotation(bool table = true, int vertexOf3 = 3)
+{
+  AnnotationBytes file;
+  const std::int32_t gyrus = 10 + 256 * 20 + 65536 * 30, sulcus = 200 + 65536 * 5;
+  file.Int(4);
+  const std::int32_t pairs[4][2] = { { 0, gyrus }, { 1, sulcus }, { 2, gyrus }, { vertexOf3, 0 } };
+  for (const auto& pair : pairs)
+  {
+    file.Int(pair[0]);
+    file.Int(pair[1]);
+  }
+  if (!table)
+  {
+    return file.Bytes;
+  }
+  file.Int(1);  // has a table
+  file.Int(-2); // version 2
+  file.Int(2);  // rows
+  file.String("NOFILE");
+  file.Int(2); // entries
+  file.Int(0);
+  file.String("gyrus");
+  for (int value : { 10, 20, 30, 0 })
+  {
+    file.Int(value);
+  }
+  file.Int(1);
+  file.String("sulcus");
+  for (int value : { 200, 0, 5, 55 })
+  {
+    file.Int(value);
+  }
+  return file.Bytes;
+}
+
+bool AnnotationFails(vtkPolyData* mesh, const std::string& path)
+{
+  vtkNew<vtkFreeSurferAnnotationReader> reader;
+  reader->SetInputData(mesh);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetErrorCode() != 0 && reader->GetOutput()->GetNumberOfPoints() == 0;
+}
+} // namespace
+
+TEST(FreeSurferAnnotation, LabelsAndTableAndBadFiles)
+{
+  vtkNew<vtkPolyData> mesh; // four points: the annotation needs only their count
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(4);
+  for (vtkIdType p = 0; p < 4; ++p)
+  {
+    points->SetPoint(p, static_cast<double>(p), 0.0, 0.0);
+  }
+  mesh->SetPoints(points);
+  Store(Scratch("lh.test.annot"), Annotation());
+  vtkNew<vtkFreeSurferAnnotationReader> reader;
+  reader->SetInputData(mesh);
+  reader->SetFileName(Scratch("lh.test.annot").c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0u);
+  vtkPolyData* out = reader->GetOutput();
+  vtkDataArray* labels = out->GetPointData()->GetArray("Annotation");
+  ASSERT_NE(labels, nullptr);
+  EXPECT_EQ(labels->GetComponent(0, 0), 0);
+  EXPECT_EQ(labels->GetComponent(1, 0), 1);
+  EXPECT_EQ(labels->GetComponent(2, 0), 0);
+  EXPECT_EQ(labels->GetComponent(3, 0), -1);
+  auto* names =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("AnnotationNames"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(1), "sulcus");
+  auto* colours =
+    vtkUnsignedCharArray::SafeDownCast(out->GetFieldData()->GetArray("AnnotationColours"));
+  ASSERT_NE(colours, nullptr);
+  EXPECT_EQ(colours->GetComponent(1, 0), 200);
+  EXPECT_EQ(colours->GetComponent(1, 3), 200); // alpha = 255 − transparency 55
+  // No table, a vertex out of range, truncated, another vertex count, no file.
+  Store(Scratch("lh.notable.annot"), Annotation(false));
+  EXPECT_TRUE(AnnotationFails(mesh, Scratch("lh.notable.annot")));
+  Store(Scratch("lh.range.annot"), Annotation(true, 4));
+  EXPECT_TRUE(AnnotationFails(mesh, Scratch("lh.range.annot")));
+  std::vector<char> cut = Annotation();
+  cut.resize(cut.size() - 3);
+  Store(Scratch("lh.cut.annot"), cut);
+  EXPECT_TRUE(AnnotationFails(mesh, Scratch("lh.cut.annot")));
+  vtkSmartPointer<vtkPolyData> other = test::ToPolyData(test::Icosphere(1));
+  EXPECT_TRUE(AnnotationFails(other, Scratch("lh.test.annot")));
+  EXPECT_TRUE(AnnotationFails(mesh, Scratch("lh.none.annot")));
 }
