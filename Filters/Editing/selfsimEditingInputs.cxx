@@ -51,10 +51,24 @@ vtkIdType SourceVertexOf(vtkPolyData* input, vtkIdType set)
   return source >= 0 && source < input->GetNumberOfPoints() ? source : -1;
 }
 
-std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals, bool useFanNormals)
+Eigen::MatrixXd MeshPointNormals(const TriangleMesh& mesh, vtkIdType numberOfPoints)
+{
+  FaceMatrix oriented;
+  OrientFaces(mesh.Vertices, mesh.Faces, ComputeEdgeTopology(mesh.Faces), oriented, false);
+  const Eigen::MatrixXd meshNormals =
+    VertexNormals(mesh.Vertices, oriented, VertexNormalWeighting::Area);
+  Eigen::MatrixXd normals = Eigen::MatrixXd::Zero(numberOfPoints, 3);
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    normals.row(mesh.InputPointIds[v]) = meshNormals.row(v);
+  }
+  return normals;
+}
+
+std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals)
 {
   const vtkIdType n = input->GetNumberOfPoints();
-  if (vtkDataArray* fan = useFanNormals ? input->GetPointData()->GetArray("FanNormal") : nullptr)
+  if (vtkDataArray* fan = input->GetPointData()->GetArray("FanNormal"))
   {
     if (fan->GetNumberOfComponents() == 3 && fan->GetNumberOfTuples() == n)
     {
@@ -68,15 +82,7 @@ std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals, bool useF
   {
     return conversion.Message;
   }
-  FaceMatrix oriented;
-  OrientFaces(mesh.Vertices, mesh.Faces, ComputeEdgeTopology(mesh.Faces), oriented, false);
-  const Eigen::MatrixXd meshNormals =
-    VertexNormals(mesh.Vertices, oriented, VertexNormalWeighting::Area);
-  normals = Eigen::MatrixXd::Zero(n, 3);
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    normals.row(mesh.InputPointIds[v]) = meshNormals.row(v);
-  }
+  normals = MeshPointNormals(mesh, n);
   return {};
 }
 } // namespace selfsim

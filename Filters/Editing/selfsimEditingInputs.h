@@ -7,6 +7,8 @@
 #ifndef selfsimEditingInputs_h
 #define selfsimEditingInputs_h
 
+#include "selfsimTriangleMesh.h"
+
 #include <vtkType.h>
 
 #include <Eigen/Core>
@@ -28,12 +30,17 @@ std::string ReadSimilarity(vtkPolyData* input, const char* name, Eigen::VectorXd
 vtkIdType SourceVertexOf(vtkPolyData* input, vtkIdType set);
 
 /**
- * Unit normals per point (#points×3): the point array `FanNormal` when the input has it and
- * useFanNormals, else the area-weighted normals of its triangles oriented consistently (closed
- * parts outwards; open ones keep the orientation of their first face), zero rows for points in no
- * triangle. "" on success, else why not.
+ * Unit normals per point (#points×3): the point array `FanNormal` when the input has it, else
+ * MeshPointNormals of its triangles. "" on success, else why not.
  */
-std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals, bool useFanNormals = true);
+std::string PointNormals(vtkPolyData* input, Eigen::MatrixXd& normals);
+
+/**
+ * The area-weighted normals of mesh's triangles oriented consistently (closed parts outwards;
+ * an open part keeps the orientation of its first face), per input point (numberOfPoints×3;
+ * zero rows for points in no triangle).
+ */
+Eigen::MatrixXd MeshPointNormals(const TriangleMesh& mesh, vtkIdType numberOfPoints);
 } // namespace selfsim
 
 #endif

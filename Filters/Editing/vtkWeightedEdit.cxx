@@ -105,14 +105,9 @@ int vtkWeightedEdit::RequestData(
     }
     else
     {
-      Eigen::MatrixXd normals;
-      // The surface's own normals: a FanNormal array passed through an earlier edit (a smoothing)
-      // would be those of the geometry before it.
-      problem = selfsim::PointNormals(input, normals, false);
-      if (!problem.empty())
-      {
-        return fail(problem);
-      }
+      // The surface's own normals, from the mesh converted above: a FanNormal array passed
+      // through an earlier edit (a smoothing) would be those of the geometry before it.
+      const Eigen::MatrixXd normals = selfsim::MeshPointNormals(mesh, n);
       vtkNew<vtkPerlinNoise> noise;
       const double frequency = this->NoiseFrequency / size;
       noise->SetFrequency(frequency, frequency, frequency);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace selfsim
 {
@@ -412,16 +413,22 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
       static_cast<unsigned char>(255 - (t & 0xFF)) } };
     rowColour[static_cast<size_t>(row)] = r + 256 * g + 65536 * b;
   }
+  // Colour → row, the first row of a colour winning (as a scan of the table would find it).
+  std::unordered_map<std::int32_t, int> rowOf;
+  for (std::int32_t row = 0; row < rows; ++row)
+  {
+    if (rowColour[static_cast<size_t>(row)] >= 0)
+    {
+      rowOf.emplace(rowColour[static_cast<size_t>(row)], row);
+    }
+  }
   read.Labels.assign(static_cast<size_t>(vertices), -1);
   for (std::int32_t v = 0; v < vertices; ++v)
   {
-    for (std::int32_t row = 0; row < rows; ++row)
+    const auto found = rowOf.find(packed[static_cast<size_t>(v)]);
+    if (found != rowOf.end())
     {
-      if (rowColour[static_cast<size_t>(row)] == packed[static_cast<size_t>(v)])
-      {
-        read.Labels[static_cast<size_t>(v)] = row;
-        break;
-      }
+      read.Labels[static_cast<size_t>(v)] = found->second;
     }
   }
   annotation = std::move(read);

@@ -101,10 +101,9 @@ int vtkMeshReader::RequestData(
   {
     // Two formats share the extension: MNI BIC surfaces (CIVET and the other MNI tools) are
     // recognised by content, the rest is Wavefront.
-    vtkNew<vtkMNIObjectReader> probe;
-    if (probe->CanReadFile(this->FileName))
+    auto mni = vtkSmartPointer<vtkMNIObjectReader>::New();
+    if (mni->CanReadFile(this->FileName))
     {
-      auto mni = vtkSmartPointer<vtkMNIObjectReader>::New();
       mni->SetFileName(this->FileName);
       reader = mni;
     }

@@ -122,6 +122,9 @@ public:
   /// Labels the first segments of the search order must take (a greedy descent from there).
   void SetForced(const std::vector<int>& labels) { this->Forced = labels; }
 
+  /// The segment the search labels first.
+  int First() const { return this->Order.front(); }
+
   /// A labeling to beat from the start (its exact score).
   void SetIncumbent(const std::vector<int>& labeling, double score)
   {
@@ -883,8 +886,14 @@ LabelingResult SearchLabeling(
     {
       // Greedy descents from every label of the first segment, each improved by ICM: the first
       // choice is the one the bounds know least about.
+      // The greedy descent's own first label is not tried again.
+      const int greedyFirst = start.Labels[static_cast<size_t>(greedy.First())];
       for (int c = 0; c < problem.Labels; ++c)
       {
+        if (c == greedyFirst)
+        {
+          continue;
+        }
         BranchAndBound descent(problem, m + 1);
         descent.SetForced({ c });
         LabelingResult forced = descent.Run();
