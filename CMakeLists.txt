@@ -54,6 +54,17 @@ find_library(SELFSIM_XGBOOST_LIBRARY xgboost REQUIRED)
 add_library(xgboost::xgboost UNKNOWN IMPORTED)
 set_target_properties(xgboost::xgboost PROPERTIES IMPORTED_LOCATION "${SELFSIM_XGBOOST_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_XGBOOST_INCLUDE_DIR}")
+# GIfTI through the reference gifticlib (Debian's libgiftiio-dev: no CMake or pkg-config file).
+# Its header (no extern "C") includes nifti1_io.h (libniftiio-dev, which it pulls in), zlib.h
+# and expat.h.
+find_path(SELFSIM_GIFTI_INCLUDE_DIR gifti_io.h PATH_SUFFIXES gifti REQUIRED)
+find_path(SELFSIM_NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(SELFSIM_GIFTI_LIBRARY giftiio REQUIRED)
+find_package(ZLIB REQUIRED)
+add_library(selfsim::gifti UNKNOWN IMPORTED)
+set_target_properties(selfsim::gifti PROPERTIES IMPORTED_LOCATION "${SELFSIM_GIFTI_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_GIFTI_INCLUDE_DIR};${SELFSIM_NIFTI_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES ZLIB::ZLIB)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 

@@ -146,8 +146,8 @@ bool CheckOutputExtension(const std::string& out)
   {
     return true;
   }
-  PrintError(
-    "cannot write '" + out + "': unknown extension (supported: .vtp .vtk .ply .obj .stl .off)");
+  PrintError("cannot write '" + out +
+    "': unknown extension (supported: " + vtkMeshWriter::GetSupportedExtensions() + ")");
   return false;
 }
 

@@ -24,6 +24,7 @@ struct ConvertOptions
   bool DropUnreferenced = false;
   bool DropDegenerate = false;
   bool Orient = false;
+  bool LargestComponent = false;
   double Tolerance = -1.0;
   bool Ascii = false;
   bool Quiet = false;
@@ -34,7 +35,8 @@ Runner AddConvertCommand(CLI::App& parent)
 {
   auto options = std::make_shared<ConvertOptions>();
   CLI::App* command = parent.add_subcommand("convert",
-    "Convert a mesh between formats (.vtp .vtk .ply .obj .stl .off), optionally repairing it");
+    "Convert a mesh between formats (.vtp .vtk .ply .obj .stl .off .gii .gii.gz, FreeSurfer "
+    "lh.white …), optionally repairing it");
   command->add_option("IN", options->Input, "Input mesh")->required();
   command->add_option("OUT", options->Output, "Output mesh; the format follows the extension")
     ->required();
@@ -49,6 +51,9 @@ Runner AddConvertCommand(CLI::App& parent)
   command->add_flag("--drop-degenerate", options->DropDegenerate, "Remove degenerate faces");
   command->add_flag(
     "--orient", options->Orient, "Make orientation consistent, outward on closed components");
+  command->add_flag("--largest-component", options->LargestComponent,
+    "Keep only the connected component with the most faces (not part of --repair: it drops "
+    "parts; for CT isosurfaces with specks)");
   command->add_flag("--ascii", options->Ascii, "Write ASCII where the format offers a choice");
   command->add_flag("-q,--quiet", options->Quiet, "Print nothing on success");
   return [options]()
@@ -65,6 +70,7 @@ Runner AddConvertCommand(CLI::App& parent)
     validator->SetRemoveUnreferencedPoints(options->Repair || options->DropUnreferenced);
     validator->SetRemoveDegenerateFaces(options->Repair || options->DropDegenerate);
     validator->SetMakeOrientationConsistent(options->Repair || options->Orient);
+    validator->SetKeepLargestComponent(options->LargestComponent);
     if (options->Tolerance >= 0.0)
     {
       validator->SetDuplicateTolerance(options->Tolerance);

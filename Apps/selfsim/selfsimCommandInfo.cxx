@@ -68,7 +68,9 @@ Runner AddInfoCommand(CLI::App& parent)
 {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = parent.add_subcommand("info", "Validate a mesh and print its report");
-  command->add_option("MESH", options->Mesh, "Mesh file (.vtp .vtk .ply .obj .stl .off)")
+  command
+    ->add_option(
+      "MESH", options->Mesh, "Mesh file (.vtp .vtk .ply .obj .stl .off .gii .gii.gz, FreeSurfer)")
     ->required();
   command->add_flag("--json", options->Json, "Print the report as JSON");
   return [options]()

@@ -11,9 +11,23 @@
 namespace selfsim
 {
 
+std::string TemporaryPath(const std::string& path)
+{
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+void ReplaceWithTemporary(const std::string& temporary, const std::string& path)
+{
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    throw Error("cannot replace '" + path + "'");
+  }
+}
+
 void WriteTextAtomically(const std::string& path, const std::string& text)
 {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  const std::string temporary = TemporaryPath(path);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out)
@@ -28,11 +42,7 @@ void WriteTextAtomically(const std::string& path, const std::string& text)
       throw Error("writing '" + temporary + "' failed (disk full?)");
     }
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    throw Error("cannot replace '" + path + "'");
-  }
+  ReplaceWithTemporary(temporary, path);
 }
 
 } // namespace selfsim

@@ -18,6 +18,14 @@ namespace selfsim
 /// the user when the file cannot be written.
 SELFSIMCORE_EXPORT void WriteTextAtomically(const std::string& path, const std::string& text);
 
+/// The temporary file an atomic write of path goes through (PATH.tmp.<pid>, in path's folder so
+/// that the rename stays on one file system).
+SELFSIMCORE_EXPORT std::string TemporaryPath(const std::string& path);
+
+/// Renames a finished temporary file over path (atomic on POSIX). Throws selfsim::Error, after
+/// removing the temporary file, when it cannot.
+SELFSIMCORE_EXPORT void ReplaceWithTemporary(const std::string& temporary, const std::string& path);
+
 } // namespace selfsim
 
 #endif

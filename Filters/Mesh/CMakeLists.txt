@@ -4,6 +4,9 @@ set(classes
   vtkFreeSurferMorphometryReader
   vtkFreeSurferSurfaceReader
   vtkFreeSurferSurfaceWriter
+  vtkGIfTIDataReader
+  vtkGIfTIReader
+  vtkGIfTIWriter
   vtkHeatGeodesicDistance
   vtkMeshReader
   vtkMeshValidator
@@ -20,12 +23,16 @@ set(bridge_classes
 # Numerical kernels of this module (namespace selfsim, Eigen types, no VTK): private.
 set(private_sources
   selfsimFreeSurfer.cxx
+  selfsimGifti.cxx
+  selfsimGiftiPolyData.cxx
   selfsimHeatGeodesics.cxx
   selfsimIntrinsicDelaunay.cxx
   selfsimMeshValidation.cxx
   selfsimRayCaster.cxx)
 set(private_headers
   selfsimFreeSurfer.h
+  selfsimGifti.h
+  selfsimGiftiPolyData.h
   selfsimHeatGeodesics.h
   selfsimIntrinsicDelaunay.h
   selfsimMeshValidation.h
@@ -36,4 +43,4 @@ vtk_module_add_module(SelfSim::Mesh
   NOWRAP_CLASSES ${bridge_classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SelfSim::Mesh PRIVATE Eigen3::Eigen embree OpenMP::OpenMP_CXX)
+vtk_module_link(SelfSim::Mesh PRIVATE Eigen3::Eigen embree OpenMP::OpenMP_CXX selfsim::gifti)

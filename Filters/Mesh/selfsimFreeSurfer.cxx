@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimFreeSurfer.h"
 
+#include "selfsimFiles.h"
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -64,6 +66,20 @@ bool ReadMagic(std::istream& in, unsigned char magic[3])
 bool Is(const unsigned char magic[3], const unsigned char expected[3])
 {
   return std::memcmp(magic, expected, 3) == 0;
+}
+
+// The whole file at once, through a temporary file and a rename: never half a file.
+std::string WriteAtomically(const std::string& bytes, const std::string& path)
+{
+  try
+  {
+    WriteTextAtomically(path, bytes);
+  }
+  catch (const std::exception& error)
+  {
+    return error.what();
+  }
+  return {};
 }
 
 std::string Trim(const std::string& text)
@@ -216,11 +232,7 @@ std::string ReadFreeSurferSurface(const std::string& path, FreeSurferSurface& su
 
 std::string WriteFreeSurferSurface(const FreeSurferSurface& surface, const std::string& path)
 {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    return "cannot write " + path;
-  }
+  std::ostringstream out;
   out.write(reinterpret_cast<const char*>(TriangleMagic), 3);
   out << (surface.CreatedBy.empty() ? std::string("created by SelfSim") : surface.CreatedBy)
       << "\n\n";
@@ -250,7 +262,7 @@ std::string WriteFreeSurferSurface(const FreeSurferSurface& surface, const std::
       out << line << "\n";
     }
   }
-  return out ? std::string() : "could not write all of " + path;
+  return WriteAtomically(out.str(), path);
 }
 
 std::string ReadFreeSurferMorphometry(const std::string& path, std::vector<float>& values)
@@ -301,11 +313,7 @@ std::string ReadFreeSurferMorphometry(const std::string& path, std::vector<float
 std::string WriteFreeSurferMorphometry(
   const std::vector<float>& values, int faces, const std::string& path)
 {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    return "cannot write " + path;
-  }
+  std::ostringstream out;
   out.write(reinterpret_cast<const char*>(MorphometryMagic), 3);
   WriteInt(out, static_cast<std::int32_t>(values.size()));
   WriteInt(out, faces);
@@ -314,7 +322,7 @@ std::string WriteFreeSurferMorphometry(
   {
     WriteFloat(out, value);
   }
-  return out ? std::string() : "could not write all of " + path;
+  return WriteAtomically(out.str(), path);
 }
 namespace
 {

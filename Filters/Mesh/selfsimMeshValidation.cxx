@@ -321,7 +321,62 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
     result.FaceSource.push_back(static_cast<int>(f));
   }
 
-  // 3. Vertices: keep representatives, and unreferenced ones unless asked to drop them.
+  // 3. The largest component (through shared vertices), by union-find over the kept faces.
+  if (options.KeepLargestComponent && !faces.empty())
+  {
+    std::vector<int> parent(static_cast<size_t>(numberOfVertices));
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&parent](int v)
+    {
+      while (parent[v] != v)
+      {
+        parent[v] = parent[parent[v]];
+        v = parent[v];
+      }
+      return v;
+    };
+    for (const auto& face : faces)
+    {
+      const int root = find(face[0]);
+      parent[find(face[1])] = root;
+      parent[find(face[2])] = find(face[0]);
+    }
+    std::vector<int> facesPerRoot(static_cast<size_t>(numberOfVertices), 0);
+    for (const auto& face : faces)
+    {
+      ++facesPerRoot[find(face[0])];
+    }
+    int largest = find(faces.front()[0]);
+    for (const auto& face : faces)
+    {
+      const int root = find(face[0]);
+      if (facesPerRoot[root] > facesPerRoot[largest])
+      {
+        largest = root;
+      }
+    }
+    result.NumberOfRemovedComponents = static_cast<int>(std::count_if(facesPerRoot.begin(),
+                                         facesPerRoot.end(), [](int count) { return count > 0; })) -
+      1;
+    std::vector<std::array<int, 3>> kept;
+    std::vector<int> keptSource;
+    for (size_t f = 0; f < faces.size(); ++f)
+    {
+      if (find(faces[f][0]) == largest)
+      {
+        kept.push_back(faces[f]);
+        keptSource.push_back(result.FaceSource[f]);
+      }
+      else
+      {
+        ++result.NumberOfRemovedFaces;
+      }
+    }
+    faces.swap(kept);
+    result.FaceSource.swap(keptSource);
+  }
+
+  // 4. Vertices: keep representatives, and unreferenced ones unless asked to drop them.
   std::vector<char> referenced(static_cast<size_t>(numberOfVertices), 0);
   for (const auto& face : faces)
   {
@@ -357,7 +412,7 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
     }
   }
 
-  // 4. Orientation.
+  // 5. Orientation.
   if (options.MakeOrientationConsistent)
   {
     FaceMatrix oriented;

@@ -84,6 +84,8 @@ struct RepairOptions
   bool RemoveDegenerateFaces = false;
   double DegenerateAreaTolerance = 1e-12;
   bool MakeOrientationConsistent = false;
+  /// Keep the connected component (through shared vertices) with the most faces only.
+  bool KeepLargestComponent = false;
 };
 
 struct RepairResult
@@ -94,6 +96,7 @@ struct RepairResult
   int NumberOfFlippedFaces = 0;
   int NumberOfPatchesTurnedOutward = 0;
   int NumberOfNonOrientablePatches = 0;
+  int NumberOfRemovedComponents = 0;
   /// For every output vertex, the input vertex it came from.
   std::vector<int> VertexSource;
   /// For every output face, the input face it came from.
@@ -102,7 +105,8 @@ struct RepairResult
 
 /**
  * Repairs in this order: merge duplicates (faces that collapse are dropped), drop degenerate
- * faces, drop unreferenced vertices, orient consistently (outward for closed patches).
+ * faces, keep the largest component (most faces; the first such on a tie), drop unreferenced
+ * vertices, orient consistently (outward for closed patches).
  * Writes the repaired V and F.
  */
 SELFSIMMESH_EXPORT RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F,

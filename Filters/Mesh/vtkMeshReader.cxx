@@ -2,6 +2,7 @@
 #include "vtkMeshReader.h"
 
 #include "vtkFreeSurferSurfaceReader.h"
+#include "vtkGIfTIReader.h"
 #include "vtkOFFReader.h"
 
 #include <vtkErrorCode.h>
@@ -44,14 +45,15 @@ vtkMeshReader::~vtkMeshReader()
 
 const char* vtkMeshReader::GetSupportedExtensions()
 {
-  return ".vtp .vtk .ply .obj .stl .off, and FreeSurfer surfaces by content";
+  return ".vtp .vtk .ply .obj (Wavefront or MNI) .stl .off .gii .gii.gz, and FreeSurfer surfaces "
+         "by content";
 }
 
 bool vtkMeshReader::CanReadFileExtension(const char* fileName)
 {
   const std::string extension = LowerExtension(fileName);
   return extension == ".vtp" || extension == ".vtk" || extension == ".ply" || extension == ".obj" ||
-    extension == ".stl" || extension == ".off";
+    extension == ".stl" || extension == ".off" || vtkGIfTIReader::CanReadFileName(fileName);
 }
 
 int vtkMeshReader::RequestData(
@@ -73,7 +75,13 @@ int vtkMeshReader::RequestData(
   }
   const std::string extension = LowerExtension(this->FileName);
   vtkSmartPointer<vtkAlgorithm> reader;
-  if (extension == ".vtp")
+  if (vtkGIfTIReader::CanReadFileName(this->FileName))
+  {
+    auto gifti = vtkSmartPointer<vtkGIfTIReader>::New();
+    gifti->SetFileName(this->FileName);
+    reader = gifti;
+  }
+  else if (extension == ".vtp")
   {
     auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     xml->SetFileName(this->FileName);

@@ -6,7 +6,8 @@
  * Extensions (case-insensitive): `.vtp` (VTK XML PolyData), `.vtk` (legacy VTK polydata),
  * `.ply`, `.obj` (Wavefront, or an MNI BIC surface as CIVET writes it, told apart by content:
  * vtkMNIObjectReader), `.stl` (ASCII or binary; coincident points merged) and `.off`
- * (vtkOFFReader). A file with another extension is read when its content is a FreeSurfer
+ * (vtkOFFReader), `.gii` and `.gii.gz` (GIfTI surfaces with their per-vertex arrays:
+ * vtkGIfTIReader). A file with another extension is read when its content is a FreeSurfer
  * triangle surface (lh.white, lh.pial, …: vtkFreeSurferSurfaceReader, tkregister coordinates).
  * The output is whatever the format's reader produces, point and cell data included; run
  * vtkMeshValidator on it to check and repair.
@@ -14,7 +15,7 @@
  * @warning PLY files that store triangle strips (element `tristrips`) are not read by
  * VTK 9.1's PLY reader: convert them first. `.vtk` files must hold polydata.
  *
- * @sa vtkMeshWriter vtkMeshValidator vtkOFFReader vtkFreeSurferSurfaceReader
+ * @sa vtkMeshWriter vtkMeshValidator vtkOFFReader vtkFreeSurferSurfaceReader vtkGIfTIReader
  */
 #ifndef vtkMeshReader_h
 #define vtkMeshReader_h

@@ -64,7 +64,7 @@ void vtkMeshValidator::SetRepair(bool repair)
 bool vtkMeshValidator::AnyRepair() const
 {
   return this->RemoveUnreferencedPoints || this->MergeDuplicatePoints ||
-    this->RemoveDegenerateFaces || this->MakeOrientationConsistent;
+    this->RemoveDegenerateFaces || this->MakeOrientationConsistent || this->KeepLargestComponent;
 }
 
 int vtkMeshValidator::RequestData(
@@ -113,6 +113,7 @@ int vtkMeshValidator::RequestData(
     repairOptions.RemoveDegenerateFaces = this->RemoveDegenerateFaces;
     repairOptions.DegenerateAreaTolerance = this->DegenerateAreaTolerance;
     repairOptions.MakeOrientationConsistent = this->MakeOrientationConsistent;
+    repairOptions.KeepLargestComponent = this->KeepLargestComponent;
     selfsim::VertexMatrix repairedV;
     selfsim::FaceMatrix repairedF;
     repair = selfsim::RepairMesh(mesh.Vertices, mesh.Faces, repairOptions, repairedV, repairedF);
@@ -184,11 +185,13 @@ int vtkMeshValidator::RequestData(
     AddCount(fieldData, "NumberOfRemovedVertices", repair.NumberOfRemovedVertices);
     AddCount(fieldData, "NumberOfRemovedFaces", repair.NumberOfRemovedFaces);
     AddCount(fieldData, "NumberOfFlippedFaces", repair.NumberOfFlippedFaces);
+    AddCount(fieldData, "NumberOfRemovedComponents", repair.NumberOfRemovedComponents);
     this->ReportText += "Repair\n  merged vertices             " +
       std::to_string(repair.NumberOfMergedVertices) + "\n  removed vertices            " +
       std::to_string(repair.NumberOfRemovedVertices) + "\n  removed faces               " +
       std::to_string(repair.NumberOfRemovedFaces) + "\n  flipped faces               " +
-      std::to_string(repair.NumberOfFlippedFaces) + "\n";
+      std::to_string(repair.NumberOfFlippedFaces) + "\n  removed components          " +
+      std::to_string(repair.NumberOfRemovedComponents) + "\n";
   }
   vtkNew<vtkStringArray> text;
   text->SetName("ValidationReport");
@@ -207,5 +210,6 @@ void vtkMeshValidator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeDuplicatePoints: " << this->MergeDuplicatePoints << "\n";
   os << indent << "RemoveDegenerateFaces: " << this->RemoveDegenerateFaces << "\n";
   os << indent << "MakeOrientationConsistent: " << this->MakeOrientationConsistent << "\n";
+  os << indent << "KeepLargestComponent: " << this->KeepLargestComponent << "\n";
   os << indent << "PassInputIds: " << this->PassInputIds << "\n";
 }

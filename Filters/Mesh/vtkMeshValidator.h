@@ -15,10 +15,11 @@
  * With no repair option on, the output is the input, unchanged, plus the report in field data.
  * With any repair option on, the output is a triangle mesh: duplicates merged onto the lowest
  * point id of each cluster (faces that collapse are removed), degenerate faces removed,
- * unreferenced points removed, orientation made consistent per edge-connected patch and
- * outward for closed patches, in that order. Point and cell data follow their points and cells
- * (a triangle of a split polygon or strip takes that cell's data). The report always describes
- * the input.
+ * only the largest connected component kept (KeepLargestComponent: the one with the most faces,
+ * e.g. the bone of a CT isosurface without its specks), unreferenced points removed, orientation
+ * made consistent per edge-connected patch and outward for closed patches, in that order. Point and
+ * cell data follow their points and cells (a triangle of a split polygon or strip takes that cell's
+ * data). The report always describes the input.
  *
  * Output arrays (field data, one tuple each; the counts are vtkIdTypeArray):
  * - `NumberOfVertices`, `NumberOfFaces` (triangles after triangulation), `NumberOfEdges`,
@@ -31,7 +32,8 @@
  * - `BoundingBoxDiagonal` (vtkDoubleArray, mesh units).
  * - `ValidationReport` (vtkStringArray): the human-readable report.
  * - After a repair: `NumberOfMergedVertices`, `NumberOfRemovedVertices`,
- *   `NumberOfRemovedFaces`, `NumberOfFlippedFaces` (vtkIdTypeArray).
+ *   `NumberOfRemovedFaces`, `NumberOfFlippedFaces`, `NumberOfRemovedComponents`
+ *   (vtkIdTypeArray).
  * - With PassInputIds: point array `InputPointIds` and cell array `InputCellIds`
  *   (vtkIdTypeArray, 1 component) mapping the output back to the input.
  *
@@ -117,7 +119,15 @@ public:
   vtkBooleanMacro(MakeOrientationConsistent, vtkTypeBool);
   ///@}
 
-  /// Turns all four repair options on or off at once.
+  ///@{
+  /// Repair: keep only the connected component with the most faces (components through shared
+  /// vertices; the first on a tie). Default off, and not part of SetRepair(): it drops parts.
+  vtkSetMacro(KeepLargestComponent, vtkTypeBool);
+  vtkGetMacro(KeepLargestComponent, vtkTypeBool);
+  vtkBooleanMacro(KeepLargestComponent, vtkTypeBool);
+  ///@}
+
+  /// Turns the four cleaning repairs (not KeepLargestComponent) on or off at once.
   void SetRepair(bool repair);
 
   ///@{
@@ -144,6 +154,7 @@ protected:
   vtkTypeBool MergeDuplicatePoints = false;
   vtkTypeBool RemoveDegenerateFaces = false;
   vtkTypeBool MakeOrientationConsistent = false;
+  vtkTypeBool KeepLargestComponent = false;
   vtkTypeBool PassInputIds = false;
   std::string ReportText;
 

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMeshWriter.h"
 
+#include "vtkFreeSurferSurfaceWriter.h"
+#include "vtkGIfTIWriter.h"
 #include "vtkOFFWriter.h"
+
+#include "selfsimFiles.h"
 
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
@@ -28,6 +32,36 @@ std::string LowerExtension(const char* fileName)
   return vtksys::SystemTools::LowerCase(
     vtksys::SystemTools::GetFilenameLastExtension(fileName ? fileName : ""));
 }
+
+bool IsGiftiName(const char* fileName)
+{
+  const std::string name = vtksys::SystemTools::LowerCase(fileName ? fileName : "");
+  auto endsWith = [&name](const std::string& suffix)
+  {
+    return name.size() >= suffix.size() &&
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return endsWith(".gii") || endsWith(".gii.gz");
+}
+
+// FreeSurfer surfaces are named after the surface (lh.white, rh.pial.T1, lh.sphere.reg).
+bool IsFreeSurferName(const char* fileName)
+{
+  const std::string name =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameName(fileName ? fileName : ""));
+  if (name.rfind("lh.", 0) != 0 && name.rfind("rh.", 0) != 0)
+  {
+    return false;
+  }
+  for (const char* surface : { ".white", ".pial", ".inflated", ".sphere", ".orig", ".smoothwm" })
+  {
+    if (name.find(surface) == 2)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 } // namespace
 
 vtkMeshWriter::vtkMeshWriter() = default;
@@ -52,7 +86,8 @@ bool vtkMeshWriter::CanWriteFileExtension(const char* fileName)
 {
   const std::string extension = LowerExtension(fileName);
   return extension == ".vtp" || extension == ".vtk" || extension == ".ply" || extension == ".obj" ||
-    extension == ".stl" || extension == ".off";
+    extension == ".stl" || extension == ".off" || IsGiftiName(fileName) ||
+    IsFreeSurferName(fileName);
 }
 
 void vtkMeshWriter::WriteData()
@@ -65,12 +100,34 @@ void vtkMeshWriter::WriteData()
     return;
   }
   const std::string extension = LowerExtension(this->FileName);
+  // VTK's writers write into a temporary file that replaces the file when complete; the GIfTI
+  // and FreeSurfer writers are atomic themselves.
+  // (It keeps the extension: VTK's PLY writer appends .ply to a name without it.)
+  const std::string temporary = selfsim::TemporaryPath(this->FileName) + extension;
   vtkSmartPointer<vtkAlgorithm> writer;
   std::function<int()> write;
-  if (extension == ".vtp")
+  bool atomicAlready = false;
+  if (IsGiftiName(this->FileName))
+  {
+    auto gifti = vtkSmartPointer<vtkGIfTIWriter>::New();
+    gifti->SetFileName(this->FileName);
+    gifti->SetEncoding(this->Binary ? vtkGIfTIWriter::GZIP_BASE64_BINARY : vtkGIfTIWriter::ASCII);
+    writer = gifti;
+    write = [gifti]() { return gifti->Write(); };
+    atomicAlready = true;
+  }
+  else if (IsFreeSurferName(this->FileName))
+  {
+    auto freeSurfer = vtkSmartPointer<vtkFreeSurferSurfaceWriter>::New();
+    freeSurfer->SetFileName(this->FileName);
+    writer = freeSurfer;
+    write = [freeSurfer]() { return freeSurfer->Write(); };
+    atomicAlready = true;
+  }
+  else if (extension == ".vtp")
   {
     auto xml = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    xml->SetFileName(this->FileName);
+    xml->SetFileName(temporary.c_str());
     if (this->Binary)
     {
       xml->SetDataModeToAppended();
@@ -86,7 +143,7 @@ void vtkMeshWriter::WriteData()
   else if (extension == ".vtk")
   {
     auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
-    legacy->SetFileName(this->FileName);
+    legacy->SetFileName(temporary.c_str());
     legacy->SetFileType(this->Binary ? VTK_BINARY : VTK_ASCII);
     writer = legacy;
     write = [legacy]() { return legacy->Write(); };
@@ -94,7 +151,7 @@ void vtkMeshWriter::WriteData()
   else if (extension == ".ply")
   {
     auto ply = vtkSmartPointer<vtkPLYWriter>::New();
-    ply->SetFileName(this->FileName);
+    ply->SetFileName(temporary.c_str());
     ply->SetFileType(this->Binary ? VTK_BINARY : VTK_ASCII);
     writer = ply;
     write = [ply]() { return ply->Write(); };
@@ -102,14 +159,14 @@ void vtkMeshWriter::WriteData()
   else if (extension == ".obj")
   {
     auto obj = vtkSmartPointer<vtkOBJWriter>::New();
-    obj->SetFileName(this->FileName);
+    obj->SetFileName(temporary.c_str());
     writer = obj;
     write = [obj]() { return obj->Write(); };
   }
   else if (extension == ".stl")
   {
     auto stl = vtkSmartPointer<vtkSTLWriter>::New();
-    stl->SetFileName(this->FileName);
+    stl->SetFileName(temporary.c_str());
     stl->SetFileType(this->Binary ? VTK_BINARY : VTK_ASCII);
     writer = stl;
     write = [stl]() { return stl->Write(); };
@@ -117,25 +174,48 @@ void vtkMeshWriter::WriteData()
   else if (extension == ".off")
   {
     auto off = vtkSmartPointer<vtkOFFWriter>::New();
-    off->SetFileName(this->FileName);
+    off->SetFileName(temporary.c_str());
     writer = off;
     write = [off]() { return off->Write(); };
   }
   else
   {
     vtkErrorMacro(<< "Cannot write " << this->FileName << ": unknown extension '" << extension
-                  << "' (supported: .vtp .vtk .ply .obj .stl .off).");
+                  << "' (supported: " << GetSupportedExtensions() << ").");
     this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
     return;
   }
   writer->SetInputDataObject(input);
   if (write() == 0 || writer->GetErrorCode() != vtkErrorCode::NoError)
   {
+    if (!atomicAlready)
+    {
+      vtksys::SystemTools::RemoveFile(temporary);
+    }
     vtkErrorMacro(<< "Writing " << this->FileName << " failed.");
     this->SetErrorCode(writer->GetErrorCode() != vtkErrorCode::NoError
         ? writer->GetErrorCode()
         : vtkErrorCode::CannotOpenFileError);
+    return;
   }
+  if (!atomicAlready)
+  {
+    try
+    {
+      selfsim::ReplaceWithTemporary(temporary, this->FileName);
+    }
+    catch (const std::exception& error)
+    {
+      vtkErrorMacro(<< "Writing " << this->FileName << " failed: " << error.what() << ".");
+      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    }
+  }
+}
+
+const char* vtkMeshWriter::GetSupportedExtensions()
+{
+  return ".vtp .vtk .ply .obj .stl .off .gii .gii.gz, and FreeSurfer surfaces named lh.white, "
+         "rh.pial, lh.inflated, lh.sphere, lh.orig, lh.smoothwm";
 }
 
 void vtkMeshWriter::PrintSelf(ostream& os, vtkIndent indent)

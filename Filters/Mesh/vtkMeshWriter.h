@@ -5,11 +5,17 @@
  *
  * Extensions (case-insensitive): `.vtp` (VTK XML PolyData, zlib-compressed, all arrays),
  * `.vtk` (legacy VTK, all arrays), `.ply`, `.obj`, `.stl` and `.off` (geometry; PLY keeps
- * point colours named by the input's active scalars when they are unsigned char).
+ * point colours named by the input's active scalars when they are unsigned char), `.gii` and
+ * `.gii.gz` (GIfTI with the point arrays: vtkGIfTIWriter, GZipBase64Binary, or ASCII when Binary
+ * is off), and FreeSurfer surfaces, recognised by their names (`lh.` or `rh.` followed by white,
+ * pial, inflated, sphere, orig or smoothwm: vtkFreeSurferSurfaceWriter). Every file is written
+ * atomically: into a temporary file beside it (FILE.tmp.<pid>) that replaces it when complete, so
+ * a reader, or a crash, never leaves half a file.
  *
- * @warning `.stl` and `.off` keep polygons and strips only; `.obj` and `.ply` drop cell data.
+ * @warning `.stl` and `.off` keep polygons and strips only; `.obj` and `.ply` drop cell data;
+ * GIfTI and FreeSurfer store triangles only and drop cell data.
  *
- * @sa vtkMeshReader vtkOFFWriter
+ * @sa vtkMeshReader vtkOFFWriter vtkGIfTIWriter vtkFreeSurferSurfaceWriter
  */
 #ifndef vtkMeshWriter_h
 #define vtkMeshWriter_h
@@ -42,6 +48,9 @@ public:
 
   /// True when the file name ends in an extension this writer handles.
   static bool CanWriteFileExtension(const char* fileName);
+
+  /// The formats, for messages.
+  static const char* GetSupportedExtensions();
 
   vtkPolyData* GetInput();
 

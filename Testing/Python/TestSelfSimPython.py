@@ -487,6 +487,94 @@ class SelfSimPythonTest(unittest.TestCase):
         self.assertTrue(numpy.array_equal(colours[:, :3], peer_ctab[:, :3]))
         self.assertTrue(numpy.array_equal(colours[:, 3], 255 - peer_ctab[:, 3]))
 
+    def test_gifti_nibabel(self):
+        """GIfTI files written by nibabel (the peer) in every encoding and both byte orders read
+        bit for bit, with a label table; the files SelfSim writes in every encoding read in
+        nibabel as SelfSim read them. Skipped without nibabel or the shared data."""
+        try:
+            import nibabel
+            import numpy
+            from nibabel import gifti
+        except ImportError:
+            self.skipTest("nibabel (python3-nibabel) is not installed")
+        fsaverage = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data",
+                                 "nilearn-fsaverage5")
+        if not os.path.exists(os.path.join(fsaverage, "white_left.gii.gz")):
+            self.skipTest("fsaverage5 is not in ../shared/data")
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        white = nibabel.load(os.path.join(fsaverage, "white_left.gii.gz"))
+        coords = white.darrays[0].data.astype(numpy.float32)
+        faces = white.darrays[1].data.astype(numpy.int32)
+        sulc = nibabel.load(os.path.join(fsaverage, "sulc_left.gii.gz")).darrays[0].data
+        labels = (sulc > 0).astype(numpy.int32) + 1
+        directory = tempfile.mkdtemp()
+        for encoding in ("ASCII", "B64BIN", "B64GZ"):
+            for endian in ("little", "big"):
+                image = gifti.GiftiImage()
+                image.labeltable.labels.append(gifti.GiftiLabel(1, 0.8, 0.6, 0.4, 1.0))
+                image.labeltable.labels[-1].label = "gyrus"
+                image.labeltable.labels.append(gifti.GiftiLabel(2, 0.2, 0.3, 0.9, 1.0))
+                image.labeltable.labels[-1].label = "sulcus"
+                order = ">" if endian == "big" else "<"
+                for data, intent, name in ((coords, "NIFTI_INTENT_POINTSET", None),
+                                           (faces, "NIFTI_INTENT_TRIANGLE", None),
+                                           (sulc.astype(numpy.float32), "NIFTI_INTENT_SHAPE",
+                                            "lh.sulc"),
+                                           (labels, "NIFTI_INTENT_LABEL", "Gyri")):
+                    array = gifti.GiftiDataArray(
+                        data.astype(data.dtype.newbyteorder(order)), intent=intent,
+                        encoding=encoding, endian=endian)
+                    if name:
+                        array.meta["Name"] = name
+                    image.add_gifti_data_array(array)
+                path = os.path.join(directory, "nibabel_%s_%s.surf.gii" % (encoding, endian))
+                nibabel.save(image, path)
+                reader = selfsim.vtkGIfTIReader()
+                reader.SetFileName(path)
+                reader.Update()
+                self.assertEqual(reader.GetErrorCode(), 0, path)
+                out = reader.GetOutput()
+                # What nibabel reads back from its own file (its ASCII keeps six decimals; the
+                # binary encodings are the values themselves).
+                peer = [a.data for a in nibabel.load(path).darrays]
+                if encoding != "ASCII":
+                    self.assertTrue(numpy.array_equal(peer[0], coords), path)
+                    self.assertTrue(numpy.array_equal(peer[2], sulc.astype(numpy.float32)), path)
+                self.assertTrue(numpy.array_equal(vtk_to_numpy(out.GetPoints().GetData()),
+                                                  peer[0]), path)
+                polys = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+                self.assertTrue(numpy.array_equal(polys, faces), path)
+                self.assertTrue(numpy.array_equal(vtk_to_numpy(out.GetPointData().GetArray(
+                    "Sulc")), peer[2]), path)
+                self.assertTrue(numpy.array_equal(vtk_to_numpy(out.GetPointData().GetArray(
+                    "Gyri")), labels), path)
+                names = out.GetFieldData().GetAbstractArray("GIfTILabelNames")
+                self.assertEqual([names.GetValue(i) for i in range(2)], ["gyrus", "sulcus"])
+        # The other way: SelfSim writes in every encoding, nibabel reads the same values.
+        for encoding in (1, 2, 3, 4):
+            for suffix in (".gii", ".gii.gz"):
+                path = os.path.join(directory, "selfsim_%d%s" % (encoding, suffix))
+                writer = selfsim.vtkGIfTIWriter()
+                writer.SetInputData(out)
+                writer.SetFileName(path)
+                writer.SetEncoding(encoding)
+                self.assertEqual(writer.Write(), 1)
+                if suffix == ".gii.gz":
+                    import gzip
+                    plain = path[:-3] + ".unzipped.gii"
+                    with gzip.open(path, "rb") as a, open(plain, "wb") as b:
+                        b.write(a.read())
+                    # (An external data file keeps the zipped file's name, beside it.)
+                    path = plain
+                peer = nibabel.load(path)
+                self.assertTrue(numpy.array_equal(peer.darrays[0].data, coords), path)
+                self.assertTrue(numpy.array_equal(peer.darrays[1].data, faces), path)
+                arrays = {a.meta.get("Name"): a.data for a in peer.darrays[2:]}
+                self.assertTrue(numpy.array_equal(arrays["Sulc"], sulc.astype(numpy.float32)),
+                                path)
+                self.assertTrue(numpy.array_equal(arrays["Gyri"], labels))
+                self.assertEqual(peer.labeltable.get_labels_as_dict(), {1: "gyrus", 2: "sulcus"})
+
     def test_errors_leave_no_output(self):
         validator = selfsim.vtkMeshValidator()
         from vtkmodules.vtkCommonDataModel import vtkPolyData

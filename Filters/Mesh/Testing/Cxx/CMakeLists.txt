@@ -1,3 +1,3 @@
-selfsim_add_gtests(TestFreeSurferIO TestHeatGeodesicDistance TestHeatGeodesics TestIntrinsicDelaunay TestMeshIO
+selfsim_add_gtests(TestFreeSurferIO TestGIfTIIO TestHeatGeodesicDistance TestHeatGeodesics TestIntrinsicDelaunay TestMeshIO
   TestMeshValidator
   TestRayCaster)

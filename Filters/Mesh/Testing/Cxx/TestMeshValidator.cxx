@@ -163,6 +163,34 @@ TEST(MeshValidator, MultiComponentMesh)
     "footbones");
 }
 
+TEST(MeshValidator, KeepLargestComponent)
+{
+  // The 26 foot bones: only the one with the most faces is kept, the others are removed with
+  // their points, and the result is one closed component.
+  vtkSmartPointer<vtkPolyData> bones = Read("footbones.ply");
+  vtkNew<vtkMeshValidator> validator;
+  validator->SetInputData(bones);
+  validator->SetRepair(true);
+  validator->KeepLargestComponentOn();
+  validator->Update();
+  ASSERT_EQ(validator->GetErrorCode(), 0u);
+  vtkPolyData* output = validator->GetOutput();
+  EXPECT_EQ(Field(output, "NumberOfRemovedComponents"), 25);
+  auto again = Validate(output);
+  ExpectCounts(again,
+    { { "NumberOfComponents", 1 }, { "NumberOfBoundaryLoops", 0 },
+      { "NumberOfUnreferencedVertices", 0 } },
+    "largest foot bone");
+  // It has the most faces: every other component is smaller (a validator per component would
+  // say so; here: at least 1/26 of the faces, at most all but 25 triangles).
+  EXPECT_GE(output->GetNumberOfPolys(), 4204 / 26);
+  EXPECT_LE(output->GetNumberOfPolys(), 4204 - 25);
+  // Off by default and not part of SetRepair().
+  vtkNew<vtkMeshValidator> plain;
+  plain->SetRepair(true);
+  EXPECT_FALSE(plain->GetKeepLargestComponent());
+}
+
 TEST(MeshValidator, NonManifoldMesh)
 {
   auto output = Validate(Read("nonmanifold_tetrahedra.off"));
