@@ -33,7 +33,18 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingContext2D
   RenderingContextOpenGL2
   RenderingOpenGL2 RenderingFreeType
-  WrappingPythonCore)
+  WrappingPythonCore
+  OPTIONAL_COMPONENTS ParallelMPI ParallelCore)
+# `selfsim batch` over MPI ranks (Debian's VTK ships VTK::ParallelMPI with OpenMPI). Without it,
+# or with SELFSIM_MPI off, the project builds and batch runs serially or in shards.
+option(SELFSIM_MPI "Build selfsim batch with MPI (when VTK::ParallelMPI is found)" ON)
+set(SELFSIM_HAVE_MPI OFF)
+if (SELFSIM_MPI AND TARGET VTK::ParallelMPI)
+  set(SELFSIM_HAVE_MPI ON)
+  find_program(SELFSIM_MPIEXEC NAMES mpirun mpiexec)
+elseif (SELFSIM_MPI)
+  message(STATUS "SelfSim: VTK::ParallelMPI not found: selfsim batch without MPI")
+endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

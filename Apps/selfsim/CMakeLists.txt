@@ -4,6 +4,9 @@ add_executable(selfsim
   selfsimAppChart.cxx
   selfsimAppCsv.cxx
   selfsimAppOutput.cxx
+  selfsimBatchPipeline.cxx
+  selfsimBatchSchedule.cxx
+  selfsimCommandBatch.cxx
   selfsimCommandConvert.cxx
   selfsimCommandCurves.cxx
   selfsimCommandFans.cxx
@@ -22,7 +25,13 @@ target_link_libraries(selfsim PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::IOImage VTK::CommonColor VTK::InteractionStyle CLI11::CLI11 nlohmann_json::nlohmann_json)
+  VTK::IOImage VTK::CommonColor VTK::InteractionStyle CLI11::CLI11 nlohmann_json::nlohmann_json
+  OpenMP::OpenMP_CXX)
+# selfsim batch scales out over MPI ranks through VTK's MPI controller (SELFSIM_MPI).
+if (SELFSIM_HAVE_MPI)
+  target_link_libraries(selfsim PRIVATE VTK::ParallelMPI VTK::ParallelCore)
+  target_compile_definitions(selfsim PRIVATE SELFSIM_HAVE_MPI)
+endif ()
 vtk_module_autoinit(TARGETS selfsim MODULES VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
   VTK::RenderingFreeType)
 install(TARGETS selfsim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

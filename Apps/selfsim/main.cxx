@@ -28,6 +28,7 @@ int main(int argc, char** argv)
   selfsim::app::Runner edit = selfsim::app::AddEditCommand(app);
   selfsim::app::Runner semantic = selfsim::app::AddSemanticCommand(app);
   selfsim::app::Runner label = selfsim::app::AddLabelCommand(app);
+  selfsim::app::Runner batch = selfsim::app::AddBatchCommand(app, &argc, &argv);
 
   try
   {
@@ -81,6 +82,10 @@ int main(int argc, char** argv)
   if (app.got_subcommand("label"))
   {
     return label();
+  }
+  if (app.got_subcommand("batch"))
+  {
+    return batch();
   }
   if (app.got_subcommand("rings"))
   {

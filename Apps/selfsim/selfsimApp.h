@@ -39,6 +39,8 @@ Runner AddFansCommand(CLI::App& parent);
 Runner AddEditCommand(CLI::App& parent);
 Runner AddSemanticCommand(CLI::App& parent);
 Runner AddLabelCommand(CLI::App& parent);
+/// selfsim batch needs argc/argv for MPI.
+Runner AddBatchCommand(CLI::App& parent, int* argc, char*** argv);
 
 /// What a similarity map is made from on the command line (shared by similar and segment).
 struct SimilarityInput
@@ -74,6 +76,9 @@ int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::strin
 /// Writes source's output to OUT (binary unless told otherwise) and says so unless quiet;
 /// returns the exit code.
 int WriteMesh(vtkAlgorithm* source, const std::string& out, bool quiet, bool binary = true);
+
+/// The message of a VTK diagnostic without its file, line and object prefix.
+std::string DiagnosticText(const char* text);
 
 /// Routes VTK's error and warning messages to stderr as "selfsim: error: ..." lines.
 void InstallOutputWindow(bool quiet);

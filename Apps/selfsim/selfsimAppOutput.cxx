@@ -83,6 +83,11 @@ namespace selfsim
 {
 namespace app
 {
+std::string DiagnosticText(const char* text)
+{
+  return MessageOnly(text);
+}
+
 void InstallOutputWindow(bool quiet)
 {
   // VTK also logs every error to stderr with colours and source lines; the window says it once.

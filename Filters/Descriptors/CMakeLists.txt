@@ -1,4 +1,5 @@
 set(classes
+  vtkCohortReduction
   vtkDescriptorReduction
   vtkDescriptorSensitivity
   vtkDescriptorStability

@@ -225,6 +225,108 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
   return transform;
 }
 
+void DescriptorMoments::Add(const Eigen::MatrixXd& X)
+{
+  if (this->Count == 0 && this->Sum.size() == 0)
+  {
+    this->Sum = Eigen::VectorXd::Zero(X.cols());
+    this->Products = Eigen::MatrixXd::Zero(X.cols(), X.cols());
+  }
+  if (X.cols() != this->Sum.size())
+  {
+    throw Error("descriptor moments of dimension " + std::to_string(X.cols()) +
+      " added to moments of dimension " + std::to_string(this->Sum.size()));
+  }
+  // Row by row, in order: Eigen's matrix product would split the sum over OpenMP threads, and
+  // the moments must be the same bits whatever the thread count (MPI ranks run fewer threads).
+  const Eigen::Index d = X.cols();
+  for (Eigen::Index r = 0; r < X.rows(); ++r)
+  {
+    for (Eigen::Index i = 0; i < d; ++i)
+    {
+      const double xi = X(r, i);
+      this->Sum[i] += xi;
+      for (Eigen::Index j = i; j < d; ++j)
+      {
+        this->Products(i, j) += xi * X(r, j);
+      }
+    }
+  }
+  for (Eigen::Index i = 0; i < d; ++i)
+  {
+    for (Eigen::Index j = 0; j < i; ++j)
+    {
+      this->Products(i, j) = this->Products(j, i);
+    }
+  }
+  this->Count += X.rows();
+}
+
+void DescriptorMoments::Add(const DescriptorMoments& other)
+{
+  if (other.Sum.size() == 0)
+  {
+    return;
+  }
+  if (this->Sum.size() == 0)
+  {
+    *this = other;
+    return;
+  }
+  if (other.Sum.size() != this->Sum.size())
+  {
+    throw Error("descriptor moments of dimension " + std::to_string(other.Sum.size()) +
+      " added to moments of dimension " + std::to_string(this->Sum.size()));
+  }
+  this->Count += other.Count;
+  this->Sum += other.Sum;
+  this->Products += other.Products;
+}
+
+DescriptorTransform FitTransformFromMoments(
+  const std::string& descriptor, const DescriptorMoments& moments, const ReductionOptions& options)
+{
+  if (moments.Count < 2 || moments.Sum.size() == 0)
+  {
+    throw Error("a reduction needs at least two rows of the descriptor");
+  }
+  DescriptorTransform transform;
+  transform.Descriptor = descriptor;
+  const Eigen::Index d = moments.Sum.size();
+  const double n = static_cast<double>(moments.Count);
+  transform.InputDimension = static_cast<int>(d);
+  transform.Mean = moments.Sum / n;
+  const Eigen::MatrixXd covariance =
+    moments.Products / n - transform.Mean * transform.Mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
+  transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);
+  const Eigen::MatrixXd vectors = eigen.eigenvectors().rowwise().reverse();
+  const int keep = options.NumberOfComponents > 0
+    ? std::min<int>(options.NumberOfComponents, static_cast<int>(d))
+    : KeptCount(transform.Eigenvalues, options);
+  transform.Components = vectors.leftCols(keep);
+  // The normal distribution's quantiles at the percentile bounds (±3σ for 0 and 100 %).
+  const std::array<double, 6> quantiles{ { -3.0, -1.2815515655446004, -0.52440051270804067,
+    0.52440051270804067, 1.2815515655446004, 3.0 } };
+  for (int c = 0; c < keep; ++c)
+  {
+    Eigen::Index largest = 0;
+    transform.Components.col(c).cwiseAbs().maxCoeff(&largest);
+    if (transform.Components(largest, c) < 0.0)
+    {
+      transform.Components.col(c) *= -1.0;
+    }
+    const double deviation = std::sqrt(transform.Eigenvalues[c]);
+    PercentileMap map;
+    for (size_t e = 0; e < 6; ++e)
+    {
+      map.Edges[e] = quantiles[e] * deviation;
+    }
+    transform.Maps.push_back(map);
+  }
+  return transform;
+}
+
 DescriptorTransform FitDivergenceTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
   const Eigen::VectorXd& orientation, int landmarks, const ReductionOptions& options)
 {

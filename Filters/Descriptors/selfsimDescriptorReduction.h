@@ -130,6 +130,32 @@ SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitDivergenceTransform(const std::
 SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitSurveyTransform(const std::string& arrayName,
   const Eigen::MatrixXd& X, const Eigen::VectorXd& orientation, const ReductionOptions& options);
 
+/// The moments of a descriptor over many meshes: what a cohort's PCA needs, summed mesh by mesh
+/// (and rank by rank) without moving the meshes (Algorithms.md §12.4).
+struct SELFSIMDESCRIPTORS_EXPORT DescriptorMoments
+{
+  /// Rows summed.
+  long long Count = 0;
+  /// d: Σ x.
+  Eigen::VectorXd Sum;
+  /// d×d: Σ x xᵀ (symmetric).
+  Eigen::MatrixXd Products;
+  /// Adds the rows of X (n×d) in order; X's d must match earlier additions.
+  void Add(const Eigen::MatrixXd& X);
+  /// Adds other's moments (same d).
+  void Add(const DescriptorMoments& other);
+};
+
+/**
+ * Fits a PCA transform from moments (Count ≥ 2): mean Σx/n, covariance Σxxᵀ/n − x̄x̄ᵀ, the same
+ * keep rule and largest-loading sign rule as FitDescriptorTransform without orientation; each
+ * kept coordinate is normalised by the percentile bins of a normal distribution of its variance
+ * (the values have not been kept to rank: edges at 0, ±0.524, ±1.282 and ±3 standard
+ * deviations, linear in each bin). Deterministic.
+ */
+SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitTransformFromMoments(
+  const std::string& descriptor, const DescriptorMoments& moments, const ReductionOptions& options);
+
 /// Whether the array name is an AS descriptor (`*_AS`).
 SELFSIMDESCRIPTORS_EXPORT bool IsDivergenceDescriptor(const std::string& arrayName);
 

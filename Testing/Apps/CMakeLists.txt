@@ -441,3 +441,14 @@ add_test(NAME studio.tools
 set_tests_properties(studio.tools PROPERTIES LABELS "app;render"
   FIXTURES_REQUIRED studio.scenario_a
   PASS_REGULAR_EXPRESSION "SSDS from [^\n]*creature.ssds.vtp.*segments: [1-9].*saved model [^\n]*studio_model.json.*committed sets: 1.*suggestions: 4.*wrote [^\n]*creature_labelled.vtp.*wrote [^\n]*creature_accepted_curves.json.*screenshot")
+
+# selfsim batch: serial, resumed, killed and resumed, shards and (with MPI) mpirun -np 2 give the
+# same bytes; a failing subject fails alone.
+set(batch_mpirun "")
+if (SELFSIM_HAVE_MPI AND SELFSIM_MPIEXEC)
+  set(batch_mpirun "${SELFSIM_MPIEXEC}")
+endif ()
+add_test(NAME selfsim.batch COMMAND "${Python3_EXECUTABLE}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/check_batch.py" "$<TARGET_FILE:selfsim>" "${data}" "${scratch}"
+  "${batch_mpirun}")
+set_tests_properties(selfsim.batch PROPERTIES LABELS "app" TIMEOUT 300)
