@@ -65,7 +65,11 @@ int vtkCohortReduction::AddMesh(vtkPolyData* mesh)
   }
   try
   {
-    this->Accumulated->Value.Add(Rows(array));
+    // Each mesh's moments alone, then added: the same grouping of the sums as moments computed
+    // elsewhere and added by AddMoments, so the same bits.
+    selfsim::DescriptorMoments moments;
+    moments.Add(Rows(array));
+    this->Accumulated->Value.Add(moments);
   }
   catch (const selfsim::Error& error)
   {

@@ -9,8 +9,8 @@
  * vertices of every mesh would need every mesh in one process; the PCA only needs the moments
  * n, Σx and Σxxᵀ (Documentation/Algorithms.md §12.4), which are summed mesh by mesh (AddMesh),
  * or computed where the meshes are (ComputeMoments) and added later (AddMoments), e.g. across
- * MPI ranks by `selfsim batch`. Moments are added in call order, so the fit is the same bits
- * whatever process computed each mesh's moments.
+ * MPI ranks by `selfsim batch`. Each mesh's moments are summed alone, row by row, and added in
+ * call order, so the fit is the same bits whatever process (or thread count) computed them.
  *
  * The transform (WriteTransform: the JSON of vtkDescriptorReduction, atomically) keeps
  * NumberOfComponents components (or those down to KeepFraction of the first eigenvalue), each

@@ -1,1 +1,1 @@
-selfsim_add_gtests(TestDescriptorReduction TestDescriptorSensitivity TestRingDescriptors)
+selfsim_add_gtests(TestCohortReduction TestDescriptorReduction TestDescriptorSensitivity TestRingDescriptors)
