@@ -48,6 +48,12 @@ if (SELFSIM_WRAP_PYTHON)
   set_tests_properties(python.similarity_scenario PROPERTIES LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}"
     PASS_REGULAR_EXPRESSION "toe dissimilar: IoU with the fingers 0\\.(7[5-9]|8|9)")
+  # Cortical surfaces from GIfTI (skipped without ../shared/data/nilearn-fsaverage5).
+  add_test(NAME python.cortex
+    COMMAND ${display_launcher} "${Python3_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Documentation/examples/cortex.py" "${CMAKE_CURRENT_BINARY_DIR}/cortex")
+  set_tests_properties(python.cortex PROPERTIES LABELS "python;render;example"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
   # Fans: paint and push the fingertips of the shared collection's hand (skipped without it).
   add_test(NAME python.fans_paint
     COMMAND ${display_launcher} "${Python3_EXECUTABLE}"
