@@ -54,6 +54,13 @@ if (SELFSIM_WRAP_PYTHON)
       "${PROJECT_SOURCE_DIR}/Documentation/examples/cortex.py" "${CMAKE_CURRENT_BINARY_DIR}/cortex")
   set_tests_properties(python.cortex PROPERTIES LABELS "python;render;example"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
+  # Mandibles: thickness, a molar's similarity map, landmarks (skipped without the shared data).
+  add_test(NAME python.mandible
+    COMMAND ${display_launcher} "${Python3_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Documentation/examples/mandible.py" "${CMAKE_CURRENT_BINARY_DIR}/mandible"
+      --selfsim "$<TARGET_FILE:selfsim>" --study)
+  set_tests_properties(python.mandible PROPERTIES LABELS "python;render;example"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
   # Fans: paint and push the fingertips of the shared collection's hand (skipped without it).
   add_test(NAME python.fans_paint
     COMMAND ${display_launcher} "${Python3_EXECUTABLE}"

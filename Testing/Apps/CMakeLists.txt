@@ -452,3 +452,23 @@ add_test(NAME selfsim.batch COMMAND "${Python3_EXECUTABLE}"
   "${CMAKE_CURRENT_SOURCE_DIR}/check_batch.py" "$<TARGET_FILE:selfsim>" "${data}" "${scratch}"
   "${batch_mpirun}")
 set_tests_properties(selfsim.batch PROPERTIES LABELS "app" TIMEOUT 300)
+
+# The messy InVesalius CT cranium (393 components, strips, inconsistent orientation) goes through
+# the same repair without manual steps: one component, consistent and outward.
+set(cranium "${PROJECT_SOURCE_DIR}/../shared/data/invesalius-examples/surface_0.vtp")
+if (EXISTS "${cranium}")
+  selfsim_app_test(convert.cranium COMMAND convert --repair --largest-component "${cranium}"
+    "${scratch}/cranium.vtp" STDERR "wrote" FIXTURES_SETUP converted.cranium)
+  selfsim_app_test(convert.cranium.info COMMAND info "${scratch}/cranium.vtp"
+    STDOUT "vertices +175987.*connected components +1\n.*duplicate vertices +0.*orientation +consistent, outward"
+    FIXTURES_REQUIRED converted.cranium)
+endif ()
+# GIfTI and FreeSurfer through convert.
+selfsim_app_test(convert.gifti COMMAND convert "${data}/hand_lowres.obj" "${scratch}/hand.surf.gii.gz"
+  STDERR "wrote" FIXTURES_SETUP converted.gifti)
+selfsim_app_test(convert.gifti.info COMMAND info "${scratch}/hand.surf.gii.gz"
+  STDOUT "vertices +810.*faces +1602" FIXTURES_REQUIRED converted.gifti)
+selfsim_app_test(convert.freesurfer COMMAND convert "${data}/joint.off" "${scratch}/lh.white"
+  STDERR "wrote" FIXTURES_SETUP converted.freesurfer)
+selfsim_app_test(convert.freesurfer.info COMMAND info "${scratch}/lh.white"
+  STDOUT "genus +2" FIXTURES_REQUIRED converted.freesurfer)
