@@ -212,7 +212,7 @@ def main(argv):
               % (name, mesh.GetNumberOfPoints(), np.median(values), np.percentile(values, 5),
                  np.percentile(values, 95)))
     render(meshes, args.prefix + "_thickness.png", thickness, (0.0, 20.0),
-           "Shape diameter (mm)", titles=["ArtiSynth jaw", "ArtiSynth VKH", "OpenMandible"])
+           "SDF (mm)", titles=["ArtiSynth jaw", "ArtiSynth VKH", "OpenMandible"])
 
     # One molar labeled similar, a patch of the ramus dissimilar, on the ArtiSynth jaw.
     jaw = meshes[0]
