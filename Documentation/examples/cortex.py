@@ -4,32 +4,29 @@
 and curvature, HKS and SSDS on the cortex, similarity maps from one labeled gyral crown and from
 one sulcal fundus, and the left hemisphere against the right.
 
-- The left pial surface, sulc and curv are read from nilearn's fsaverage5 (GIfTI, gzip-wrapped)
-  with vtkGIfTIReader and vtkGIfTIDataReader.
-- HKS and SSDS are computed on it.
-- One gyral crown is labeled similar: a stroke of 40 vertices along the crown from the vertex
-  of lowest sulc (breadth first through vertices of sulc < -0.5; FreeSurfer's sulc is negative
-  on gyri, positive in sulci), and one fundus dissimilar (the same from the highest sulc through
-  sulc > 0.5). The similarity map should light up the other
-  crowns: its precision is the share of similar vertices on gyri (sulc < 0); the crowns it
-  reaches, the share of crown vertices (sulc < -0.5) it marks. Then the roles are swapped.
+- The left and right pial surfaces, the left sulc and curv are read from nilearn's fsaverage5
+  (GIfTI, gzip-wrapped) with vtkGIfTIReader and vtkGIfTIDataReader.
+- One gyral crown is labeled similar: a stroke of 40 vertices along the crown (breadth first
+  through vertices of sulc < -0.5; FreeSurfer's sulc is negative on gyri, positive in sulci)
+  from a typical crown vertex (sulc and curv nearest the crowns' medians), and one fundus
+  dissimilar (the same through sulc > 0.5); then the roles are swapped.
+- The maps are computed on a multi-scale mean curvature (VTK's mean curvature smoothed at 40
+  scales by SSDS's smoothing: vtkSmoothShapeDiameterSignature with ShapeDiameterArrayName), and
+  for comparison on SSDS and HKS. Printed per map: the similar vertices, in how many connected
+  groups (the other crowns or fundi lighting up), the share on the intended side (sulc < 0 for
+  the crown's map, > 0 for the fundus'), the share of crown (fundus) vertices reached.
 - The right hemisphere: fsaverage's hemispheres share their face list, but vertex i of the left
   is not vertex i of the right (the median distance from a left vertex to its index-mate's
-  mirror image is 41 mm), so the crown label goes across by mirror image (x -> -x) and nearest
-  vertex, the map is computed there, and the two maps are compared through the mirror.
+  mirror image is 41 mm), so the labels go across by mirror image (x -> -x) and nearest vertex,
+  the map is computed there, and the two maps are compared through the mirror (Dice).
 
-Prints the numbers and exits 3 when the fundus' map has a precision below 0.85 or the crown's
-map is not more gyral (lower mean sulc) than the rest. What SSDS sees on the cortex is the
-thickness across a fold: a crown and its banks have the same (the width of the gyrus), a fundus
-a larger one, so the crown's map lights up gyri with their banks (precision about 0.56 against
-sulc < 0), the fundus' map the fundi (about 0.93); HKS, which follows Gaussian curvature, does
-not tell crowns from fundi. It
-writes OUT_PREFIX_sulc_similarity.png: sulcal depth, the crown's map and the fundus' map side by
-side (lateral view of the left hemisphere).
+Exits 3 when a map of the multi-scale mean curvature has a precision below 0.85 or lights up
+fewer than 5 groups. Writes OUT_PREFIX_sulc_similarity.png: sulcal depth, the crown's map and
+the fundus' map side by side (lateral view of the left hemisphere).
 
 Usage: PYTHONPATH=build/release/lib/python3/dist-packages \\
-       xvfb-run -a /usr/bin/python3 Documentation/examples/cortex.py OUT_PREFIX [--signature ssds|hks]
-       [--scales N] [--surface pial|white]
+       xvfb-run -a /usr/bin/python3 Documentation/examples/cortex.py OUT_PREFIX \\
+       [--signature mean-curvature|ssds|hks|curv] [--scales N] [--surface pial|white] [--no-compare]
 """
 import argparse
 import collections
@@ -42,6 +39,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+from vtkmodules.vtkFiltersGeneral import vtkCurvatures
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
                                          vtkRenderWindow, vtkTextActor, vtkWindowToImageFilter)
@@ -49,6 +47,8 @@ import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+TITLES = {"mean-curvature": "multi-scale mean curvature", "ssds": "SSDS", "hks": "HKS",
+          "curv": "multi-scale curv"}
 FSAVERAGE = os.path.join(HERE, "..", "..", "..", "shared", "data", "nilearn-fsaverage5")
 
 
@@ -69,8 +69,20 @@ def read_hemisphere(side, surface_name):
 
 
 def signature(mesh, kind, scales):
-    if kind == "ssds":
+    if kind in ("ssds", "curv", "mean-curvature"):
         filter_ = selfsim.vtkSmoothShapeDiameterSignature()
+        if kind == "curv":
+            # SSDS's multi-scale smoothing applied to FreeSurfer's curvature instead of the
+            # shape diameter (the output keeps the name SSDS).
+            filter_.SetShapeDiameterArrayName("Curv")
+        elif kind == "mean-curvature":
+            # The same smoothing of the mean curvature VTK computes (both hemispheres have it).
+            curvatures = vtkCurvatures()
+            curvatures.SetCurvatureTypeToMean()
+            curvatures.SetInputData(mesh)
+            curvatures.Update()
+            mesh = curvatures.GetOutput()
+            filter_.SetShapeDiameterArrayName("Mean_Curvature")
     else:
         filter_ = selfsim.vtkHeatKernelSignature()
     filter_.SetNumberOfScales(scales)
@@ -105,6 +117,15 @@ def patch(adjacent, seed, size, allowed):
     return set(order)
 
 
+def typical(sulc, region, curv):
+    """A typical vertex of a region (not its extreme: a user labels an ordinary crown): the one
+    whose sulc and curv are nearest the region's medians."""
+    ids = np.nonzero(region)[0]
+    distance = np.abs(sulc[ids] - np.median(sulc[ids])) / np.std(sulc[ids]) + \
+        np.abs(curv[ids] - np.median(curv[ids])) / np.std(curv[ids])
+    return int(ids[np.argmin(distance)])
+
+
 def labels_for(faces, similar, dissimilar):
     label = np.zeros(len(faces), dtype=np.uint8)
     label[[all(v in similar for v in f) for f in faces]] = 1
@@ -120,7 +141,7 @@ def similarity(mesh, kind, label):
     labeled.GetCellData().AddArray(label)
     map_ = selfsim.vtkSimilarityMap()
     map_.SetInputData(labeled)
-    map_.SetSignatureArrayName(kind.upper())
+    map_.SetSignatureArrayName("HKS" if kind == "hks" else "SSDS")
     map_.Update()
     if map_.GetErrorCode() != 0:
         raise SystemExit("the similarity map failed")
@@ -205,9 +226,12 @@ def render(mesh, panels, png):
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("prefix")
-    parser.add_argument("--signature", choices=("ssds", "hks"), default="ssds")
+    parser.add_argument("--signature", choices=("mean-curvature", "ssds", "hks", "curv"),
+                        default="mean-curvature")
     parser.add_argument("--scales", type=int, default=40)
     parser.add_argument("--surface", choices=("pial", "white"), default="pial")
+    parser.add_argument("--no-compare", dest="compare", action="store_false",
+                        help="skip the SSDS and HKS maps computed for comparison")
     args = parser.parse_args(argv)
     if not os.path.exists(os.path.join(FSAVERAGE, "pial_left.gii.gz")):
         print("skipped: fsaverage5 is not in ../shared/data")
@@ -228,51 +252,59 @@ def main(argv):
     print("median distance of a left vertex to its index-mate's mirror image: %.1f mm"
           % np.median(np.linalg.norm(points - mirrored, axis=1)))
 
-    kind = args.signature
-    left_signature = signature(left, kind, args.scales)
     adjacent = neighbours(faces, n)
     gyral, crowns = sulc < 0.0, sulc < -0.5
     sulcal, fundi = sulc > 0.0, sulc > 0.5
-    crown = patch(adjacent, int(np.argmin(sulc)), 40, crowns)
-    fundus = patch(adjacent, int(np.argmax(sulc)), 40, fundi)
-    from_crown = similarity(left_signature, kind, labels_for(faces, crown, fundus))
-    from_fundus = similarity(left_signature, kind, labels_for(faces, fundus, crown))
+    crown = patch(adjacent, typical(sulc, crowns, curv), 40, crowns)
+    fundus = patch(adjacent, typical(sulc, fundi, curv), 40, fundi)
     failed = False
-    for name, similar, right_side, reach in (("gyral crown", from_crown, gyral, crowns),
-                                              ("sulcal fundus", from_fundus, sulcal, fundi)):
-        precision = float(right_side[similar].mean()) if similar.any() else 0.0
-        print("%s (%s): %d of %d vertices similar in %d groups; precision %.3f, reaches %.3f of "
-              "the %s vertices" % (name, kind.upper(), similar.sum(), n,
-                                   components(adjacent, similar), precision,
-                                   float(similar[reach].mean()),
-                                   "crown" if name.startswith("gyral") else "fundus"))
-        inside, outside = float(sulc[similar].mean()), float(sulc[~similar].mean())
-        print("  mean sulc of the similar vertices %.3f, of the others %.3f" % (inside, outside))
-        # The checks: the fundus' map stays in sulci; the crown's map is more gyral than the rest.
-        if name.startswith("sulcal"):
-            failed = failed or precision < 0.85
-        else:
-            failed = failed or not inside < outside
-
-    # The right hemisphere: the crown label goes across by mirror image and nearest vertex.
-    locator_points = mirrored
-    def nearest(vertices):
-        return {int(np.argmin(np.linalg.norm(locator_points - points[v], axis=1))) for v in vertices}
-    right_signature = signature(right, kind, args.scales)
-    right_crown, right_fundus = nearest(crown), nearest(fundus)
-    right_similar = similarity(right_signature, kind,
-                               labels_for(right_faces, right_crown, right_fundus))
-    mate = np.array([int(np.argmin(np.linalg.norm(locator_points - p, axis=1))) for p in points])
-    across = right_similar[mate]
-    dice = 2.0 * np.sum(across & from_crown) / max(1, across.sum() + from_crown.sum())
-    print("right hemisphere, crown label mirrored: %d of %d vertices similar; Dice with the left "
-          "map through the mirror %.3f" % (right_similar.sum(), n, dice))
+    kinds = [args.signature] + ([k for k in ("ssds", "hks") if k != args.signature]
+                                if args.compare else [])
+    for kind in kinds:
+        left_signature = signature(left, kind, args.scales)
+        maps = {}
+        for name, similar_part, other in (("gyral crown", crown, fundus),
+                                          ("sulcal fundus", fundus, crown)):
+            maps[name] = similarity(left_signature, kind, labels_for(faces, similar_part, other))
+        for name, right_side, reach in (("gyral crown", gyral, crowns),
+                                        ("sulcal fundus", sulcal, fundi)):
+            similar = maps[name]
+            precision = float(right_side[similar].mean()) if similar.any() else 0.0
+            groups = components(adjacent, similar)
+            print("%s (%s): %d of %d vertices similar in %d groups; precision %.3f, reaches %.3f "
+                  "of the %s vertices; mean sulc %.3f (others %.3f)"
+                  % (name, TITLES[kind], similar.sum(), n, groups, precision,
+                     float(similar[reach].mean()),
+                     "crown" if name.startswith("gyral") else "fundus",
+                     float(sulc[similar].mean()), float(sulc[~similar].mean())))
+            # The checks, on the signature the pictures show: each map stays on its side, in
+            # many places (the other crowns and fundi light up, not one patch).
+            if kind == args.signature:
+                failed = failed or precision < 0.85 or groups < 5
+        if kind == args.signature:
+            from_crown, from_fundus = maps["gyral crown"], maps["sulcal fundus"]
+        if kind == "curv":
+            print("right hemisphere: the shared data has no curv for it")
+            continue
+        # The right hemisphere: the crown label goes across by mirror image and nearest vertex.
+        def nearest(vertices):
+            return {int(np.argmin(np.linalg.norm(mirrored - points[v], axis=1)))
+                    for v in vertices}
+        right_signature = signature(right, kind, args.scales)
+        right_similar = similarity(right_signature, kind,
+                                   labels_for(right_faces, nearest(crown), nearest(fundus)))
+        mate = np.array([int(np.argmin(np.linalg.norm(mirrored - p, axis=1))) for p in points])
+        across = right_similar[mate]
+        crown_map = maps["gyral crown"]
+        dice = 2.0 * np.sum(across & crown_map) / max(1, across.sum() + crown_map.sum())
+        print("right hemisphere (%s), crown label mirrored: %d of %d vertices similar; Dice with "
+              "the left map through the mirror %.3f" % (TITLES[kind], right_similar.sum(), n, dice))
 
     png = args.prefix + "_sulc_similarity.png"
     render(left, [("Sulcal depth (sulc)", sulc, (-1.2, 1.2), None),
-                  ("Similar to one gyral crown (%s)" % kind.upper(), from_crown.astype(float),
+                  ("Similar to one gyral crown", from_crown.astype(float),
                    (0, 1), [(0.82, 0.82, 0.82), (0.95, 0.45, 0.1)]),
-                  ("Similar to one sulcal fundus (%s)" % kind.upper(), from_fundus.astype(float),
+                  ("Similar to one sulcal fundus", from_fundus.astype(float),
                    (0, 1), [(0.82, 0.82, 0.82), (0.2, 0.45, 0.9)])], png)
     print("wrote " + png)
     return 3 if failed else 0
