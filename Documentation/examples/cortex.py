@@ -40,11 +40,9 @@ from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkFiltersGeneral import vtkCurvatures
-from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkTextActor, vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow
+
+import picture  # Documentation/examples/picture.py: the examples' shared drawing
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TITLES = {"mean-curvature": "multi-scale mean curvature", "ssds": "SSDS", "hks": "HKS",
@@ -207,20 +205,9 @@ def render(mesh, panels, png):
         camera.SetViewUp(0, 0, 1)
         renderer.ResetCamera()
         camera.Zoom(1.45)
-        text = vtkTextActor()
-        text.SetInput(title)
-        text.GetTextProperty().SetFontSize(20)
-        text.GetTextProperty().SetColor(0, 0, 0)
-        text.SetPosition(12, 12)
-        renderer.AddActor2D(text)
+        renderer.AddActor2D(picture.title_actor(title, 20))
         window.AddRenderer(renderer)
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    writer = vtkPNGWriter()
-    writer.SetFileName(png)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    picture.write_window(window, png)
 
 
 def main(argv):

@@ -39,12 +39,10 @@ from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkTextActor, vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow
+
+import picture  # Documentation/examples/picture.py: the examples' shared drawing
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.join(HERE, "..", "..", "..", "shared", "data", "mandible")
@@ -173,20 +171,9 @@ def render(meshes, png, scalars=None, lut_range=None, bar_title=None, colours=No
             bar.SetPosition(0.8, 0.15)
             renderer.AddActor2D(bar)
         if titles:
-            text = vtkTextActor()
-            text.SetInput(titles[index])
-            text.GetTextProperty().SetFontSize(18)
-            text.GetTextProperty().SetColor(0, 0, 0)
-            text.SetPosition(10, 10)
-            renderer.AddActor2D(text)
+            renderer.AddActor2D(picture.title_actor(titles[index], 18))
         window.AddRenderer(renderer)
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    writer = vtkPNGWriter()
-    writer.SetFileName(png)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    picture.write_window(window, png)
     print("wrote " + png)
 
 

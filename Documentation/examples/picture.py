@@ -68,6 +68,11 @@ def write_panels(renderers, png_file, size, view_axis=2, up_axis=1, zoom=1.0, vi
     camera.Zoom(zoom)
     for renderer in renderers[1:]:
         renderer.SetActiveCamera(camera)
+    write_window(window, png_file)
+
+
+def write_window(window, png_file):
+    """Renders window and writes what it shows to a PNG."""
     window.Render()
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
@@ -75,3 +80,15 @@ def write_panels(renderers, png_file, size, view_axis=2, up_axis=1, zoom=1.0, vi
     writer.SetFileName(png_file)
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
+
+
+def title_actor(text, font_size=18):
+    """A black caption in the lower left corner of a renderer."""
+    from vtkmodules.vtkRenderingCore import vtkTextActor
+    import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
+    actor = vtkTextActor()
+    actor.SetInput(text)
+    actor.GetTextProperty().SetFontSize(font_size)
+    actor.GetTextProperty().SetColor(0, 0, 0)
+    actor.SetPosition(10, 10)
+    return actor

@@ -177,6 +177,20 @@ int KeptCount(const Eigen::VectorXd& eigenvalues, const ReductionOptions& option
   }
   return keep;
 }
+// The covariance's eigenvalues (largest first, into transform) and the components the options
+// keep (unsigned, into transform.Components); returns how many.
+int KeepPrincipalComponents(
+  const Eigen::MatrixXd& covariance, const ReductionOptions& options, DescriptorTransform& transform)
+{
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
+  transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);
+  const Eigen::MatrixXd vectors = eigen.eigenvectors().rowwise().reverse();
+  const int keep = options.NumberOfComponents > 0
+    ? std::min<int>(options.NumberOfComponents, static_cast<int>(covariance.rows()))
+    : KeptCount(transform.Eigenvalues, options);
+  transform.Components = vectors.leftCols(keep);
+  return keep;
+}
 } // namespace
 
 DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const Eigen::MatrixXd& X,
@@ -189,13 +203,7 @@ DescriptorTransform FitDescriptorTransform(const std::string& descriptor, const 
   transform.Mean = X.colwise().mean().transpose();
   const Eigen::MatrixXd centred = X.rowwise() - transform.Mean.transpose();
   const Eigen::MatrixXd covariance = centred.transpose() * centred / static_cast<double>(n);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
-  transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);
-  const Eigen::MatrixXd vectors = eigen.eigenvectors().rowwise().reverse();
-  const int keep = options.NumberOfComponents > 0
-    ? std::min<int>(options.NumberOfComponents, static_cast<int>(d))
-    : KeptCount(transform.Eigenvalues, options);
-  transform.Components = vectors.leftCols(keep);
+  const int keep = KeepPrincipalComponents(covariance, options, transform);
   for (int c = 0; c < keep; ++c)
   {
     double sign = 0.0;
@@ -298,13 +306,7 @@ DescriptorTransform FitTransformFromMoments(
   transform.Mean = moments.Sum / n;
   const Eigen::MatrixXd covariance =
     moments.Products / n - transform.Mean * transform.Mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
-  transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);
-  const Eigen::MatrixXd vectors = eigen.eigenvectors().rowwise().reverse();
-  const int keep = options.NumberOfComponents > 0
-    ? std::min<int>(options.NumberOfComponents, static_cast<int>(d))
-    : KeptCount(transform.Eigenvalues, options);
-  transform.Components = vectors.leftCols(keep);
+  const int keep = KeepPrincipalComponents(covariance, options, transform);
   // The normal distribution's quantiles at the percentile bounds (±3σ for 0 and 100 %).
   const std::array<double, 6> quantiles{ { -3.0, -1.2815515655446004, -0.52440051270804067,
     0.52440051270804067, 1.2815515655446004, 3.0 } };

@@ -84,8 +84,8 @@ public:
   std::string Path;
 };
 
-// Inflates a gzip file into a new temporary file; "" or what is wrong.
-std::string Inflate(const std::string& path, TemporaryFile& inflated)
+// A new temporary file in $TMPDIR (or /tmp), open for writing; nullptr when it cannot be made.
+FILE* CreateTemporary(TemporaryFile& file)
 {
   const char* folder = std::getenv("TMPDIR");
   std::string pattern = std::string(folder && *folder ? folder : "/tmp") + "/selfsim-gii-XXXXXX";
@@ -94,10 +94,20 @@ std::string Inflate(const std::string& path, TemporaryFile& inflated)
   const int descriptor = ::mkstemp(name.data());
   if (descriptor < 0)
   {
+    return nullptr;
+  }
+  file.Path = name.data();
+  return ::fdopen(descriptor, "wb");
+}
+
+// Inflates a gzip file into a new temporary file; "" or what is wrong.
+std::string Inflate(const std::string& path, TemporaryFile& inflated)
+{
+  FILE* out = CreateTemporary(inflated);
+  if (!out && inflated.Path.empty())
+  {
     return "cannot create a temporary file to inflate " + path;
   }
-  inflated.Path = name.data();
-  FILE* out = ::fdopen(descriptor, "wb");
   gzFile in = gzopen(path.c_str(), "rb");
   if (!in || !out)
   {
@@ -147,17 +157,7 @@ std::string Inflate(const std::string& path, TemporaryFile& inflated)
 // Writes text into a new temporary file; "" or what is wrong.
 std::string WriteTemporary(const std::string& text, TemporaryFile& file)
 {
-  const char* folder = std::getenv("TMPDIR");
-  std::string pattern = std::string(folder && *folder ? folder : "/tmp") + "/selfsim-gii-XXXXXX";
-  std::vector<char> name(pattern.begin(), pattern.end());
-  name.push_back('\0');
-  const int descriptor = ::mkstemp(name.data());
-  if (descriptor < 0)
-  {
-    return "cannot create a temporary file";
-  }
-  file.Path = name.data();
-  FILE* out = ::fdopen(descriptor, "wb");
+  FILE* out = CreateTemporary(file);
   const bool written = out && std::fwrite(text.data(), 1, text.size(), out) == text.size();
   if (out)
   {
