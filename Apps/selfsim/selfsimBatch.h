@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// selfsim batch: a cohort of subjects through one pipeline (Documentation/Cohorts.md). The
+// selfsim batch: a cohort of subjects through one pipeline (README "Cohorts", Algorithms.md
+// §12.4–12.5). The
 // manifest and pipeline, one subject's run and its record, the cohort reduction, and the
 // scheduler (serial, shards, or MPI ranks with rank 0 handing out subjects).
 #ifndef selfsimBatch_h
@@ -48,8 +49,8 @@ struct Pipeline
   std::string ReduceArray;
   int ReduceComponents = 0;
   double ReduceKeepFraction = 0.1;
-  /// The pipeline as normalised JSON, and its FNV-1a hash (outputs of another pipeline are
-  /// computed again, not resumed).
+  /// The pipeline as normalised JSON, and the FNV-1a hash of what a subject's outputs depend on
+  /// (repair, steps, the reduced array; outputs of another pipeline are computed again).
   nlohmann::json Json;
   std::string Hash;
 };
@@ -71,10 +72,13 @@ struct Record
   std::vector<std::pair<std::string, double>> Seconds;
   /// Output files (relative to the output folder) and their sizes in bytes.
   std::vector<std::pair<std::string, long long>> Outputs;
-  /// Per point array of the last output: minimum, mean and maximum over all its values.
+  /// Per point array of the last output: minimum, mean and maximum over its finite values (NaN
+  /// when it has none).
   std::vector<std::pair<std::string, std::array<double, 3>>> Statistics;
-  /// For the cohort reduction: the vertex count, Σx (d) and Σxxᵀ (upper triangle, row by
-  /// row) of the reduced array.
+  /// Values of the last output's point arrays that are NaN or infinite.
+  long long NonFinite = 0;
+  /// For the cohort reduction: the vertex count, Σx (d) and Σxxᵀ (d×d, row by row) of the
+  /// reduced array.
   long long Count = 0;
   std::vector<double> Sum, Products;
 

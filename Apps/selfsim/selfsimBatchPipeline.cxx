@@ -32,7 +32,11 @@
 #include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
 
+#include <sys/stat.h>
+
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <fstream>
 #include <map>
@@ -132,19 +136,19 @@ struct Observed
   ErrorCollector Errors;
   vtkNew<vtkCallbackCommand> OnError;
   vtkNew<vtkCallbackCommand> OnProgress;
-  const std::function<void()>* Poll = nullptr;
+  std::function<void()> Poll;
 
   static void Progress(vtkObject*, unsigned long, void* clientData, void*)
   {
     auto* self = static_cast<Observed*>(clientData);
-    if (self->Poll && *self->Poll)
+    if (self->Poll)
     {
-      (*self->Poll)();
+      self->Poll();
     }
   }
 
-  explicit Observed(const std::function<void()>& poll)
-    : Poll(&poll)
+  explicit Observed(std::function<void()> poll)
+    : Poll(std::move(poll))
   {
     this->OnError->SetCallback(&ErrorCollector::Collect);
     this->OnError->SetClientData(&this->Errors);
@@ -167,6 +171,36 @@ struct Observed
     }
   }
 };
+
+// nlohmann writes NaN and infinities as null: read null back as NaN.
+double Number(const nlohmann::json& value)
+{
+  return value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>();
+}
+
+// What a subject's outputs are made from: its manifest row and each input file's size and
+// modification time. A record made from other inputs is not complete.
+std::string InputStamp(const Subject& subject)
+{
+  std::ostringstream stamp;
+  auto file = [&stamp](const std::string& path)
+  {
+    struct stat info;
+    stamp << path << '\n';
+    if (::stat(path.c_str(), &info) == 0)
+    {
+      stamp << info.st_size << ' ' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec << '\n';
+    }
+  };
+  stamp << subject.Id << '\n';
+  file(subject.Mesh);
+  for (const auto& data : subject.Data)
+  {
+    stamp << data.first << '\n';
+    file(data.second);
+  }
+  return Fnv1a(stamp.str());
+}
 
 double Seconds(std::chrono::steady_clock::time_point since)
 {
@@ -265,6 +299,15 @@ std::vector<Subject> ReadManifest(const std::string& path)
   {
     throw Error("cannot read the manifest " + path);
   }
+  if (in.peek() == 0xEF) // a UTF-8 byte order mark (spreadsheets write one)
+  {
+    char bom[3];
+    in.read(bom, 3);
+    if (!(bom[1] == static_cast<char>(0xBB) && bom[2] == static_cast<char>(0xBF)))
+    {
+      in.seekg(0);
+    }
+  }
   const std::vector<app::CsvRow> rows = app::ReadCsvRows(in);
   if (rows.empty() || rows[0].Fields.size() < 2 || rows[0].Fields[0] != "subject" ||
     rows[0].Fields[1] != "mesh")
@@ -295,6 +338,12 @@ std::vector<Subject> ReadManifest(const std::string& path)
     {
       throw Error(where + "subject id '" + subject.Id +
         "' is not a file name (use letters, digits, '-', '_', '.')");
+    }
+    if (subject.Id == "pipeline.json" || subject.Id == "reduction.json" ||
+      subject.Id.rfind("summary", 0) == 0)
+    {
+      throw Error(where + "subject id '" + subject.Id +
+        "' is the name of one of the batch's own files (pipeline.json, reduction.json, summary*)");
     }
     if (!ids.insert(subject.Id).second)
     {
@@ -430,7 +479,12 @@ Pipeline ParsePipeline(const nlohmann::json& json)
     throw Error("the pipeline has nothing to do (no repair and no steps)");
   }
   pipeline.Json = json;
-  pipeline.Hash = Fnv1a(json.dump());
+  // What a subject's outputs depend on: the repair, the steps and the reduced array (its
+  // moments); not the reduction's component count, which only the cohort fit uses.
+  nlohmann::json subjectPart = json;
+  subjectPart.erase("reduction");
+  subjectPart["reduce"] = pipeline.ReduceArray;
+  pipeline.Hash = Fnv1a(subjectPart.dump());
   return pipeline;
 }
 
@@ -462,6 +516,7 @@ nlohmann::json Record::ToJson() const
     json["statistics"].push_back(
       { entry.first, entry.second[0], entry.second[1], entry.second[2] });
   }
+  json["non_finite"] = this->NonFinite;
   json["count"] = this->Count;
   json["sum"] = this->Sum;
   json["products"] = this->Products;
@@ -482,7 +537,7 @@ Record Record::FromJson(const nlohmann::json& json)
   record.Genus = json.at("genus").get<long long>();
   for (const auto& entry : json.at("seconds"))
   {
-    record.Seconds.emplace_back(entry.at(0).get<std::string>(), entry.at(1).get<double>());
+    record.Seconds.emplace_back(entry.at(0).get<std::string>(), Number(entry.at(1)));
   }
   for (const auto& entry : json.at("outputs"))
   {
@@ -491,8 +546,9 @@ Record Record::FromJson(const nlohmann::json& json)
   for (const auto& entry : json.at("statistics"))
   {
     record.Statistics.push_back({ entry.at(0).get<std::string>(),
-      { { entry.at(1).get<double>(), entry.at(2).get<double>(), entry.at(3).get<double>() } } });
+      { { Number(entry.at(1)), Number(entry.at(2)), Number(entry.at(3)) } } });
   }
+  record.NonFinite = json.value("non_finite", 0LL);
   record.Count = json.at("count").get<long long>();
   record.Sum = json.at("sum").get<std::vector<double>>();
   record.Products = json.at("products").get<std::vector<double>>();
@@ -512,6 +568,8 @@ Record ProcessSubject(const Subject& subject, const Pipeline& pipeline, const st
     {
       throw Error("cannot create the folder " + subjectFolder);
     }
+    // The record goes first: until the new one is written, the subject is not complete.
+    vtksys::SystemTools::RemoveFile(subjectFolder + "/record.json");
     // Temporary files of a run that was killed while writing: never complete, always removable.
     vtksys::Directory listing;
     if (listing.Load(subjectFolder))
@@ -612,16 +670,26 @@ Record ProcessSubject(const Subject& subject, const Pipeline& pipeline, const st
       {
         continue;
       }
-      double low = array->GetVariantValue(0).ToDouble(), high = low, sum = 0.0;
+      // Over the finite values; NaN and infinities (masked vertices of a .func.gii) are counted.
+      double low = std::numeric_limits<double>::infinity(), high = -low, sum = 0.0;
+      vtkIdType finite = 0;
       for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
       {
         const double value = array->GetVariantValue(i).ToDouble();
+        if (!std::isfinite(value))
+        {
+          ++record.NonFinite;
+          continue;
+        }
         low = std::min(low, value);
         high = std::max(high, value);
         sum += value;
+        ++finite;
       }
+      const double nan = std::numeric_limits<double>::quiet_NaN();
       record.Statistics.push_back({ array->GetName(),
-        { { low, sum / static_cast<double>(array->GetNumberOfValues()), high } } });
+        { { finite ? low : nan, finite ? sum / static_cast<double>(finite) : nan,
+          finite ? high : nan } } });
     }
     if (!pipeline.ReduceArray.empty())
     {
@@ -632,7 +700,7 @@ Record ProcessSubject(const Subject& subject, const Pipeline& pipeline, const st
       if (rows < 0)
       {
         throw Error("the reduction's array " + pipeline.ReduceArray +
-          " is not in the output of the pipeline");
+          " is not in the output of the pipeline, or has values that are not finite");
       }
       record.Count = rows;
       record.Sum.assign(sum->GetPointer(0), sum->GetPointer(0) + sum->GetNumberOfValues());
@@ -648,10 +716,12 @@ Record ProcessSubject(const Subject& subject, const Pipeline& pipeline, const st
   }
   nlohmann::json json = record.ToJson();
   json["pipeline"] = pipeline.Hash;
+  json["inputs"] = InputStamp(subject);
   try
   {
     vtksys::SystemTools::MakeDirectory(subjectFolder);
-    WriteTextAtomically(subjectFolder + "/record.json", json.dump(1) + "\n");
+    WriteTextAtomically(subjectFolder + "/record.json",
+      json.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   }
   catch (const std::exception& error)
   {
@@ -675,7 +745,8 @@ bool ReadCompleteRecord(
   try
   {
     const nlohmann::json json = nlohmann::json::parse(in);
-    if (json.value("pipeline", "") != pipeline.Hash)
+    if (json.value("pipeline", "") != pipeline.Hash ||
+      json.value("inputs", "") != InputStamp(subject))
     {
       return false;
     }
@@ -708,7 +779,7 @@ void FitCohortReduction(
   reduction->SetDescriptorArrayName(pipeline.ReduceArray.c_str());
   reduction->SetNumberOfComponents(pipeline.ReduceComponents);
   reduction->SetKeepFraction(pipeline.ReduceKeepFraction);
-  Observed observed(std::function<void()>{});
+  Observed observed(nullptr);
   reduction->AddObserver(vtkCommand::ErrorEvent, observed.OnError);
   for (const Record& record : records)
   {

@@ -76,8 +76,18 @@ Scheduler::Scheduler(int* argc, char*** argv)
   // results do not depend on the thread count).
   if (this->Ranks > 1 && !std::getenv("OMP_NUM_THREADS"))
   {
+    // The ranks on this machine, as the launcher says (Open MPI, MPICH), else all of them.
+    int local = this->Ranks;
+    for (const char* variable : { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS" })
+    {
+      if (const char* value = std::getenv(variable))
+      {
+        local = std::max(1, std::atoi(value));
+        break;
+      }
+    }
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    omp_set_num_threads(static_cast<int>(std::max(1u, cores / static_cast<unsigned>(this->Ranks))));
+    omp_set_num_threads(static_cast<int>(std::max(1u, cores / static_cast<unsigned>(local))));
   }
 }
 
@@ -175,10 +185,29 @@ std::vector<nlohmann::json> Scheduler::Run(size_t n,
         int index = 0;
         std::string text;
         request >> hasResult >> index >> text;
-        if (hasResult)
+        if (hasResult && index >= 0 && static_cast<size_t>(index) < n)
         {
-          results[static_cast<size_t>(index)] = nlohmann::json::parse(text);
-          done(static_cast<size_t>(index), results[static_cast<size_t>(index)]);
+          // Whatever the result holds, the rank gets its next task: a result that does not
+          // parse or report is the task's failure, never a stalled rank.
+          nlohmann::json& result = results[static_cast<size_t>(index)];
+          try
+          {
+            result = nlohmann::json::parse(text);
+          }
+          catch (const std::exception& error)
+          {
+            result = nlohmann::json{ { "transfer_error",
+              std::string("the result of rank ") + std::to_string(source) + " for task " +
+                std::to_string(index) + " did not arrive intact: " + error.what() } };
+          }
+          try
+          {
+            done(static_cast<size_t>(index), result);
+          }
+          catch (const std::exception&)
+          {
+            // done only reports; the result stays for the caller.
+          }
         }
         int assign = -1;
         if (next < n)
@@ -195,6 +224,11 @@ std::vector<nlohmann::json> Scheduler::Run(size_t n,
     };
     while (next < n)
     {
+      this->Internal->Serve(false); // first the ranks that are waiting
+      if (next >= n)
+      {
+        break;
+      }
       const size_t mine = next++;
       results[mine] = run(mine);
       done(mine, results[mine]);
@@ -222,7 +256,8 @@ std::vector<nlohmann::json> Scheduler::Run(size_t n,
       break;
     }
     index = assign;
-    text = run(static_cast<size_t>(assign)).dump();
+    text = run(static_cast<size_t>(assign))
+             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     hasResult = 1;
   }
   return {};

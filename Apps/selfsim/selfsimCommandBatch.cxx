@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // selfsim batch MANIFEST -o OUT: a cohort through one pipeline, resumable, over MPI ranks or
-// shards (Documentation/Cohorts.md).
+// shards (README "Cohorts", Documentation/Algorithms.md §12.4–12.5).
 #include "selfsimApp.h"
 #include "selfsimBatch.h"
 
@@ -93,6 +93,28 @@ nlohmann::json PipelineJson(const BatchOptions& options)
   return json;
 }
 
+// A task's result as a record; one that did not arrive intact is the subject's failure.
+batch::Record RecordOf(const nlohmann::json& result, const std::string& subject)
+{
+  try
+  {
+    if (!result.contains("transfer_error"))
+    {
+      return batch::Record::FromJson(result);
+    }
+  }
+  catch (const std::exception&)
+  {
+  }
+  batch::Record failed;
+  failed.Subject = subject;
+  failed.Status = "failed";
+  failed.Error = result.is_object() && result.contains("transfer_error")
+    ? result["transfer_error"].get<std::string>()
+    : std::string("its result could not be read");
+  return failed;
+}
+
 std::string Clock(double seconds)
 {
   const long long s = static_cast<long long>(seconds + 0.5);
@@ -138,7 +160,7 @@ std::string Summary(const std::vector<batch::Record>& records)
   std::ostringstream out;
   out << std::setprecision(9);
   out << "subject,status,resumed,vertices,faces,components,boundary_edges,non_manifold_edges,"
-         "genus,seconds";
+         "genus,non_finite_values,seconds";
   for (const std::string& step : steps)
   {
     out << "," << step << "_seconds";
@@ -158,7 +180,8 @@ std::string Summary(const std::vector<batch::Record>& records)
     out << record.Subject << "," << record.Status << "," << (record.Resumed ? 1 : 0) << ","
         << record.Vertices << "," << record.Faces << "," << record.Components << ","
         << record.BoundaryEdges << "," << record.NonManifoldEdges << "," << record.Genus << ","
-        << std::fixed << std::setprecision(3) << total << std::defaultfloat << std::setprecision(9);
+        << record.NonFinite << "," << std::fixed << std::setprecision(3) << total
+        << std::defaultfloat << std::setprecision(9);
     for (const std::string& step : steps)
     {
       out << ",";
@@ -301,9 +324,17 @@ int RunBatch(const BatchOptions& options, int* argc, char*** argv)
   std::vector<batch::Record> records(subjects.size());
   std::vector<char> complete(subjects.size(), 0);
   nlohmann::json pending = nlohmann::json::array();
+  std::string fatal;
   if (root)
   {
-    WriteTextAtomically(options.Output + "/pipeline.json", pipeline.Json.dump(2) + "\n");
+    try
+    {
+      WriteTextAtomically(options.Output + "/pipeline.json", pipeline.Json.dump(2) + "\n");
+    }
+    catch (const std::exception& error)
+    {
+      fatal = error.what();
+    }
     for (size_t s : mine)
     {
       if (batch::ReadCompleteRecord(subjects[s], pipeline, options.Output, records[s]))
@@ -316,7 +347,17 @@ int RunBatch(const BatchOptions& options, int* argc, char*** argv)
       }
     }
   }
-  pending = nlohmann::json::parse(scheduler.Broadcast(pending.dump()));
+  const nlohmann::json plan = nlohmann::json::parse(
+    scheduler.Broadcast(nlohmann::json{ { "pending", pending }, { "fatal", fatal } }.dump()));
+  pending = plan["pending"];
+  if (!plan["fatal"].get<std::string>().empty())
+  {
+    if (root)
+    {
+      PrintError(plan["fatal"].get<std::string>());
+    }
+    return 1;
+  }
   std::unique_ptr<Progress> progress;
   if (root)
   {
@@ -335,18 +376,20 @@ int RunBatch(const BatchOptions& options, int* argc, char*** argv)
       const size_t s = pending[task].get<size_t>();
       return batch::ProcessSubject(subjects[s], pipeline, options.Output, poll).ToJson();
     },
-    [&](size_t, const nlohmann::json& result)
-    { progress->Report(batch::Record::FromJson(result)); });
+    [&](size_t task, const nlohmann::json& result)
+    { progress->Report(RecordOf(result, subjects[pending[task].get<size_t>()].Id)); });
   if (root)
   {
     for (size_t task = 0; task < pending.size(); ++task)
     {
-      records[pending[task].get<size_t>()] = batch::Record::FromJson(results[task]);
+      const size_t s = pending[task].get<size_t>();
+      records[s] = RecordOf(results[task], subjects[s].Id);
     }
   }
 
   // The cohort reduction: fitted from every subject's moments (manifest order), applied to each.
   std::string reductionNote;
+  bool reductionFailed = false;
   if (!pipeline.ReduceArray.empty())
   {
     if (shards > 1)
@@ -371,14 +414,15 @@ int RunBatch(const BatchOptions& options, int* argc, char*** argv)
       fitted = scheduler.Broadcast(fitted);
       if (fitted != "ok")
       {
+        reductionNote = "the cohort reduction was not fitted: " + fitted;
+        reductionFailed = true;
         if (root)
         {
-          PrintError(fitted);
+          vtksys::SystemTools::RemoveFile(options.Output + "/reduction.json"); // not a stale one
         }
-        return 1;
       }
       nlohmann::json reducible = nlohmann::json::array();
-      for (size_t s = 0; s < subjects.size() && root; ++s)
+      for (size_t s = 0; s < subjects.size() && root && !reductionFailed; ++s)
       {
         if (records[s].Status == "ok")
         {
@@ -410,7 +454,14 @@ int RunBatch(const BatchOptions& options, int* argc, char*** argv)
         for (size_t task = 0; task < reducible.size(); ++task)
         {
           batch::Record& record = records[reducible[task].get<size_t>()];
-          const std::string error = applied[task].value("error", "");
+          const nlohmann::json& result = applied[task];
+          std::string error = result.contains("transfer_error")
+            ? result["transfer_error"].get<std::string>()
+            : result.value("error", "");
+          if (error.empty() && !(result.contains("output") && result.contains("size")))
+          {
+            error = "its result could not be read";
+          }
           if (!error.empty())
           {
             record.Status = "failed";
@@ -440,14 +491,30 @@ int RunBatch(const BatchOptions& options, int* argc, char*** argv)
   const std::string summary = shards > 1 ? options.Output + "/summary.shard" +
       std::to_string(shard) + "of" + std::to_string(shards) + ".csv"
                                          : options.Output + "/summary.csv";
-  WriteTextAtomically(summary, Summary(rows));
+  try
+  {
+    WriteTextAtomically(summary, Summary(rows));
+  }
+  catch (const std::exception& error)
+  {
+    PrintError(error.what());
+    return 1;
+  }
+  if (reductionFailed)
+  {
+    PrintError(reductionNote);
+  }
   if (!options.Quiet)
   {
     std::cerr << "selfsim: wrote " << summary << "\n";
-    if (!reductionNote.empty())
+    if (!reductionNote.empty() && !reductionFailed)
     {
       std::cerr << "selfsim batch: " << reductionNote << "\n";
     }
+  }
+  if (reductionFailed && !failed)
+  {
+    return 3;
   }
   if (failed)
   {
@@ -472,7 +539,7 @@ Runner AddBatchCommand(CLI::App& parent, int* argc, char*** argv)
     ->required();
   command->add_option("-o,--output", options->Output, "Output folder")->required();
   command->add_option("--pipeline", options->PipelineFile,
-    "Pipeline JSON (repair, steps, reduction: Documentation/Cohorts.md); instead of the options "
+    "Pipeline JSON (repair, steps, reduction: README \"Cohorts\"); instead of the options "
     "below");
   command->add_option("--steps", options->Steps,
     "Comma-separated steps: sdf, ssds, eigen, hks, wks (each writes OUT/<subject>/<step>.vtp)");

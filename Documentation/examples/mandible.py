@@ -13,15 +13,18 @@ with empty sockets).
   share of the ramus (y > 5 mm) marked, and how much of the other side's first molar lights up.
 - Corresponding landmarks on the three mandibles (both condyle tops, the chin, both gonial
   angles), chosen by the rules in landmarks() in each model's own frame (all three have z up,
-  left-right along x, the rami towards +y or -y, found from the condyles) and saved as mandible_landmarks.csv next to this
-  script (mesh, vertex, set); then `selfsim study sensitivity` ranks the ring descriptors by how
+  left-right along x, the rami towards +y or -y, found from the condyles), kept as
+  mandible_landmarks.csv next to this script (mesh, vertex, set; a run writes
+  OUT_PREFIX_landmarks.csv and says when the rules choose other points); then
+  `selfsim study sensitivity` ranks the ring descriptors by how
   well they tell the landmarks apart across the three subjects.
 
 Exits 3 when the molar map's similar vertices are not at least 1.5 times as often on tooth
 crowns as the mesh's vertices are, when it marks more than 5% of the ramus, or when less than
 half of the other side's first molar lights up.
 Writes OUT_PREFIX_thickness.png (SDF, mm), OUT_PREFIX_molar.png (the molar map) and
-OUT_PREFIX_landmarks.png, and with --study OUT_PREFIX_sensitivity.csv.
+OUT_PREFIX_landmarks.png and OUT_PREFIX_landmarks.csv, and with --study
+OUT_PREFIX_sensitivity.csv.
 
 Usage: PYTHONPATH=build/release/lib/python3/dist-packages \\
        xvfb-run -a /usr/bin/python3 Documentation/examples/mandible.py OUT_PREFIX \\
@@ -241,23 +244,23 @@ def main(argv):
 
     # Corresponding landmarks on the three subjects, saved, and the sensitivity study.
     chosen = [landmarks(vtk_to_numpy(m.GetPoints().GetData()).astype(np.float64)) for m in meshes]
-    with open(LANDMARKS + ".new", "w") as out:
+    # Written beside the other outputs and compared with the copy kept in the repository (the
+    # study reads the kept one, so that it is the same points wherever it runs).
+    found = args.prefix + "_landmarks.csv"
+    with open(found, "w") as out:
         out.write("mesh,vertex,set\n")
         for index, points_of in enumerate(chosen):
             for name in sorted(points_of):
                 out.write("%s,%d,%s\n" % (MANDIBLES[index], points_of[name], name))
-    if not os.path.exists(LANDMARKS):
-        os.rename(LANDMARKS + ".new", LANDMARKS)
-    elif open(LANDMARKS).read() != open(LANDMARKS + ".new").read():
-        print("note: the landmarks differ from %s (kept: %s.new)" % (LANDMARKS, LANDMARKS))
-    else:
-        os.remove(LANDMARKS + ".new")
+    kept = LANDMARKS if os.path.exists(LANDMARKS) else found
+    if open(kept).read() != open(found).read():
+        print("note: the rules now choose other landmarks than %s (see %s)" % (LANDMARKS, found))
     render(meshes, args.prefix + "_landmarks.png", markers=chosen,
            titles=["ArtiSynth jaw", "ArtiSynth VKH", "OpenMandible"])
     if args.study:
         command = [args.selfsim or "selfsim", "study", "sensitivity"] + \
             [os.path.join(SHARED, m) for m in MANDIBLES] + \
-            ["--points", LANDMARKS, "-o", args.prefix + "_sensitivity.csv", "-q"]
+            ["--points", kept, "-o", args.prefix + "_sensitivity.csv", "-q"]
         subprocess.run(command, check=True)
         print(open(args.prefix + "_sensitivity.csv").read())
     return 3 if share < 1.5 * float(crowns.mean()) or ramus_share > 0.05 or other < 0.5 else 0

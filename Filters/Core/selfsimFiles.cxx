@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace selfsim
@@ -13,7 +15,16 @@ namespace selfsim
 
 std::string TemporaryPath(const std::string& path)
 {
-  return path + ".tmp." + std::to_string(::getpid());
+  // Unique across machines sharing a folder (shards in containers may share a pid) and across
+  // threads of one process.
+  static std::atomic<unsigned> counter{ 0 };
+  char host[256] = "host";
+  if (::gethostname(host, sizeof(host) - 1) != 0)
+  {
+    std::strcpy(host, "host");
+  }
+  host[sizeof(host) - 1] = '\0';
+  return path + ".tmp." + host + "." + std::to_string(::getpid()) + "." + std::to_string(counter++);
 }
 
 void ReplaceWithTemporary(const std::string& temporary, const std::string& path)

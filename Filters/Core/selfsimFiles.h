@@ -13,13 +13,14 @@
 namespace selfsim
 {
 
-/// Writes text to path atomically: a temporary file next to it (PATH.tmp.<pid>), then a
+/// Writes text to path atomically: a temporary file next to it (TemporaryPath), then a
 /// rename over it, so a reader never sees half a file. Throws selfsim::Error with a message for
 /// the user when the file cannot be written.
 SELFSIMCORE_EXPORT void WriteTextAtomically(const std::string& path, const std::string& text);
 
-/// The temporary file an atomic write of path goes through (PATH.tmp.<pid>, in path's folder so
-/// that the rename stays on one file system).
+/// The temporary file an atomic write of path goes through: PATH.tmp.<host>.<pid>.<n>, in path's
+/// folder so that the rename stays on one file system, unique across machines, processes and
+/// calls.
 SELFSIMCORE_EXPORT std::string TemporaryPath(const std::string& path);
 
 /// Renames a finished temporary file over path (atomic on POSIX). Throws selfsim::Error, after

@@ -179,8 +179,8 @@ int KeptCount(const Eigen::VectorXd& eigenvalues, const ReductionOptions& option
 }
 // The covariance's eigenvalues (largest first, into transform) and the components the options
 // keep (unsigned, into transform.Components); returns how many.
-int KeepPrincipalComponents(
-  const Eigen::MatrixXd& covariance, const ReductionOptions& options, DescriptorTransform& transform)
+int KeepPrincipalComponents(const Eigen::MatrixXd& covariance, const ReductionOptions& options,
+  DescriptorTransform& transform)
 {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
   transform.Eigenvalues = eigen.eigenvalues().reverse().cwiseMax(0.0);

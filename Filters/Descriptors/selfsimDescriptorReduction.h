@@ -150,7 +150,7 @@ struct SELFSIMDESCRIPTORS_EXPORT DescriptorMoments
  * Fits a PCA transform from moments (Count ≥ 2): mean Σx/n, covariance Σxxᵀ/n − x̄x̄ᵀ, the same
  * keep rule and largest-loading sign rule as FitDescriptorTransform without orientation; each
  * kept coordinate is normalised by the percentile bins of a normal distribution of its variance
- * (the values have not been kept to rank: edges at 0, ±0.524, ±1.282 and ±3 standard
+ * (the values have not been kept to rank: edges at ±0.524, ±1.282 and ±3 standard
  * deviations, linear in each bin). Deterministic.
  */
 SELFSIMDESCRIPTORS_EXPORT DescriptorTransform FitTransformFromMoments(

@@ -10,6 +10,8 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <cmath>
+
 vtkStandardNewMacro(vtkCohortReduction);
 
 struct vtkCohortReduction::Moments
@@ -39,6 +41,24 @@ vtkDataArray* Descriptor(vtkPolyData* mesh, const char* name)
   return mesh && name && *name ? mesh->GetPointData()->GetArray(name) : nullptr;
 }
 
+// How many vertices have a value that is NaN or infinite.
+vtkIdType NonFiniteRows(vtkDataArray* array)
+{
+  vtkIdType count = 0;
+  for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+  {
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      if (!std::isfinite(array->GetComponent(t, c)))
+      {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
 Eigen::MatrixXd Rows(vtkDataArray* array)
 {
   Eigen::MatrixXd X(array->GetNumberOfTuples(), array->GetNumberOfComponents());
@@ -61,6 +81,12 @@ int vtkCohortReduction::AddMesh(vtkPolyData* mesh)
     vtkErrorMacro(<< "The mesh has no point array '"
                   << (this->DescriptorArrayName ? this->DescriptorArrayName : "")
                   << "' (set DescriptorArrayName to the descriptor to reduce).");
+    return 0;
+  }
+  if (const vtkIdType bad = NonFiniteRows(array))
+  {
+    vtkErrorMacro(<< "The descriptor has values that are NaN or infinite at " << bad
+                  << " vertices: the moments would be too.");
     return 0;
   }
   try
@@ -87,6 +113,12 @@ vtkIdType vtkCohortReduction::ComputeMoments(
   {
     vtkGenericWarningMacro(<< "No point array '" << (arrayName ? arrayName : "")
                            << "' to compute moments of.");
+    return -1;
+  }
+  if (const vtkIdType bad = NonFiniteRows(array))
+  {
+    vtkGenericWarningMacro(<< "The point array '" << arrayName << "' has values that are NaN or "
+                           << "infinite at " << bad << " vertices: no moments.");
     return -1;
   }
   selfsim::DescriptorMoments moments;

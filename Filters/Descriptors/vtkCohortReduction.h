@@ -65,12 +65,14 @@ public:
   void Initialize();
 
   /// Adds the moments of mesh's descriptor array. Returns 0 (with an error) when the array is
-  /// missing or its component count differs from the meshes before.
+  /// missing, has NaN or infinite values, or its component count differs from the meshes
+  /// before.
   int AddMesh(vtkPolyData* mesh);
 
   /**
    * The moments of mesh's array arrayName: sum gets d values Σx, products d×d values Σxxᵀ (row
-   * by row). Returns the row count, or −1 (with an error) when the array is missing.
+   * by row). Returns the row count, or −1 (with a warning: it is static) when the array is
+   * missing or has NaN or infinite values.
    */
   static vtkIdType ComputeMoments(
     vtkPolyData* mesh, const char* arrayName, vtkDoubleArray* sum, vtkDoubleArray* products);

@@ -1,6 +1,7 @@
 # Public VTK classes (wrapped for Python, installed).
 set(classes
   vtkFreeSurferAnnotationReader
+  vtkFreeSurferAnnotationWriter
   vtkFreeSurferMorphometryReader
   vtkFreeSurferSurfaceReader
   vtkFreeSurferSurfaceWriter
@@ -20,7 +21,8 @@ set(bridge_classes
   selfsimMultiScaleArrays
   selfsimPolyDataConversion)
 
-# Numerical kernels of this module (namespace selfsim, Eigen types, no VTK): private.
+# Numerical kernels of this module (namespace selfsim, Eigen types, no VTK) and the private VTK
+# glue of the GIfTI classes (selfsimGiftiPolyData): private.
 set(private_sources
   selfsimFreeSurfer.cxx
   selfsimGifti.cxx

@@ -381,21 +381,29 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
   {
     return path + " has no colour table";
   }
-  if (!ReadInt(in, version) || version >= 0)
-  {
-    return path + " has a colour table in the old format, which is not read";
-  }
-  if (version != -2)
-  {
-    return path + " has a colour table of version " + std::to_string(-version) +
-      " (version 2 is read)";
-  }
-  std::int32_t rows = 0, entries = 0;
-  std::string original;
-  if (!ReadInt(in, rows) || rows < 0 || !ReadString(in, original) || !ReadInt(in, entries) ||
-    entries < 0)
+  if (!ReadInt(in, version))
   {
     return path + " is truncated in its colour table header";
+  }
+  // Version 2 starts with −2; the old format with its (positive) entry count, and its rows are
+  // the entries in order.
+  const bool old = version >= 0;
+  if (!old && version != -2)
+  {
+    return path + " has a colour table of version " + std::to_string(-version) +
+      " (versions 1 and 2 are read)";
+  }
+  std::int32_t rows = old ? version : 0, entries = old ? version : 0;
+  std::string original;
+  if (old ? !ReadString(in, original)
+          : (!ReadInt(in, rows) || rows < 0 || !ReadString(in, original) || !ReadInt(in, entries) ||
+              entries < 0))
+  {
+    return path + " is truncated in its colour table header";
+  }
+  if (rows > (1 << 20) || entries > (1 << 20))
+  {
+    return path + " has a colour table of more than 2^20 rows (a damaged file?)";
   }
   FreeSurferAnnotation read;
   read.Names.assign(static_cast<size_t>(rows), std::string());
@@ -403,10 +411,10 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
   std::vector<std::int32_t> rowColour(static_cast<size_t>(rows), -1);
   for (std::int32_t e = 0; e < entries; ++e)
   {
-    std::int32_t row = 0, r = 0, g = 0, b = 0, t = 0;
+    std::int32_t row = e, r = 0, g = 0, b = 0, t = 0;
     std::string name;
-    if (!ReadInt(in, row) || !ReadString(in, name) || !ReadInt(in, r) || !ReadInt(in, g) ||
-      !ReadInt(in, b) || !ReadInt(in, t))
+    if ((!old && !ReadInt(in, row)) || !ReadString(in, name) || !ReadInt(in, r) ||
+      !ReadInt(in, g) || !ReadInt(in, b) || !ReadInt(in, t))
     {
       return path + " is truncated in its colour table (entry " + std::to_string(e) + ")";
     }
@@ -441,5 +449,68 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
   }
   annotation = std::move(read);
   return {};
+}
+
+namespace
+{
+void WriteString(std::ostream& out, const std::string& text)
+{
+  WriteInt(out, static_cast<std::int32_t>(text.size() + 1));
+  out.write(text.c_str(), static_cast<std::streamsize>(text.size() + 1));
+}
+} // namespace
+
+std::string WriteFreeSurferAnnotation(
+  const FreeSurferAnnotation& annotation, const std::string& path)
+{
+  const size_t rows = annotation.Names.size();
+  if (annotation.Colours.size() != rows)
+  {
+    return "the annotation has " + std::to_string(rows) + " names and " +
+      std::to_string(annotation.Colours.size()) + " colours";
+  }
+  std::vector<std::int32_t> packed(rows);
+  std::unordered_map<std::int32_t, size_t> rowOf;
+  for (size_t row = 0; row < rows; ++row)
+  {
+    const auto& c = annotation.Colours[row];
+    packed[row] = c[0] + 256 * c[1] + 65536 * c[2];
+    if (!rowOf.emplace(packed[row], row).second)
+    {
+      return "rows " + std::to_string(rowOf[packed[row]]) + " and " + std::to_string(row) +
+        " of the table have the same colour (FreeSurfer tells structures apart by colour)";
+    }
+  }
+  std::ostringstream out;
+  WriteInt(out, static_cast<std::int32_t>(annotation.Labels.size()));
+  for (size_t v = 0; v < annotation.Labels.size(); ++v)
+  {
+    const int label = annotation.Labels[v];
+    if (label < -1 || label >= static_cast<int>(rows))
+    {
+      return "vertex " + std::to_string(v) + " has the label " + std::to_string(label) +
+        ", outside the table's rows 0.." + std::to_string(static_cast<int>(rows) - 1) +
+        " (and -1 for none)";
+    }
+    WriteInt(out, static_cast<std::int32_t>(v));
+    // Unlabeled vertices get the colour 0, as FreeSurfer and nibabel write them.
+    WriteInt(out, label < 0 ? 0 : packed[static_cast<size_t>(label)]);
+  }
+  WriteInt(out, 1);  // a colour table follows
+  WriteInt(out, -2); // version 2
+  WriteInt(out, static_cast<std::int32_t>(rows));
+  WriteString(out, "SelfSim");
+  WriteInt(out, static_cast<std::int32_t>(rows));
+  for (size_t row = 0; row < rows; ++row)
+  {
+    const auto& c = annotation.Colours[row];
+    WriteInt(out, static_cast<std::int32_t>(row));
+    WriteString(out, annotation.Names[row]);
+    WriteInt(out, c[0]);
+    WriteInt(out, c[1]);
+    WriteInt(out, c[2]);
+    WriteInt(out, 255 - c[3]);
+  }
+  return WriteAtomically(out.str(), path);
 }
 } // namespace selfsim

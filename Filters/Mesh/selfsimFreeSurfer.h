@@ -88,13 +88,24 @@ struct FreeSurferAnnotation
 };
 
 /**
- * Reads an annotation with the colour table of version 2 (what FreeSurfer and nibabel write):
- * the vertex count, (vertex, packed colour) pairs, then the table; a vertex's structure is the
- * row whose colour R + 256·G + 65536·B it has. Returns "" or what is wrong: no such file, a
- * truncated file, a vertex index out of range, no colour table, the old table format.
+ * Reads an annotation: the vertex count, (vertex, packed colour) pairs, then the colour table,
+ * of version 2 (what FreeSurfer and nibabel write: rows, the original table's name, entries of
+ * row, name, R, G, B, transparency) or of the old format (the entry count, the name, entries of
+ * name, R, G, B, transparency in row order); a vertex's structure is the row whose colour
+ * R + 256·G + 65536·B it has. Returns "" or what is wrong: no such file, a truncated file, a
+ * vertex index out of range, no colour table, another table version.
  */
 SELFSIMMESH_EXPORT std::string ReadFreeSurferAnnotation(
   const std::string& path, FreeSurferAnnotation& annotation);
+
+/**
+ * Writes an annotation with a version-2 colour table, atomically; unlabeled vertices (−1) get
+ * the colour 0. Returns "" or what is wrong: a label outside the table, two rows of one colour
+ * (FreeSurfer tells structures apart by colour), names and colours of different counts, a file
+ * that cannot be written.
+ */
+SELFSIMMESH_EXPORT std::string WriteFreeSurferAnnotation(
+  const FreeSurferAnnotation& annotation, const std::string& path);
 } // namespace selfsim
 
 #endif

@@ -97,7 +97,12 @@ FILE* CreateTemporary(TemporaryFile& file)
     return nullptr;
   }
   file.Path = name.data();
-  return ::fdopen(descriptor, "wb");
+  FILE* stream = ::fdopen(descriptor, "wb");
+  if (!stream)
+  {
+    ::close(descriptor);
+  }
+  return stream;
 }
 
 // Inflates a gzip file into a new temporary file; "" or what is wrong.
@@ -264,8 +269,8 @@ std::string ParseAsciiData(const std::string& xml, int index, int indexOrder, Gi
   for (int found = -1; found < index; ++found)
   {
     at = xml.find("<Data", at);
-    while (
-      at != std::string::npos && xml[at + 5] != '>' && xml[at + 5] != '/' && xml[at + 5] != ' ')
+    while (at != std::string::npos && at + 5 < xml.size() && xml[at + 5] != '>' &&
+      xml[at + 5] != '/' && !std::isspace(static_cast<unsigned char>(xml[at + 5])))
     {
       at = xml.find("<Data", at + 5); // <DataArray, <DataSpace
     }

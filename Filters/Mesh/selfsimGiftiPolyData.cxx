@@ -26,7 +26,9 @@ std::string GiftiPointArrayName(const GiftiDataArray& array, vtkPointData* point
   {
     name = name.substr(slash + 1);
   }
-  if (name.find('.') != std::string::npos)
+  // A FreeSurfer file name (lh.sulc, rh.thickness) names the array by its extension; any other
+  // name (SDF_0.5) is kept.
+  if ((name.rfind("lh.", 0) == 0 || name.rfind("rh.", 0) == 0) && name.size() > 3)
   {
     name = vtkFreeSurferMorphometryReader::DefaultArrayName(name.c_str());
   }

@@ -24,7 +24,7 @@ bool IsGiftiVertexData(const GiftiDataArray& array);
 
 /**
  * The point-array name of a data array: its metadata Name (a path's base name; a FreeSurfer
- * file name such as lh.sulc gives its extension, `Sulc`), else after its intent (`Shape`,
+ * file name, lh.* or rh.*, gives its extension: lh.sulc → `Sulc`), else after its intent (`Shape`,
  * `Label`, `Data`); made unique among the arrays already in pointData by a number.
  */
 std::string GiftiPointArrayName(const GiftiDataArray& array, vtkPointData* pointData);

@@ -322,6 +322,7 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
   }
 
   // 3. The largest component (through shared vertices), by union-find over the kept faces.
+  std::vector<char> droppedWithComponent(static_cast<size_t>(numberOfVertices), 0);
   if (options.KeepLargestComponent && !faces.empty())
   {
     std::vector<int> parent(static_cast<size_t>(numberOfVertices));
@@ -374,6 +375,14 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
     }
     faces.swap(kept);
     result.FaceSource.swap(keptSource);
+    // The other components' vertices go with them (they are not unreferenced input points).
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      if (representative[v] == v && find(v) != largest)
+      {
+        droppedWithComponent[v] = 1;
+      }
+    }
   }
 
   // 4. Vertices: keep representatives, and unreferenced ones unless asked to drop them.
@@ -388,8 +397,8 @@ RepairResult RepairMesh(const VertexMatrix& V, const FaceMatrix& F, const Repair
   std::vector<int> newIndex(static_cast<size_t>(numberOfVertices), -1);
   for (int v = 0; v < numberOfVertices; ++v)
   {
-    const bool keep =
-      representative[v] == v && (referenced[v] || !options.RemoveUnreferencedVertices);
+    const bool keep = representative[v] == v && !droppedWithComponent[v] &&
+      (referenced[v] || !options.RemoveUnreferencedVertices);
     if (keep)
     {
       newIndex[v] = static_cast<int>(result.VertexSource.size());

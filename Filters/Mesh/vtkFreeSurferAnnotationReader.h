@@ -5,8 +5,8 @@
  * surface it was made for: a label per vertex and the label table.
  *
  * The format (big-endian; Documentation/Algorithms.md §12.1): the vertex count, (vertex, packed
- * colour) pairs, then a colour table of version 2 (names, R, G, B, transparency); a vertex
- * belongs to the table row whose colour R + 256·G + 65536·B it has.
+ * colour) pairs, then a colour table of version 2 or of the old format (names, R, G, B,
+ * transparency); a vertex belongs to the table row whose colour R + 256·G + 65536·B it has.
  *
  * Output: the input with
  * - point `ArrayName` (int, 1 component): the row of the table, −1 for a vertex in none;
@@ -14,9 +14,9 @@
  * - field `<ArrayName>Colours` (unsigned char, 4 components RGBA, one tuple per row).
  *
  * @warning The file must have one vertex per point of the input. A truncated file, a vertex out
- * of range, a missing or old-format colour table, or a count that does not match gives an error
- * and an empty output.
- * @sa vtkFreeSurferSurfaceReader vtkFreeSurferMorphometryReader
+ * of range, a missing colour table or one of another version, or a count that does not match gives
+ * an error and an empty output.
+ * @sa vtkFreeSurferSurfaceReader vtkFreeSurferMorphometryReader vtkFreeSurferAnnotationWriter
  */
 #ifndef vtkFreeSurferAnnotationReader_h
 #define vtkFreeSurferAnnotationReader_h

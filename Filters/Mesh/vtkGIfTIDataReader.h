@@ -9,7 +9,8 @@
  * point set or triangle array, of the stored type, one component per column, named as
  * vtkGIfTIReader names it (nilearn's fsaverage sulc → `Sulc`), or ArrayName when the file has
  * one data array; the label table, when there is one, as the field arrays `GIfTILabelKeys`,
- * `GIfTILabelNames` and `GIfTILabelColours` (see vtkGIfTIReader).
+ * `GIfTILabelNames` and `GIfTILabelColours` (see vtkGIfTIReader), which replace a table the input
+ * carries. A point array of the input with the same name is replaced too.
  *
  * @warning Every data array must have one row per input point (else the file was made for
  * another surface or hemisphere): an error and an empty output, as for a file with no data

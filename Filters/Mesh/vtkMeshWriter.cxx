@@ -44,18 +44,27 @@ bool IsGiftiName(const char* fileName)
   return endsWith(".gii") || endsWith(".gii.gz");
 }
 
-// FreeSurfer surfaces are named after the surface (lh.white, rh.pial.T1, lh.sphere.reg).
+bool IsVtkExtension(const std::string& extension)
+{
+  return extension == ".vtp" || extension == ".vtk" || extension == ".ply" || extension == ".obj" ||
+    extension == ".stl" || extension == ".off";
+}
+
+// FreeSurfer surfaces are named after the surface (lh.white, rh.pial.T1, lh.sphere.reg); a name
+// that ends in a VTK format's extension (lh.white.vtp) is that format.
 bool IsFreeSurferName(const char* fileName)
 {
   const std::string name =
     vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameName(fileName ? fileName : ""));
-  if (name.rfind("lh.", 0) != 0 && name.rfind("rh.", 0) != 0)
+  if ((name.rfind("lh.", 0) != 0 && name.rfind("rh.", 0) != 0) ||
+    IsVtkExtension(LowerExtension(fileName)))
   {
     return false;
   }
-  for (const char* surface : { ".white", ".pial", ".inflated", ".sphere", ".orig", ".smoothwm" })
+  for (const std::string surface : { "white", "pial", "inflated", "sphere", "orig", "smoothwm" })
   {
-    if (name.find(surface) == 2)
+    if (name.compare(3, surface.size(), surface) == 0 &&
+      (name.size() == 3 + surface.size() || name[3 + surface.size()] == '.'))
     {
       return true;
     }
@@ -85,9 +94,7 @@ int vtkMeshWriter::FillInputPortInformation(int, vtkInformation* info)
 bool vtkMeshWriter::CanWriteFileExtension(const char* fileName)
 {
   const std::string extension = LowerExtension(fileName);
-  return extension == ".vtp" || extension == ".vtk" || extension == ".ply" || extension == ".obj" ||
-    extension == ".stl" || extension == ".off" || IsGiftiName(fileName) ||
-    IsFreeSurferName(fileName);
+  return IsVtkExtension(extension) || IsGiftiName(fileName) || IsFreeSurferName(fileName);
 }
 
 void vtkMeshWriter::WriteData()

@@ -40,7 +40,8 @@ public:
   ///@}
 
   ///@{
-  /// Binary output for formats that offer both (.vtp, .vtk, .ply, .stl). Default on.
+  /// Binary output for formats that offer both (.vtp, .vtk, .ply, .stl; GIfTI: GZipBase64Binary,
+  /// else ASCII). Default on.
   vtkSetMacro(Binary, vtkTypeBool);
   vtkGetMacro(Binary, vtkTypeBool);
   vtkBooleanMacro(Binary, vtkTypeBool);

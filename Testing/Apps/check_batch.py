@@ -15,7 +15,7 @@ import subprocess
 import sys
 import time
 
-selfsim, data, scratch = sys.argv[1:4]
+selfsim, data, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
 mpirun = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] else None
 root = os.path.join(scratch, "batch")
 shutil.rmtree(root, ignore_errors=True)
@@ -27,18 +27,20 @@ def fail(message):
     sys.exit(1)
 
 
-# A per-vertex GIfTI data file for the hand (810 vertices), written by hand in ASCII.
-values = " ".join("%.6g" % (0.001 * i) for i in range(810))
+# A per-vertex GIfTI data file for the hand (810 vertices), written by hand in ASCII, with two
+# masked (NaN) vertices as a .func.gii may have.
+values = " ".join("nan" if i in (5, 6) else "%.6g" % (0.001 * i) for i in range(810))
 with open(os.path.join(root, "hand.thickness.func.gii"), "w") as out:
     out.write('<?xml version="1.0" encoding="UTF-8"?>\n<GIFTI Version="1.0" NumberOfDataArrays="1">'
               '<DataArray Intent="NIFTI_INTENT_SHAPE" DataType="NIFTI_TYPE_FLOAT32" '
               'ArrayIndexingOrder="RowMajorOrder" Dimensionality="1" Dim0="810" '
               'Encoding="ASCII" Endian="LittleEndian" ExternalFileName="" ExternalFileOffset="">'
               '<Data>%s</Data></DataArray></GIFTI>\n' % values)
-with open(os.path.join(root, "manifest.csv"), "w") as out:
+shutil.copy(os.path.join(data, "joint.off"), os.path.join(root, "joint.off"))
+with open(os.path.join(root, "manifest.csv"), "w", encoding="utf-8-sig") as out:  # with a BOM
     out.write("subject,mesh,Thickness\n")
     out.write("hand,%s/hand_lowres.obj,hand.thickness.func.gii\n" % data)
-    out.write("joint,%s/joint.off,\n" % data)
+    out.write("joint,joint.off,\n")
     out.write("man,%s/human_man.obj,\n" % data)
     out.write("missing,%s/no_such_mesh.obj,\n" % data)
     out.write("strips,%s/hand_lowres_strips.vtp,\n" % data)
@@ -99,6 +101,8 @@ if "no_such_mesh.obj" not in rows["missing"]["error"] or "no such file" not in r
     fail("the failed subject's error is not reported: %s" % rows["missing"]["error"])
 if not rows["hand"]["Thickness_max"] or abs(float(rows["hand"]["Thickness_max"]) - 0.809) > 1e-6:
     fail("the manifest's data column did not reach the output: %s" % rows["hand"])
+if rows["hand"]["non_finite_values"] != "2":
+    fail("the masked vertices are not counted: %s" % rows["hand"]["non_finite_values"])
 if rows["joint"]["genus"] != "2" or rows["man"]["vertices"] != "6890":
     fail("validation counts: %s %s" % (rows["joint"]["genus"], rows["man"]["vertices"]))
 for s in ("hand", "joint", "man", "strips"):
@@ -123,7 +127,26 @@ with open(os.path.join(serial, "summary.csv")) as f:
     resumed = {row["subject"]: row["resumed"] for row in csv.DictReader(f)}
 if resumed["joint"] != "0" or resumed["man"] != "1":
     fail("an incomplete subject was not run again: %s" % resumed)
-print("ok: resumed runs skip complete subjects and redo incomplete ones")
+# An input changed (rewritten, so a new modification time): only its subject runs again.
+time.sleep(0.05)
+shutil.copy(os.path.join(data, "joint.off"), os.path.join(root, "joint.off"))
+batch(serial)
+with open(os.path.join(serial, "summary.csv")) as f:
+    resumed = {row["subject"]: row["resumed"] for row in csv.DictReader(f)}
+if resumed["joint"] != "0" or resumed["hand"] != "1":
+    fail("a subject whose mesh changed was not run again: %s" % resumed)
+# Another component count: the subjects are complete, only the reduction is fitted again.
+with open(os.path.join(root, "pipeline4.json"), "w") as out:
+    out.write(open(pipeline).read().replace('"components": 3', '"components": 4'))
+result = subprocess.run([selfsim, "batch", manifest, "-o", serial, "--pipeline",
+                         os.path.join(root, "pipeline4.json"), "-q"], capture_output=True,
+                        text=True)
+with open(os.path.join(serial, "summary.csv")) as f:
+    resumed = {row["subject"]: row["resumed"] for row in csv.DictReader(f)}
+if set(resumed[s] for s in ("hand", "joint", "man", "strips")) != {"1"}:
+    fail("a new component count ran the subjects again: %s" % resumed)
+batch(serial)  # back to 3 components for the comparisons below
+print("ok: resumed runs skip complete subjects and redo incomplete or changed ones")
 
 # Killed halfway (SIGKILL), then resumed: the same bytes as the serial run, no temporary files.
 killed = os.path.join(root, "killed")
@@ -175,4 +198,11 @@ result = subprocess.run([selfsim, "batch", os.path.join(root, "twice.csv"), "-o"
                         text=True)
 if result.returncode != 2 or "appears twice" not in result.stderr:
     fail("duplicate subject ids: %s" % result.stderr)
+with open(os.path.join(root, "reserved.csv"), "w") as out:
+    out.write("subject,mesh\nsummary,%s/joint.off\n" % data)
+result = subprocess.run([selfsim, "batch", os.path.join(root, "reserved.csv"), "-o",
+                         os.path.join(root, "bad"), "--steps", "sdf"], capture_output=True,
+                        text=True)
+if result.returncode != 2 or "own files" not in result.stderr:
+    fail("a reserved subject id: %s" % result.stderr)
 print("ok: bad manifests and pipelines")

@@ -11,8 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <vtksys/SystemTools.hxx>
+
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -286,6 +289,7 @@ TEST(FreeSurferSurfaceWriter, WritesBackWhatWasReadByteForByte)
 }
 
 #include "vtkFreeSurferAnnotationReader.h"
+#include "vtkFreeSurferAnnotationWriter.h"
 
 #include <vtkUnsignedCharArray.h>
 
@@ -312,7 +316,7 @@ struct AnnotationBytes
 
 /// Four vertices: 0 and 2 "gyrus" (colour 10, 20, 30), 1 "sulcus" (200, 0, 5), 3 unlabeled; the
 /// table (version 2) optionally left out.
-std::vector<char> Annotation(bool table = true, int vertexOf3 = 3)
+std::vector<char> Annotation(bool table = true, int vertexOf3 = 3, bool oldTable = false)
 {
   AnnotationBytes file;
   const std::int32_t gyrus = 10 + 256 * 20 + 65536 * 30, sulcus = 200 + 65536 * 5;
@@ -327,18 +331,29 @@ std::vector<char> Annotation(bool table = true, int vertexOf3 = 3)
   {
     return file.Bytes;
   }
-  file.Int(1);  // has a table
-  file.Int(-2); // version 2
-  file.Int(2);  // rows
-  file.String("NOFILE");
-  file.Int(2); // entries
-  file.Int(0);
+  file.Int(1); // has a table
+  if (oldTable)
+  {
+    file.Int(2); // the old format: the entry count, the name, then name, R, G, B, T per row
+    file.String("NOFILE");
+  }
+  else
+  {
+    file.Int(-2); // version 2
+    file.Int(2);  // rows
+    file.String("NOFILE");
+    file.Int(2); // entries
+    file.Int(0);
+  }
   file.String("gyrus");
   for (int value : { 10, 20, 30, 0 })
   {
     file.Int(value);
   }
-  file.Int(1);
+  if (!oldTable)
+  {
+    file.Int(1);
+  }
   file.String("sulcus");
   for (int value : { 200, 0, 5, 55 })
   {
@@ -401,4 +416,75 @@ TEST(FreeSurferAnnotation, LabelsAndTableAndBadFiles)
   vtkSmartPointer<vtkPolyData> other = test::ToPolyData(test::Icosphere(1));
   EXPECT_TRUE(AnnotationFails(other, Scratch("lh.test.annot")));
   EXPECT_TRUE(AnnotationFails(mesh, Scratch("lh.none.annot")));
+
+  // The old colour-table format reads the same labels, names and colours.
+  Store(Scratch("lh.old.annot"), Annotation(true, 3, true));
+  vtkNew<vtkFreeSurferAnnotationReader> old;
+  old->SetInputData(mesh);
+  old->SetFileName(Scratch("lh.old.annot").c_str());
+  old->Update();
+  ASSERT_EQ(old->GetErrorCode(), 0u);
+  for (vtkIdType v = 0; v < 4; ++v)
+  {
+    EXPECT_EQ(old->GetOutput()->GetPointData()->GetArray("Annotation")->GetComponent(v, 0),
+      labels->GetComponent(v, 0));
+  }
+  EXPECT_EQ(vtkStringArray::SafeDownCast(
+              old->GetOutput()->GetFieldData()->GetAbstractArray("AnnotationNames"))
+              ->GetValue(1),
+    "sulcus");
+
+  // Written back: the same bytes as the hand-built version-2 file but for the table's name, and
+  // read again the same labels, names and colours.
+  vtkNew<vtkFreeSurferAnnotationWriter> writer;
+  writer->SetInputData(out);
+  writer->SetFileName(Scratch("lh.written.annot").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkNew<vtkFreeSurferAnnotationReader> again;
+  again->SetInputData(mesh);
+  again->SetFileName(Scratch("lh.written.annot").c_str());
+  again->Update();
+  ASSERT_EQ(again->GetErrorCode(), 0u);
+  vtkPolyData* back = again->GetOutput();
+  for (vtkIdType v = 0; v < 4; ++v)
+  {
+    EXPECT_EQ(
+      back->GetPointData()->GetArray("Annotation")->GetComponent(v, 0), labels->GetComponent(v, 0));
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_EQ(back->GetFieldData()->GetArray("AnnotationColours")->GetComponent(1, c),
+      colours->GetComponent(1, c));
+  }
+  // A segmentation without a table gets one; labels beyond it, or colours shared by two rows,
+  // are refused and nothing is written.
+  vtkNew<vtkPolyData> segmented;
+  segmented->CopyStructure(mesh);
+  vtkNew<vtkIntArray> segments;
+  segments->SetName("SegmentId");
+  for (int value : { 2, -1, 0, 1 })
+  {
+    segments->InsertNextValue(value);
+  }
+  segmented->GetPointData()->AddArray(segments);
+  vtkNew<vtkFreeSurferAnnotationWriter> segmentWriter;
+  segmentWriter->SetInputData(segmented);
+  segmentWriter->SetArrayName("SegmentId");
+  segmentWriter->SetFileName(Scratch("lh.segments.annot").c_str());
+  ASSERT_EQ(segmentWriter->Write(), 1);
+  selfsim::FreeSurferAnnotation read;
+  ASSERT_EQ(selfsim::ReadFreeSurferAnnotation(Scratch("lh.segments.annot"), read), "");
+  EXPECT_EQ(read.Labels, (std::vector<int>{ 2, -1, 0, 1 }));
+  EXPECT_EQ(read.Names.size(), 3u);
+  segments->SetValue(0, -4);
+  segmented->Modified();
+  segmentWriter->SetFileName(Scratch("lh.refused.annot").c_str());
+  segmentWriter->Write();
+  EXPECT_NE(segmentWriter->GetErrorCode(), 0u);
+  EXPECT_FALSE(vtksys::SystemTools::FileExists(Scratch("lh.refused.annot")));
+  selfsim::FreeSurferAnnotation twins;
+  twins.Labels = { 0, 1 };
+  twins.Names = { "a", "b" };
+  twins.Colours = { { { 1, 2, 3, 255 } }, { { 1, 2, 3, 255 } } };
+  EXPECT_NE(selfsim::WriteFreeSurferAnnotation(twins, Scratch("lh.twins.annot")), "");
 }

@@ -29,6 +29,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
 
 #include <unistd.h>
@@ -53,6 +54,23 @@ void Store(const std::string& path, const std::string& text)
 {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
+}
+
+// Whether a temporary file of an atomic write of a file named prefix… is left in the scratch
+// folder (other tests share the folder and may be writing theirs).
+bool TemporaryLeft(const std::string& prefix)
+{
+  vtksys::Directory folder;
+  folder.Load(SELFSIM_SCRATCH_DIR);
+  for (unsigned long f = 0; f < folder.GetNumberOfFiles(); ++f)
+  {
+    const std::string name = folder.GetFile(f);
+    if (name.rfind(prefix, 0) == 0 && name.find(".tmp.") != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::string Load(const std::string& path)
@@ -263,7 +281,7 @@ TEST(GIfTIIO, RoundTripInEveryEncodingIsBitExact)
       writer->SetEncoding(encoding);
       ASSERT_EQ(writer->Write(), 1);
       ASSERT_EQ(writer->GetErrorCode(), 0u);
-      EXPECT_FALSE(vtksys::SystemTools::FileExists(path + ".tmp." + std::to_string(::getpid())));
+      EXPECT_FALSE(TemporaryLeft("sphere_"));
       unsigned long error = 0;
       vtkSmartPointer<vtkPolyData> read = ReadGiftiSurface(path, error);
       ASSERT_EQ(error, 0u) << path;
@@ -448,6 +466,19 @@ TEST(GIfTIIO, MeshReaderAndWriterByExtension)
   }
   EXPECT_TRUE(vtkMeshReader::CanReadFileExtension("x.surf.GII"));
   EXPECT_FALSE(vtkMeshWriter::CanWriteFileExtension("lh.curv"));
+  EXPECT_FALSE(vtkMeshWriter::CanWriteFileExtension("lh.whitematter"));
+  EXPECT_TRUE(vtkMeshWriter::CanWriteFileExtension("rh.pial.T1"));
+  // A FreeSurfer-like name with a VTK extension is that format, with its arrays.
+  const std::string named = Scratch("lh.white.vtp");
+  vtkNew<vtkMeshWriter> vtpWriter;
+  vtpWriter->SetInputData(sphere);
+  vtpWriter->SetFileName(named.c_str());
+  ASSERT_EQ(vtpWriter->Write(), 1);
+  vtkNew<vtkMeshReader> vtpReader;
+  vtpReader->SetFileName(named.c_str());
+  vtpReader->Update();
+  ASSERT_EQ(vtpReader->GetErrorCode(), 0u);
+  EXPECT_NE(vtpReader->GetOutput()->GetPointData()->GetArray("Sulc"), nullptr);
   // VTK formats go through a temporary file too: none is left.
   const std::string vtp = Scratch("atomic.vtp");
   vtkNew<vtkMeshWriter> writer;
@@ -455,8 +486,7 @@ TEST(GIfTIIO, MeshReaderAndWriterByExtension)
   writer->SetFileName(vtp.c_str());
   ASSERT_EQ(writer->Write(), 1);
   EXPECT_TRUE(vtksys::SystemTools::FileExists(vtp));
-  EXPECT_FALSE(
-    vtksys::SystemTools::FileExists(vtp + ".tmp." + std::to_string(::getpid()) + ".vtp"));
+  EXPECT_FALSE(TemporaryLeft("atomic.vtp"));
 }
 
 TEST(GIfTIIO, NilearnFsaverage5)

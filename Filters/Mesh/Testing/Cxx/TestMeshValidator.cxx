@@ -185,6 +185,15 @@ TEST(MeshValidator, KeepLargestComponent)
   // say so; here: at least 1/26 of the faces, at most all but 25 triangles).
   EXPECT_GE(output->GetNumberOfPolys(), 4204 / 26);
   EXPECT_LE(output->GetNumberOfPolys(), 4204 - 25);
+  // Alone (no other repair), the dropped components' points go too; nothing else changes.
+  vtkNew<vtkMeshValidator> alone;
+  alone->SetInputData(bones);
+  alone->KeepLargestComponentOn();
+  alone->Update();
+  ASSERT_EQ(alone->GetErrorCode(), 0u);
+  EXPECT_EQ(alone->GetOutput()->GetNumberOfPolys(), output->GetNumberOfPolys());
+  ExpectCounts(Validate(alone->GetOutput()),
+    { { "NumberOfComponents", 1 }, { "NumberOfUnreferencedVertices", 0 } }, "largest alone");
   // Off by default and not part of SetRepair().
   vtkNew<vtkMeshValidator> plain;
   plain->SetRepair(true);
