@@ -486,6 +486,16 @@ class SelfSimPythonTest(unittest.TestCase):
         colours = vtk_to_numpy(annotated.GetFieldData().GetArray("AnnotationColours"))
         self.assertTrue(numpy.array_equal(colours[:, :3], peer_ctab[:, :3]))
         self.assertTrue(numpy.array_equal(colours[:, 3], 255 - peer_ctab[:, 3]))
+        # SelfSim's annotation writer: nibabel reads the same labels, names and colours.
+        annot_writer = selfsim.vtkFreeSurferAnnotationWriter()
+        annot_writer.SetInputData(annotated)
+        annot_writer.SetFileName(os.path.join(directory, "rh.selfsim.annot"))
+        self.assertEqual(annot_writer.Write(), 1)
+        back_labels, back_ctab, back_names = fsio.read_annot(
+            os.path.join(directory, "rh.selfsim.annot"))
+        self.assertTrue(numpy.array_equal(back_labels, peer_labels))
+        self.assertEqual(back_names, peer_names)
+        self.assertTrue(numpy.array_equal(back_ctab[:, :4], peer_ctab[:, :4]))
 
     def test_gifti_nibabel(self):
         """GIfTI files written by nibabel (the peer) in every encoding and both byte orders read
