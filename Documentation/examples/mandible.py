@@ -229,13 +229,16 @@ def main(argv):
     ramus = points[:, 1] > 5.0
     other_molar = np.hypot(points[:, 0] - 27.0, points[:, 1] + 12.0) < 3.0
     other_molar &= points[:, 2] > 44.0
-    share = float(crowns[similar].mean()) if similar.any() else 0.0
+    # Shares of the vertices the map found (the labeled molar is similar by definition).
+    found = similar & ~molar
+    share = float(crowns[found].mean()) if found.any() else 0.0
     ramus_share = float(similar[ramus].mean())
     other = float(similar[other_molar].mean())
-    print("molar map: %d of %d vertices similar; %.3f of them on tooth crowns (%.3f of the mesh), "
-          "%.3f of the crowns reached, %.3f of the ramus marked; the other side's first molar "
-          "%.2f similar" % (similar.sum(), len(points), share, float(crowns.mean()),
-                            float(similar[crowns].mean()), ramus_share, other))
+    print("molar map: %d of %d vertices similar, %d of them labeled; of the others %.3f on tooth "
+          "crowns (%.3f of the mesh), %.3f of the unlabeled crowns reached, %.3f of the ramus "
+          "marked; the other side's first molar %.2f similar"
+          % (similar.sum(), len(points), int((similar & molar).sum()), share,
+             float(crowns.mean()), float(found[crowns & ~molar].mean()), ramus_share, other))
     shown = similar.astype(float)
     shown[molar] = 2.0
     render([jaw], args.prefix + "_molar.png", [shown], (0, 2), None,
