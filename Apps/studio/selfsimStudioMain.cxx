@@ -14,7 +14,9 @@ int main(int argc, char* argv[])
   Options options;
   CLI::App app("SelfSim Studio: paint similar and dissimilar faces, see the self-similarity map, "
                "segment, propagate curves (press h in the window for the keys)");
-  app.add_option("MESH", options.Mesh, "Mesh to open (.vtp .vtk .ply .obj .stl .off .gii .gii.gz, FreeSurfer)")
+  app
+    .add_option(
+      "MESH", options.Mesh, "Mesh to open (.vtp .vtk .ply .obj .stl .off .gii .gii.gz, FreeSurfer)")
     ->required()
     ->check(CLI::ExistingFile);
   app
