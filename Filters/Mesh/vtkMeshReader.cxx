@@ -9,7 +9,6 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
-#include <vtkMNIObjectReader.h>
 #include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkPLYReader.h>
@@ -19,6 +18,11 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtksys/SystemTools.hxx>
+
+// MNI BIC surfaces need VTK's IOMINC, which ParaView's VTK (the plugin's build) does not have.
+#if VTK_MODULE_ENABLE_VTK_IOMINC
+#include <vtkMNIObjectReader.h>
+#endif
 
 #include <string>
 
@@ -109,13 +113,15 @@ int vtkMeshReader::RequestData(
   {
     // Two formats share the extension: MNI BIC surfaces (CIVET and the other MNI tools) are
     // recognised by content, the rest is Wavefront.
+#if VTK_MODULE_ENABLE_VTK_IOMINC
     auto mni = vtkSmartPointer<vtkMNIObjectReader>::New();
     if (mni->CanReadFile(this->FileName))
     {
       mni->SetFileName(this->FileName);
       reader = mni;
     }
-    else
+#endif
+    if (!reader)
     {
       auto obj = vtkSmartPointer<vtkOBJReader>::New();
       obj->SetFileName(this->FileName);
