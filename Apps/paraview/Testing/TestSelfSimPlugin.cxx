@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Loads the SelfSim ParaView plugin into a server-manager session (no GUI, no Python), checks
-// that every SelfSim proxy is registered, and runs reader -> SSDS -> similarity map from proxies on
-// a bundled mesh, checking the output arrays through the data information.
+// that every SelfSim proxy is registered, and runs reader -> SSDS -> similarity map -> min-cut
+// segmentation from proxies on the bundled creature (Data/creature.vtp, one finger labeled
+// similar and one toe dissimilar, written to SCRATCH first), checking the output arrays through
+// the data information and the fingers found through the pipeline's objects.
 //
-// Usage: TestSelfSimPlugin PLUGIN.so MESH
+// Usage: TestSelfSimPlugin PLUGIN.so CREATURE.vtp SCRATCH_FOLDER
 #include <vtkInitializationHelper.h>
 #include <vtkNew.h>
 #include <vtkPVArrayInformation.h>
@@ -16,7 +18,22 @@
 #include <vtkSMSession.h>
 #include <vtkSMSessionProxyManager.h>
 #include <vtkSMSourceProxy.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkAlgorithm.h>
+#include <vtkMinCutSegmentation.h>
+#include <vtkSimilarityMap.h>
+#include <vtkSmoothShapeDiameterSignature.h>
+
+#include <map>
 
 #include <iostream>
 #include <string>
@@ -31,6 +48,39 @@ void Check(bool condition, const std::string& what)
   failures += condition ? 0 : 1;
 }
 
+// The creature with a cell array Label: a face all of whose points are on finger 1 similar (1),
+// on toe 5 dissimilar (2); returns the labeled file.
+std::string LabeledCreature(const std::string& creature, const std::string& folder)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(creature.c_str());
+  reader->Update();
+  vtkPolyData* mesh = reader->GetOutput();
+  vtkDataArray* part = mesh->GetPointData()->GetArray("Part");
+  vtkNew<vtkUnsignedCharArray> label;
+  label->SetName("Label");
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    int all1 = 1, all5 = 1;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const double p = part ? part->GetTuple1(ids->GetId(k)) : 0.0;
+      all1 &= p == 1.0 ? 1 : 0;
+      all5 &= p == 5.0 ? 1 : 0;
+    }
+    label->InsertNextValue(static_cast<unsigned char>(all1 ? 1 : all5 ? 2 : 0));
+  }
+  mesh->GetCellData()->AddArray(label);
+  const std::string path = folder + "/creature_labeled.vtp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+  return path;
+}
+
 vtkSmartPointer<vtkSMSourceProxy> Make(
   vtkSMSessionProxyManager* proxies, const char* group, const char* name)
 {
@@ -41,13 +91,13 @@ vtkSmartPointer<vtkSMSourceProxy> Make(
 
 int main(int argc, char* argv[])
 {
-  if (argc < 3)
+  if (argc < 4)
   {
-    std::cerr << "usage: TestSelfSimPlugin PLUGIN.so MESH\n";
+    std::cerr << "usage: TestSelfSimPlugin PLUGIN.so CREATURE.vtp SCRATCH_FOLDER\n";
     return 2;
   }
   const std::string plugin = argv[1];
-  const std::string mesh = argv[2];
+  const std::string mesh = LabeledCreature(argv[2], argv[3]);
   char* programArgv[] = { argv[0], nullptr };
   if (!vtkInitializationHelper::Initialize(1, programArgv, vtkProcessModule::PROCESS_BATCH))
   {
@@ -80,15 +130,81 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkSMSourceProxy> ssds =
       Make(proxies, "filters", "SelfSimSmoothShapeDiameterSignature");
     vtkSMPropertyHelper(ssds, "Input").Set(reader);
-    vtkSMPropertyHelper(ssds, "NumberOfScales").Set(12);
+    vtkSMPropertyHelper(ssds, "NumberOfScales").Set(20);
     ssds->UpdateVTKObjects();
     ssds->UpdatePipeline();
     vtkPVDataInformation* information = ssds->GetDataInformation(0);
     vtkPVArrayInformation* signature =
       information->GetPointDataInformation()->GetArrayInformation("SSDS");
-    Check(signature && signature->GetNumberOfComponents() == 12 &&
+    Check(signature && signature->GetNumberOfComponents() == 20 &&
         information->GetNumberOfPoints() == points,
-      "SSDS: a point array of 12 scales on every point");
+      "SSDS: a point array of 20 scales on every point");
+
+    vtkSmartPointer<vtkSMSourceProxy> map = Make(proxies, "filters", "SelfSimSimilarityMap");
+    vtkSMPropertyHelper(map, "Input").Set(ssds);
+    vtkSMPropertyHelper(map, "SignatureArrayName").Set("SSDS");
+    vtkSMPropertyHelper(map, "LabelArrayName").Set("Label");
+    map->UpdateVTKObjects();
+    map->UpdatePipeline();
+    vtkPVArrayInformation* similar =
+      map->GetDataInformation(0)->GetPointDataInformation()->GetArrayInformation("Similar");
+    Check(similar && similar->GetNumberOfComponents() == 1, "the similarity map writes Similar");
+    // The fingers found (builtin session: the pipeline's objects are in this process).
+    auto* mapped = vtkPolyData::SafeDownCast(
+      vtkAlgorithm::SafeDownCast(map->GetClientSideObject())->GetOutputDataObject(0));
+    vtkDataArray* flags = mapped ? mapped->GetPointData()->GetArray("Similar") : nullptr;
+    vtkDataArray* part = mapped ? mapped->GetPointData()->GetArray("Part") : nullptr;
+    double both = 0.0, either = 0.0;
+    for (vtkIdType v = 0; flags && part && v < mapped->GetNumberOfPoints(); ++v)
+    {
+      const bool finger = part->GetTuple1(v) >= 1.0 && part->GetTuple1(v) <= 4.0;
+      const bool found = flags->GetTuple1(v) == 1.0;
+      both += finger && found ? 1.0 : 0.0;
+      either += finger || found ? 1.0 : 0.0;
+    }
+    const double iou = either > 0.0 ? both / either : 0.0;
+    Check(iou >= 0.75, "one finger labeled: the fingers found with IoU " + std::to_string(iou));
+
+    vtkSmartPointer<vtkSMSourceProxy> segments =
+      Make(proxies, "filters", "SelfSimMinCutSegmentation");
+    vtkSMPropertyHelper(segments, "Input").Set(map);
+    segments->UpdateVTKObjects();
+    segments->UpdatePipeline();
+    vtkPVArrayInformation* segmentId =
+      segments->GetDataInformation(0)->GetCellDataInformation()->GetArrayInformation("SegmentId");
+    Check(segmentId != nullptr, "the segmentation writes SegmentId");
+    // The same filters run directly give the same segments, cell for cell.
+    vtkNew<vtkXMLPolyDataReader> direct;
+    direct->SetFileName(mesh.c_str());
+    vtkNew<vtkSmoothShapeDiameterSignature> directSsds;
+    directSsds->SetInputConnection(direct->GetOutputPort());
+    directSsds->SetNumberOfScales(20);
+    vtkNew<vtkSimilarityMap> directMap;
+    directMap->SetInputConnection(directSsds->GetOutputPort());
+    directMap->SetSignatureArrayName("SSDS");
+    vtkNew<vtkMinCutSegmentation> directSegments;
+    directSegments->AddInputConnection(directMap->GetOutputPort());
+    directSegments->Update();
+    vtkDataArray* reference = directSegments->GetOutput()->GetCellData()->GetArray("SegmentId");
+    auto* segmented = vtkPolyData::SafeDownCast(
+      vtkAlgorithm::SafeDownCast(segments->GetClientSideObject())->GetOutputDataObject(0));
+    vtkDataArray* actual = segmented ? segmented->GetCellData()->GetArray("SegmentId") : nullptr;
+    bool same =
+      reference && actual && reference->GetNumberOfTuples() == actual->GetNumberOfTuples();
+    std::map<int, int> sizes;
+    for (vtkIdType c = 0; same && c < actual->GetNumberOfTuples(); ++c)
+    {
+      same = reference->GetTuple1(c) == actual->GetTuple1(c);
+      ++sizes[static_cast<int>(actual->GetTuple1(c))];
+    }
+    Check(same, "the proxies' segments are the filters' own, cell for cell");
+    int large = 0;
+    for (const auto& entry : sizes)
+    {
+      large += entry.first >= 0 && entry.second >= 500 ? 1 : 0;
+    }
+    Check(large >= 4,
+      "at least the four fingers as segments of 500 faces or more (" + std::to_string(large) + ")");
   }
   vtkInitializationHelper::Finalize();
   std::cout << (failures ? "FAILED" : "PASSED") << "\n";
