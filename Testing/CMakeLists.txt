@@ -14,6 +14,11 @@ foreach (test_list IN LISTS module_test_lists)
     "${PROJECT_SOURCE_DIR}/${folder}/Testing/Cxx" "${CMAKE_CURRENT_BINARY_DIR}/${binary}")
 endforeach ()
 add_subdirectory(Apps)
+# The ParaView proxies (Filters/*/ParaView/*.xml) match the classes they expose: checked here too,
+# where ParaView is not needed.
+add_test(NAME paraview.proxies COMMAND "${Python3_EXECUTABLE}"
+  "${PROJECT_SOURCE_DIR}/Apps/paraview/Testing/check_proxies.py" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(paraview.proxies PROPERTIES LABELS "paraview")
 if (SELFSIM_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()

@@ -7,5 +7,6 @@ paraview_add_plugin(SelfSimPlugin
   VERSION "${PROJECT_VERSION}"
   REQUIRED_ON_SERVER
   MODULES SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation
+    SelfSim::Descriptors
   SERVER_MANAGER_XML ${selfsim_proxies}
   XML_DOCUMENTATION OFF)

@@ -28,6 +28,16 @@ vtkLaplaceBeltramiEigenpairs* vtkSpectralSignature::GetEigenpairs()
   return this->Eigenpairs;
 }
 
+void vtkSpectralSignature::SetNumberOfEigenpairs(int count)
+{
+  this->GetEigenpairs()->SetNumberOfEigenpairs(count);
+}
+
+int vtkSpectralSignature::GetNumberOfEigenpairs()
+{
+  return this->GetEigenpairs()->GetNumberOfEigenpairs();
+}
+
 vtkMTimeType vtkSpectralSignature::GetMTime()
 {
   return std::max(this->Superclass::GetMTime(), this->Eigenpairs->GetMTime());

@@ -50,6 +50,13 @@ public:
   /// The internal eigenpair filter, used when the input carries no eigenpairs.
   vtkLaplaceBeltramiEigenpairs* GetEigenpairs();
 
+  ///@{
+  /// The internal eigenpair filter's NumberOfEigenpairs (default 200, range [1, 100000]), here
+  /// for clients that set parameters by name only (ParaView's proxies).
+  void SetNumberOfEigenpairs(int count);
+  int GetNumberOfEigenpairs();
+  ///@}
+
   vtkMTimeType GetMTime() override;
 
   /// The eigenpairs and mesh a subclass computes from (defined in a private header).

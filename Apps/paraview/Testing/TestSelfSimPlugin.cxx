@@ -5,7 +5,7 @@
 // similar and one toe dissimilar, written to SCRATCH first), checking the output arrays through
 // the data information and the fingers found through the pipeline's objects.
 //
-// Usage: TestSelfSimPlugin PLUGIN.so CREATURE.vtp SCRATCH_FOLDER
+// Usage: TestSelfSimPlugin PLUGIN.so CREATURE.vtp SCRATCH_FOLDER [GROUP/PROXY …]
 #include <vtkInitializationHelper.h>
 #include <vtkNew.h>
 #include <vtkPVArrayInformation.h>
@@ -118,6 +118,21 @@ int main(int argc, char* argv[])
     {
       Check(proxies->HasDefinition(proxy[0], proxy[1]),
         std::string("proxy ") + proxy[0] + "/" + proxy[1] + " is registered");
+    }
+    // Every proxy of the XML files (GROUP/NAME arguments) is registered and can be created, its
+    // properties pushed to a new object of its class.
+    for (int a = 4; a < argc; ++a)
+    {
+      const std::string entry = argv[a];
+      const std::string group = entry.substr(0, entry.find('/'));
+      const std::string name = entry.substr(entry.find('/') + 1);
+      vtkSmartPointer<vtkSMSourceProxy> proxy = Make(proxies, group.c_str(), name.c_str());
+      if (proxy)
+      {
+        proxy->UpdateVTKObjects();
+      }
+      Check(proxy != nullptr && proxy->GetClientSideObject() != nullptr,
+        "proxy " + entry + " is created with its object");
     }
 
     vtkSmartPointer<vtkSMSourceProxy> reader = Make(proxies, "sources", "SelfSimMeshReader");
