@@ -87,11 +87,15 @@ include(SelfSimDependencies)
 # 5. The filter modules (not Widgets: interaction is ParaView's own), built as in the main build.
 set(SELFSIM_WRAP_PYTHON OFF)
 set(SELFSIM_HAVE_MPI OFF)
+# Only the modules the plugin exposes (and what they need) are built.
+set(selfsim_plugin_modules SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity
+  SelfSim::Segmentation SelfSim::Descriptors)
 vtk_module_find_modules(selfsim_module_files "${CMAKE_SOURCE_DIR}/Filters")
 vtk_module_scan(
   MODULE_FILES ${selfsim_module_files}
+  REQUEST_MODULES ${selfsim_plugin_modules}
   PROVIDES_MODULES selfsim_modules
-  WANT_BY_DEFAULT ON
+  WANT_BY_DEFAULT OFF
   ENABLE_TESTS OFF)
 vtk_module_build(
   MODULES ${selfsim_modules}

@@ -23,6 +23,7 @@ hierarchy=build/paraview-deps/hierarchy
 version=$(dpkg-query -W -f='${Version}' paraview-dev)
 if [ ! -f "$hierarchy/.version" ] || [ "$(cat "$hierarchy/.version")" != "$version" ]; then
   work=$(mktemp -d)
+  chmod 755 "$work" && chown _apt "$work" 2>/dev/null || true # apt downloads as _apt
   (cd "$work" && apt-get download "python3-paraview=$version")
   rm -rf "$hierarchy"
   mkdir -p "$hierarchy"

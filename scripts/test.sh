@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Checks the formatting, builds what is needed and runs every test: the release build (C++,
-# command line, Python, installed package) and the AddressSanitizer + UndefinedBehaviorSanitizer
-# build. Tests run under xvfb-run so that rendering tests have a display.
+# command line, Python, installed package), the AddressSanitizer + UndefinedBehaviorSanitizer
+# build, and the ParaView plugin's build. Tests run under xvfb-run so that rendering tests have a display.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -24,4 +24,8 @@ for preset in release asan; do
   echo "== tests: $preset"
   "${display[@]}" ctest --preset "$preset" || status=1
 done
+# The ParaView plugin: its own build against ParaView's VTK (installs paraview-dev without its
+# recommended packages when it is missing; README "ParaView").
+echo "== tests: paraview"
+scripts/setup-paraview.sh || status=1
 exit "$status"

@@ -6,7 +6,6 @@ file(GLOB selfsim_proxies "${CMAKE_SOURCE_DIR}/Filters/*/ParaView/*.xml")
 paraview_add_plugin(SelfSimPlugin
   VERSION "${PROJECT_VERSION}"
   REQUIRED_ON_SERVER
-  MODULES SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation
-    SelfSim::Descriptors
+  MODULES ${selfsim_plugin_modules}
   SERVER_MANAGER_XML ${selfsim_proxies}
   XML_DOCUMENTATION OFF)
