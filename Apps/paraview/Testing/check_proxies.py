@@ -58,7 +58,8 @@ for path in sorted(glob.glob(os.path.join(root, "Filters", "*", "ParaView", "*.x
                             problems.append("%s: %s default %s outside [%s, %s]"
                                             % (where, prop.get("name"), default, low, high))
 algorithms = sorted(c for c, h in headers.items()
-                    if re.search(r": public vtk\w*(Algorithm|Reader|Writer)\b", open(h).read()))
+                    if re.search(r": public vtk\w*(Algorithm|Reader|Writer)\b", open(h).read())
+                    and "vtkAbstractTypeMacro" not in open(h).read())
 missing = [c for c in algorithms if c not in proxied]
 print("%d proxies; %d public algorithms without one yet: %s"
       % (len(proxied), len(missing), ", ".join(missing)))
