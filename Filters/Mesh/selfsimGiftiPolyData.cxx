@@ -72,9 +72,13 @@ vtkSmartPointer<vtkDataArray> ToVtkArray(const GiftiDataArray& array, const std:
   result->SetName(name.c_str());
   result->SetNumberOfComponents(array.Columns);
   result->SetNumberOfTuples(static_cast<vtkIdType>(array.Rows));
-  for (size_t i = 0; i < array.Values.size(); ++i)
+  // Through the double interface: one virtual call per value, no vtkVariant (large cortices).
+  for (vtkIdType t = 0; t < static_cast<vtkIdType>(array.Rows); ++t)
   {
-    result->SetVariantValue(static_cast<vtkIdType>(i), vtkVariant(array.Values[i]));
+    for (int c = 0; c < array.Columns; ++c)
+    {
+      result->SetComponent(t, c, array.Values[static_cast<size_t>(t * array.Columns + c)]);
+    }
   }
   return result;
 }
