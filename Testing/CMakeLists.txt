@@ -15,9 +15,16 @@ foreach (test_list IN LISTS module_test_lists)
 endforeach ()
 add_subdirectory(Apps)
 # The ParaView proxies (Filters/*/ParaView/*.xml) match the classes they expose: checked here too,
-# where ParaView is not needed.
-add_test(NAME paraview.proxies COMMAND "${Python3_EXECUTABLE}"
-  "${PROJECT_SOURCE_DIR}/Apps/paraview/Testing/check_proxies.py" "${PROJECT_SOURCE_DIR}")
+# where ParaView is not needed; with the Python modules, also against the objects' own defaults.
+if (SELFSIM_WRAP_PYTHON)
+  add_test(NAME paraview.proxies COMMAND "${Python3_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Apps/paraview/Testing/check_proxies.py" "${PROJECT_SOURCE_DIR}" --objects)
+  set_tests_properties(paraview.proxies PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${selfsim_python_destination}")
+else ()
+  add_test(NAME paraview.proxies COMMAND "${Python3_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Apps/paraview/Testing/check_proxies.py" "${PROJECT_SOURCE_DIR}")
+endif ()
 set_tests_properties(paraview.proxies PROPERTIES LABELS "paraview")
 if (SELFSIM_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)

@@ -89,7 +89,8 @@ set(SELFSIM_WRAP_PYTHON OFF)
 set(SELFSIM_HAVE_MPI OFF)
 # Only the modules the plugin exposes (and what they need) are built.
 set(selfsim_plugin_modules SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity
-  SelfSim::Segmentation SelfSim::Descriptors)
+  SelfSim::Segmentation SelfSim::Descriptors SelfSim::Curves SelfSim::Fans SelfSim::Editing
+  SelfSim::Semantic)
 vtk_module_find_modules(selfsim_module_files "${CMAKE_SOURCE_DIR}/Filters")
 vtk_module_scan(
   MODULE_FILES ${selfsim_module_files}

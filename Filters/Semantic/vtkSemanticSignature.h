@@ -109,9 +109,10 @@ public:
   ///@}
 
   ///@{
-  /// The seed of the samples. Default 0, any value.
-  vtkSetMacro(Seed, vtkTypeUInt64);
-  vtkGetMacro(Seed, vtkTypeUInt64);
+  /// The seed of the samples. Default 0, any value (an unsigned int, as vtkSemanticLabeling's
+  /// seed: ParaView's integer properties cannot carry 64-bit unsigned values).
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
   ///@}
 
 protected:
@@ -123,7 +124,7 @@ protected:
   char* LabelArrayName = nullptr;
   char* LabelSet = nullptr;
   bool NormalizeBySize = true;
-  vtkTypeUInt64 Seed = 0;
+  unsigned int Seed = 0;
   int Method = Heat;
   double HeatTimeFactor = 0.25;
   bool IntrinsicDelaunay = true;

@@ -33,6 +33,8 @@
 #include <vtkSimilarityMap.h>
 #include <vtkSmoothShapeDiameterSignature.h>
 
+#include "SelfSimPluginTesting.h"
+
 #include <map>
 
 #include <iostream>
@@ -46,39 +48,6 @@ void Check(bool condition, const std::string& what)
 {
   std::cout << (condition ? "ok: " : "FAIL: ") << what << "\n";
   failures += condition ? 0 : 1;
-}
-
-// The creature with a cell array Label: a face all of whose points are on finger 1 similar (1),
-// on toe 5 dissimilar (2); returns the labeled file.
-std::string LabeledCreature(const std::string& creature, const std::string& folder)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(creature.c_str());
-  reader->Update();
-  vtkPolyData* mesh = reader->GetOutput();
-  vtkDataArray* part = mesh->GetPointData()->GetArray("Part");
-  vtkNew<vtkUnsignedCharArray> label;
-  label->SetName("Label");
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    mesh->GetCellPoints(c, ids);
-    int all1 = 1, all5 = 1;
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      const double p = part ? part->GetTuple1(ids->GetId(k)) : 0.0;
-      all1 &= p == 1.0 ? 1 : 0;
-      all5 &= p == 5.0 ? 1 : 0;
-    }
-    label->InsertNextValue(static_cast<unsigned char>(all1 ? 1 : all5 ? 2 : 0));
-  }
-  mesh->GetCellData()->AddArray(label);
-  const std::string path = folder + "/creature_labeled.vtp";
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(mesh);
-  writer->SetFileName(path.c_str());
-  writer->Write();
-  return path;
 }
 
 vtkSmartPointer<vtkSMSourceProxy> Make(
@@ -97,7 +66,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string plugin = argv[1];
-  const std::string mesh = LabeledCreature(argv[2], argv[3]);
+  const std::string mesh = selfsim_plugin_testing::LabeledCreature(argv[2], argv[3]);
   char* programArgv[] = { argv[0], nullptr };
   if (!vtkInitializationHelper::Initialize(1, programArgv, vtkProcessModule::PROCESS_BATCH))
   {
