@@ -35,7 +35,7 @@ endif ()
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms
-  FiltersCore FiltersGeneral FiltersSources
+  FiltersCore FiltersExtraction FiltersGeneral FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   ChartsCore CommonColor InteractionStyle InteractionWidgets ViewsContext2D RenderingCore
   RenderingContext2D

@@ -56,7 +56,7 @@ find_package(ParaView 5.11 REQUIRED PATHS "${SELFSIM_PARAVIEW_CONFIG_DIR}" NO_DE
   COMPONENTS RemotingCore RemotingServerManager RemotingApplication VTKExtensionsCore)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonTransforms
-  FiltersCore FiltersGeneral FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML)
+  FiltersCore FiltersExtraction FiltersGeneral FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML)
 message(STATUS "SelfSim: ParaView ${ParaView_VERSION} with VTK ${VTK_VERSION}")
 
 # 4. Wrapping SelfSim's modules reads the hierarchy files of the modules they use; python3-paraview

@@ -14,10 +14,14 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 export DEBIAN_FRONTEND=noninteractive
-if ! dpkg-query -W -f='${Status}' paraview-dev 2>/dev/null | grep -q "install ok installed"; then
-  apt-get update
-  apt-get install -y --no-install-recommends paraview-dev
-fi
+# libqt5svg5: the paraview application draws its icons from SVG (without it the toolbars are blank).
+for package in paraview-dev libqt5svg5; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    apt-get update
+    apt-get install -y --no-install-recommends paraview-dev libqt5svg5
+    break
+  fi
+done
 
 hierarchy=build/paraview-deps/hierarchy
 version=$(dpkg-query -W -f='${Version}' paraview-dev)

@@ -1,4 +1,5 @@
 set(classes
+  vtkLabelSelectedCells
   vtkSimilarityMap
   vtkSimilarityModel)
 

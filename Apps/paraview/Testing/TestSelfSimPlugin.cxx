@@ -12,6 +12,7 @@
 #include <vtkPVDataInformation.h>
 #include <vtkPVDataSetAttributesInformation.h>
 #include <vtkProcessModule.h>
+#include <vtkSMParaViewPipelineController.h>
 #include <vtkSMPluginManager.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxyManager.h>
@@ -20,6 +21,7 @@
 #include <vtkSMSourceProxy.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
@@ -110,6 +112,83 @@ int main(int argc, char* argv[])
     reader->UpdatePipeline();
     const vtkIdType points = reader->GetDataInformation(0)->GetNumberOfPoints();
     Check(points > 0, "the reader reads " + mesh + " (" + std::to_string(points) + " points)");
+
+    // The labels made the ParaView way: threshold selections of the creature's Part array
+    // (what Find Data makes) through two SelfSim Label Selected Faces, the same faces as the
+    // labeled file's.
+    vtkSmartPointer<vtkSMSourceProxy> plain = Make(proxies, "sources", "SelfSimMeshReader");
+    vtkSMPropertyHelper(plain, "FileName").Set(argv[2]);
+    plain->UpdateVTKObjects();
+    vtkSmartPointer<vtkSMSourceProxy> labeled = plain;
+    const double parts[2][2] = { { 0.5, 1.5 }, { 4.5, 5.5 } };
+    for (int value = 1; value <= 2; ++value)
+    {
+      vtkSmartPointer<vtkSMSourceProxy> threshold =
+        Make(proxies, "sources", "ThresholdSelectionSource");
+      Check(threshold != nullptr, "ParaView's threshold selection source");
+      if (!threshold)
+      {
+        break;
+      }
+      vtkSMPropertyHelper(threshold, "FieldType").Set(1); // points
+      vtkSMPropertyHelper(threshold, "ArrayName").Set("Part");
+      vtkSMPropertyHelper(threshold, "Thresholds").Set(parts[value - 1], 2);
+      threshold->UpdateVTKObjects();
+      vtkSmartPointer<vtkSMSourceProxy> label =
+        Make(proxies, "filters", "SelfSimLabelSelectedCells");
+      vtkSMPropertyHelper(label, "Input").Set(labeled);
+      vtkSMPropertyHelper(label, "Selection").Set(threshold);
+      vtkSMPropertyHelper(label, "LabelValue").Set(value);
+      label->UpdateVTKObjects();
+      label->UpdatePipeline();
+      labeled = label;
+    }
+    // As in the GUI: faces selected on the reader's output (its selection input), then the
+    // filter made through the pipeline controller: its Selection starts as that selection
+    // (ParaView's initialisation helper named in the XML).
+    {
+      vtkSmartPointer<vtkSMSourceProxy> picked = Make(proxies, "sources", "IDSelectionSource");
+      const vtkIdType ids[] = { 0, 0, 0, 7, 0, 11 }; // (process, id) pairs: cells 0, 7, 11
+      vtkSMPropertyHelper(picked, "IDs").Set(ids, 6);
+      vtkSMPropertyHelper(picked, "FieldType").Set(0); // cells
+      picked->UpdateVTKObjects();
+      vtkSMSourceProxy::SafeDownCast(plain)->SetSelectionInput(0, picked, 0);
+      vtkNew<vtkSMParaViewPipelineController> controller;
+      vtkSmartPointer<vtkSMSourceProxy> fromView =
+        Make(proxies, "filters", "SelfSimLabelSelectedCells");
+      controller->PreInitializeProxy(fromView);
+      vtkSMPropertyHelper(fromView, "Input").Set(plain);
+      controller->PostInitializeProxy(fromView);
+      fromView->UpdateVTKObjects();
+      fromView->UpdatePipeline();
+      vtkSMProxy* copied = vtkSMPropertyHelper(fromView, "Selection").GetAsProxy();
+      auto* out = vtkPolyData::SafeDownCast(
+        vtkAlgorithm::SafeDownCast(fromView->GetClientSideObject())->GetOutputDataObject(0));
+      vtkDataArray* count = out ? out->GetFieldData()->GetArray("LabeledCellCount") : nullptr;
+      vtkDataArray* marks = out ? out->GetCellData()->GetArray("Label") : nullptr;
+      Check(copied != nullptr && copied != picked && count && count->GetTuple1(0) == 3.0 && marks &&
+          marks->GetTuple1(7) == 1.0 && marks->GetTuple1(1) == 0.0,
+        "a filter made on a selected source starts from a copy of that selection (3 faces)");
+      vtkSMSourceProxy::SafeDownCast(plain)->CleanSelectionInputs(0);
+    }
+    auto* byProxies = vtkPolyData::SafeDownCast(
+      vtkAlgorithm::SafeDownCast(labeled->GetClientSideObject())->GetOutputDataObject(0));
+    vtkNew<vtkXMLPolyDataReader> labeledFile;
+    labeledFile->SetFileName(mesh.c_str());
+    labeledFile->Update();
+    vtkDataArray* proxyLabels = byProxies ? byProxies->GetCellData()->GetArray("Label") : nullptr;
+    vtkDataArray* fileLabels = labeledFile->GetOutput()->GetCellData()->GetArray("Label");
+    bool sameLabels = proxyLabels && fileLabels &&
+      proxyLabels->GetNumberOfTuples() == fileLabels->GetNumberOfTuples();
+    vtkIdType labeledFaces = 0;
+    for (vtkIdType c = 0; sameLabels && c < fileLabels->GetNumberOfTuples(); ++c)
+    {
+      sameLabels = proxyLabels->GetTuple1(c) == fileLabels->GetTuple1(c);
+      labeledFaces += fileLabels->GetTuple1(c) != 0.0 ? 1 : 0;
+    }
+    Check(sameLabels && labeledFaces > 200,
+      "Label Selected Faces from threshold selections: the labeled file's " +
+        std::to_string(labeledFaces) + " labeled faces, cell for cell");
 
     vtkSmartPointer<vtkSMSourceProxy> ssds =
       Make(proxies, "filters", "SelfSimSmoothShapeDiameterSignature");

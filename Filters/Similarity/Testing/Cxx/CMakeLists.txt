@@ -1,1 +1,1 @@
-selfsim_add_gtests(TestSimilarityMap TestSimilarityModel)
+selfsim_add_gtests(TestLabelSelectedCells TestSimilarityMap TestSimilarityModel)
