@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkOFFWriter.h"
 
+#include "selfsimFiles.h"
+
 #include <vtkCellArray.h>
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
@@ -9,6 +11,8 @@
 #include <vtkPolyData.h>
 
 #include <cstdio>
+#include <exception>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkOFFWriter);
@@ -69,7 +73,10 @@ void vtkOFFWriter::WriteData()
     }
   }
 
-  FILE* file = std::fopen(this->FileName, "w");
+  // Written to a temporary file next to the target, then renamed over it (as every SelfSim
+  // writer): a reader never sees half a file, and a failed write leaves the old one.
+  const std::string temporary = selfsim::TemporaryPath(this->FileName);
+  FILE* file = std::fopen(temporary.c_str(), "w");
   if (!file)
   {
     vtkErrorMacro(<< "Cannot open " << this->FileName << " for writing.");
@@ -95,8 +102,19 @@ void vtkOFFWriter::WriteData()
   }
   if (std::fclose(file) != 0)
   {
+    std::remove(temporary.c_str());
     vtkErrorMacro(<< "Writing " << this->FileName << " failed (disk full?).");
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return;
+  }
+  try
+  {
+    selfsim::ReplaceWithTemporary(temporary, this->FileName);
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro(<< error.what());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }
 

@@ -18,13 +18,28 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <vtkSmartPointer.h>
+
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <sstream>
+#include <string>
+#include <system_error>
 
 vtkStandardNewMacro(vtkSemanticLabeling);
 vtkCxxSetObjectMacro(vtkSemanticLabeling, Classifier, vtkSemanticClassifier);
 
+struct vtkSemanticLabeling::FileCache
+{
+  vtkSmartPointer<vtkSemanticClassifier> Classifier;
+  std::string Path;
+  std::filesystem::file_time_type Time;
+  std::uintmax_t Size = 0;
+};
+
 vtkSemanticLabeling::vtkSemanticLabeling()
+  : Cache(new FileCache)
 {
   this->SetSegmentArrayName("SegmentId");
 }
@@ -32,6 +47,7 @@ vtkSemanticLabeling::vtkSemanticLabeling()
 vtkSemanticLabeling::~vtkSemanticLabeling()
 {
   this->SetClassifier(nullptr);
+  this->SetClassifierFileName(nullptr);
   this->SetSegmentArrayName(nullptr);
 }
 
@@ -57,10 +73,42 @@ int vtkSemanticLabeling::RequestData(
     this->SetErrorCode(vtkErrorCode::UserError);
     return 0;
   };
-  if (!this->Classifier || !this->Classifier->IsReady())
+  vtkSemanticClassifier* chosen = this->Classifier;
+  if (this->ClassifierFileName && *this->ClassifierFileName)
   {
-    return fail("No semantic labeling: no classifier, or one neither trained nor read (see "
-                "vtkSemanticClassifier::Train and Read).");
+    if (this->Classifier)
+    {
+      return fail("No semantic labeling: both a classifier and ClassifierFileName are set; set "
+                  "one of them.");
+    }
+    // Read again only when the file is another one or changed; the cached classifier is not part
+    // of this filter's MTime (reading it would otherwise make every update run again).
+    const std::string path = this->ClassifierFileName;
+    std::error_code timeError, sizeError;
+    const auto time = std::filesystem::last_write_time(path, timeError);
+    const auto size = std::filesystem::file_size(path, sizeError);
+    if (timeError || sizeError)
+    {
+      return fail("No semantic labeling: cannot open the classifier file '" + path + "'.");
+    }
+    FileCache& cache = *this->Cache;
+    if (!cache.Classifier || cache.Path != path || cache.Time != time || cache.Size != size)
+    {
+      cache = FileCache();
+      auto read = vtkSmartPointer<vtkSemanticClassifier>::New();
+      if (!read->Read(path.c_str()))
+      {
+        return fail("No semantic labeling: the classifier file '" + path +
+          "' cannot be read (the error above says why).");
+      }
+      cache = { read, path, time, size };
+    }
+    chosen = cache.Classifier;
+  }
+  if (!chosen || !chosen->IsReady())
+  {
+    return fail("No semantic labeling: no classifier, or one neither trained nor read (set "
+                "ClassifierFileName, or a classifier from vtkSemanticClassifier::Train or Read).");
   }
   const char* arrayName = this->SegmentArrayName ? this->SegmentArrayName : "";
   vtkDataArray* ids = input ? input->GetCellData()->GetArray(arrayName) : nullptr;
@@ -88,7 +136,7 @@ int vtkSemanticLabeling::RequestData(
     }
     faceIds[static_cast<size_t>(f)] = static_cast<int>(value);
   }
-  const selfsim::SemanticClassifier& classifier = *this->Classifier->Internal->Classifier;
+  const selfsim::SemanticClassifier& classifier = *chosen->Internal->Classifier;
   this->UpdateProgress(0.05);
   selfsim::SemanticMeshProblem problem;
   selfsim::semantic::LabelingOutcome outcome;
@@ -185,6 +233,9 @@ void vtkSemanticLabeling::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Classifier: " << this->Classifier << "\n";
+  os << indent
+     << "ClassifierFileName: " << (this->ClassifierFileName ? this->ClassifierFileName : "(none)")
+     << "\n";
   os << indent
      << "SegmentArrayName: " << (this->SegmentArrayName ? this->SegmentArrayName : "(none)")
      << "\n";

@@ -27,8 +27,9 @@
  * - field `SemanticSearchComplete` (int, 1): 1 when the search ran to the end, 0 when
  *   SearchNodeLimit stopped it (the labeling is then the best found, not proven best).
  *
- * @warning Needs a classifier that is trained or read (SetClassifier) and a triangle mesh
- * with the segment array; a mesh with an edge of more than two faces (non-manifold) is refused.
+ * @warning Needs a classifier that is trained or read (SetClassifier), or a classifier file
+ * (ClassifierFileName), and a triangle mesh with the segment array; a mesh with an edge of
+ * more than two faces (non-manifold) is refused.
  *
  * @sa vtkSemanticClassifier vtkSemanticSignature vtkMinCutSegmentation
  */
@@ -38,6 +39,8 @@
 #include "SelfSimSemanticModule.h"
 
 #include <vtkPolyDataAlgorithm.h>
+
+#include <memory> // for std::unique_ptr
 
 class vtkSemanticClassifier;
 
@@ -49,9 +52,20 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The trained classifier (required).
+  /// The trained classifier (this or ClassifierFileName is required).
   void SetClassifier(vtkSemanticClassifier* classifier);
   vtkGetObjectMacro(Classifier, vtkSemanticClassifier);
+  ///@}
+
+  ///@{
+  /// A classifier file (JSON, as vtkSemanticClassifier::Write and `selfsim label train` write
+  /// it), read instead of SetClassifier where an object cannot be passed (ParaView, scripts
+  /// that keep only file names). Default none. Setting both is an error. The file is read when
+  /// the filter runs and kept; it is read again when the name, the file's modification time or
+  /// its size changed since (a file rewritten in place is picked up at the next update of this
+  /// filter, e.g. after Modified()).
+  vtkSetStringMacro(ClassifierFileName);
+  vtkGetStringMacro(ClassifierFileName);
   ///@}
 
   ///@{
@@ -92,6 +106,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkSemanticClassifier* Classifier = nullptr;
+  char* ClassifierFileName = nullptr;
   char* SegmentArrayName = nullptr;
   bool Exhaustive = false;
   double SearchNodeLimit = 0.0;
@@ -99,6 +114,10 @@ protected:
 
 private:
   vtkSemanticLabeling(const vtkSemanticLabeling&) = delete;
+  // The classifier read from ClassifierFileName and what it was read from.
+  struct FileCache;
+  std::unique_ptr<FileCache> Cache;
+
   void operator=(const vtkSemanticLabeling&) = delete;
 };
 

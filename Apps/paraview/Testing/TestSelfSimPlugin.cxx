@@ -15,6 +15,8 @@
 #include <vtkSMParaViewPipelineController.h>
 #include <vtkSMPluginManager.h>
 #include <vtkSMPropertyHelper.h>
+#include <vtkSMReaderFactory.h>
+#include <vtkSMWriterFactory.h>
 #include <vtkSMProxyManager.h>
 #include <vtkSMSession.h>
 #include <vtkSMSessionProxyManager.h>
@@ -112,6 +114,45 @@ int main(int argc, char* argv[])
     reader->UpdatePipeline();
     const vtkIdType points = reader->GetDataInformation(0)->GetNumberOfPoints();
     Check(points > 0, "the reader reads " + mesh + " (" + std::to_string(points) + " points)");
+
+    // File > Save Data and File > Open: each SelfSim extension has one writer and one reader,
+    // SelfSim's, and the mesh comes back whole.
+    const char* formats[][3] = { { "creature.off", "SelfSimOFFWriter", "SelfSimOFFReader" },
+      { "creature.gii", "SelfSimGIfTIWriter", "SelfSimGIfTIReader" },
+      { "lh.white", "SelfSimFreeSurferSurfaceWriter", "SelfSimFreeSurferSurfaceReader" } };
+    for (const auto& format : formats)
+    {
+      const std::string path = std::string(argv[3]) + "/" + format[0];
+      vtkSmartPointer<vtkSMProxy> writer;
+      writer.TakeReference(manager->GetWriterFactory()->CreateWriter(path.c_str(), reader, 0));
+      Check(writer && std::string(writer->GetXMLName()) == format[1],
+        std::string("Save Data of ") + format[0] + " picks " + format[1] + " (" +
+          (writer ? writer->GetXMLName() : "none") + ")");
+      if (!writer)
+      {
+        continue;
+      }
+      writer->UpdateVTKObjects();
+      vtkSMSourceProxy::SafeDownCast(writer)->UpdatePipeline();
+      vtkSMReaderFactory* readers = manager->GetReaderFactory();
+      const bool known = readers->CanReadFile(path.c_str(), session);
+      const std::string readerName = known ? readers->GetReaderName() : "none";
+      Check(readerName == format[2],
+        std::string("Open of ") + format[0] + " picks " + format[2] + " (" + readerName + ")");
+      if (!known)
+      {
+        continue;
+      }
+      vtkSmartPointer<vtkSMSourceProxy> back =
+        Make(proxies, readers->GetReaderGroup(), readerName.c_str());
+      vtkSMPropertyHelper(back, "FileName").Set(path.c_str());
+      back->UpdateVTKObjects();
+      back->UpdatePipeline();
+      Check(back->GetDataInformation(0)->GetNumberOfPoints() == points &&
+          back->GetDataInformation(0)->GetNumberOfCells() ==
+            reader->GetDataInformation(0)->GetNumberOfCells(),
+        std::string(format[0]) + " read back with every point and face");
+    }
 
     // The labels made the ParaView way: threshold selections of the creature's Part array
     // (what Find Data makes) through two SelfSim Label Selected Faces, the same faces as the

@@ -1,11 +1,11 @@
 <ServerManagerConfiguration>
   <!-- File > Save Data picks the writer from the file's last extension alone: the first proxy in
        name order whose WriterFactory lists it (vtkSMWriterFactory; the chosen file-type filter is
-       not used). So each extension has one owner here. SelfSimMeshWriter lists only off: vtp vtk
-       ply obj stl are written by ParaView's own writers; gii belongs to SelfSimGIfTIWriter (all
-       encodings, surface or data only) and the FreeSurfer names to SelfSimFreeSurferSurfaceWriter
-       (with the morphometry file), which write what vtkMeshWriter would for those names. For .off
-       the bytes are vtkOFFWriter's, but written atomically, which vtkOFFWriter alone is not. -->
+       not used). So each extension has one owner here, and SelfSimMeshWriter lists none: vtp vtk
+       ply obj stl are written by ParaView's own writers; off belongs to SelfSimOFFWriter, gii to
+       SelfSimGIfTIWriter (all encodings, surface or data only) and the FreeSurfer names to
+       SelfSimFreeSurferSurfaceWriter (with the morphometry file), which write what vtkMeshWriter
+       would for those names. This proxy is for scripts (the format by the file name). -->
   <ProxyGroup name="writers">
     <WriterProxy name="SelfSimMeshWriter" class="vtkMeshWriter" label="SelfSim Mesh Writer">
       <Documentation short_help="Writes a surface mesh in the format given by the file extension.">
@@ -34,9 +34,6 @@
           GZipBase64Binary, else ASCII); no effect on .off and .obj.
         </Documentation>
       </IntVectorProperty>
-      <Hints>
-        <WriterFactory extensions="off" file_description="OFF meshes (SelfSim)"/>
-      </Hints>
     </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

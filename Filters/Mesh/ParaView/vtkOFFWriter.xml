@@ -1,7 +1,6 @@
 <ServerManagerConfiguration>
-  <!-- No WriterFactory hint: in File > Save Data, .off is owned by SelfSimMeshWriter, which
-       writes the same bytes through vtkOFFWriter but atomically (see vtkMeshWriter.xml). This
-       proxy is for scripts: servermanager.writers.SelfSimOFFWriter(Input=..., FileName=...). -->
+  <!-- In File > Save Data this proxy owns .off (see vtkMeshWriter.xml: one owner per
+       extension). -->
   <ProxyGroup name="writers">
     <WriterProxy name="SelfSimOFFWriter" class="vtkOFFWriter" label="SelfSim OFF Writer">
       <Documentation
@@ -17,6 +16,9 @@
         default_values="" panel_visibility="never">
         <Documentation>The .off file to write.</Documentation>
       </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="off" file_description="OFF meshes (SelfSim)"/>
+      </Hints>
     </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -7,9 +7,8 @@
         The segments are the connected pieces of faces with equal values of the cell array
         SegmentArrayName (a ground truth, SelfSim Min-Cut Segmentation's SegmentId, any id array;
         -1 for no segment). A branch and bound finds the labeling the classifier finds most
-        probable, the same maximum as enumerating them all. It needs a trained classifier (selfsim
-        label train writes one), which this panel cannot set yet: in a builtin session call
-        GetClientSideObject().SetClassifier(c) from Python. Output: the input with cell arrays
+        probable, the same maximum as enumerating them all. It needs a trained classifier file
+        (Classifier File Name; selfsim label train writes one). Output: the input with cell arrays
         SemanticLabel (int, 1 component: index into SemanticLabelNames, -1 in no segment),
         SemanticSegment (int, 1 component: the connected piece, -1 none) and
         SemanticLabelProbability (double, 1 component: the classifier's probability of the face's
@@ -26,6 +25,17 @@
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
         <InputArrayDomain name="segments" attribute_type="cell" number_of_components="1"/>
       </InputProperty>
+      <StringVectorProperty name="ClassifierFileName" command="SetClassifierFileName"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="json" file_description="SelfSim semantic classifiers"/>
+        </Hints>
+        <Documentation>
+          The trained classifier file (JSON, as selfsim label train writes it); read again when
+          it changes.
+        </Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="SegmentArrayName" command="SetSegmentArrayName"
         number_of_elements="1" default_values="SegmentId">
         <ArrayListDomain name="array_list" input_domain_name="segments" attribute_type="cell">

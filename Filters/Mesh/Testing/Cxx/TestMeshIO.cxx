@@ -16,6 +16,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
 
 #include <gtest/gtest.h>
@@ -143,6 +144,18 @@ TEST(OFFWriter, RoundTripIsExact)
     EXPECT_EQ(a[1], b[1]);
     EXPECT_EQ(a[2], b[2]);
   }
+  // Atomic: the write went through a temporary file in the same folder, renamed away.
+  vtksys::Directory folder;
+  ASSERT_TRUE(folder.Load(vtksys::SystemTools::GetFilenamePath(ScratchFile("roundtrip.off"))));
+  for (unsigned long k = 0; k < folder.GetNumberOfFiles(); ++k)
+  {
+    EXPECT_NE(std::string(folder.GetFile(k)).rfind("roundtrip.off.tmp.", 0), 0u)
+      << folder.GetFile(k);
+  }
+  // A folder that does not exist: an error, nothing written.
+  writer->SetFileName(ScratchFile("no-such-folder/roundtrip.off").c_str());
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_NE(writer->GetErrorCode(), 0u);
 }
 
 TEST(MeshReaderWriter, RoundTripThroughEveryFormat)

@@ -391,6 +391,11 @@ TEST(SemanticLabeling, ProblemsThatDoNotFit)
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkDataArray.h>
+#include <vtkSmartPointer.h>
+
+#include <fstream>
+#include <sstream>
 
 namespace
 {
@@ -481,4 +486,75 @@ TEST(SemanticLabeling, FiltersRefuseBadInputAndLeaveNoOutput)
   names->InsertNextValue("band");
   nonManifold->GetFieldData()->AddArray(names);
   EXPECT_FALSE(fromNonManifold->AddTrainingMesh(nonManifold, "nonmanifold"));
+}
+
+// ClassifierFileName: the file's classifier labels as the object does; it is read again when the
+// file changes; a missing or bad file, or a classifier set as well, is an error.
+TEST(SemanticLabeling, ClassifierFromItsFile)
+{
+  auto trained = [](int trees)
+  {
+    auto classifier = vtkSmartPointer<vtkSemanticClassifier>::New();
+    classifier->SetNumberOfTrees(trees);
+    EXPECT_TRUE(classifier->AddTrainingMesh(Banded(2), "a"));
+    EXPECT_TRUE(classifier->AddTrainingMesh(Banded(3), "b"));
+    EXPECT_TRUE(classifier->Train());
+    return classifier;
+  };
+  // The probabilities of the labeling of a banded sphere, by object or by file.
+  auto probabilities = [](vtkSemanticLabeling* labeling)
+  {
+    labeling->Update();
+    std::vector<double> values;
+    vtkDataArray* array = labeling->GetErrorCode() == 0
+      ? labeling->GetOutput()->GetCellData()->GetArray("SemanticLabelProbability")
+      : nullptr;
+    for (vtkIdType c = 0; array && c < array->GetNumberOfTuples(); ++c)
+    {
+      values.push_back(array->GetTuple1(c));
+    }
+    return values;
+  };
+  vtkSmartPointer<vtkSemanticClassifier> five = trained(5), two = trained(2);
+  const std::string path = test::ScratchFile("labeling_classifier.json");
+  ASSERT_TRUE(five->Write(path.c_str()));
+
+  vtkNew<vtkSemanticLabeling> byObject;
+  byObject->SetInputData(Banded(2));
+  byObject->SetSegmentArrayName("SemanticLabel");
+  byObject->SetClassifier(five);
+  const std::vector<double> expected = probabilities(byObject);
+  ASSERT_FALSE(expected.empty());
+  vtkNew<vtkSemanticLabeling> byFile;
+  byFile->SetInputData(Banded(2));
+  byFile->SetSegmentArrayName("SemanticLabel");
+  byFile->SetClassifierFileName(path.c_str());
+  EXPECT_EQ(probabilities(byFile), expected);
+
+  // Rewritten in place (another classifier): read again at the next update.
+  ASSERT_TRUE(two->Write(path.c_str()));
+  byObject->SetClassifier(two);
+  const std::vector<double> other = probabilities(byObject);
+  ASSERT_NE(other, expected);
+  byFile->Modified();
+  EXPECT_EQ(probabilities(byFile), other);
+
+  // Errors: both set, a missing file, a file that is not a classifier; no output then.
+  vtkObject::GlobalWarningDisplayOff();
+  byFile->SetClassifier(five);
+  EXPECT_TRUE(probabilities(byFile).empty());
+  EXPECT_EQ(byFile->GetOutput()->GetNumberOfPoints(), 0);
+  byFile->SetClassifier(nullptr);
+  byFile->SetClassifierFileName(test::ScratchFile("no_such_classifier.json").c_str());
+  EXPECT_TRUE(probabilities(byFile).empty());
+  const std::string bad = test::ScratchFile("not_a_classifier.json");
+  std::ofstream(bad) << "[1, 2]";
+  byFile->SetClassifierFileName(bad.c_str());
+  EXPECT_TRUE(probabilities(byFile).empty());
+  vtkObject::GlobalWarningDisplayOn();
+  byFile->SetClassifierFileName(path.c_str());
+  EXPECT_EQ(probabilities(byFile), other);
+  std::ostringstream printed;
+  byFile->Print(printed);
+  EXPECT_NE(printed.str().find("ClassifierFileName: " + path), std::string::npos);
 }
