@@ -20,13 +20,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # A settings folder of its own: no welcome dialog, nothing of the user's settings read or changed.
 mkdir -p "$work/config/ParaView"
-printf '[General]\nGeneralSettings.ShowWelcomeDialog=0\n' > "$work/config/ParaView/ParaView5.11.0.ini"
+version=$(dpkg-query -W -f='${Version}' paraview | sed 's/[+~-].*//')
+printf '[General]\nGeneralSettings.ShowWelcomeDialog=0\n' > "$work/config/ParaView/ParaView$version.ini"
 
 xvfb-run -a -s "-screen 0 1600x1000x24" "$scene" "$plugin_dir/SelfSimPlugin.so" \
   "$PWD/Data/creature.vtp" "$work" "$work/scene.pvsm"
-# Grab the screen every 2 s once ParaView runs; the picture is taken when two grabs in a row are
-# the same (ParaView has finished drawing), at most after 90 s. The test player selects the
-# similarity map in the Pipeline Browser, so that its properties are on show.
+# Grab the screen every 2 s once ParaView runs; the picture is taken once it has settled (below),
+# at most after 120 s, else the script fails. The test player selects the similarity map in the
+# Pipeline Browser, so that its properties are on show. (No apostrophes in the Python below: it
+# is inside a single-quoted bash -c.)
 XDG_CONFIG_HOME=$work/config xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
   paraview -geometry 1600x1000+0+0 --plugin-search-paths="$1" --plugins=SelfSimPlugin \
     --state="$2" --test-script="$5" > "$4/paraview.log" 2>&1 &
@@ -34,17 +36,26 @@ XDG_CONFIG_HOME=$work/config xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
   /usr/bin/python3 - "$3" <<EOF
 import os, sys, time
 from PIL import ImageChops, ImageGrab
-previous, start = None, time.time()
-while time.time() - start < 90:
+# The ParaView window freezes while the state runs SSDS: wait until the screen has changed from
+# the first grab and then stayed the same for three grabs in a row.
+first, previous, same, start = None, None, 0, time.time()
+while time.time() - start < 120:
     time.sleep(2)
     image = ImageGrab.grab(xdisplay=os.environ["DISPLAY"])
-    if time.time() - start > 10 and previous is not None and \
-            ImageChops.difference(image, previous).getbbox() is None:
-        break
+    if first is None:
+        first = image
+    elif ImageChops.difference(image, first).getbbox() is not None:
+        same = same + 1 if previous is not None and \
+            ImageChops.difference(image, previous).getbbox() is None else 0
+        if same >= 3:
+            image.save(sys.argv[1])
+            sys.exit(0)
     previous = image
-image.save(sys.argv[1])
+sys.exit("ParaView did not settle within 120 s")
 EOF
-  kill "$viewer"' screenshot "$plugin_dir" "$work/scene.pvsm" "$output" "$work" \
+  status=$?
+  kill "$viewer"
+  exit $status' screenshot "$plugin_dir" "$work/scene.pvsm" "$output" "$work" \
   "$PWD/Apps/paraview/Testing/select-similarity-map.xml"
 if grep -E "ERR\||Error" "$work/paraview.log"; then
   echo "ParaView reported errors (above)" >&2

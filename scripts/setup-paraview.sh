@@ -14,11 +14,12 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 export DEBIAN_FRONTEND=noninteractive
-# libqt5svg5: the paraview application draws its icons from SVG (without it the toolbars are blank).
-for package in paraview-dev libqt5svg5; do
+# libqt5svg5: the paraview application draws its icons from SVG (without it the toolbars are blank);
+# python3-pil: scripts/paraview-screenshot.sh grabs the screen with it.
+for package in paraview-dev libqt5svg5 python3-pil; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
     apt-get update
-    apt-get install -y --no-install-recommends paraview-dev libqt5svg5
+    apt-get install -y --no-install-recommends paraview-dev libqt5svg5 python3-pil
     break
   fi
 done

@@ -24,7 +24,7 @@ struct SemanticOptions
   std::string Mesh, Labels, Output, LabelSet;
   long long From = -1;
   bool Exact = false, Extrinsic = false, Raw = false, Quiet = false;
-  unsigned long long Seed = 0;
+  unsigned int Seed = 0; // vtkSemanticSignature's type: CLI11 refuses larger values
 };
 } // namespace
 

@@ -100,7 +100,9 @@ void vtkOFFWriter::WriteData()
     }
     std::fprintf(file, "\n");
   }
-  if (std::fclose(file) != 0)
+  // A write that failed part-way (fprintf set the error flag) must not replace a good file.
+  const bool failed = std::ferror(file) != 0;
+  if (std::fclose(file) != 0 || failed)
   {
     std::remove(temporary.c_str());
     vtkErrorMacro(<< "Writing " << this->FileName << " failed (disk full?).");

@@ -19,6 +19,7 @@
 #include <vtkPolyData.h>
 #include <vtkSelection.h>
 #include <vtkSelectionNode.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -56,30 +57,52 @@ int vtkLabelSelectedCells::FillInputPortInformation(int port, vtkInformation* in
 
 namespace
 {
-// The faces of `mesh` that `selection` selects: the extraction's original cell ids for a cell
-// selection; for a point selection, the faces all of whose points are among its original point
-// ids. One flag per face.
-std::vector<char> SelectedFaces(vtkPolyData* mesh, vtkSelection* selection)
+// What a selection node selects, as vtkExtractSelection sees it: cells, points, or other
+// elements (rows, graph vertices...). A point node with CONTAINING_CELLS selects cells.
+int SelectedKind(vtkSelectionNode* node)
 {
-  std::vector<char> selected(static_cast<size_t>(mesh->GetNumberOfCells()), 0);
-  bool points = false;
-  for (unsigned int n = 0; n < selection->GetNumberOfNodes(); ++n)
+  switch (node->GetFieldType())
   {
-    points |= selection->GetNode(n)->GetFieldType() == vtkSelectionNode::POINT;
+    case vtkSelectionNode::CELL:
+      return vtkSelectionNode::CELL;
+    case vtkSelectionNode::POINT:
+    {
+      vtkInformation* properties = node->GetProperties();
+      return properties->Has(vtkSelectionNode::CONTAINING_CELLS()) &&
+          properties->Get(vtkSelectionNode::CONTAINING_CELLS()) != 0
+        ? vtkSelectionNode::CELL
+        : vtkSelectionNode::POINT;
+    }
+    default:
+      return -1;
   }
+}
+
+// The faces of `mesh` that `selection` (nodes of one kind) selects: the extraction's original
+// cell ids for a cell selection; for a point selection, the faces all of whose points are among
+// its original point ids. One flag per face; false when the extraction failed.
+bool SelectedFaces(vtkPolyData* mesh, vtkSelection* selection, int kind, int piece, int pieces,
+  std::vector<char>& selected)
+{
+  selected.assign(static_cast<size_t>(mesh->GetNumberOfCells()), 0);
   vtkNew<vtkPolyData> copy; // the extraction adds arrays to what it is given
   copy->ShallowCopy(mesh);
+  vtkNew<vtkSelection> nodes; // and may drop nodes of other processes from its selection
+  nodes->ShallowCopy(selection);
   vtkNew<vtkExtractSelection> extract;
   extract->SetInputData(0, copy);
-  extract->SetInputData(1, selection);
+  extract->SetInputData(1, nodes);
   extract->PreserveTopologyOff();
-  extract->Update();
+  if (!extract->UpdatePiece(piece, pieces, 0) || extract->GetErrorCode() != 0)
+  {
+    return false;
+  }
   auto* extracted = vtkDataSet::SafeDownCast(extract->GetOutputDataObject(0));
   if (!extracted)
   {
-    return selected;
+    return true; // nothing selected
   }
-  if (!points)
+  if (kind == vtkSelectionNode::CELL)
   {
     vtkDataArray* cells = extracted->GetCellData()->GetArray("vtkOriginalCellIds");
     for (vtkIdType k = 0; cells && k < cells->GetNumberOfTuples(); ++k)
@@ -90,7 +113,7 @@ std::vector<char> SelectedFaces(vtkPolyData* mesh, vtkSelection* selection)
         selected[static_cast<size_t>(c)] = 1;
       }
     }
-    return selected;
+    return true;
   }
   std::vector<char> chosen(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
   vtkDataArray* ids = extracted->GetPointData()->GetArray("vtkOriginalPointIds");
@@ -113,7 +136,7 @@ std::vector<char> SelectedFaces(vtkPolyData* mesh, vtkSelection* selection)
     }
     selected[static_cast<size_t>(c)] = all ? 1 : 0;
   }
-  return selected;
+  return true;
 }
 } // namespace
 
@@ -148,6 +171,27 @@ int vtkLabelSelectedCells::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
 
+  // The selection's kind, checked before anything is written.
+  const bool empty = !selection || selection->GetNumberOfNodes() == 0;
+  const int kind = empty ? -1 : SelectedKind(selection->GetNode(0));
+  for (unsigned int n = 1; !empty && n < selection->GetNumberOfNodes(); ++n)
+  {
+    if (SelectedKind(selection->GetNode(n)) != kind)
+    {
+      vtkErrorMacro(<< "The selection mixes points and cells (or other elements): select faces "
+                       "or points, not both.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return 0;
+    }
+  }
+  if (!empty && kind != vtkSelectionNode::CELL && kind != vtkSelectionNode::POINT)
+  {
+    vtkErrorMacro(<< "The selection selects neither faces nor points of the mesh: select faces "
+                     "or points.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return 0;
+  }
+
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
@@ -167,7 +211,6 @@ int vtkLabelSelectedCells::RequestData(vtkInformation* vtkNotUsed(request),
   this->UpdateProgress(0.2);
 
   vtkIdType labeled = 0;
-  const bool empty = !selection || selection->GetNumberOfNodes() == 0;
   if (empty)
   {
     vtkWarningMacro(<< "No selection on input 1: the labels pass unchanged. Select faces (or "
@@ -175,7 +218,21 @@ int vtkLabelSelectedCells::RequestData(vtkInformation* vtkNotUsed(request),
   }
   else
   {
-    const std::vector<char> selected = SelectedFaces(input, selection);
+    vtkInformation* request = outputVector->GetInformationObject(0);
+    const int piece = request->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      ? request->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      : 0;
+    const int pieces = request->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+      ? request->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+      : 1;
+    std::vector<char> selected;
+    if (!SelectedFaces(input, selection, kind, piece, pieces, selected))
+    {
+      output->Initialize();
+      vtkErrorMacro(<< "The selection cannot be applied to this mesh (see the error above).");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return 0;
+    }
     for (vtkIdType c = 0; c < cells; ++c)
     {
       if (selected[static_cast<size_t>(c)])

@@ -7,9 +7,12 @@
  * Input 0 is a mesh (vtkPolyData); input 1, optional, a vtkSelection of its cells or points, of
  * any kind vtkExtractSelection understands (ids, frustum, polygon, thresholds, blocks). The
  * selected faces get LabelValue in the cell array LabelArrayName; for a point selection, the
- * faces all of whose points are selected. Every other face keeps the input's label, or 0 when
- * the input has no such array. Two of these in a row (value 1, then 2) label a mesh for
- * vtkSimilarityMap (Algorithms.md §5.1: 0 none, 1 similar, 2 dissimilar); value 0 erases.
+ * faces all of whose points are selected (with the CONTAINING_CELLS qualifier: every face that
+ * touches a selected point, as vtkExtractSelection has it). INVERSE selections and several nodes
+ * of one kind work as in vtkExtractSelection; ids beyond the mesh select nothing. Every other face
+ * keeps the input's label, or 0 when the input has no such array. Two of these in a row (value 1,
+ * then 2) label a mesh for vtkSimilarityMap (Algorithms.md §5.1: 0 none, 1 similar, 2 dissimilar);
+ * value 0 erases.
  *
  * Output arrays (the input's arrays are passed through):
  * - `LabelArrayName` (cell, vtkUnsignedCharArray, 1 component; `Label` by default): the labels.
@@ -18,8 +21,8 @@
  * - `LabeledCellCount` (field, vtkIdTypeArray, 1): the faces this filter labeled.
  *
  * @warning Without a selection (nothing on input 1, or an empty one) the labels pass unchanged
- * and the filter warns. A selection of other elements (rows, vertices of a graph) selects no
- * face.
+ * and the filter warns. A selection that mixes point and cell nodes, or selects other elements
+ * (rows, vertices of a graph), is an error.
  *
  * @sa vtkSimilarityMap vtkExtractSelection vtkSimilarityModel
  */

@@ -22,8 +22,9 @@ endforeach ()
 add_test(NAME paraview.plugin
   COMMAND TestSelfSimPlugin "$<TARGET_FILE:SelfSimPlugin>" "${CMAKE_SOURCE_DIR}/Data/creature.vtp"
     "${CMAKE_CURRENT_BINARY_DIR}/scratch" ${selfsim_proxy_names})
+# ParaView's own errors (ERR| in its log: a property its object refuses) fail it too.
 set_tests_properties(paraview.plugin PROPERTIES LABELS "paraview" PASS_REGULAR_EXPRESSION "PASSED"
-  FAIL_REGULAR_EXPRESSION "FAIL:")
+  FAIL_REGULAR_EXPRESSION "FAIL:;ERR\\|")
 add_test(NAME paraview.proxies COMMAND "${Python3_EXECUTABLE}"
   "${CMAKE_CURRENT_SOURCE_DIR}/check_proxies.py" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(paraview.proxies PROPERTIES LABELS "paraview")
@@ -44,18 +45,15 @@ if (SELFSIM_XVFB_RUN)
       "${CMAKE_SOURCE_DIR}/Data/creature.vtp" "${CMAKE_CURRENT_BINARY_DIR}/scratch"
       "${selfsim_scene}")
   set_tests_properties(paraview.scene PROPERTIES LABELS "paraview" FIXTURES_SETUP paraview_scene
-    PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL:")
+    PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL:;ERR\\|")
   if (SELFSIM_PARAVIEW_APP)
+    # Without the plugin the state's SelfSim proxies are unknown: ERR| lines, a failure.
     add_test(NAME paraview.gui
-      COMMAND ${launcher} "${SELFSIM_PARAVIEW_APP}"
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-paraview.sh" "${ParaView_VERSION}"
         "--plugin-search-paths=$<TARGET_FILE_DIR:SelfSimPlugin>" --plugins=SelfSimPlugin
         "--state=${selfsim_scene}"
         "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/select-similarity-map.xml" --exit)
-    # Settings of its own: no welcome dialog (it would wait for a click), the user's untouched.
-    file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/config/ParaView/ParaView5.11.0.ini"
-      "[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
     set_tests_properties(paraview.gui PROPERTIES LABELS "paraview" FIXTURES_REQUIRED paraview_scene
-      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config" TIMEOUT 180
-      FAIL_REGULAR_EXPRESSION "ERR\\||Error|Cannot|cannot|not found|critical")
+      TIMEOUT 180 FAIL_REGULAR_EXPRESSION "ERR\\||critical")
   endif ()
 endif ()

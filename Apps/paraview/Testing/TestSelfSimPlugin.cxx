@@ -277,6 +277,40 @@ int main(int argc, char* argv[])
     vtkPVArrayInformation* segmentId =
       segments->GetDataInformation(0)->GetCellDataInformation()->GetArrayInformation("SegmentId");
     Check(segmentId != nullptr, "the segmentation writes SegmentId");
+    // Made as the GUI makes them (the pipeline controller fills the properties from their
+    // domains), without naming any array: the filters' own defaults stay and the segments are
+    // the same as with the arrays named.
+    {
+      vtkNew<vtkSMParaViewPipelineController> controller;
+      auto made = [&](const char* name, vtkSMProxy* input)
+      {
+        vtkSmartPointer<vtkSMSourceProxy> proxy = Make(proxies, "filters", name);
+        controller->PreInitializeProxy(proxy);
+        vtkSMPropertyHelper(proxy, "Input").Set(input);
+        controller->PostInitializeProxy(proxy);
+        proxy->UpdateVTKObjects();
+        proxy->UpdatePipeline();
+        return proxy;
+      };
+      vtkSmartPointer<vtkSMSourceProxy> guiMap = made("SelfSimSimilarityMap", ssds);
+      vtkSmartPointer<vtkSMSourceProxy> guiSegments = made("SelfSimMinCutSegmentation", guiMap);
+      Check(std::string(vtkSMPropertyHelper(guiMap, "SignatureArrayName").GetAsString()).empty() &&
+          std::string(vtkSMPropertyHelper(guiMap, "LabelArrayName").GetAsString()) == "Label",
+        "the GUI's similarity map keeps the filter's array defaults");
+      auto* expected = vtkPolyData::SafeDownCast(
+        vtkAlgorithm::SafeDownCast(segments->GetClientSideObject())->GetOutputDataObject(0));
+      auto* found = vtkPolyData::SafeDownCast(
+        vtkAlgorithm::SafeDownCast(guiSegments->GetClientSideObject())->GetOutputDataObject(0));
+      vtkDataArray* a = expected ? expected->GetCellData()->GetArray("SegmentId") : nullptr;
+      vtkDataArray* b = found ? found->GetCellData()->GetArray("SegmentId") : nullptr;
+      bool equal = a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples();
+      for (vtkIdType c = 0; equal && c < a->GetNumberOfTuples(); ++c)
+      {
+        equal = a->GetTuple1(c) == b->GetTuple1(c);
+      }
+      Check(equal, "the GUI-made map and segmentation give the same segments");
+    }
+
     // The same filters run directly give the same segments, cell for cell.
     vtkNew<vtkXMLPolyDataReader> direct;
     direct->SetFileName(mesh.c_str());

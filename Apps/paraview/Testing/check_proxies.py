@@ -3,7 +3,8 @@
 """Lints SelfSim's ParaView proxies (Filters/*/ParaView/*.xml) against the headers they expose:
 every proxy's class is a public SelfSim class, every property's command is a method of it (a
 Set/Add method declared in the header or by a vtkSet…/vtkBoolean macro), and every numeric
-property's default lies in its range domain. Prints the classes that have no proxy yet.
+property's default lies in its range domain, array lists keep the filter's default, and every
+public algorithm has a proxy.
 
 With --objects (the release build, where SelfSim's Python modules are on PYTHONPATH) it also
 creates every proxied class and checks, through its getters, that
@@ -120,6 +121,12 @@ for path in sorted(glob.glob(os.path.join(root, "Filters", "*", "ParaView", "*.x
                             if not low <= value <= high:
                                 problems.append("%s: %s default %s outside [%s, %s]"
                                                 % (where, prop.get("name"), value, low, high))
+            # ParaView replaces a default that is not an array of the input by its own first
+            # pick; the filter owns its defaults, so array lists keep them (NoDefault).
+            if (prop.tag == "StringVectorProperty" and prop.find("ArrayListDomain") is not None
+                    and prop.find("Hints/NoDefault") is None):
+                problems.append("%s: %s has an array list without <Hints><NoDefault/></Hints>"
+                                % (where, prop.get("name")))
         if check_objects:
             check_object(where, cls, proxy)
 algorithms = sorted(c for c, h in headers.items()
@@ -128,6 +135,7 @@ algorithms = sorted(c for c, h in headers.items()
 missing = [c for c in algorithms if c not in proxied]
 print("%d proxies; %d public algorithms without one yet: %s"
       % (len(proxied), len(missing), ", ".join(missing)))
+problems += ["%s is a public algorithm without a proxy" % c for c in missing]
 for problem in problems:
     print("FAIL: " + problem)
 sys.exit(1 if problems else 0)

@@ -42,6 +42,8 @@
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>The signature point array the placements are compared on.</Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1"
         default_values="-1">
@@ -82,6 +84,8 @@
           A cell array whose non-zero cells no suggestion may cover, e.g. SimilarityLabel
           (None: no face is avoided).
         </Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="ProjectionTolerance" command="SetProjectionTolerance"
         number_of_elements="1" default_values="0.05">

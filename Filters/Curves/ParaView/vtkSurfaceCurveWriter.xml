@@ -19,7 +19,7 @@
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>
-        <WriterFactory extensions="json obj" file_description="Surface curves (SelfSim)"/>
+        <WriterFactory extensions="json" file_description="Surface curves (SelfSim)"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

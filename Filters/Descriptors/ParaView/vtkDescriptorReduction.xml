@@ -31,6 +31,8 @@
           The descriptor point array (e.g. ND_HIST; required; an AS array needs an even number
           of components).
         </Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -25,6 +25,8 @@
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>The point array holding the similarity in [0, 1].</Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <IntVectorProperty name="SourceVertex" command="SetSourceVertex" number_of_elements="1"
         default_values="-1">

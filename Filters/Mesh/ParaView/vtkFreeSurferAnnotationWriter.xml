@@ -28,6 +28,8 @@
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>The integer point array of labels.</Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <Hints>
         <WriterFactory extensions="annot" file_description="FreeSurfer annotations (SelfSim)"/>

@@ -32,8 +32,8 @@
           <FileChooser extensions="json" file_description="SelfSim semantic classifiers"/>
         </Hints>
         <Documentation>
-          The trained classifier file (JSON, as selfsim label train writes it); read again when
-          it changes.
+          The trained classifier file (JSON, as selfsim label train writes it). A file rewritten
+          under the same name is read at the next run of the filter (after any change here).
         </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="SegmentArrayName" command="SetSegmentArrayName"
@@ -42,6 +42,8 @@
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>The cell array of segment ids (-1 for faces in no segment).</Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <IntVectorProperty name="Exhaustive" command="SetExhaustive" number_of_elements="1"
         default_values="0">

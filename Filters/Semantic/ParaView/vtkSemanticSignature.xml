@@ -28,6 +28,8 @@
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>The cell array of labels (indices into SemanticLabelNames).</Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <StringVectorProperty name="LabelSet" command="SetLabelSet" number_of_elements="1"
         default_values="">

@@ -12,7 +12,10 @@
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
-        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <!-- One mesh: a multiblock would get the whole selection in every block. -->
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
         <Documentation>The mesh to label.</Documentation>
       </InputProperty>
       <InputProperty name="Selection" command="SetInputConnection" port_index="1">

@@ -47,6 +47,8 @@
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
         <Documentation>The cell array of labels: 0 none, 1 similar, 2 dissimilar.</Documentation>
+        <!-- keep the filter's default, not ParaView's first array -->
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1"
         default_values="1">

@@ -144,17 +144,32 @@ TEST(OFFWriter, RoundTripIsExact)
     EXPECT_EQ(a[1], b[1]);
     EXPECT_EQ(a[2], b[2]);
   }
-  // Atomic: the write went through a temporary file in the same folder, renamed away.
+  // Atomic: the write goes through a temporary file in the same folder, renamed over the
+  // target. A target the rename cannot replace (a folder of that name): an error, the folder
+  // left as it was and no temporary file behind.
+  const std::string blocked = ScratchFile("blocked.off");
+  vtksys::SystemTools::RemoveADirectory(blocked);
+  vtksys::SystemTools::RemoveFile(blocked);
+  ASSERT_TRUE(vtksys::SystemTools::MakeDirectory(blocked));
+  writer->SetFileName(blocked.c_str());
+  writer->SetGlobalWarningDisplay(0);
+  writer->Write();
+  writer->SetGlobalWarningDisplay(1);
+  EXPECT_NE(writer->GetErrorCode(), 0u);
+  EXPECT_TRUE(vtksys::SystemTools::FileIsDirectory(blocked));
   vtksys::Directory folder;
-  ASSERT_TRUE(folder.Load(vtksys::SystemTools::GetFilenamePath(ScratchFile("roundtrip.off"))));
+  ASSERT_TRUE(folder.Load(vtksys::SystemTools::GetFilenamePath(blocked)));
   for (unsigned long k = 0; k < folder.GetNumberOfFiles(); ++k)
   {
-    EXPECT_NE(std::string(folder.GetFile(k)).rfind("roundtrip.off.tmp.", 0), 0u)
-      << folder.GetFile(k);
+    const std::string name = folder.GetFile(k);
+    EXPECT_NE(name.rfind("blocked.off.tmp.", 0), 0u) << name;
+    EXPECT_NE(name.rfind("roundtrip.off.tmp.", 0), 0u) << name;
   }
-  // A folder that does not exist: an error, nothing written.
+  // A folder that does not exist: an error.
   writer->SetFileName(ScratchFile("no-such-folder/roundtrip.off").c_str());
-  EXPECT_EQ(writer->Write(), 0);
+  writer->SetGlobalWarningDisplay(0);
+  writer->Write();
+  writer->SetGlobalWarningDisplay(1);
   EXPECT_NE(writer->GetErrorCode(), 0u);
 }
 

@@ -247,6 +247,51 @@ TEST(LabelSelectedCells, NoSelection)
   none->SetGlobalWarningDisplay(1);
 }
 
+// Qualifiers and odd ids: INVERSE labels every other face, CONTAINING_CELLS every face around
+// the selected point, ids beyond the mesh select nothing; the input selection is not changed.
+TEST(LabelSelectedCells, QualifiersAndOddIds)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere();
+  const vtkIdType faces = sphere->GetNumberOfCells();
+  vtkNew<vtkLabelSelectedCells> label;
+  label->SetInputData(sphere);
+  vtkSmartPointer<vtkSelection> inverse = IdSelection(vtkSelectionNode::CELL, { 0, 1 });
+  inverse->GetNode(0)->GetProperties()->Set(vtkSelectionNode::INVERSE(), 1);
+  label->SetSelectionData(inverse);
+  label->Update();
+  std::vector<int> labels = Labels(label->GetOutput());
+  EXPECT_EQ(labels[0], 0);
+  EXPECT_EQ(labels[1], 0);
+  EXPECT_EQ(Count(label->GetOutput()), faces - 2);
+  EXPECT_EQ(inverse->GetNumberOfNodes(), 1u);
+
+  vtkSmartPointer<vtkSelection> around = IdSelection(vtkSelectionNode::POINT, { 0 });
+  around->GetNode(0)->GetProperties()->Set(vtkSelectionNode::CONTAINING_CELLS(), 1);
+  label->SetSelectionData(around);
+  label->Update();
+  sphere->BuildLinks();
+  vtkNew<vtkIdList> ring;
+  sphere->GetPointCells(0, ring);
+  ASSERT_GE(ring->GetNumberOfIds(), 5);
+  EXPECT_EQ(Count(label->GetOutput()), ring->GetNumberOfIds());
+  labels = Labels(label->GetOutput());
+  for (vtkIdType c : *ring)
+  {
+    EXPECT_EQ(labels[static_cast<size_t>(c)], 1) << "face " << c;
+  }
+
+  label->SetGlobalWarningDisplay(0);
+  label->SetSelectionData(IdSelection(vtkSelectionNode::CELL, { 3, faces, faces + 100, -5 }));
+  label->Update();
+  EXPECT_EQ(label->GetErrorCode(), 0u);
+  EXPECT_EQ(Count(label->GetOutput()), 1);
+  label->SetSelectionData(IdSelection(vtkSelectionNode::CELL, { faces + 1 }));
+  label->Update();
+  EXPECT_EQ(label->GetErrorCode(), 0u);
+  EXPECT_EQ(Count(label->GetOutput()), 0);
+  label->SetGlobalWarningDisplay(1);
+}
+
 TEST(LabelSelectedCells, ErrorPaths)
 {
   vtkSmartPointer<vtkPolyData> sphere = Sphere();
@@ -273,6 +318,17 @@ TEST(LabelSelectedCells, ErrorPaths)
   label->Update();
   EXPECT_NE(label->GetErrorCode(), 0u);
   EXPECT_EQ(label->GetOutput()->GetNumberOfCells(), 0);
+  // A selection mixing a point node and a cell node; one of rows.
+  vtkSmartPointer<vtkSelection> mixed = IdSelection(vtkSelectionNode::CELL, { 0 });
+  mixed->AddNode(IdSelection(vtkSelectionNode::POINT, { 0 })->GetNode(0));
+  label->SetInputData(sphere);
+  label->SetSelectionData(mixed);
+  label->Update();
+  EXPECT_NE(label->GetErrorCode(), 0u);
+  EXPECT_EQ(label->GetOutput()->GetNumberOfCells(), 0);
+  label->SetSelectionData(IdSelection(vtkSelectionNode::ROW, { 0 }));
+  label->Update();
+  EXPECT_NE(label->GetErrorCode(), 0u);
   label->SetGlobalWarningDisplay(1);
   std::ostringstream printed;
   label->Print(printed);
