@@ -19,6 +19,10 @@ add_executable(selfsim
   selfsimCommandSignatures.cxx
   selfsimCommandSimilar.cxx
   selfsimCommandStudy.cxx)
+# CLI11 (header-only) costs ~10 s of code per translation unit that includes it: the commands are
+# compiled in batches of five (unity build), which keeps the two cores busy and CLI11 compiled four
+# times instead of nineteen.
+set_target_properties(selfsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 target_link_libraries(selfsim PRIVATE
   SelfSim::Mesh SelfSim::Signatures SelfSim::Similarity SelfSim::Segmentation SelfSim::Descriptors
   SelfSim::Curves SelfSim::Session SelfSim::Fans SelfSim::Editing SelfSim::Semantic

@@ -10,7 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
 class vtkAlgorithm;
+class vtkIdList;
 class vtkMeshReader;
 class vtkSimilarityMap;
 
@@ -62,6 +66,14 @@ void ShowProgress(vtkAlgorithm* algorithm, const std::string& label, bool quiet)
 
 /// "(default V)" for a help text, V read from a filter's getter: the defaults live in the
 /// filters, the help only repeats them.
+/// An id list of the values (face or point ids, ranks from the command line).
+vtkSmartPointer<vtkIdList> ToIdList(const std::vector<int>& values);
+vtkSmartPointer<vtkIdList> ToIdList(const std::vector<vtkIdType>& values);
+
+/// path as given when absolute or when folder is empty, else folder/path (paths in a file are
+/// relative to the file's folder).
+std::string ResolveInFolder(const std::string& folder, const std::string& path);
+
 std::string DefaultText(double value);
 std::string DefaultText(const char* value);
 

@@ -5,6 +5,7 @@
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
 #include <vtkLogger.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -196,6 +197,35 @@ bool Run(vtkAlgorithm* algorithm)
   const int ok = algorithm->GetExecutive()->Update();
   return ok != 0 && algorithm->GetErrorCode() == vtkErrorCode::NoError;
 }
+vtkSmartPointer<vtkIdList> ToIdList(const std::vector<int>& values)
+{
+  vtkNew<vtkIdList> list;
+  for (int value : values)
+  {
+    list->InsertNextId(value);
+  }
+  return list;
+}
+
+vtkSmartPointer<vtkIdList> ToIdList(const std::vector<vtkIdType>& values)
+{
+  vtkNew<vtkIdList> list;
+  for (vtkIdType value : values)
+  {
+    list->InsertNextId(value);
+  }
+  return list;
+}
+
+std::string ResolveInFolder(const std::string& folder, const std::string& path)
+{
+  if (path.empty() || path[0] == '/' || folder.empty())
+  {
+    return path;
+  }
+  return folder + "/" + path;
+}
+
 std::string DefaultText(double value)
 {
   std::ostringstream text;

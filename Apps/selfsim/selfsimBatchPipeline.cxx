@@ -49,14 +49,6 @@ namespace batch
 {
 namespace
 {
-std::string Resolve(const std::string& folder, const std::string& path)
-{
-  if (path.empty() || path[0] == '/' || folder.empty())
-  {
-    return path;
-  }
-  return folder + "/" + path;
-}
 
 bool IsSafeId(const std::string& id)
 {
@@ -349,12 +341,12 @@ std::vector<Subject> ReadManifest(const std::string& path)
     {
       throw Error(where + "subject '" + subject.Id + "' appears twice");
     }
-    subject.Mesh = Resolve(folder, row.Fields[1]);
+    subject.Mesh = app::ResolveInFolder(folder, row.Fields[1]);
     for (size_t c = 2; c < row.Fields.size(); ++c)
     {
       if (!row.Fields[c].empty())
       {
-        subject.Data.emplace_back(header[c], Resolve(folder, row.Fields[c]));
+        subject.Data.emplace_back(header[c], app::ResolveInFolder(folder, row.Fields[c]));
       }
     }
     subjects.push_back(subject);

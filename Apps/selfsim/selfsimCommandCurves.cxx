@@ -60,16 +60,6 @@ bool WriteCurves(vtkPolyData* curves, const std::string& path)
   return writer->Write() == 1;
 }
 
-vtkSmartPointer<vtkIdList> ToIdList(const std::vector<int>& values)
-{
-  vtkNew<vtkIdList> list;
-  for (int value : values)
-  {
-    list->InsertNextId(value);
-  }
-  return list;
-}
-
 bool CheckCurveOutput(const std::string& path)
 {
   return path.empty() || IsCurveFile(path) || CheckOutputExtension(path);

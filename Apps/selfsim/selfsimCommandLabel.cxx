@@ -70,11 +70,6 @@ std::string FolderOf(const std::string& path)
   return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
-std::string Resolve(const std::string& folder, const std::string& path)
-{
-  return path.empty() || path[0] == '/' ? path : folder + path;
-}
-
 // Lines "mesh,labels[,category]"; paths relative to the manifest; '#' comments, blank lines and
 // a header line starting with "mesh" skipped. labels: a labels file, or else a cell array of the
 // mesh. Category: the third field, else the labels file's folder name.
@@ -105,8 +100,8 @@ bool ReadManifest(const std::string& path, std::vector<ManifestEntry>& entries)
       return false;
     }
     ManifestEntry entry;
-    entry.Mesh = Resolve(folder, fields[0]);
-    const std::string labelsPath = Resolve(folder, fields[1]);
+    entry.Mesh = ResolveInFolder(folder, fields[0]);
+    const std::string labelsPath = ResolveInFolder(folder, fields[1]);
     entry.Labels = IsFile(labelsPath) ? labelsPath : fields[1];
     if (fields.size() == 3)
     {

@@ -116,15 +116,6 @@ std::string ReadLabels(
   return {};
 }
 
-vtkSmartPointer<vtkIdList> ToIdList(const std::vector<vtkIdType>& ids)
-{
-  vtkNew<vtkIdList> list;
-  for (vtkIdType id : ids)
-  {
-    list->InsertNextId(id);
-  }
-  return list;
-}
 } // namespace
 
 void AddSimilarityOptions(CLI::App* command, SimilarityInput& input)

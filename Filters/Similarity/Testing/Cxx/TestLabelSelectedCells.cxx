@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // vtkLabelSelectedCells: cell-id, point-id and threshold selections, chaining (similar then
-// dissimilar), the bundled creature labeled by part as the ParaView plugin test labels it, the
-// labels feeding a similarity map, no selection, and the error paths.
+// dissimilar), the bundled creature labeled by part as the ParaView plugin test labels it,
+// qualifiers, no selection, and the error paths.
 #include "selfsimTestMeshes.h"
 #include "vtkLabelSelectedCells.h"
 #include "vtkMeshReader.h"
-#include "vtkSimilarityMap.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -173,8 +172,8 @@ TEST(LabelSelectedCells, PointIds)
 }
 
 // The bundled creature labeled through threshold selections of its Part array: the same faces
-// as labeling by part directly (finger 1 similar, toe 5 dissimilar), and a similarity map on
-// those labels runs.
+// as labeling by part directly (finger 1 similar, toe 5 dissimilar; the map on such labels is
+// tested in TestSimilarityMap and, through ParaView, in paraview.plugin).
 TEST(LabelSelectedCells, CreatureByThreshold)
 {
   vtkNew<vtkMeshReader> reader;
@@ -215,13 +214,6 @@ TEST(LabelSelectedCells, CreatureByThreshold)
   }
   EXPECT_EQ(labels, expected);
   EXPECT_EQ(Count(toe->GetOutput()), static_cast<vtkIdType>(toeCells.size()));
-
-  vtkSmartPointer<vtkPolyData> withSignature = selfsim::test::WithSSDS(toe->GetOutput());
-  vtkNew<vtkSimilarityMap> map;
-  map->SetInputData(withSignature);
-  map->Update();
-  ASSERT_EQ(map->GetErrorCode(), 0u);
-  EXPECT_GE(selfsim::test::IoU(map->GetOutput(), part, { 1, 2, 3, 4 }), 0.6);
 }
 
 // No selection: the labels pass (an existing array kept, none made of zeros), with a warning;
