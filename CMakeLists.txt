@@ -15,8 +15,8 @@ option(BUILD_SHARED_LIBS "Build shared libraries (required for the Python module
 option(SELFSIM_WRAP_PYTHON "Build the selfsim Python package" ON)
 option(SELFSIM_BUILD_TESTING "Build the tests" ON)
 option(SELFSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
-# Preset fuzz: the fuzz targets as libFuzzer fuzzers (clang) and only the tests that fuzz them.
-option(SELFSIM_FUZZ "Build Testing/Fuzz as libFuzzer fuzzers (clang; preset fuzz)" OFF)
+# Preset asan (clang): the fuzz targets as libFuzzer fuzzers (Testing/Fuzz).
+option(SELFSIM_FUZZ "Build Testing/Fuzz as libFuzzer fuzzers (clang; preset asan)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -120,10 +120,8 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${selfsim_cmake_destination}/SelfSimConfigVersion.cmake"
   DESTINATION "${selfsim_cmake_destination}")
 
-if (NOT SELFSIM_FUZZ) # the fuzz build makes the modules and the fuzzers only
-  add_subdirectory(Apps)
-  add_subdirectory(Documentation/examples)
-endif ()
+add_subdirectory(Apps)
+add_subdirectory(Documentation/examples)
 
 if (SELFSIM_BUILD_TESTING)
   enable_testing()

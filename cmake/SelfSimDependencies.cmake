@@ -28,9 +28,11 @@ find_path(SELFSIM_GIFTI_INCLUDE_DIR gifti_io.h PATH_SUFFIXES gifti REQUIRED)
 find_path(SELFSIM_NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
 find_library(SELFSIM_GIFTI_LIBRARY giftiio REQUIRED)
 find_package(ZLIB REQUIRED)
+# expat also for SelfSim's own check of a file's element structure before gifticlib parses it.
+find_package(EXPAT REQUIRED)
 add_library(selfsim::gifti UNKNOWN IMPORTED)
 set_target_properties(selfsim::gifti PROPERTIES IMPORTED_LOCATION "${SELFSIM_GIFTI_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_GIFTI_INCLUDE_DIR};${SELFSIM_NIFTI_INCLUDE_DIR}"
-  INTERFACE_LINK_LIBRARIES ZLIB::ZLIB)
+  INTERFACE_LINK_LIBRARIES "ZLIB::ZLIB;EXPAT::EXPAT")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)

@@ -427,7 +427,9 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
     read.Names[static_cast<size_t>(row)] = name;
     read.Colours[static_cast<size_t>(row)] = { { channel(r), channel(g), channel(b),
       static_cast<unsigned char>(255 - (t & 0xFF)) } };
-    rowColour[static_cast<size_t>(row)] = r + 256 * g + 65536 * b;
+    // The colour code of the channels as stored (a corrupt file's r, g, b would overflow the
+    // sum; found by FuzzFreeSurfer).
+    rowColour[static_cast<size_t>(row)] = channel(r) + 256 * channel(g) + 65536 * channel(b);
   }
   // Colour → row, the first row of a colour winning (as a scan of the table would find it).
   std::unordered_map<std::int32_t, int> rowOf;

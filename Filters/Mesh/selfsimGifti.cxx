@@ -25,6 +25,9 @@ extern "C"
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace selfsim
 {
@@ -335,6 +338,102 @@ std::string ParseAsciiData(const std::string& xml, int index, int indexOrder, Gi
 }
 
 // What is wrong with a file gifticlib could not parse, as far as its first bytes tell.
+// The element structure of a GIfTI file, checked before gifticlib parses it: gifticlib 1.0.9
+// dereferences missing state when an element comes where the format has none (a <Value> as the
+// root crashed it; found by FuzzGIfTI). Each element may only appear under the parents the GIfTI
+// DTD gives it, Data at most once per DataArray; "" or what is wrong.
+struct StructureCheck
+{
+  std::vector<std::string> Open;
+  std::vector<int> DataCount;
+  std::string Problem;
+  XML_Parser Parser = nullptr;
+};
+
+bool AllowedUnder(const std::string& parent, const std::string& child)
+{
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> allowed = {
+    { "", { "GIFTI" } }, { "GIFTI", { "MetaData", "LabelTable", "DataArray" } },
+    { "MetaData", { "MD" } }, { "MD", { "Name", "Value" } }, { "LabelTable", { "Label" } },
+    { "DataArray", { "MetaData", "CoordinateSystemTransformMatrix", "Data" } },
+    { "CoordinateSystemTransformMatrix", { "DataSpace", "TransformedSpace", "MatrixData" } }
+  };
+  for (const auto& entry : allowed)
+  {
+    if (entry.first == parent)
+    {
+      return std::find(entry.second.begin(), entry.second.end(), child) != entry.second.end();
+    }
+  }
+  return false; // Name, Value, Label, Data, DataSpace, TransformedSpace, MatrixData: text only
+}
+
+std::string CheckGiftiStructure(const std::string& text)
+{
+  StructureCheck check;
+  std::unique_ptr<std::remove_pointer<XML_Parser>::type, decltype(&XML_ParserFree)> parser(
+    XML_ParserCreate(nullptr), &XML_ParserFree);
+  if (!parser)
+  {
+    return "cannot create an XML parser";
+  }
+  check.Parser = parser.get();
+  XML_SetUserData(parser.get(), &check);
+  XML_SetElementHandler(
+    parser.get(),
+    [](void* data, const XML_Char* name, const XML_Char**)
+    {
+      auto& state = *static_cast<StructureCheck*>(data);
+      const std::string parent = state.Open.empty() ? "" : state.Open.back();
+      const std::string element = name;
+      if (state.Problem.empty() && !AllowedUnder(parent, element))
+      {
+        state.Problem = "<" + element + "> " +
+          (parent.empty() ? std::string("is not a GIfTI root (expected <GIFTI>)")
+                          : "cannot appear inside <" + parent + ">") +
+          " (line " + std::to_string(XML_GetCurrentLineNumber(state.Parser)) + ")";
+        XML_StopParser(state.Parser, XML_FALSE);
+        return;
+      }
+      if (element == "DataArray")
+      {
+        state.DataCount.push_back(0);
+      }
+      else if (element == "Data" && ++state.DataCount.back() > 1)
+      {
+        state.Problem = "a <DataArray> with two <Data> elements (line " +
+          std::to_string(XML_GetCurrentLineNumber(state.Parser)) + ")";
+        XML_StopParser(state.Parser, XML_FALSE);
+        return;
+      }
+      state.Open.push_back(element);
+    },
+    [](void* data, const XML_Char* name)
+    {
+      auto& state = *static_cast<StructureCheck*>(data);
+      if (!state.Open.empty())
+      {
+        if (state.Open.back() == "DataArray" && !state.DataCount.empty())
+        {
+          state.DataCount.pop_back();
+        }
+        state.Open.pop_back();
+      }
+      (void)name;
+    });
+  const auto status = XML_Parse(parser.get(), text.data(), static_cast<int>(text.size()), 1);
+  if (!check.Problem.empty())
+  {
+    return check.Problem;
+  }
+  if (status != XML_STATUS_OK)
+  {
+    return std::string("not well-formed XML: ") + XML_ErrorString(XML_GetErrorCode(parser.get())) +
+      " (line " + std::to_string(XML_GetCurrentLineNumber(parser.get())) + ")";
+  }
+  return "";
+}
+
 std::string DescribeUnparsable(const std::string& path, const std::string& xml)
 {
   std::ifstream in(xml, std::ios::binary);
@@ -434,6 +533,10 @@ std::string ReadGifti(const std::string& path, GiftiImage& image)
       }
       xml = absolute.Path;
     }
+  }
+  if (const std::string problem = CheckGiftiStructure(text); !problem.empty())
+  {
+    return path + " is not a GIfTI file: " + problem;
   }
   std::lock_guard<std::mutex> lock(GiftiLibraryMutex);
   ImagePointer header(gifti_read_image(xml.c_str(), 1));

@@ -83,6 +83,29 @@ ConversionResult PolyDataToTriangleMesh(
     return true;
   };
 
+  // Vertices and lines are not converted, but they are passed to the output: their ids are
+  // checked too, or a corrupt cell would reach everything downstream (found by FuzzMeshGate).
+  {
+    vtkIdType ignoredId = 0;
+    for (vtkCellArray* ignored : { input->GetVerts(), input->GetLines() })
+    {
+      vtkIdType count;
+      const vtkIdType* cellIds;
+      for (ignored->InitTraversal(); ignored->GetNextCell(count, cellIds); ++ignoredId)
+      {
+        if (!validIds(count, cellIds))
+        {
+          std::ostringstream message;
+          message << "Cell " << ignoredId << " (a vertex or line cell) refers to a point id "
+                  << "outside [0, " << numberOfPoints << "). The file is corrupt.";
+          result.Status = ConversionStatus::InvalidPointIds;
+          result.Message = message.str();
+          return result;
+        }
+      }
+    }
+  }
+
   vtkNew<vtkPolygon> polygon;
   vtkNew<vtkIdList> triangleIds;
   vtkIdType cellId = polyOffset;

@@ -20,6 +20,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 vtkStandardNewMacro(vtkOFFReader);
@@ -175,6 +177,16 @@ int vtkOFFReader::RequestData(
     !ParseInteger(counts[1], numberOfFaces) || numberOfVertices < 0 || numberOfFaces < 0)
   {
     return fail("expected the counts 'vertices faces [edges]' as non-negative integers.");
+  }
+  // The counts cannot exceed what the file can hold (a vertex line takes at least 6 bytes,
+  // "0 0 0\n", a face 8): a corrupt header must not allocate terabytes (found by FuzzOFF).
+  std::error_code sizeError;
+  const auto bytes = static_cast<long long>(std::filesystem::file_size(this->FileName, sizeError));
+  if (!sizeError && (numberOfVertices > bytes / 6 || numberOfFaces > bytes / 8))
+  {
+    return fail("the header announces " + std::to_string(numberOfVertices) + " vertices and " +
+      std::to_string(numberOfFaces) + " faces, more than a file of " + std::to_string(bytes) +
+      " bytes holds (truncated or corrupt).");
   }
 
   vtkNew<vtkPoints> points;

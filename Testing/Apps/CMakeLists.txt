@@ -472,3 +472,11 @@ selfsim_app_test(convert.freesurfer COMMAND convert "${data}/joint.off" "${scrat
   STDERR "wrote" FIXTURES_SETUP converted.freesurfer)
 selfsim_app_test(convert.freesurfer.info COMMAND info "${scratch}/lh.white"
   STDOUT "genus +2" FIXTURES_REQUIRED converted.freesurfer)
+
+# Nothing lost: selfsim convert killed at random moments while it replaces a file, for every
+# format it writes; the file is always the whole old or the whole new version.
+add_test(NAME selfsim.atomic_writes COMMAND "${Python3_EXECUTABLE}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/check_atomic_writes.py" "$<TARGET_FILE:selfsim>" "${data}"
+  "${scratch}")
+set_tests_properties(selfsim.atomic_writes PROPERTIES LABELS "app" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL:")

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Fuzz targets for every parser SelfSim owns (README "Fuzzing"). Every build makes them with a
-# replay main and tests them on the seed corpus and the regression inputs (fuzz.<Target>, under
-# ASan in the asan build). With SELFSIM_FUZZ (preset fuzz: clang, -fsanitize=fuzzer) they are
-# libFuzzer fuzzers instead, and fuzz.<Target> fuzzes for SELFSIM_FUZZ_SECONDS.
+# Fuzz targets for every parser SelfSim owns (README "Fuzzing"). The release build makes them
+# with a replay main and tests them on the seed corpus and the regression inputs (fuzz.<Target>).
+# With SELFSIM_FUZZ (preset asan: clang, -fsanitize=fuzzer) they are libFuzzer fuzzers, and
+# fuzz.<Target> fuzzes for SELFSIM_FUZZ_SECONDS from the corpus and the regressions.
 set(selfsim_fuzz_targets FuzzOFF FuzzMeshGate FuzzCurve FuzzLabels FuzzClassifier FuzzGIfTI
   FuzzFreeSurfer FuzzModel FuzzTransform)
 set(SELFSIM_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.* test fuzzes (SELFSIM_FUZZ builds)")
@@ -31,9 +31,11 @@ foreach (target IN LISTS selfsim_fuzz_targets)
     # New inputs go to the build's copy of the corpus; the source corpus and the regressions
     # are read as well.
     set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/${target}")
-    file(MAKE_DIRECTORY "${work}")
+    set(findings "${CMAKE_BINARY_DIR}/fuzz-findings/${target}")
+    file(MAKE_DIRECTORY "${work}" "${findings}")
     add_test(NAME fuzz.${target} COMMAND ${target} "-max_total_time=${SELFSIM_FUZZ_SECONDS}"
-      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${work}" "${corpus}" ${regressions})
+      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "-artifact_prefix=${findings}/"
+      "${work}" "${corpus}" ${regressions})
   else ()
     target_link_libraries(${target} PRIVATE selfsimFuzzReplay)
     add_test(NAME fuzz.${target} COMMAND ${target} "${corpus}" ${regressions})
