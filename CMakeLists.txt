@@ -15,8 +15,8 @@ option(BUILD_SHARED_LIBS "Build shared libraries (required for the Python module
 option(SELFSIM_WRAP_PYTHON "Build the selfsim Python package" ON)
 option(SELFSIM_BUILD_TESTING "Build the tests" ON)
 option(SELFSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
-# Preset asan (clang): the fuzz targets as libFuzzer fuzzers (Testing/Fuzz).
-option(SELFSIM_FUZZ "Build Testing/Fuzz as libFuzzer fuzzers (clang; preset asan)" OFF)
+# Preset fuzz: the fuzz targets as libFuzzer fuzzers (clang), and nothing else of the tests or apps.
+option(SELFSIM_FUZZ "Build Testing/Fuzz as libFuzzer fuzzers (clang; preset fuzz)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -120,8 +120,10 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${selfsim_cmake_destination}/SelfSimConfigVersion.cmake"
   DESTINATION "${selfsim_cmake_destination}")
 
-add_subdirectory(Apps)
-add_subdirectory(Documentation/examples)
+if (NOT SELFSIM_FUZZ)
+  add_subdirectory(Apps)
+  add_subdirectory(Documentation/examples)
+endif ()
 
 if (SELFSIM_BUILD_TESTING)
   enable_testing()

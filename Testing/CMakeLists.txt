@@ -2,9 +2,12 @@ find_package(GTest REQUIRED)
 # The image regression tests use VTK's own machinery (vtkTesting).
 find_package(VTK REQUIRED COMPONENTS TestingRendering)
 add_subdirectory(Cxx)
-# Fuzz targets: replayed on their corpus in the release build; libFuzzer fuzzers in the asan
-# build (SELFSIM_FUZZ), each fuzzing for SELFSIM_FUZZ_SECONDS as its test.
+# Fuzz targets: replayed on their corpus and regressions in the release and asan builds;
+# libFuzzer fuzzers in preset fuzz (SELFSIM_FUZZ), which builds no other test.
 add_subdirectory(Fuzz)
+if (SELFSIM_FUZZ)
+  return ()
+endif ()
 # The tests of each module, next to it (every Filters/<Module>/Testing/Cxx, so that a new
 # module's tests cannot be forgotten).
 file(GLOB module_test_lists RELATIVE "${PROJECT_SOURCE_DIR}" CONFIGURE_DEPENDS

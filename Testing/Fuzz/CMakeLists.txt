@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Fuzz targets for every parser SelfSim owns (README "Fuzzing"). The release build makes them
-# with a replay main and tests them on the seed corpus and the regression inputs (fuzz.<Target>).
-# With SELFSIM_FUZZ (preset asan: clang, -fsanitize=fuzzer) they are libFuzzer fuzzers, and
-# fuzz.<Target> fuzzes for SELFSIM_FUZZ_SECONDS from the corpus and the regressions.
+# Fuzz targets for every parser SelfSim owns (README "Fuzzing"). The release and asan builds make
+# them with a replay main and test them on the seed corpus and the regression inputs
+# (fuzz.<Target>). With SELFSIM_FUZZ (preset fuzz: clang, -fsanitize=fuzzer) they are libFuzzer
+# fuzzers, and fuzz.<Target> fuzzes for SELFSIM_FUZZ_SECONDS from the corpus and the regressions.
 set(selfsim_fuzz_targets FuzzOFF FuzzMeshGate FuzzCurve FuzzLabels FuzzClassifier FuzzGIfTI
   FuzzFreeSurfer FuzzModel FuzzTransform)
 set(SELFSIM_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.* test fuzzes (SELFSIM_FUZZ builds)")
