@@ -5,12 +5,27 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <unordered_map>
 
 namespace selfsim
 {
+
+namespace
+{
+// Whether a file holds at least bytes bytes: counts read from a corrupt header must not allocate
+// more than the file could fill (a surface announcing 2^31 vertices asked for 51 GB; found by
+// FuzzFreeSurfer).
+bool FileHolds(const std::string& path, double bytes)
+{
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  return error || static_cast<double>(size) >= bytes;
+}
+} // namespace
 namespace
 {
 const unsigned char TriangleMagic[3] = { 0xFF, 0xFF, 0xFE };
@@ -190,6 +205,11 @@ std::string ReadFreeSurferSurface(const std::string& path, FreeSurferSurface& su
   {
     return path + " has negative vertex or face counts";
   }
+  if (!FileHolds(path, 12.0 * vertices + 12.0 * faces))
+  {
+    return path + " announces " + std::to_string(vertices) + " vertices and " +
+      std::to_string(faces) + " faces, more than the file holds (truncated or corrupt)";
+  }
   read.Vertices.resize(vertices, 3);
   for (std::int32_t v = 0; v < vertices; ++v)
   {
@@ -292,6 +312,11 @@ std::string ReadFreeSurferMorphometry(const std::string& path, std::vector<float
   {
     return path + " has a negative vertex count";
   }
+  if (!FileHolds(path, 4.0 * vertices))
+  {
+    return path + " announces " + std::to_string(vertices) +
+      " values, more than the file holds (truncated or corrupt)";
+  }
   if (perVertex != 1)
   {
     return path + " has " + std::to_string(perVertex) +
@@ -359,6 +384,11 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
   if (!ReadInt(in, vertices) || vertices < 0)
   {
     return path + " does not start with a vertex count";
+  }
+  if (!FileHolds(path, 8.0 * vertices))
+  {
+    return path + " announces " + std::to_string(vertices) +
+      " labeled vertices, more than the file holds (truncated or corrupt)";
   }
   std::vector<std::int32_t> packed(static_cast<size_t>(vertices), 0);
   for (std::int32_t k = 0; k < vertices; ++k)
