@@ -70,7 +70,8 @@
           The point array holding the shape diameter (e.g. ShapeDiameter after SelfSim Shape
           Diameter Function); empty computes it here with that filter's defaults.
         </Documentation>
-        <Hints><PlaceholderText>(computed here)</PlaceholderText></Hints>
+        <!-- ParaView's grey hint text in the empty field: what an empty name means. -->
+        <Hints><PlaceholderText>empty: the shape diameter is computed by this filter</PlaceholderText></Hints>
       </StringVectorProperty>
       <Hints><ShowInMenu category="SelfSim"/></Hints>
     </SourceProxy>
