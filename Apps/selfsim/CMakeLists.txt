@@ -29,7 +29,7 @@ target_link_libraries(selfsim PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel VTK::CommonMisc VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::IOImage VTK::CommonColor VTK::InteractionStyle CLI11::CLI11 nlohmann_json::nlohmann_json
+  VTK::IOImage VTK::CommonColor VTK::InteractionStyle CLI11::CLI11 nlohmann_json::nlohmann_json selfsim_command_line
   OpenMP::OpenMP_CXX)
 # selfsim batch scales out over MPI ranks through VTK's MPI controller (SELFSIM_MPI).
 if (SELFSIM_HAVE_MPI)

@@ -2,6 +2,7 @@
 // selfsim: the SelfSim command line. Subcommands parse arguments, set filter parameters and
 // write files; every default lives in the filters.
 #include "selfsimApp.h"
+#include "selfsimCommandLine.h"
 
 int main(int argc, char** argv)
 {
@@ -39,6 +40,10 @@ int main(int argc, char** argv)
     return app.exit(error);
   }
   selfsim::app::InstallOutputWindow(quiet);
+  if (const int refused = selfsim::cli::CheckOutputs(app, "selfsim"))
+  {
+    return refused;
+  }
   if (app.got_subcommand("info"))
   {
     return info();

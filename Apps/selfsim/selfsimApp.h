@@ -89,6 +89,10 @@ int ReadRunWrite(const std::string& mesh, vtkAlgorithm* filter, const std::strin
 /// returns the exit code.
 int WriteMesh(vtkAlgorithm* source, const std::string& out, bool quiet, bool binary = true);
 
+/// Writes text to path atomically (a complete file or none, never the half of one); returns the
+/// exit code after printing why it could not.
+int WriteTextFile(const std::string& path, const std::string& text);
+
 /// The message of a VTK diagnostic without its file, line and object prefix.
 std::string DiagnosticText(const char* text);
 

@@ -290,12 +290,7 @@ int Report(const std::vector<ModelResult>& results, const std::string& csv)
     allSeconds.empty() ? 0.0 : *std::max_element(allSeconds.begin(), allSeconds.end()));
   if (!csv.empty())
   {
-    std::ofstream out(csv);
-    if (!out)
-    {
-      PrintError(csv + ": cannot write the per-model table");
-      return 1;
-    }
+    std::ostringstream out;
     out << "category,mesh,segments,face_accuracy,area_accuracy,infer_seconds,train_seconds,"
            "search_nodes,search_complete,exhaustive_agrees\n";
     for (const ModelResult& r : results)
@@ -303,6 +298,10 @@ int Report(const std::vector<ModelResult>& results, const std::string& csv)
       out << r.Category << "," << r.Mesh << "," << r.Segments << "," << r.Faces << "," << r.Area
           << "," << r.Seconds << "," << r.TrainingSeconds << "," << r.Nodes << "," << r.Complete
           << "," << r.Exhaustive << "\n";
+    }
+    if (const int failed = WriteTextFile(csv, out.str()))
+    {
+      return failed;
     }
   }
   return 0;

@@ -18,7 +18,9 @@
 #include <vtkPolyData.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -36,6 +38,23 @@ struct SimilarOptions
   bool Commit = false;
   bool Quiet = false;
 };
+
+/// "" when no cell is both similar and dissimilar, else which one is: one file saying both about
+/// a face contradicts itself (the filter would let the later list win without a word).
+std::string Contradiction(
+  const std::vector<vtkIdType>& similar, const std::vector<vtkIdType>& dissimilar)
+{
+  std::vector<vtkIdType> a = similar, b = dissimilar, both;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+  if (both.empty())
+  {
+    return {};
+  }
+  return "cell " + std::to_string(both.front()) + " is labeled both similar and dissimilar (" +
+    std::to_string(both.size()) + " cells are)";
+}
 
 /**
  * A labels file: JSON {"similar": [cell ids], "dissimilar": [cell ids]}, or text lines
@@ -76,7 +95,7 @@ std::string ReadLabels(
     {
       return std::string("not valid JSON: ") + error.what();
     }
-    return {};
+    return Contradiction(similar, dissimilar);
   }
   std::istringstream lines(text);
   std::string line;
@@ -113,7 +132,7 @@ std::string ReadLabels(
       (key == "similar" ? similar : dissimilar).push_back(static_cast<vtkIdType>(id));
     }
   }
-  return {};
+  return Contradiction(similar, dissimilar);
 }
 
 } // namespace

@@ -210,11 +210,9 @@ Runner AddStudyCommand(CLI::App& parent)
         chart.Values[0].push_back(table->GetValue(row, 3).ToDouble());
         chart.Values[1].push_back(table->GetValue(row, 4).ToDouble());
       }
-      std::ofstream out(sensitivity->Output);
-      if (!(out << csv.str()))
+      if (const int failed = WriteTextFile(sensitivity->Output, csv.str()))
       {
-        PrintError("cannot write '" + sensitivity->Output + "'");
-        return 1;
+        return failed;
       }
       if (!sensitivity->Chart.empty())
       {
@@ -232,12 +230,8 @@ Runner AddStudyCommand(CLI::App& parent)
       }
       return 0;
     }
-    std::ofstream csv(options->Output);
-    if (!csv)
-    {
-      PrintError("cannot write '" + options->Output + "'");
-      return 2;
-    }
+    // The CSV is written whole at the end: a failing mesh leaves no half table behind.
+    std::ostringstream csv;
     csv << "mesh,descriptor,variant,mean_difference,max_difference\n";
     BarChart chart;
     chart.Title =
@@ -302,10 +296,9 @@ Runner AddStudyCommand(CLI::App& parent)
         return 1;
       }
     }
-    if (!csv)
+    if (const int failed = WriteTextFile(options->Output, csv.str()))
     {
-      PrintError("writing '" + options->Output + "' failed");
-      return 1;
+      return failed;
     }
     if (!options->Quiet)
     {

@@ -13,7 +13,7 @@ target_link_libraries(selfsim-studio PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::ChartsCore
   VTK::FiltersCore VTK::IOImage VTK::IOXML VTK::InteractionStyle VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  VTK::ViewsContext2D CLI11::CLI11)
+  VTK::ViewsContext2D CLI11::CLI11 selfsim_command_line)
 vtk_module_autoinit(TARGETS selfsim-studio MODULES VTK::InteractionStyle VTK::RenderingContextOpenGL2
   VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 install(TARGETS selfsim-studio RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -2,6 +2,7 @@
 // The studio's scene: the mesh coloured by the session's map or segments, the labels drawn over
 // it, the status line and the help; running and screenshots.
 #include "selfsimStudio.h"
+#include "selfsimCommandLine.h"
 
 #include "selfsimLabels.h"
 #include "vtkCurvePropagation.h"
@@ -344,7 +345,7 @@ void Studio::SetStatus(const std::string& extra)
   this->Status->SetInput(text.str().c_str());
 }
 
-void Studio::Screenshot(const std::string& path)
+bool Studio::Screenshot(const std::string& path)
 {
   this->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -355,8 +356,14 @@ void Studio::Screenshot(const std::string& path)
   writer->SetFileName(path.c_str());
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    selfsim::cli::PrintError("selfsim-studio", "could not write the screenshot " + path);
+    return false;
+  }
   std::printf("screenshot %s\n", path.c_str());
   std::fflush(stdout);
+  return true;
 }
 
 int Studio::Run()
@@ -385,7 +392,16 @@ int Studio::Run()
   this->Brush->On();
   if (!this->Opts.Model.empty() && vtksys::SystemTools::FileExists(this->Opts.Model, true))
   {
-    this->OnKey("l");
+    // A model that exists but does not load stops the start: working on would later save a
+    // model without the committed sets the user expects from that file.
+    if (this->Session->LoadModel(this->Opts.Model.c_str()) != 1)
+    {
+      selfsim::cli::PrintError("selfsim-studio",
+        "the model " + this->Opts.Model + " was not loaded (see above); fix it or name another");
+      return 1;
+    }
+    std::printf("loaded model %s\n", this->Opts.Model.c_str());
+    std::fflush(stdout);
   }
   this->Recolour();
   if (!this->Opts.Play.empty())
@@ -400,11 +416,18 @@ int Studio::Run()
   {
     this->Interactor->Start();
   }
-  if (!this->Opts.Screenshot.empty())
+  if (!this->Opts.Screenshot.empty() && !this->Screenshot(this->Opts.Screenshot))
   {
-    this->Screenshot(this->Opts.Screenshot);
+    return 1;
   }
-  if (!this->Opts.Save.empty() && this->Session->GetSimilarityMap())
+  if (!this->Opts.Save.empty() && !this->Session->GetSimilarityMap())
+  {
+    selfsim::cli::PrintError("selfsim-studio",
+      "nothing to --save to " + this->Opts.Save +
+        ": no similarity map (no face was labeled similar)");
+    return 1;
+  }
+  if (!this->Opts.Save.empty())
   {
     vtkNew<vtkMeshWriter> writer;
     writer->SetFileName(this->Opts.Save.c_str());

@@ -71,7 +71,7 @@ private:
   void Recolour();
   void UpdateLabelsOverlay();
   void SetStatus(const std::string& extra = "");
-  void Screenshot(const std::string& path);
+  bool Screenshot(const std::string& path); // false (after saying why) if not written
   std::string Base() const;
   /// Where exports and screenshots go: --output-dir, else next to the mesh.
   std::string OutputBase() const;

@@ -2,6 +2,8 @@
 // The studio's signature: read from the mesh, from its cache next to the mesh, or computed with
 // a progress bar on the window (Escape cancels) and cached.
 #include "selfsimStudio.h"
+#include "selfsimCommandLine.h"
+#include "vtkMeshValidator.h"
 
 #include "vtkHeatKernelSignature.h"
 #include "vtkMeshReader.h"
@@ -30,6 +32,19 @@ namespace selfsim
 {
 namespace studio
 {
+namespace
+{
+/// The checks every filter makes on its input (finite coordinates, valid cell ids, polygons),
+/// made here too: a mesh that carries its signature goes to the widgets without a filter.
+bool Usable(vtkPolyData* mesh)
+{
+  vtkNew<vtkMeshValidator> validator;
+  validator->SetInputData(mesh);
+  validator->Update();
+  return validator->GetErrorCode() == 0;
+}
+} // namespace
+
 bool Studio::LoadMesh()
 {
   const std::string name = this->ArrayName();
@@ -48,7 +63,7 @@ bool Studio::LoadMesh()
     auto* source =
       vtkStringArray::SafeDownCast(cached->GetFieldData()->GetAbstractArray("StudioSourceSize"));
     if (cached->GetPointData()->GetArray(name.c_str()) && source &&
-      source->GetNumberOfValues() == 1 && source->GetValue(0) == size)
+      source->GetNumberOfValues() == 1 && source->GetValue(0) == size && Usable(cached))
     {
       this->Mesh->ShallowCopy(cached);
       std::cerr << "selfsim-studio: " << name << " from " << cache << "\n";
@@ -60,9 +75,17 @@ bool Studio::LoadMesh()
   reader->Update();
   if (reader->GetErrorCode() != 0)
   {
+    selfsim::cli::PrintError(
+      "selfsim-studio", "could not open " + this->Opts.Mesh + " (see above)");
     return false;
   }
   vtkPolyData* read = reader->GetOutput();
+  if (!Usable(read))
+  {
+    selfsim::cli::PrintError(
+      "selfsim-studio", "cannot work on " + this->Opts.Mesh + " (see above)");
+    return false;
+  }
   if (read->GetPointData()->GetArray(name.c_str()) &&
     read->GetFieldData()->GetArray(selfsim::ScalesArrayName(name).c_str()))
   {
@@ -126,7 +149,9 @@ bool Studio::LoadMesh()
   if (this->Cancelled || signature->GetErrorCode() != 0 ||
     !signature->GetOutput()->GetPointData()->GetArray(name.c_str()))
   {
-    std::cerr << "selfsim-studio: " << (this->Cancelled ? "cancelled" : "no signature") << "\n";
+    selfsim::cli::PrintError("selfsim-studio",
+      this->Cancelled ? "cancelled"
+                      : "no " + name + " signature for " + this->Opts.Mesh + " (see above)");
     return false;
   }
   this->Mesh->ShallowCopy(signature->GetOutput());

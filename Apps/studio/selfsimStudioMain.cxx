@@ -2,6 +2,7 @@
 // selfsim-studio: the paper's workflow in one window (Documentation/Algorithms.md §5.1 scenarios
 // A and B, §5, §6, §7): open a mesh, paint similar/dissimilar faces, watch the similarity map,
 // commit relation sets, segment, draw a curve and place it elsewhere.
+#include "selfsimCommandLine.h"
 #include "selfsimStudio.h"
 
 #include <CLI/CLI.hpp>
@@ -51,6 +52,11 @@ int main(int argc, char* argv[])
   app.add_flag("--no-cache", options.NoCache,
     "Compute the signature even when a cache exists, and do not write one");
   CLI11_PARSE(app, argc, argv);
+  selfsim::cli::InstallOutputWindow("selfsim-studio", false);
+  if (const int refused = selfsim::cli::CheckOutputs(app, "selfsim-studio"))
+  {
+    return refused;
+  }
   Studio studio(options);
   return studio.Run();
 }

@@ -56,4 +56,60 @@ void WriteTextAtomically(const std::string& path, const std::string& text)
   ReplaceWithTemporary(temporary, path);
 }
 
+bool IsValidUtf8(const std::string& text)
+{
+  size_t i = 0;
+  const size_t n = text.size();
+  while (i < n)
+  {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    int length = 0;
+    unsigned int code = 0;
+    if (lead < 0x80)
+    {
+      ++i;
+      continue;
+    }
+    if (lead >= 0xC2 && lead <= 0xDF)
+    {
+      length = 2;
+      code = lead & 0x1Fu;
+    }
+    else if (lead >= 0xE0 && lead <= 0xEF)
+    {
+      length = 3;
+      code = lead & 0x0Fu;
+    }
+    else if (lead >= 0xF0 && lead <= 0xF4)
+    {
+      length = 4;
+      code = lead & 0x07u;
+    }
+    else
+    {
+      return false; // a continuation byte, an overlong two-byte lead, or beyond U+10FFFF
+    }
+    if (i + static_cast<size_t>(length) > n)
+    {
+      return false;
+    }
+    for (int k = 1; k < length; ++k)
+    {
+      const auto next = static_cast<unsigned char>(text[i + static_cast<size_t>(k)]);
+      if ((next & 0xC0u) != 0x80u)
+      {
+        return false;
+      }
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    if ((length == 3 && (code < 0x800 || (code >= 0xD800 && code <= 0xDFFF))) ||
+      (length == 4 && (code < 0x10000 || code > 0x10FFFF)))
+    {
+      return false;
+    }
+    i += static_cast<size_t>(length);
+  }
+  return true;
+}
+
 } // namespace selfsim

@@ -27,6 +27,11 @@ SELFSIMCORE_EXPORT std::string TemporaryPath(const std::string& path);
 /// removing the temporary file, when it cannot.
 SELFSIMCORE_EXPORT void ReplaceWithTemporary(const std::string& temporary, const std::string& path);
 
+/// True if text is well-formed UTF-8 (no stray continuation bytes, overlong forms, surrogates or
+/// code points beyond U+10FFFF). Names read from text files are checked with it before they reach
+/// JSON or XML files, which must hold UTF-8.
+SELFSIMCORE_EXPORT bool IsValidUtf8(const std::string& text);
+
 } // namespace selfsim
 
 #endif

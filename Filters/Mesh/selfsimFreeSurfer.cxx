@@ -420,8 +420,8 @@ std::string ReadFreeSurferAnnotation(const std::string& path, FreeSurferAnnotati
   const bool old = version >= 0;
   if (!old && version != -2)
   {
-    return path + " has a colour table of version " + std::to_string(-version) +
-      " (versions 1 and 2 are read)";
+    return path + " has a colour table of version " +
+      std::to_string(-static_cast<long long>(version)) + " (versions 1 and 2 are read)";
   }
   std::int32_t rows = old ? version : 0, entries = old ? version : 0;
   std::string original;

@@ -341,14 +341,79 @@ std::string ParseAsciiData(const std::string& xml, int index, int indexOrder, Gi
 // The element structure of a GIfTI file, checked before gifticlib parses it: gifticlib 1.0.9
 // dereferences missing state when an element comes where the format has none (a <Value> as the
 // root crashed it; found by FuzzGIfTI). Each element may only appear under the parents the GIfTI
-// DTD gives it, Data at most once per DataArray; "" or what is wrong.
+// DTD gives it, Data at most once per DataArray, and no text may follow a CDATA section inside
+// the same element (gifticlib crashes on `<Name><![CDATA[a]]>b</Name>`, even when b is a line
+// break; found by FuzzGIfTI); "" or what is wrong.
 struct StructureCheck
 {
   std::vector<std::string> Open;
   std::vector<int> DataCount;
+  bool AfterCdata = false;
   std::string Problem;
   XML_Parser Parser = nullptr;
+  size_t TextSize = 0;
 };
+
+// What is wrong with a DataArray's dimensions, "" if nothing: gifticlib allocates the array its
+// Dim attributes announce before it reads a value, so a file of a few bytes announcing 42 x 4.7
+// million values asked for gigabytes (found by FuzzGIfTI). Every Dim must be a plain count, as
+// many as Dimensionality says (1 to 6), and their product no more values than the file can hold:
+// one a byte for ASCII and base64 (at least one byte of data each), 1032 a byte once gzipped
+// (deflate's largest ratio).
+std::string CheckDataArrayDimensions(const XML_Char** attributes, size_t textSize)
+{
+  std::string dimensionality, encoding;
+  std::vector<std::pair<int, std::string>> dims;
+  for (int a = 0; attributes && attributes[a]; a += 2)
+  {
+    const std::string name = attributes[a];
+    std::string value = attributes[a + 1] ? attributes[a + 1] : "";
+    value.erase(value.find_last_not_of(" \t\r\n") + 1);
+    value.erase(0, value.find_first_not_of(" \t\r\n"));
+    if (name == "Dimensionality")
+    {
+      dimensionality = value;
+    }
+    else if (name == "Encoding")
+    {
+      encoding = value;
+    }
+    else if (name.size() == 4 && name.compare(0, 3, "Dim") == 0 && name[3] >= '0' && name[3] <= '5')
+    {
+      dims.emplace_back(name[3] - '0', value);
+    }
+  }
+  const auto isCount = [](const std::string& text)
+  {
+    return !text.empty() && text.size() <= 12 &&
+      text.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!isCount(dimensionality) || std::stoi(dimensionality) < 1 || std::stoi(dimensionality) > 6)
+  {
+    return "a <DataArray> with Dimensionality \"" + dimensionality + "\" (1 to 6)";
+  }
+  const int count = std::stoi(dimensionality);
+  double values = 1.0;
+  for (int d = 0; d < count; ++d)
+  {
+    const auto dim = std::find_if(dims.begin(), dims.end(),
+      [d](const std::pair<int, std::string>& entry) { return entry.first == d; });
+    if (dim == dims.end() || !isCount(dim->second))
+    {
+      return "a <DataArray> of Dimensionality " + dimensionality + " whose Dim" +
+        std::to_string(d) + " is " +
+        (dim == dims.end() ? std::string("missing") : "\"" + dim->second + "\"") + " (a count)";
+    }
+    values *= std::stod(dim->second);
+  }
+  const double ratio = encoding == "GZipBase64Binary" ? 1032.0 : 1.0;
+  if (encoding != "ExternalFileBinary" && values > ratio * static_cast<double>(textSize) + 1.0)
+  {
+    return "a <DataArray> announcing " + std::to_string(static_cast<long long>(values)) +
+      " values in a file of " + std::to_string(textSize) + " bytes";
+  }
+  return "";
+}
 
 bool AllowedUnder(const std::string& parent, const std::string& child)
 {
@@ -378,12 +443,14 @@ std::string CheckGiftiStructure(const std::string& text)
     return "cannot create an XML parser";
   }
   check.Parser = parser.get();
+  check.TextSize = text.size();
   XML_SetUserData(parser.get(), &check);
   XML_SetElementHandler(
     parser.get(),
-    [](void* data, const XML_Char* name, const XML_Char**)
+    [](void* data, const XML_Char* name, const XML_Char** attributes)
     {
       auto& state = *static_cast<StructureCheck*>(data);
+      state.AfterCdata = false;
       const std::string parent = state.Open.empty() ? "" : state.Open.back();
       const std::string element = name;
       if (state.Problem.empty() && !AllowedUnder(parent, element))
@@ -397,6 +464,14 @@ std::string CheckGiftiStructure(const std::string& text)
       }
       if (element == "DataArray")
       {
+        const std::string wrong = CheckDataArrayDimensions(attributes, state.TextSize);
+        if (!wrong.empty())
+        {
+          state.Problem =
+            wrong + " (line " + std::to_string(XML_GetCurrentLineNumber(state.Parser)) + ")";
+          XML_StopParser(state.Parser, XML_FALSE);
+          return;
+        }
         state.DataCount.push_back(0);
       }
       else if (element == "Data" && ++state.DataCount.back() > 1)
@@ -411,6 +486,7 @@ std::string CheckGiftiStructure(const std::string& text)
     [](void* data, const XML_Char* name)
     {
       auto& state = *static_cast<StructureCheck*>(data);
+      state.AfterCdata = false;
       if (!state.Open.empty())
       {
         if (state.Open.back() == "DataArray" && !state.DataCount.empty())
@@ -420,6 +496,20 @@ std::string CheckGiftiStructure(const std::string& text)
         state.Open.pop_back();
       }
       (void)name;
+    });
+  XML_SetCdataSectionHandler(parser.get(), nullptr,
+    [](void* data) { static_cast<StructureCheck*>(data)->AfterCdata = true; });
+  XML_SetCharacterDataHandler(parser.get(),
+    [](void* data, const XML_Char*, int)
+    {
+      auto& state = *static_cast<StructureCheck*>(data);
+      if (state.AfterCdata && state.Problem.empty())
+      {
+        state.Problem = "text after a CDATA section inside <" +
+          (state.Open.empty() ? std::string("?") : state.Open.back()) + "> (line " +
+          std::to_string(XML_GetCurrentLineNumber(state.Parser)) + ")";
+        XML_StopParser(state.Parser, XML_FALSE);
+      }
     });
   const auto status = XML_Parse(parser.get(), text.data(), static_cast<int>(text.size()), 1);
   if (!check.Problem.empty())

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "selfsimSemanticDescriptor.h"
+#include "selfsimFiles.h"
 
 #include "selfsimError.h"
 #include "selfsimHeatGeodesics.h"
@@ -167,6 +168,12 @@ std::string ReadKalogerakisLabels(
     if (name.find_first_not_of("0123456789 \t") == std::string::npos)
     {
       return "line " + std::to_string(lineNumber) + " holds face ids where a label name belongs";
+    }
+    if (!IsValidUtf8(name))
+    {
+      // Label names end up in JSON (classifiers) and XML (meshes), which hold UTF-8 only.
+      return "line " + std::to_string(lineNumber) +
+        ": the label name is not UTF-8 text (save the file as UTF-8)";
     }
     if (!std::getline(in, line))
     {

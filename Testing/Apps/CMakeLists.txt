@@ -480,3 +480,30 @@ add_test(NAME selfsim.atomic_writes COMMAND "${Python3_EXECUTABLE}"
   "${scratch}")
 set_tests_properties(selfsim.atomic_writes PROPERTIES LABELS "app" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL:")
+
+# The bad-input catalogue (Documentation/Reliability.md "Bad inputs"): every subcommand and the
+# studio on each kind of bad input, one test per row; each checks no crash, an error line, no
+# partial output, the inputs untouched, and that the document says what the commands did.
+set(catalogue "${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py")
+set(catalogue_arguments --selfsim "$<TARGET_FILE:selfsim>" --studio "$<TARGET_FILE:selfsim-studio>"
+  --data "${data}" --work "${scratch}/bad_inputs")
+add_test(NAME selfsim.bad_input.prepare COMMAND "${Python3_EXECUTABLE}" "${catalogue}"
+  ${catalogue_arguments} --prepare)
+set_tests_properties(selfsim.bad_input.prepare PROPERTIES LABELS "app"
+  FIXTURES_SETUP bad_input.base)
+execute_process(COMMAND "${Python3_EXECUTABLE}" "${catalogue}" --selfsim - --studio - --data -
+  --work - --list OUTPUT_VARIABLE catalogue_rows RESULT_VARIABLE listed)
+if (NOT listed EQUAL 0)
+  message(FATAL_ERROR "bad_inputs.py --list failed: it needs Python's vtk modules (python3-vtk9)")
+endif ()
+string(REPLACE "\n" ";" catalogue_rows "${catalogue_rows}")
+foreach (row IN LISTS catalogue_rows)
+  if (row STREQUAL "")
+    continue ()
+  endif ()
+  add_test(NAME selfsim.bad_input.${row} COMMAND ${studio_launcher} "${Python3_EXECUTABLE}"
+    "${catalogue}" ${catalogue_arguments} --row ${row}
+    --check "${PROJECT_SOURCE_DIR}/Documentation/Reliability.md")
+  set_tests_properties(selfsim.bad_input.${row} PROPERTIES LABELS "app;render" TIMEOUT 600
+    FIXTURES_REQUIRED bad_input.base)
+endforeach ()

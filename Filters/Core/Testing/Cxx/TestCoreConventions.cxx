@@ -3,6 +3,7 @@
 // history, the geometry key, the multi-scale names and grid segments, the error type.
 #include "selfsimDualGraph.h"
 #include "selfsimError.h"
+#include "selfsimFiles.h"
 #include "selfsimGeometryKey.h"
 #include "selfsimLabelHistory.h"
 #include "selfsimLabels.h"
@@ -219,4 +220,20 @@ TEST(Conventions, LabelsKeysNamesAndErrors)
   {
     EXPECT_NE(std::string(error.what()).find("constant"), std::string::npos);
   }
+}
+
+TEST(Files, Utf8Validation)
+{
+  EXPECT_TRUE(selfsim::IsValidUtf8(""));
+  EXPECT_TRUE(selfsim::IsValidUtf8("arm"));
+  EXPECT_TRUE(selfsim::IsValidUtf8("Temp\xC3\xA9rature")); // é
+  EXPECT_TRUE(selfsim::IsValidUtf8("\xE2\x82\xAC"));       // €
+  EXPECT_TRUE(selfsim::IsValidUtf8("\xF0\x9F\xA6\xB4"));   // U+1F9B4, a bone
+  EXPECT_FALSE(selfsim::IsValidUtf8("Temp\xE9rature"));    // Latin-1 é
+  EXPECT_FALSE(selfsim::IsValidUtf8("\x80"));              // a lone continuation byte
+  EXPECT_FALSE(selfsim::IsValidUtf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(selfsim::IsValidUtf8("\xE0\x80\xAF"));      // overlong, three bytes
+  EXPECT_FALSE(selfsim::IsValidUtf8("\xED\xA0\x80"));      // a UTF-16 surrogate
+  EXPECT_FALSE(selfsim::IsValidUtf8("\xF4\x90\x80\x80"));  // beyond U+10FFFF
+  EXPECT_FALSE(selfsim::IsValidUtf8("\xE2\x82"));          // cut short
 }

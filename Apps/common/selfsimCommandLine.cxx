@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "selfsimCommandLine.h"
+
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+#include <filesystem>
+#include <iostream>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace
+{
+/// Keeps only the message of a VTK diagnostic ("ERROR: In file, line N\nclass (0x...): text").
+std::string MessageOnly(const char* text)
+{
+  std::string message = text ? text : "";
+  const auto marker = message.find("): ");
+  if (message.rfind("ERROR", 0) == 0 || message.rfind("Warning", 0) == 0)
+  {
+    if (marker != std::string::npos)
+    {
+      message = message.substr(marker + 3);
+    }
+  }
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+  {
+    message.pop_back();
+  }
+  return message;
+}
+
+class selfsimOutputWindow : public vtkOutputWindow
+{
+public:
+  static selfsimOutputWindow* New();
+  vtkTypeMacro(selfsimOutputWindow, vtkOutputWindow);
+
+  const char* Program = "selfsim";
+  bool Quiet = false;
+
+  void DisplayErrorText(const char* text) override
+  {
+    const std::string message = MessageOnly(text);
+    // The executive repeats every algorithm failure; the algorithm already said why.
+    if (message.find("Algorithm ") != std::string::npos &&
+      message.find("returned failure") != std::string::npos)
+    {
+      return;
+    }
+    std::cerr << this->Program << ": error: " << message << "\n";
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    if (!this->Quiet)
+    {
+      std::cerr << this->Program << ": warning: " << MessageOnly(text) << "\n";
+    }
+  }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayText(const char* text) override
+  {
+    if (!this->Quiet)
+    {
+      std::cerr << MessageOnly(text) << "\n";
+    }
+  }
+};
+vtkStandardNewMacro(selfsimOutputWindow);
+
+struct NamedPath
+{
+  std::string Option;
+  std::string Path;
+  std::string Command; // the (sub)command the option belongs to
+};
+
+/// The values of the options of app and of its parsed subcommands whose name is in names.
+void Collect(
+  const CLI::App& app, const std::vector<std::string>& names, std::vector<NamedPath>& found)
+{
+  for (const CLI::Option* option : app.get_options())
+  {
+    if (option->count() == 0)
+    {
+      continue;
+    }
+    for (const std::string& name : names)
+    {
+      if (!option->check_name(name))
+      {
+        continue;
+      }
+      for (std::string value : option->results())
+      {
+        if (value.rfind("labels:", 0) == 0)
+        {
+          value = value.substr(7);
+        }
+        if (!value.empty())
+        {
+          found.push_back({ name, value, app.get_name() });
+        }
+      }
+    }
+  }
+  for (const CLI::App* sub : app.get_subcommands())
+  {
+    Collect(*sub, names, found);
+  }
+}
+
+/// Whether a file can be made in folder, found by making one (and removing it): access(2) says
+/// yes to root everywhere, also where nothing can be made (a read-only mount, /sys).
+bool CanCreateFileIn(const std::filesystem::path& folder)
+{
+  const std::string probe =
+    (folder / (".selfsim-write-test." + std::to_string(static_cast<long>(getpid())))).string();
+  const int descriptor = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (descriptor < 0)
+  {
+    return errno == EEXIST; // a probe of this process already there: the folder takes files
+  }
+  close(descriptor);
+  unlink(probe.c_str());
+  return true;
+}
+
+bool SameFile(const std::string& a, const std::string& b)
+{
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(a, error) && fs::exists(b, error))
+  {
+    return fs::equivalent(a, b, error);
+  }
+  const fs::path left = fs::weakly_canonical(a, error);
+  if (error)
+  {
+    return false;
+  }
+  const fs::path right = fs::weakly_canonical(b, error);
+  return !error && left == right;
+}
+} // namespace
+
+namespace selfsim
+{
+namespace cli
+{
+std::string DiagnosticText(const char* text)
+{
+  return MessageOnly(text);
+}
+
+void InstallOutputWindow(const char* program, bool quiet)
+{
+  // VTK also logs every error to stderr with colours and source lines; the window says it once.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<selfsimOutputWindow> window;
+  window->Program = program;
+  window->Quiet = quiet;
+  vtkOutputWindow::SetInstance(window);
+}
+
+void PrintError(const char* program, const std::string& message)
+{
+  std::cerr << program << ": error: " << message << "\n";
+}
+
+int CheckOutputs(const CLI::App& app, const char* program)
+{
+  std::vector<NamedPath> inputs, outputs;
+  Collect(app,
+    { "MESH", "MESHES", "IN", "MANIFEST", "--manifest", "--labels", "--curve", "--apply",
+      "--classifier", "--template", "--points", "--pipeline", "--segments", "--semantic-labels",
+      "--play" },
+    inputs);
+  Collect(app,
+    { "--output", "OUT", "--fit", "--csv", "--chart", "--source", "--save", "--screenshot",
+      "--transfer" },
+    outputs);
+  namespace fs = std::filesystem;
+  for (const NamedPath& output : outputs)
+  {
+    std::error_code error;
+    fs::path folder = fs::path(output.Path).parent_path();
+    if (folder.empty())
+    {
+      folder = ".";
+    }
+    // batch makes its output folder, parents included: the nearest existing one must do.
+    while (output.Command == "batch" && !fs::exists(folder, error) && folder.has_parent_path() &&
+      folder.parent_path() != folder)
+    {
+      folder = folder.parent_path();
+    }
+    if (!fs::is_directory(folder, error))
+    {
+      PrintError(program,
+        output.Option + " '" + output.Path + "': the folder '" + folder.string() +
+          "' does not exist (create it first)");
+      return 2;
+    }
+    if (!CanCreateFileIn(folder))
+    {
+      PrintError(program,
+        output.Option + " '" + output.Path + "': the folder '" + folder.string() +
+          "' is not writable");
+      return 2;
+    }
+    for (const NamedPath& input : inputs)
+    {
+      if (SameFile(output.Path, input.Path))
+      {
+        PrintError(program,
+          output.Option + " '" + output.Path + "' is the input " + input.Option + " '" +
+            input.Path +
+            "': write the result to another file (SelfSim never writes over what it "
+            "reads)");
+        return 2;
+      }
+    }
+  }
+  return 0;
+}
+} // namespace cli
+} // namespace selfsim

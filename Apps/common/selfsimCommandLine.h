@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the two programs (selfsim and selfsim-studio) share about talking to a user: VTK's
+// diagnostics as one "PROGRAM: error: ..." line each, and the refusal to write over an input.
+#ifndef selfsimCommandLine_h
+#define selfsimCommandLine_h
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace selfsim
+{
+namespace cli
+{
+/// Routes VTK's error and warning messages to stderr as "PROGRAM: error: ..." and
+/// "PROGRAM: warning: ..." lines (warnings and text dropped when quiet); turns VTK's own
+/// coloured log off. program must outlive the process (a literal).
+void InstallOutputWindow(const char* program, bool quiet);
+
+/// The message of a VTK diagnostic without its file, line and object prefix.
+std::string DiagnosticText(const char* text);
+
+/// Prints "PROGRAM: error: MESSAGE" to stderr.
+void PrintError(const char* program, const std::string& message);
+
+/// Checks the outputs of the parsed command line (its chosen subcommands included) before any
+/// work: 0 when every output's folder exists and is writable and no output names the same file
+/// as an input; else prints which option is wrong and returns 2. A long run thus never ends in
+/// "cannot write", and SelfSim never writes over what it reads: a failed or killed run would lose
+/// the input, a successful one would replace a mesh by a different one under its name. Inputs are
+/// the options MESH, MESHES, IN, MANIFEST, --manifest, --labels, --curve, --apply, --classifier,
+/// --template, --points, --pipeline, --segments (labels:FILE), --semantic-labels and --play;
+/// outputs are --output, OUT, --fit, --csv, --chart, --source, --save, --screenshot and
+/// --transfer (batch's --output is a folder it makes with its parents: the nearest existing one
+/// must be writable). --model is both on purpose (read, then committed back).
+int CheckOutputs(const CLI::App& app, const char* program);
+} // namespace cli
+} // namespace selfsim
+
+#endif
