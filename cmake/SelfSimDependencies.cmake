@@ -21,6 +21,14 @@ find_library(SELFSIM_XGBOOST_LIBRARY xgboost REQUIRED)
 add_library(xgboost::xgboost UNKNOWN IMPORTED)
 set_target_properties(xgboost::xgboost PROPERTIES IMPORTED_LOCATION "${SELFSIM_XGBOOST_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_XGBOOST_INCLUDE_DIR}")
+# CHOLMOD (SuiteSparse 5.12, no CMake file in Debian 12) factorises the SSDS anchors; its
+# supernodal kernels call BLAS, which Debian's libopenblas0-openmp provides (the reference BLAS
+# would halve the gain).
+find_path(SELFSIM_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SELFSIM_CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(selfsim::cholmod UNKNOWN IMPORTED)
+set_target_properties(selfsim::cholmod PROPERTIES IMPORTED_LOCATION "${SELFSIM_CHOLMOD_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_CHOLMOD_INCLUDE_DIR}")
 # GIfTI through the reference gifticlib (Debian's libgiftiio-dev: no CMake or pkg-config file).
 # Its header (no extern "C") includes nifti1_io.h (libniftiio-dev, which it pulls in), zlib.h
 # and expat.h.

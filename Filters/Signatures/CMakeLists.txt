@@ -23,4 +23,5 @@ vtk_module_add_module(SelfSim::Signatures
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SelfSim::Signatures PRIVATE Eigen3::Eigen Spectra::Spectra OpenMP::OpenMP_CXX)
+vtk_module_link(SelfSim::Signatures PRIVATE Eigen3::Eigen Spectra::Spectra OpenMP::OpenMP_CXX
+  selfsim::cholmod)

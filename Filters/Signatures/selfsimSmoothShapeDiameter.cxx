@@ -8,6 +8,8 @@
 
 #include <omp.h>
 
+#include <Eigen/CholmodSupport>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -17,7 +19,13 @@ namespace selfsim
 {
 namespace
 {
-using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
+/// The anchors' factorisation: CHOLMOD's supernodal Cholesky (dense BLAS-3 blocks, OpenBLAS). On
+/// the 176k-vertex CT cranium it brought SSDS from 51 s to 21 s against Eigen's simplicial
+/// LDLT; on 20k-vertex meshes the two take the same time (Performance.md, "SSDS on isosurface
+/// meshes"). M + λ_a Q is positive definite (isolated rows are identity rows).
+using Factorization = Eigen::CholmodSupernodalLLT<SparseMatrix>;
+/// The per-scale peer (the published code's method) keeps Eigen's simplicial LDLT.
+using DirectFactorization = Eigen::SimplicialLDLT<SparseMatrix>;
 
 /// Largest smoothing length of the log-length grid (unit-area units).
 constexpr double MaximumSmoothingLength = 0.3;
@@ -34,6 +42,8 @@ struct SmoothingSystem
   Eigen::VectorXi Isolated; // 1 for decoupled vertices (no area, or no Hessian sample): f = s
   Eigen::MatrixXd Kernel;   // #V×k, M-orthonormal basis of ker Q
   Eigen::VectorXd DiagonalQ;
+  SparseMatrix AbsoluteQ; // |Q| entry by entry, for the roundoff floor of a residual
+  double Unit = 0.0;      // (most entries of a row of Q + 2) · machine epsilon
 };
 
 VertexMatrix UnitArea(const VertexMatrix& V, const FaceMatrix& F)
@@ -131,6 +141,14 @@ SmoothingSystem Prepare(const VertexMatrix& V, const FaceMatrix& F, MassMatrixTy
   system.Q = HessianEnergy(unit, F);
   system.Mass = VertexAreas(unit, F, massType);
   system.DiagonalQ = system.Q.diagonal();
+  system.AbsoluteQ = system.Q.cwiseAbs();
+  Eigen::Index widest = 0;
+  for (Eigen::Index c = 0; c < system.Q.outerSize(); ++c)
+  {
+    widest =
+      std::max<Eigen::Index>(widest, system.Q.outerIndexPtr()[c + 1] - system.Q.outerIndexPtr()[c]);
+  }
+  system.Unit = static_cast<double>(widest + 2) * std::numeric_limits<double>::epsilon();
   // Vertices without area, and vertices no Hessian sample sees (all their faces lie on the
   // boundary, e.g. a grid corner cut off by a diagonal), are decoupled: f = s there for every
   // t, and each is a kernel direction of Q of its own.
@@ -198,7 +216,27 @@ struct Window
   std::vector<int> Columns; // indices into the scale list, in solve order
 };
 
-/// Preconditioned conjugate gradients on (M + λQ) x = b; x holds the warm start.
+/**
+ * The smallest residual of (M + λQ) x = b that means anything: computing b − (M + λQ)x in
+ * floating point errs by up to γ·(|b| + (M + λ|Q|)|x|) entry by entry (γ ≈ (nonzeros of a row)
+ * · ε; Higham, Accuracy and Stability of Numerical Algorithms, §3.5 and §7.1), so no solver
+ * can be asked for less; a direct factorisation ends there too. On meshes with nearly
+ * degenerate triangles (marching-cubes isosurfaces) ‖M⁻¹Q‖ reaches 10¹⁶ in unit-area units and
+ * this floor lies far above Tolerance·‖M s‖: iterating toward the fixed tolerance only
+ * stagnated there, at 20–100 extra anchor solves per scale (Documentation/Performance.md,
+ * "SSDS on isosurface meshes").
+ */
+double ResidualFloor(
+  const SmoothingSystem& system, double lambda, const Eigen::VectorXd& b, const Eigen::VectorXd& x)
+{
+  const Eigen::VectorXd magnitude = x.cwiseAbs();
+  const Eigen::VectorXd bound =
+    b.cwiseAbs() + system.Mass.cwiseProduct(magnitude) + lambda * (system.AbsoluteQ * magnitude);
+  return system.Unit * bound.norm();
+}
+
+/// Preconditioned conjugate gradients on (M + λQ) x = b; x holds the warm start. Stops when the
+/// residual is below absoluteTolerance or below the roundoff floor (ResidualFloor).
 int ConjugateGradients(const SmoothingSystem& system, double lambda, const Eigen::VectorXd& b,
   const Factorization* anchor, Eigen::VectorXd& x, double absoluteTolerance, int maximumIterations,
   double& residualNorm)
@@ -233,7 +271,8 @@ int ConjugateGradients(const SmoothingSystem& system, double lambda, const Eigen
   {
     Eigen::VectorXd r = b - apply(x);
     residualNorm = r.norm();
-    if (residualNorm <= absoluteTolerance)
+    double tolerance = std::max(absoluteTolerance, ResidualFloor(system, lambda, b, x));
+    if (residualNorm <= tolerance)
     {
       break;
     }
@@ -252,9 +291,13 @@ int ConjugateGradients(const SmoothingSystem& system, double lambda, const Eigen
       const double alpha = rz / curvature;
       x += alpha * p;
       r -= alpha * Ap;
-      if (r.norm() <= absoluteTolerance)
+      if (r.norm() <= tolerance)
       {
         break;
+      }
+      if (iteration % 8 == 0)
+      {
+        tolerance = std::max(absoluteTolerance, ResidualFloor(system, lambda, b, x));
       }
       z = precondition(r);
       const double rzNext = r.dot(z);
@@ -307,6 +350,7 @@ int MultiShiftConjugateGradients(const SmoothingSystem& system, const Factorizat
   std::vector<Eigen::VectorXd> directions(count);
   std::vector<double> zeta(count, 1.0), zetaPrevious(count, 1.0);
   std::vector<char> done(count, 0);
+  std::vector<double> floors(count, 0.0); // ResidualFloor of each scale, refreshed every 8 steps
   for (size_t k : shifted)
   {
     directions[k] = c;
@@ -362,7 +406,13 @@ int MultiShiftConjugateGradients(const SmoothingSystem& system, const Factorizat
       directions[k] = zetaNext[k] * r + beta * ratio * ratio * directions[k];
       zetaPrevious[k] = zeta[k];
       zeta[k] = zetaNext[k];
-      done[k] = std::abs(zeta[k]) * originalResidual <= 0.5 * absoluteTolerance ? 1 : 0;
+      if (iteration % 8 == 0)
+      {
+        floors[k] = ResidualFloor(system, lambdas[k], b, solutions[k] / (1.0 - mu[k]));
+      }
+      done[k] = std::abs(zeta[k]) * originalResidual <= std::max(0.5 * absoluteTolerance, floors[k])
+        ? 1
+        : 0;
       all = all && done[k];
     }
     p = r + beta * p;
@@ -473,7 +523,7 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
     {
       const int j = interior[k];
       const double t = scales[j];
-      Factorization solver(ScaledSystem(system, 1.0 - t, t));
+      DirectFactorization solver(ScaledSystem(system, 1.0 - t, t));
       ++stats.NumberOfFactorizations;
       Eigen::VectorXd rhs = (1.0 - t) * system.Mass.cwiseProduct(s);
       for (Eigen::Index v = 0; v < n; ++v)
@@ -526,18 +576,32 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
   {
     windows.push_back(diagonal);
   }
-  while (next < order.size())
+  // As few windows as cover the rest at ratio AnchorRatio, allowed to grow by up to 25% each so
+  // that a range just wider than a power of the ratio does not cost a factorisation for its
+  // last scale or two; the windows split the range evenly in log λ.
+  if (next < order.size())
   {
-    Window window;
-    const double low = lambdaOf(order[next]);
-    double high = low;
-    while (next < order.size() && (lambdaOf(order[next]) <= low * ratio || low >= MaximumAnchor))
+    const double first = lambdaOf(order[next]);
+    const double last = std::min(lambdaOf(order.back()), MaximumAnchor);
+    const double span = std::max(last / first, 1.0);
+    const int count =
+      std::max(1, static_cast<int>(std::ceil(std::log(span) / std::log(1.25 * ratio))));
+    const double width = std::pow(span, 1.0 / count) * (1.0 + 1e-12);
+    double low = first;
+    while (next < order.size())
     {
-      high = lambdaOf(order[next]);
-      window.Columns.push_back(order[next++]);
+      Window window;
+      double high = lambdaOf(order[next]);
+      while (next < order.size() &&
+        (lambdaOf(order[next]) <= low * width || lambdaOf(order[next]) >= MaximumAnchor))
+      {
+        high = lambdaOf(order[next]);
+        window.Columns.push_back(order[next++]);
+      }
+      window.Anchor = std::min(high, MaximumAnchor);
+      windows.push_back(window);
+      low = next < order.size() ? lambdaOf(order[next]) : low;
     }
-    window.Anchor = std::min(high, MaximumAnchor);
-    windows.push_back(window);
   }
 
   // Windows are independent: solve them side by side, in waves so that progress is reported

@@ -457,34 +457,21 @@ def c_repair(case):
     return ["convert", "--repair", case.mesh, o], [o]
 
 
-@command("sdf")
-def c_sdf(case):
-    o = out(case, "sdf.vtp")
-    return ["sdf", case.mesh, "-o", o, "--rays", "8", "-q"], [o]
+def mesh_to_mesh(name, *options):
+    """A command reading the mesh and writing one: NAME MESH -o OUT.vtp OPTIONS -q."""
+
+    def run(case):
+        o = out(case, name + ".vtp")
+        return [name, case.mesh, "-o", o] + list(options) + ["-q"], [o]
+
+    command(name)(run)
 
 
-@command("ssds")
-def c_ssds(case):
-    o = out(case, "ssds.vtp")
-    return ["ssds", case.mesh, "-o", o, "--scales", "4", "--rays", "8", "-q"], [o]
-
-
-@command("eigen")
-def c_eigen(case):
-    o = out(case, "eigen.vtp")
-    return ["eigen", case.mesh, "-o", o, "--eigenpairs", "8", "-q"], [o]
-
-
-@command("hks")
-def c_hks(case):
-    o = out(case, "hks.vtp")
-    return ["hks", case.mesh, "-o", o, "--eigenpairs", "8", "--scales", "4", "-q"], [o]
-
-
-@command("wks")
-def c_wks(case):
-    o = out(case, "wks.vtp")
-    return ["wks", case.mesh, "-o", o, "--eigenpairs", "8", "--scales", "4", "-q"], [o]
+mesh_to_mesh("sdf", "--rays", "8")
+mesh_to_mesh("ssds", "--scales", "4", "--rays", "8")
+mesh_to_mesh("eigen", "--eigenpairs", "8")
+mesh_to_mesh("hks", "--eigenpairs", "8", "--scales", "4")
+mesh_to_mesh("wks", "--eigenpairs", "8", "--scales", "4")
 
 
 @command("similar", uses=("mesh", "labels", "signature", "model"))

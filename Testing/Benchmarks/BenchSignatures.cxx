@@ -8,7 +8,12 @@
 //   (200 Laplace–Beltrami eigenpairs + 100 times, the defaults), both from the mesh: the SSDS
 //   paper's claim is that SSDS is far cheaper than a spectral signature.
 //
-// Usage: BenchSignatures [--quick]   (--quick: the bundled human mesh only, fewer scales)
+// - isosurface meshes (--isosurface): SSDS against its own SDF and against the per-scale LDLT
+//   loop on marching-cubes surfaces: the bundled creature and the InVesalius CT cranium after
+//   the repair `selfsim convert --repair --largest-component` makes.
+//
+// Usage: BenchSignatures [--quick | --isosurface [creature | isidore_horse | invesalius_cranium]]
+//   (--quick: the bundled joint only, fewer scales)
 // Meshes from ../shared/data are used when present (skipped otherwise).
 #include "selfsimLaplaceBeltrami.h"
 #include "selfsimPolyDataConversion.h"
@@ -171,9 +176,28 @@ void BenchSignatureCost(const std::string& name, const selfsim::TriangleMesh& me
 }
 } // namespace
 
+/// The mesh at path as `selfsim convert --repair --largest-component` leaves it.
+bool LoadRepaired(const std::string& path, selfsim::TriangleMesh& mesh)
+{
+  selfsim::TriangleMesh raw;
+  if (!Load(path, raw))
+  {
+    return false;
+  }
+  selfsim::RepairOptions options;
+  options.RemoveUnreferencedVertices = true;
+  options.MergeDuplicateVertices = true;
+  options.RemoveDegenerateFaces = true;
+  options.MakeOrientationConsistent = true;
+  options.KeepLargestComponent = true;
+  selfsim::RepairMesh(raw.Vertices, raw.Faces, options, mesh.Vertices, mesh.Faces);
+  return true;
+}
+
 int main(int argc, char** argv)
 {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool isosurface = argc > 1 && std::strcmp(argv[1], "--isosurface") == 0;
   std::printf("threads: %d\n", omp_get_max_threads());
   const std::string shared = SELFSIM_SHARED_DATA_DIR;
   selfsim::TriangleMesh mesh;
@@ -184,6 +208,31 @@ int main(int argc, char** argv)
       BenchShapeDiameter("joint", mesh, 25, 1);
       BenchSSDS("joint", mesh, 10, 10);
       BenchSignatureCost("joint", mesh, 1);
+    }
+    return 0;
+  }
+  if (isosurface)
+  {
+    // An optional second argument names the one mesh to run (creature, invesalius_cranium).
+    const std::string only = argc > 2 ? argv[2] : "";
+    if ((only.empty() || only == "creature") &&
+      LoadRepaired(std::string(SELFSIM_DATA_DIR) + "/creature.vtp", mesh))
+    {
+      BenchSignatureCost("creature", mesh, 3);
+      BenchSSDS("creature", mesh, 100, 100);
+    }
+    // A scanned (not isosurface) mesh of the same size as the creature, for contrast.
+    if ((only.empty() || only == "isidore_horse") &&
+      Load(shared + "/HexOpt/isidore_horse.obj", mesh))
+    {
+      BenchSignatureCost("isidore_horse", mesh, 3);
+      BenchSSDS("isidore_horse", mesh, 100, 100);
+    }
+    if ((only.empty() || only == "invesalius_cranium") &&
+      LoadRepaired(shared + "/invesalius-examples/surface_0.vtp", mesh))
+    {
+      BenchSignatureCost("invesalius_cranium", mesh, 1);
+      BenchSSDS("invesalius_cranium", mesh, 100, 10);
     }
     return 0;
   }

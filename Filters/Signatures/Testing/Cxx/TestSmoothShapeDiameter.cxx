@@ -262,6 +262,39 @@ TEST(SmoothShapeDiameter, AnchoredAgreesWithDirect)
   }
 }
 
+// A marching-cubes surface (the bundled creature) has nearly degenerate triangles: ‖M⁻¹Q‖ is
+// ~4e16 in unit-area units and most scales cannot be solved to Tolerance·‖M s‖ in double
+// precision by any method. The solvers stop at the roundoff floor instead of iterating there:
+// 3695 iterations before (9.5 s), ~190 after; the columns still agree with the per-scale LDLT.
+TEST(SmoothShapeDiameter, IsosurfaceStopsAtTheRoundoffFloor)
+{
+  TriangleMesh mesh;
+  ASSERT_TRUE(test::LoadCleanMesh(test::DataFile("creature.vtp"), mesh));
+  const Eigen::VectorXd s = ShapeDiameterPerVertex(mesh.Vertices, mesh.Faces, {}).Values;
+  const Eigen::VectorXd t = LogLengthScaleGrid(mesh.Vertices, mesh.Faces, 100);
+  SmoothShapeDiameterOptions options;
+  SmoothShapeDiameterStatistics statistics;
+  const Eigen::MatrixXd fast =
+    SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, t, options, &statistics);
+  std::printf("creature: %d factorisations, %lld iterations\n", statistics.NumberOfFactorizations,
+    statistics.NumberOfIterations);
+  EXPECT_LE(statistics.NumberOfFactorizations, 4);
+  EXPECT_LT(statistics.NumberOfIterations, 600);
+  Eigen::VectorXd sampled(5);
+  const int columns[5] = { 1, 25, 50, 75, 99 };
+  for (int k = 0; k < 5; ++k)
+  {
+    sampled[k] = t[columns[k]];
+  }
+  options.Solver = SmoothingSolver::Direct;
+  const Eigen::MatrixXd direct =
+    SmoothShapeDiameter(mesh.Vertices, mesh.Faces, s, sampled, options);
+  for (int k = 0; k < 5; ++k)
+  {
+    EXPECT_LT(RelativeMax(fast.col(columns[k]), direct.col(k)), 1e-4) << "scale " << columns[k];
+  }
+}
+
 TEST(SmoothShapeDiameterSignature, FilterOutputsAndCache)
 {
   vtkSmartPointer<vtkPolyData> input = test::ToPolyData(Ellipsoid(3));
