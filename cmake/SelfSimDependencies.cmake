@@ -23,7 +23,9 @@ set_target_properties(xgboost::xgboost PROPERTIES IMPORTED_LOCATION "${SELFSIM_X
   INTERFACE_INCLUDE_DIRECTORIES "${SELFSIM_XGBOOST_INCLUDE_DIR}")
 # CHOLMOD (SuiteSparse 5.12, no CMake file in Debian 12) factorises the SSDS anchors; its
 # supernodal kernels call BLAS, which Debian's libopenblas0-openmp provides (the reference BLAS
-# would halve the gain).
+# would halve the gain). The BLAS in use is update-alternatives' choice for libblas.so.3: with
+# libopenblas0-pthread also installed it may be that one, which threads inside each OpenMP window
+# of the SSDS solver (the timings in Performance.md are the OpenMP build's).
 find_path(SELFSIM_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(SELFSIM_CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(selfsim::cholmod UNKNOWN IMPORTED)

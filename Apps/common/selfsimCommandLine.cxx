@@ -31,6 +31,15 @@ std::string MessageOnly(const char* text)
       message = message.substr(marker + 3);
     }
   }
+  else if (message.rfind("Generic Warning: In ", 0) == 0)
+  {
+    // "Generic Warning: In FILE, line N\nTEXT": no object, so no "): " marker.
+    const auto newline = message.find('\n');
+    if (newline != std::string::npos)
+    {
+      message = message.substr(newline + 1);
+    }
+  }
   while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
   {
     message.pop_back();
@@ -182,26 +191,52 @@ int CheckOutputs(const CLI::App& app, const char* program)
   Collect(app,
     { "MESH", "MESHES", "IN", "MANIFEST", "--manifest", "--labels", "--curve", "--apply",
       "--classifier", "--template", "--points", "--pipeline", "--segments", "--semantic-labels",
-      "--play" },
+      "--play", "--model" },
     inputs);
   Collect(app,
     { "--output", "OUT", "--fit", "--csv", "--chart", "--source", "--save", "--screenshot",
-      "--transfer" },
+      "--transfer", "--output-dir" },
     outputs);
   namespace fs = std::filesystem;
   for (const NamedPath& output : outputs)
   {
     std::error_code error;
-    fs::path folder = fs::path(output.Path).parent_path();
+    // batch's --output and the studio's --output-dir are folders; every other output is a file.
+    const bool folderOutput =
+      output.Option == "--output-dir" || (output.Command == "batch" && output.Option == "--output");
+    const fs::file_status status = fs::status(output.Path, error);
+    if (!folderOutput && fs::exists(status))
+    {
+      if (fs::is_directory(status))
+      {
+        PrintError(
+          program, output.Option + " '" + output.Path + "' is a folder: name a file in it");
+        return 2;
+      }
+      if (!fs::is_regular_file(status))
+      {
+        // A finished output is renamed over its target: a device or pipe would be replaced.
+        PrintError(program,
+          output.Option + " '" + output.Path +
+            "' is not a regular file (a device or a pipe): name a file");
+        return 2;
+      }
+    }
+    if (folderOutput && fs::exists(status) && !fs::is_directory(status))
+    {
+      PrintError(program, output.Option + " '" + output.Path + "' exists and is not a folder");
+      return 2;
+    }
+    fs::path folder = folderOutput ? fs::path(output.Path) : fs::path(output.Path).parent_path();
     if (folder.empty())
     {
       folder = ".";
     }
     // batch makes its output folder, parents included: the nearest existing one must do.
-    while (output.Command == "batch" && !fs::exists(folder, error) && folder.has_parent_path() &&
-      folder.parent_path() != folder)
+    while (output.Command == "batch" && folderOutput && !fs::exists(folder, error))
     {
-      folder = folder.parent_path();
+      const fs::path parent = folder.parent_path();
+      folder = parent.empty() ? fs::path(".") : parent;
     }
     if (!fs::is_directory(folder, error))
     {

@@ -24,15 +24,18 @@ std::string DiagnosticText(const char* text);
 void PrintError(const char* program, const std::string& message);
 
 /// Checks the outputs of the parsed command line (its chosen subcommands included) before any
-/// work: 0 when every output's folder exists and is writable and no output names the same file
-/// as an input; else prints which option is wrong and returns 2. A long run thus never ends in
-/// "cannot write", and SelfSim never writes over what it reads: a failed or killed run would lose
-/// the input, a successful one would replace a mesh by a different one under its name. Inputs are
-/// the options MESH, MESHES, IN, MANIFEST, --manifest, --labels, --curve, --apply, --classifier,
-/// --template, --points, --pipeline, --segments (labels:FILE), --semantic-labels and --play;
-/// outputs are --output, OUT, --fit, --csv, --chart, --source, --save, --screenshot and
-/// --transfer (batch's --output is a folder it makes with its parents: the nearest existing one
-/// must be writable). --model is both on purpose (read, then committed back).
+/// work; 0 when all is well, else prints which option is wrong and returns 2. A long run thus
+/// never ends in "cannot write", and SelfSim never writes over what it reads (a failed or killed
+/// run would lose the input, a successful one would replace a mesh by a different one under its
+/// name). Every output file must be a regular file or not exist yet (not a folder, device or
+/// pipe: a finished output is renamed over it), its folder must exist and take files (found by
+/// making one), and it may not name an input. Inputs are the options MESH, MESHES, IN, MANIFEST,
+/// --manifest, --labels, --curve, --apply, --classifier, --template, --points, --pipeline,
+/// --segments (labels:FILE), --semantic-labels, --play and --model; outputs are --output, OUT,
+/// --fit, --csv, --chart, --source, --save, --screenshot and --transfer, and two folders: the
+/// studio's --output-dir (must exist and take files) and batch's --output (made with its
+/// parents: the nearest existing one must take files). --model is also written back by
+/// --commit, on purpose.
 int CheckOutputs(const CLI::App& app, const char* program);
 } // namespace cli
 } // namespace selfsim

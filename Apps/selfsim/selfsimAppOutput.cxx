@@ -174,7 +174,7 @@ std::string ResolveInFolder(const std::string& folder, const std::string& path)
   {
     return path;
   }
-  return folder + "/" + path;
+  return folder.back() == '/' ? folder + path : folder + "/" + path;
 }
 
 std::string DefaultText(double value)

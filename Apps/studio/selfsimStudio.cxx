@@ -416,15 +416,16 @@ int Studio::Run()
   {
     this->Interactor->Start();
   }
-  if (!this->Opts.Screenshot.empty() && !this->Screenshot(this->Opts.Screenshot))
-  {
-    return 1;
-  }
+  // --save first: a run that cannot save leaves no screenshot either.
   if (!this->Opts.Save.empty() && !this->Session->GetSimilarityMap())
   {
     selfsim::cli::PrintError("selfsim-studio",
       "nothing to --save to " + this->Opts.Save +
         ": no similarity map (no face was labeled similar)");
+    return 1;
+  }
+  if (!this->Opts.Screenshot.empty() && !this->Screenshot(this->Opts.Screenshot))
+  {
     return 1;
   }
   if (!this->Opts.Save.empty())

@@ -300,9 +300,15 @@ void Studio::Transfer()
     const std::string path = this->OutputBase() + "_transferred.vtp";
     writer->SetFileName(path.c_str());
     writer->SetInputData(copies);
-    writer->Write();
-    this->SetStatus("copied the template onto " + std::to_string(accepted->GetNumberOfLines()) +
-      " curves: " + path);
+    if (!writer->Write() || writer->GetErrorCode() != 0)
+    {
+      this->SetStatus("could not write " + path + " (see the terminal)");
+    }
+    else
+    {
+      this->SetStatus("copied the template onto " + std::to_string(accepted->GetNumberOfLines()) +
+        " curves: " + path);
+    }
   }
   this->Render();
 }

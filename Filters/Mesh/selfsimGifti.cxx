@@ -352,15 +352,17 @@ struct StructureCheck
   std::string Problem;
   XML_Parser Parser = nullptr;
   size_t TextSize = 0;
+  double AnnouncedValues = 0.0; // the DataArrays' values so far, gzipped ones / 1032
 };
 
 // What is wrong with a DataArray's dimensions, "" if nothing: gifticlib allocates the array its
 // Dim attributes announce before it reads a value, so a file of a few bytes announcing 42 x 4.7
 // million values asked for gigabytes (found by FuzzGIfTI). Every Dim must be a plain count, as
-// many as Dimensionality says (1 to 6), and their product no more values than the file can hold:
-// one a byte for ASCII and base64 (at least one byte of data each), 1032 a byte once gzipped
-// (deflate's largest ratio).
-std::string CheckDataArrayDimensions(const XML_Char** attributes, size_t textSize)
+// many as Dimensionality says (1 to 6), and all arrays together no more values than the file can
+// hold: one a byte for ASCII and base64 (at least one byte of data each), 1032 a byte once
+// gzipped (deflate's largest ratio). External files are not bounded here.
+std::string CheckDataArrayDimensions(
+  const XML_Char** attributes, size_t textSize, double& announcedValues)
 {
   std::string dimensionality, encoding;
   std::vector<std::pair<int, std::string>> dims;
@@ -388,11 +390,11 @@ std::string CheckDataArrayDimensions(const XML_Char** attributes, size_t textSiz
     return !text.empty() && text.size() <= 12 &&
       text.find_first_not_of("0123456789") == std::string::npos;
   };
-  if (!isCount(dimensionality) || std::stoi(dimensionality) < 1 || std::stoi(dimensionality) > 6)
+  if (dimensionality.size() != 1 || dimensionality[0] < '1' || dimensionality[0] > '6')
   {
     return "a <DataArray> with Dimensionality \"" + dimensionality + "\" (1 to 6)";
   }
-  const int count = std::stoi(dimensionality);
+  const int count = dimensionality[0] - '0';
   double values = 1.0;
   for (int d = 0; d < count; ++d)
   {
@@ -406,11 +408,20 @@ std::string CheckDataArrayDimensions(const XML_Char** attributes, size_t textSiz
     }
     values *= std::stod(dim->second);
   }
+  // The bound holds for the file's arrays together: many arrays each announcing a file's worth
+  // would add up to an allocation quadratic in the file's size.
   const double ratio = encoding == "GZipBase64Binary" ? 1032.0 : 1.0;
-  if (encoding != "ExternalFileBinary" && values > ratio * static_cast<double>(textSize) + 1.0)
+  if (encoding != "ExternalFileBinary")
   {
-    return "a <DataArray> announcing " + std::to_string(static_cast<long long>(values)) +
-      " values in a file of " + std::to_string(textSize) + " bytes";
+    announcedValues += values / ratio;
+  }
+  if (announcedValues > static_cast<double>(textSize) + 1.0)
+  {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+      "<DataArray>s announcing %.3g values (up to here) in a file of %zu bytes", announcedValues,
+      textSize);
+    return text;
   }
   return "";
 }
@@ -464,7 +475,8 @@ std::string CheckGiftiStructure(const std::string& text)
       }
       if (element == "DataArray")
       {
-        const std::string wrong = CheckDataArrayDimensions(attributes, state.TextSize);
+        const std::string wrong =
+          CheckDataArrayDimensions(attributes, state.TextSize, state.AnnouncedValues);
         if (!wrong.empty())
         {
           state.Problem =

@@ -19,11 +19,38 @@ namespace selfsim
 {
 namespace
 {
-/// The anchors' factorisation: CHOLMOD's supernodal Cholesky (dense BLAS-3 blocks, OpenBLAS). On
-/// the 176k-vertex CT cranium it brought SSDS from 51 s to 21 s against Eigen's simplicial
-/// LDLT; on 20k-vertex meshes the two take the same time (Performance.md, "SSDS on isosurface
-/// meshes"). M + λ_a Q is positive definite (isolated rows are identity rows).
-using Factorization = Eigen::CholmodSupernodalLLT<SparseMatrix>;
+/**
+ * The anchors' factorisation: CHOLMOD's supernodal Cholesky (dense BLAS-3 blocks, OpenBLAS). On
+ * the 176k-vertex CT cranium it brought the whole SSDS from 49 s to 16.9 s against Eigen's
+ * simplicial LDLT, and the creature's smoothing from 1.22 s to 0.70 s (Performance.md, "SSDS on
+ * isosurface meshes"). M + λ_a Q is positive definite (isolated rows are identity rows), but at
+ * large λ_a on sliver meshes a pivot may be lost to roundoff, where CHOLMOD stops: Eigen's
+ * simplicial LDLT takes over then, as before.
+ */
+class Factorization
+{
+public:
+  void compute(const SparseMatrix& A)
+  {
+    this->Supernodal.cholmod().print = 0; // CHOLMOD would print its refusal on stdout
+    this->Supernodal.compute(A);
+    this->UseSupernodal = this->Supernodal.info() == Eigen::Success;
+    if (!this->UseSupernodal)
+    {
+      this->Simplicial.compute(A);
+    }
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const
+  {
+    return this->UseSupernodal ? Eigen::VectorXd(this->Supernodal.solve(b))
+                               : Eigen::VectorXd(this->Simplicial.solve(b));
+  }
+
+private:
+  Eigen::CholmodSupernodalLLT<SparseMatrix> Supernodal;
+  Eigen::SimplicialLDLT<SparseMatrix> Simplicial;
+  bool UseSupernodal = true;
+};
 /// The per-scale peer (the published code's method) keeps Eigen's simplicial LDLT.
 using DirectFactorization = Eigen::SimplicialLDLT<SparseMatrix>;
 

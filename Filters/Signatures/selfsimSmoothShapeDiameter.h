@@ -37,10 +37,12 @@ struct SmoothShapeDiameterOptions
 {
   MassMatrixType Mass = MassMatrixType::Voronoi;
   SmoothingSolver Solver = SmoothingSolver::Anchored;
-  /// Largest ratio of λ between a scale and its anchor's window (condition number ≤ √ratio).
+  /// Ratio of λ a window of scales sharing one factorisation spans, each window allowed 25%
+  /// more (CG's condition number in a window ≤ 1.25·ratio).
   double AnchorRatio = 100.0;
-  /// Stop when ‖residual‖ ≤ Tolerance·‖M s‖.
-  /// 1e-10 keeps columns within ~1e-10 of the exact solution; 1e-12 costs 1.6× the time.
+  /// Stop when ‖residual‖ ≤ Tolerance·‖M s‖, or at the residual's roundoff floor when that is
+  /// larger (sliver meshes). 1e-10 keeps columns within ~1e-10 of the exact solution where the
+  /// floor is lower; 1e-12 costs 1.6× the time.
   double Tolerance = 1e-10;
   int MaximumIterations = 300;
 };

@@ -491,10 +491,13 @@ add_test(NAME selfsim.bad_input.prepare COMMAND "${Python3_EXECUTABLE}" "${catal
   ${catalogue_arguments} --prepare)
 set_tests_properties(selfsim.bad_input.prepare PROPERTIES LABELS "app"
   FIXTURES_SETUP bad_input.base)
+# The rows are the script's: a new row needs a new configure, which editing the script triggers.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${catalogue}")
 execute_process(COMMAND "${Python3_EXECUTABLE}" "${catalogue}" --selfsim - --studio - --data -
   --work - --list OUTPUT_VARIABLE catalogue_rows RESULT_VARIABLE listed)
 if (NOT listed EQUAL 0)
-  message(FATAL_ERROR "bad_inputs.py --list failed: it needs Python's vtk modules (python3-vtk9)")
+  message(WARNING "bad_inputs.py --list failed (it needs python3-vtk9): no selfsim.bad_input tests")
+  set(catalogue_rows "")
 endif ()
 string(REPLACE "\n" ";" catalogue_rows "${catalogue_rows}")
 foreach (row IN LISTS catalogue_rows)

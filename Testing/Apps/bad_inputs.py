@@ -222,6 +222,17 @@ def mesh_triangle(base):
 # The rows: (key, what the input is, how it is made). A row makes its files in its folder from
 # the base; "mesh" rows replace the mesh, the others one side file or the output path.
 
+# The side files one row spoils at a time (a row spoiling them all would show only the first one
+# a command reads): (key, what it is).
+SIDE_FILES = [
+    ("labels", "labels file"), ("parts", "PSB part labels"), ("model", "similarity model"),
+    ("transform", "descriptor transform"), ("classifier", "classifier file"),
+    ("curve", "curve file"), ("manifest", "cohort manifest"),
+]
+# The Case attribute each side file is passed through.
+SIDE_ATTRIBUTE = {"labels": "labels", "parts": "psb", "model": "model", "transform": "apply",
+                  "classifier": "classifier", "curve": "curve", "manifest": "manifest"}
+
 ROWS = [
     ("empty", "empty mesh (no points, no faces)", ("mesh", mesh_empty)),
     ("nan", "NaN and Inf coordinates", ("mesh", mesh_nan)),
@@ -244,10 +255,18 @@ ROWS = [
     ("otherversion", "a model, curve, transform or classifier file of another format version",
      ("side", "otherversion")),
     ("truncatedmesh", "truncated mesh file (its first half)", ("file", "truncate")),
-    ("truncatedside", "truncated side file (labels, model, curve, transform, classifier, "
-     "manifest)", ("side", "truncated")),
+] + [
+    ("truncated" + kind, "truncated %s (its first half)" % what, ("side", ("truncated", kind)))
+    for kind, what in SIDE_FILES
+] + [
     ("utf8mesh", "non-UTF-8 mesh file (an array name in Latin-1)", ("file", "latin1")),
-    ("utf8side", "non-UTF-8 side file (a Latin-1 byte in labels, names, JSON)", ("side", "latin1")),
+] + [
+    ("utf8" + kind, "non-UTF-8 %s (%s)" % (what, where), ("side", ("latin1", kind)))
+    for (kind, what), where in zip(SIDE_FILES, (
+        "a comment in Latin-1", "a part name in Latin-1", "a Latin-1 byte in a JSON string",
+        "a Latin-1 byte in a JSON string", "a Latin-1 byte in a JSON string",
+        "a Latin-1 byte in a JSON string", "a subject id in Latin-1"))
+] + [
     ("missingdir", "output in a missing folder", ("output", "missing")),
     ("readonly", "output in a read-only folder", ("output", "readonly")),
     ("sameasinput", "output equals the input", ("output", "input")),
@@ -383,24 +402,27 @@ def make_case(work, key, kind, base_path, assets, other):
         case.apply = bumped(assets["transform"], "transform_v99.json")
         case.classifier = bumped(assets["classifier"], "classifier_v99.json")
         case.curve = bumped(case.curve, "curve_v99.json")
-    elif detail in ("truncated", "latin1"):
-        def spoil(path, name):
-            with open(path, "rb") as f:
-                content = f.read()
-            if detail == "truncated":
-                content = content[: len(content) // 2]
-            else:
-                content = content.replace(b"s", b"\xe9", 1)
-            return case.write(name, content)
-
-        case.labels = spoil(case.labels, "bad_labels.txt")
-        case.psb = spoil(case.psb, "bad_parts.seg.txt")
-        case.training = case.write("training.csv", "mesh.vtp,%s\n" % os.path.basename(case.psb))
-        case.model = spoil(case.model_good, "bad_model.json")
-        case.apply = spoil(case.transform_good, "bad_transform.json")
-        case.classifier = spoil(case.classifier_good, "bad_classifier.json")
-        case.curve = spoil(case.curve, "bad_curve.json")
-        case.manifest = spoil(case.manifest, "bad_cohort.csv")
+    elif isinstance(detail, tuple):
+        how, kind = detail
+        attribute = SIDE_ATTRIBUTE[kind]
+        source = {"model": case.model_good, "apply": case.transform_good,
+                  "classifier": case.classifier_good}.get(attribute) or getattr(case, attribute)
+        with open(source, "rb") as f:
+            content = f.read()
+        if how == "truncated":
+            content = content[: len(content) // 2]
+        elif kind == "labels":
+            content = b"# caf\xe9 au lait\n" + content
+        elif kind == "parts":
+            content = b"f\xe9" + content[1:]
+        elif kind == "manifest":
+            content = content.replace(b"\ns1,", b"\ns\xe91,", 1)
+        else:
+            content = re.sub(rb'(:\s*")', lambda m: m.group(1) + b"\xe9", content, count=1)
+        spoiled = case.write("bad_" + os.path.basename(source), content)
+        setattr(case, attribute, spoiled)
+        if attribute == "psb":
+            case.training = case.write("training.csv", "mesh.vtp,%s\n" % os.path.basename(spoiled))
     return case
 
 
@@ -578,8 +600,6 @@ SIDE_USES = {
     "noarray": {"signature", "descriptor", "segments", "signal", "manifest"},
     "othermesh": {"model", "apply", "classifier", "curve"},
     "otherversion": {"model", "apply", "classifier", "curve"},
-    "truncated": {"labels", "psb", "model", "apply", "classifier", "curve", "manifest"},
-    "latin1": {"labels", "psb", "model", "apply", "classifier", "curve", "manifest"},
 }
 
 
@@ -592,6 +612,14 @@ def applies(kind, command_name):
     if command_name in ("label infer", "label train"):
         uses |= {"psb"}
     what, detail = kind
+    if what == "side" and isinstance(detail, tuple):
+        # One spoiled file: only the commands that read that very file.
+        exact = set(COMMANDS[command_name][1])
+        if command_name == "reduce":
+            exact |= {"apply"}
+        if command_name == "label train":
+            exact = {"psb"}
+        return SIDE_ATTRIBUTE[detail[1]] in exact
     if what == "side":
         return bool(uses & SIDE_USES[detail])
     if what == "output":
@@ -848,7 +876,10 @@ def prepare(work, options):
     assets = {n: os.path.join(folder, n + ".json") for n in ("model", "transform", "classifier")}
     other = {n: os.path.join(folder, "other_" + n + ".json")
              for n in ("model", "transform", "classifier", "curve")}
-    if not os.path.exists(stamp):
+    # Made again whenever the program changed (its formats and signatures may have).
+    built = "%d %d\n" % (os.stat(options.selfsim).st_mtime_ns, os.stat(options.selfsim).st_size)
+    current = open(stamp).read() if os.path.exists(stamp) else ""
+    if current != built:
         shutil.rmtree(folder, ignore_errors=True)
         os.makedirs(folder)
 
@@ -893,7 +924,7 @@ def prepare(work, options):
         with open(other["curve"], "w") as f:
             json.dump(document, f)
         with open(stamp, "w") as f:
-            f.write("ok\n")
+            f.write(built)
     assets["faces"] = len(triangles(read_mesh(base)))
     return base, assets, other
 

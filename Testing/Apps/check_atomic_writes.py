@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Nothing lost when a writer dies: `selfsim convert` is killed (SIGKILL) at random moments while
-it replaces a mesh file, many times for every format it writes; the file must always be the
-complete old version or the complete new one, never a mix, a truncation or missing. The killed
+it replaces a mesh file, many times for every format it writes, and so are `similar --commit`
+(a model), `reduce --fit` (a transform) and `curves -o` (curve suggestions) while they replace
+theirs. The file must always be the complete old version or the complete new one, never a mix,
+a truncation or missing. The killed
 writer may leave its temporary file (PATH.tmp.<host>.<pid>.<n>) behind: counted and reported,
 never taken for the file.
 
@@ -83,8 +85,100 @@ for extension in formats:
             leftovers += 1
             os.remove(temporary)
     print("%-9s %d kills: the old or the new file every time" % (extension, kills))
+
+# The side files: a similarity model (similar --commit), a descriptor transform (reduce --fit)
+# and curve suggestions (curves -o .json), each killed while it replaces its old version.
+def run(*argv):
+    started = time.monotonic()
+    subprocess.run([selfsim] + list(argv), check=True, capture_output=True)
+    return time.monotonic() - started
+
+
+side = os.path.join(root, "side")
+os.makedirs(side)
+signature = os.path.join(side, "joint_hks.vtp")
+descriptor = os.path.join(side, "joint_rings.vtp")
+run("hks", os.path.join(data, "joint.off"), "-o", signature, "--eigenpairs", "20", "--scales", "8",
+    "-q")
+run("rings", signature, "--descriptors", "ND-HIST", "--rings", "2", "-o", descriptor, "-q")
+labels = []
+for k, text in enumerate(("similar: 0 1 2 3\ndissimilar: 200 201\n", "similar: 50 51\n")):
+    labels.append(os.path.join(side, "labels%d.txt" % k))
+    with open(labels[-1], "w") as f:
+        f.write(text)
+source_curve = os.path.join(side, "source.json")
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
+
+reader = vtkXMLPolyDataReader()
+reader.SetFileName(signature)
+reader.Update()
+mesh = reader.GetOutput()
+points = []
+for face in range(3):
+    cell = mesh.GetCell(face)
+    xyz = [sum(mesh.GetPoint(cell.GetPointId(i))[c] for i in range(3)) / 3 for c in range(3)]
+    points.append('{"face": %d, "barycentric": [0.3333333333333333, 0.3333333333333333, '
+                  '0.3333333333333334], "position": [%r, %r, %r]}' % (face, *xyz))
+with open(source_curve, "w") as f:
+    f.write('{"format": "selfsim-surface-curves", "version": 1, "curves": [{"closed": false, '
+            '"points": [%s]}]}' % ", ".join(points))
+
+
+def model(target, version):
+    return ["similar", signature, "--labels", labels[version], "--model", target, "--commit",
+            "-o", os.path.join(side, "map.vtp"), "-q"]
+
+
+def transform(target, version):
+    return ["reduce", descriptor, "--descriptor", "ND_HIST", "--fit", target, "--components",
+            "3" if version == 0 else "5", "-o", os.path.join(side, "reduced.vtp"), "-q"]
+
+
+def curves(target, version):
+    return ["curves", signature, "--curve", source_curve, "--signature", "HKS", "-o", target,
+            "-k", "2" if version == 0 else "3", "--seeds", "40", "-q"]
+
+
+side_kills = max(4, kills * 2 // 3)
+for name, command in (("model", model), ("transform", transform), ("curves", curves)):
+    folder = os.path.join(side, name)
+    os.makedirs(os.path.join(folder, "reference"))
+    target = os.path.join(folder, name + ".json")
+    reference = os.path.join(folder, "reference", name + ".json")
+    run(*command(target, 0))
+    old = read(target)
+    # The new version: a model commits its second set on top of the first.
+    shutil.copyfile(target, reference)
+    duration = run(*command(reference, 1))
+    new = read(reference)
+    if old == new:
+        fail("%s: the two versions are the same bytes" % name)
+    for k in range(side_kills):
+        with open(target, "wb") as f:
+            f.write(old)
+        writer = subprocess.Popen([selfsim] + command(target, 1), stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        time.sleep(random.uniform(0.0, 1.1 * duration))
+        writer.send_signal(signal.SIGKILL)
+        writer.wait()
+        if not os.path.exists(target):
+            fail("%s: killed writer %d left no file at all" % (name, k))
+        now = read(target)
+        if now == old:
+            outcomes["old"] += 1
+        elif now == new:
+            outcomes["new"] += 1
+        else:
+            fail("%s: killed writer %d left %d bytes that are neither version (old %d, new %d)"
+                 % (name, k, len(now), len(old), len(new)))
+        for temporary in glob.glob(target + ".tmp.*"):
+            leftovers += 1
+            os.remove(temporary)
+    print("%-9s %d kills: the old or the new file every time" % (name, side_kills))
+
+total = kills * len(formats) + 3 * side_kills
 if outcomes["old"] == 0 or outcomes["new"] == 0:
     fail("the kills never hit both sides of the rename (%s): the timing does not test anything"
          % outcomes)
 print("PASSED: %d kills, %d left the old file and %d the new one; %d temporary files left by the "
-      "killed writers" % (kills * len(formats), outcomes["old"], outcomes["new"], leftovers))
+      "killed writers" % (total, outcomes["old"], outcomes["new"], leftovers))

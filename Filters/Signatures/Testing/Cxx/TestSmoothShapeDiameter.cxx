@@ -265,7 +265,7 @@ TEST(SmoothShapeDiameter, AnchoredAgreesWithDirect)
 // A marching-cubes surface (the bundled creature) has nearly degenerate triangles: ‖M⁻¹Q‖ is
 // ~4e16 in unit-area units and most scales cannot be solved to Tolerance·‖M s‖ in double
 // precision by any method. The solvers stop at the roundoff floor instead of iterating there:
-// 3695 iterations before (9.5 s), ~190 after; the columns still agree with the per-scale LDLT.
+// 3695 iterations before (9.5 s), ~170 after; the columns still agree with the per-scale LDLT.
 TEST(SmoothShapeDiameter, IsosurfaceStopsAtTheRoundoffFloor)
 {
   TriangleMesh mesh;
