@@ -42,6 +42,37 @@ def read(path):
         return f.read()
 
 
+def kill_while_replacing(name, target, old, new, argv, duration, count):
+    """Kills `selfsim ARGV` (which replaces target's old bytes by new ones) count times at random
+    moments; the file must be old or new every time. Returns the temporary files left."""
+    left = 0
+    for k in range(count):
+        with open(target, "wb") as f:
+            f.write(old)
+        writer = subprocess.Popen([selfsim] + argv, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        # From just after the start to just after a whole run: early kills, kills mid-write,
+        # and a few after it finished.
+        time.sleep(random.uniform(0.0, 1.1 * duration))
+        writer.send_signal(signal.SIGKILL)
+        writer.wait()
+        if not os.path.exists(target):
+            fail("%s: killed writer %d left no file at all" % (name, k))
+        now = read(target)
+        if now == old:
+            outcomes["old"] += 1
+        elif now == new:
+            outcomes["new"] += 1
+        else:
+            fail("%s: killed writer %d left %d bytes that are neither version (old %d, new %d)"
+                 % (name, k, len(now), len(old), len(new)))
+        for temporary in glob.glob(target + ".tmp.*"):
+            left += 1
+            os.remove(temporary)
+    print("%-9s %d kills: the old or the new file every time" % (name, count))
+    return left
+
+
 # Two different meshes: the file holds the old one, the killed writer was replacing it by the new.
 old_source = os.path.join(data, "hand_lowres.obj")
 new_source = os.path.join(data, "creature.vtp")
@@ -61,30 +92,8 @@ for extension in formats:
     new = read(reference)
     if old == new:
         fail("%s: the two versions are the same bytes" % extension)
-    for k in range(kills):
-        if read(target) != old:
-            convert(old_source, target)
-        writer = subprocess.Popen([selfsim, "convert", new_source, target],
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        # From just after the start to just after a whole write: early kills, kills mid-write,
-        # and a few after it finished.
-        time.sleep(random.uniform(0.0, 1.1 * duration))
-        writer.send_signal(signal.SIGKILL)
-        writer.wait()
-        if not os.path.exists(target):
-            fail("%s: killed writer %d left no file at all" % (extension, k))
-        now = read(target)
-        if now == old:
-            outcomes["old"] += 1
-        elif now == new:
-            outcomes["new"] += 1
-        else:
-            fail("%s: killed writer %d left %d bytes that are neither version (old %d, new %d)"
-                 % (extension, k, len(now), len(old), len(new)))
-        for temporary in glob.glob(target + ".tmp.*"):
-            leftovers += 1
-            os.remove(temporary)
-    print("%-9s %d kills: the old or the new file every time" % (extension, kills))
+    leftovers += kill_while_replacing(extension, target, old, new,
+                                      ["convert", new_source, target], duration, kills)
 
 # The side files: a similarity model (similar --commit), a descriptor transform (reduce --fit)
 # and curve suggestions (curves -o .json), each killed while it replaces its old version.
@@ -153,28 +162,8 @@ for name, command in (("model", model), ("transform", transform), ("curves", cur
     new = read(reference)
     if old == new:
         fail("%s: the two versions are the same bytes" % name)
-    for k in range(side_kills):
-        with open(target, "wb") as f:
-            f.write(old)
-        writer = subprocess.Popen([selfsim] + command(target, 1), stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.DEVNULL)
-        time.sleep(random.uniform(0.0, 1.1 * duration))
-        writer.send_signal(signal.SIGKILL)
-        writer.wait()
-        if not os.path.exists(target):
-            fail("%s: killed writer %d left no file at all" % (name, k))
-        now = read(target)
-        if now == old:
-            outcomes["old"] += 1
-        elif now == new:
-            outcomes["new"] += 1
-        else:
-            fail("%s: killed writer %d left %d bytes that are neither version (old %d, new %d)"
-                 % (name, k, len(now), len(old), len(new)))
-        for temporary in glob.glob(target + ".tmp.*"):
-            leftovers += 1
-            os.remove(temporary)
-    print("%-9s %d kills: the old or the new file every time" % (name, side_kills))
+    leftovers += kill_while_replacing(name, target, old, new, command(target, 1), duration,
+                                      side_kills)
 
 total = kills * len(formats) + 3 * side_kills
 if outcomes["old"] == 0 or outcomes["new"] == 0:
