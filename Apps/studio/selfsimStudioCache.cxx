@@ -80,15 +80,16 @@ bool Studio::LoadMesh()
     return false;
   }
   vtkPolyData* read = reader->GetOutput();
-  if (!Usable(read))
-  {
-    selfsim::cli::PrintError(
-      "selfsim-studio", "cannot work on " + this->Opts.Mesh + " (see above)");
-    return false;
-  }
   if (read->GetPointData()->GetArray(name.c_str()) &&
     read->GetFieldData()->GetArray(selfsim::ScalesArrayName(name).c_str()))
   {
+    // No filter runs on it, so its checks are made here (a signature filter makes them itself).
+    if (!Usable(read))
+    {
+      selfsim::cli::PrintError(
+        "selfsim-studio", "cannot work on " + this->Opts.Mesh + " (see above)");
+      return false;
+    }
     this->Mesh->ShallowCopy(read); // the mesh carries the signature already
     std::cerr << "selfsim-studio: " << name << " from " << this->Opts.Mesh << "\n";
     return true;
