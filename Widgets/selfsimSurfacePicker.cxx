@@ -2,6 +2,7 @@
 #include "selfsimSurfacePicker.h"
 
 #include "selfsimPolyDataConversion.h"
+#include "selfsimRayCaster.h"
 
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
@@ -43,7 +44,7 @@ void SurfacePicker::Update()
     return;
   }
   const GeometryKey key = GeometryKeyOf(mesh);
-  if (key == this->CachedGeometry && this->Locator)
+  if (key == this->CachedGeometry && (this->Rays || this->Locator))
   {
     return;
   }
@@ -57,6 +58,40 @@ void SurfacePicker::Update()
   this->Geometry->SetLines(mesh->GetLines());
   this->Geometry->SetPolys(mesh->GetPolys());
   this->Geometry->SetStrips(mesh->GetStrips());
+  this->Rays.reset();
+  this->Locator = nullptr;
+  // A triangle-only mesh is picked by one Embree ray: 3.4 us against 28 us for the line
+  // intersection of a cell locator at 1.3M faces (Performance.md "Widgets"). Cell ids are the
+  // triangles' indices, as there are no verts or lines before the polys.
+  vtkCellArray* polys = mesh->GetPolys();
+  if (mesh->GetNumberOfVerts() == 0 && mesh->GetNumberOfLines() == 0 &&
+    mesh->GetNumberOfStrips() == 0 && polys && polys->GetNumberOfCells() > 0 &&
+    polys->IsHomogeneous() == 3)
+  {
+    const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
+    const vtkIdType numberOfFaces = polys->GetNumberOfCells();
+    VertexMatrix V(numberOfPoints, 3);
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      double x[3];
+      mesh->GetPoint(p, x);
+      V.row(p) << x[0], x[1], x[2];
+    }
+    FaceMatrix F(numberOfFaces, 3);
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
+    {
+      polys->GetCellAtId(f, count, ids);
+      F.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
+    }
+    auto rays = std::make_unique<RayCaster>();
+    if (rays->Build(V, F))
+    {
+      this->Rays = std::move(rays);
+      return;
+    }
+  }
   this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
   this->Locator->SetDataSet(this->Geometry);
   this->Locator->BuildLocator();
@@ -201,7 +236,7 @@ void SurfacePicker::CellNormal(vtkIdType cell, double normal[3])
 bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick& pick)
 {
   this->Update();
-  if (!renderer || !this->Locator || this->Mesh->GetNumberOfCells() == 0)
+  if (!renderer || (!this->Rays && !this->Locator) || this->Mesh->GetNumberOfCells() == 0)
   {
     return false;
   }
@@ -221,14 +256,32 @@ bool SurfacePicker::Pick(vtkRenderer* renderer, double x, double y, SurfacePick&
       ends[e][d] = world[d] / world[3];
     }
   }
-  double t = 0.0, pcoords[3];
-  int subId = 0;
   vtkIdType cell = -1;
-  if (!this->Locator->IntersectWithLine(
-        ends[0], ends[1], 0.0, t, pick.Position, pcoords, subId, cell) ||
-    cell < 0)
+  if (this->Rays)
   {
-    return false;
+    const Eigen::Vector3d near(ends[0]), far(ends[1]);
+    const RayHit hit = this->Rays->Cast(near, far - near, 1.0);
+    if (!hit.IsHit())
+    {
+      return false;
+    }
+    cell = hit.Face;
+    const Eigen::Vector3d at = near + hit.Distance * (far - near);
+    for (int d = 0; d < 3; ++d)
+    {
+      pick.Position[d] = at[d];
+    }
+  }
+  else
+  {
+    double t = 0.0, pcoords[3];
+    int subId = 0;
+    if (!this->Locator->IntersectWithLine(
+          ends[0], ends[1], 0.0, t, pick.Position, pcoords, subId, cell) ||
+      cell < 0)
+    {
+      return false;
+    }
   }
   pick.Face = static_cast<int>(cell);
   pick.Barycentric = Eigen::Vector3d(1.0, 0.0, 0.0);
@@ -273,7 +326,7 @@ std::vector<vtkIdType> SurfacePicker::CellsWithin(
 {
   this->UpdateNeighbourhoods();
   std::vector<vtkIdType> cells;
-  if (!this->Locator || start < 0)
+  if ((!this->Rays && !this->Locator) || start < 0)
   {
     return cells;
   }

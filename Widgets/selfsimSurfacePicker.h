@@ -4,11 +4,11 @@
  * @brief Picking a mesh's surface under a display position, with the caches the widgets share
  * (private to SelfSim::Widgets).
  *
- * The mesh is picked directly (a ray from the camera through the display position against a
- * vtkStaticCellLocator of the mesh), not through the renderer's props, so any actor may show it
- * (coloured by a filter downstream, say) as long as it is not transformed. The locator, the cell
- * centroids and the edge adjacency are rebuilt only when the mesh's points or cells change, not
- * when a label array does.
+ * The mesh is picked directly (a ray from the camera through the display position against an
+ * Embree scene of its triangles, or a vtkStaticCellLocator when it has other cells), not through
+ * the renderer's props, so any actor may show it (coloured by a filter downstream, say) as long
+ * as it is not transformed. The scene or locator, the cell centroids and the edge adjacency are
+ * rebuilt only when the mesh's points or cells change, not when a label array does.
  */
 #ifndef selfsimSurfacePicker_h
 #define selfsimSurfacePicker_h
@@ -21,6 +21,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <memory>
 #include <vector>
 
 class vtkPolyData;
@@ -30,6 +31,8 @@ class vtkStaticPointLocator;
 
 namespace selfsim
 {
+class RayCaster;
+
 /// A pick is a surface point (Face: the picked cell; Barycentric: the weights of its points 0,
 /// 1, 2, exact for triangles, of the first three points for other cells) seen from a camera.
 struct SurfacePick : SurfacePoint
@@ -64,7 +67,7 @@ public:
   void CellNormal(vtkIdType cell, double normal[3]);
 
 private:
-  /// Rebuilds the locator when the mesh's geometry changed.
+  /// Rebuilds the ray caster (or the locator) when the mesh's geometry changed.
   void Update();
   /// Builds the centroids and the edge adjacency (first dab after a geometry change).
   void UpdateNeighbourhoods();
@@ -73,6 +76,9 @@ private:
   /// The mesh's points and cells without its attributes (what the locator sees).
   vtkSmartPointer<vtkPolyData> Geometry;
   bool NeighbourhoodsBuilt = false;
+  /// Picks cast one ray against an Embree scene of the triangles when every cell is a triangle,
+  /// otherwise they intersect the line with a cell locator (strips, polygons, lines).
+  std::unique_ptr<RayCaster> Rays;
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   vtkSmartPointer<vtkStaticPointLocator> CentroidLocator;
   vtkSmartPointer<vtkPolyData> CentroidCloud;

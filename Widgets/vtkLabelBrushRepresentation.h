@@ -14,10 +14,11 @@
  * leaves no gaps. Each stroke is one undo step (Undo()). The array is marked modified after each
  * dab, so pipelines reading it update.
  *
- * The mesh is picked directly (a ray against a cell locator of the mesh, rebuilt only when its
- * points or cells change), so the actor that shows it may be coloured by any filter downstream
- * but must not be transformed. The cursor is a circle of the brush radius on the surface's
- * tangent plane under the mouse, green (similar), red (dissimilar) or grey (erase).
+ * The mesh is picked directly (a ray against an Embree scene of its triangles, or a cell
+ * locator when it has other cells; rebuilt only when its points or cells change), so the actor that
+ * shows it may be coloured by any filter downstream but must not be transformed. The cursor is a
+ * circle of the brush radius on the surface's tangent plane under the mouse, green (similar), red
+ * (dissimilar) or grey (erase).
  *
  * @sa vtkLabelBrushWidget vtkSimilarityMap vtkSurfaceCurveRepresentation
  */

@@ -10,9 +10,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 
 #include <filesystem>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -183,6 +186,51 @@ void InstallOutputWindow(const char* program, bool quiet)
 void PrintError(const char* program, const std::string& message)
 {
   std::cerr << program << ": error: " << message << "\n";
+}
+
+void UseHugePages(char** argv)
+{
+  const char* choice = std::getenv("SELFSIM_HUGE_PAGES");
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if ((choice && std::string(choice) == "0") ||
+    (tunables && std::string(tunables).find("glibc.malloc.hugetlb") != std::string::npos))
+  {
+    return;
+  }
+  const std::string value = (tunables && *tunables ? std::string(tunables) + ":" : std::string()) +
+    "glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+  {
+    return;
+  }
+  execv("/proc/self/exe", argv);
+  // Still here: the restart failed (no /proc); nothing changes but the variable, which glibc
+  // reads only at start.
+}
+
+int RunGuarded(const char* program, const std::function<int()>& command)
+{
+  try
+  {
+    return command();
+  }
+  catch (const std::bad_alloc&)
+  {
+    PrintError(program,
+      "out of memory: this step needs more memory than the machine has (Performance.md "
+      "\"Large meshes\" gives each step's bytes per vertex); try a smaller mesh (selfsim "
+      "convert can keep its largest component) or fewer scales, rays or eigenpairs");
+  }
+  catch (const std::length_error&)
+  {
+    PrintError(program,
+      "the mesh is too large for this step (an array would exceed its largest possible size)");
+  }
+  catch (const std::exception& error)
+  {
+    PrintError(program, std::string("unexpected failure: ") + error.what());
+  }
+  return 1;
 }
 
 int CheckOutputs(const CLI::App& app, const char* program)

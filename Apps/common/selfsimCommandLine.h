@@ -6,12 +6,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <string>
 
 namespace selfsim
 {
 namespace cli
 {
+/// Restarts the program (execv of /proc/self/exe, same arguments, same process) with glibc's
+/// malloc asked for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), unless
+/// GLIBC_TUNABLES already sets it or SELFSIM_HUGE_PAGES=0. Large meshes are bound by TLB misses:
+/// min-cut at 1.2M vertices 1.45 s -> 0.80 s (Performance.md). Call first thing in main; when
+/// the restart fails the program just goes on.
+void UseHugePages(char** argv);
+
 /// Routes VTK's error and warning messages to stderr as "PROGRAM: error: ..." and
 /// "PROGRAM: warning: ..." lines (warnings and text dropped when quiet); turns VTK's own
 /// coloured log off. program must outlive the process (a literal).
@@ -37,6 +45,12 @@ void PrintError(const char* program, const std::string& message);
 /// parents: the nearest existing one must take files). --model is also written back by
 /// --commit, on purpose.
 int CheckOutputs(const CLI::App& app, const char* program);
+
+/// Runs a command and returns its exit code; a memory allocation that fails (std::bad_alloc,
+/// or std::length_error for a size no container can hold) becomes one "out of memory" error
+/// line and exit code 1 instead of an abort, and so does any other exception that reaches it.
+/// Allocations inside a parallel loop still abort: exceptions cannot leave OpenMP regions.
+int RunGuarded(const char* program, const std::function<int()>& command);
 } // namespace cli
 } // namespace selfsim
 

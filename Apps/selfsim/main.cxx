@@ -6,6 +6,7 @@
 
 int main(int argc, char** argv)
 {
+  selfsim::cli::UseHugePages(argv);
   CLI::App app{ "SelfSim: shape self-similarity on triangle meshes" };
   app.require_subcommand(1);
   app.set_version_flag("--version", "selfsim 0.1.0");
@@ -44,77 +45,81 @@ int main(int argc, char** argv)
   {
     return refused;
   }
-  if (app.got_subcommand("info"))
-  {
-    return info();
-  }
-  if (app.got_subcommand("convert"))
-  {
-    return convert();
-  }
-  if (app.got_subcommand("sdf"))
-  {
-    return sdf();
-  }
-  if (app.got_subcommand("similar"))
-  {
-    return similar();
-  }
-  if (app.got_subcommand("study"))
-  {
-    return study();
-  }
-  if (app.got_subcommand("reduce"))
-  {
-    return reduce();
-  }
-  if (app.got_subcommand("curves"))
-  {
-    return curves();
-  }
-  if (app.got_subcommand("fans"))
-  {
-    return fans();
-  }
-  if (app.got_subcommand("edit"))
-  {
-    return edit();
-  }
-  if (app.got_subcommand("semantic"))
-  {
-    return semantic();
-  }
-  if (app.got_subcommand("label"))
-  {
-    return label();
-  }
-  if (app.got_subcommand("batch"))
-  {
-    return batch();
-  }
-  if (app.got_subcommand("rings"))
-  {
-    return rings();
-  }
-  if (app.got_subcommand("segment"))
-  {
-    return segment();
-  }
-  if (app.got_subcommand("ssds"))
-  {
-    return ssds();
-  }
-  if (app.got_subcommand("eigen"))
-  {
-    return eigen();
-  }
-  if (app.got_subcommand("hks"))
-  {
-    return hks();
-  }
-  if (app.got_subcommand("wks"))
-  {
-    return wks();
-  }
-  return 2;
+  return selfsim::cli::RunGuarded("selfsim",
+    [&]() -> int
+    {
+      if (app.got_subcommand("info"))
+      {
+        return info();
+      }
+      if (app.got_subcommand("convert"))
+      {
+        return convert();
+      }
+      if (app.got_subcommand("sdf"))
+      {
+        return sdf();
+      }
+      if (app.got_subcommand("similar"))
+      {
+        return similar();
+      }
+      if (app.got_subcommand("study"))
+      {
+        return study();
+      }
+      if (app.got_subcommand("reduce"))
+      {
+        return reduce();
+      }
+      if (app.got_subcommand("curves"))
+      {
+        return curves();
+      }
+      if (app.got_subcommand("fans"))
+      {
+        return fans();
+      }
+      if (app.got_subcommand("edit"))
+      {
+        return edit();
+      }
+      if (app.got_subcommand("semantic"))
+      {
+        return semantic();
+      }
+      if (app.got_subcommand("label"))
+      {
+        return label();
+      }
+      if (app.got_subcommand("batch"))
+      {
+        return batch();
+      }
+      if (app.got_subcommand("rings"))
+      {
+        return rings();
+      }
+      if (app.got_subcommand("segment"))
+      {
+        return segment();
+      }
+      if (app.got_subcommand("ssds"))
+      {
+        return ssds();
+      }
+      if (app.got_subcommand("eigen"))
+      {
+        return eigen();
+      }
+      if (app.got_subcommand("hks"))
+      {
+        return hks();
+      }
+      if (app.got_subcommand("wks"))
+      {
+        return wks();
+      }
+      return 2;
+    });
 }

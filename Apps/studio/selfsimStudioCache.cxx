@@ -7,6 +7,7 @@
 
 #include "vtkHeatKernelSignature.h"
 #include "vtkMeshReader.h"
+#include "vtkMeshWriter.h"
 #include "vtkSmoothShapeDiameterSignature.h"
 #include "vtkSpectralSignature.h"
 #include "vtkWaveKernelSignature.h"
@@ -20,7 +21,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
@@ -160,11 +160,11 @@ bool Studio::LoadMesh()
   source->SetName("StudioSourceSize");
   source->InsertNextValue(size);
   this->Mesh->GetFieldData()->AddArray(source);
-  vtkNew<vtkXMLPolyDataWriter> writer;
+  // Through vtkMeshWriter: written atomically (a studio killed meanwhile leaves no half cache).
+  vtkNew<vtkMeshWriter> writer;
   writer->SetFileName(cache.c_str());
   writer->SetInputData(this->Mesh);
-  writer->SetDataModeToBinary();
-  if (!this->Opts.NoCache && writer->Write())
+  if (!this->Opts.NoCache && writer->Write() && writer->GetErrorCode() == 0)
   {
     std::cerr << "selfsim-studio: cached " << name << " in " << cache << "\n";
   }

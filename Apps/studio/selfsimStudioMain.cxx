@@ -12,6 +12,7 @@ using selfsim::studio::Studio;
 
 int main(int argc, char* argv[])
 {
+  selfsim::cli::UseHugePages(argv);
   Options options;
   CLI::App app("SelfSim Studio: paint similar and dissimilar faces, see the self-similarity map, "
                "segment, propagate curves (press h in the window for the keys)");
@@ -57,6 +58,10 @@ int main(int argc, char* argv[])
   {
     return refused;
   }
-  Studio studio(options);
-  return studio.Run();
+  return selfsim::cli::RunGuarded("selfsim-studio",
+    [&]() -> int
+    {
+      Studio studio(options);
+      return studio.Run();
+    });
 }

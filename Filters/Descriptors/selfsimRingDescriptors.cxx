@@ -119,9 +119,18 @@ public:
     const Eigen::Index n = V.rows();
     this->Low = V.colwise().minCoeff().transpose();
     const Eigen::Vector3d extent = V.colwise().maxCoeff().transpose() - this->Low;
+    // At most a few cells per vertex: a tiny ring spacing would otherwise ask for more cells
+    // than an index holds. Larger cells only make a query stream through more points.
+    const double most = std::max(8.0 * static_cast<double>(n), 65536.0);
+    auto cells = [&extent](double size)
+    { return (extent[0] / size + 1.0) * (extent[1] / size + 1.0) * (extent[2] / size + 1.0); };
+    while (cells(this->Cell) > most)
+    {
+      this->Cell *= 1.25 * std::cbrt(cells(this->Cell) / most);
+    }
     for (int a = 0; a < 3; ++a)
     {
-      this->Size[a] = std::max(1, static_cast<int>(extent[a] / cell) + 1);
+      this->Size[a] = std::max(1, static_cast<int>(extent[a] / this->Cell) + 1);
     }
     std::vector<int> cellOf(static_cast<size_t>(n));
     this->Offsets.assign(static_cast<size_t>(this->Size[0]) * this->Size[1] * this->Size[2] + 1, 0);
@@ -185,6 +194,7 @@ private:
       index[a] =
         std::clamp(static_cast<int>((x[a] - this->Low[a]) / this->Cell), 0, this->Size[a] - 1);
     }
+    // Fits an int: the constructor keeps the cell count below 8 per vertex.
     return (index[2] * this->Size[1] + index[1]) * this->Size[0] + index[0];
   }
 

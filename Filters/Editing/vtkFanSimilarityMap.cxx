@@ -75,9 +75,14 @@ int vtkFanSimilarityMap::RequestData(
   fans.Count = static_cast<int>(n);
   vtkDataArray* valueArray = input->GetPointData()->GetArray("FanValues");
   vtkDataArray* maskArray = input->GetPointData()->GetArray("FanMask");
-  const int perFan = fans.Spokes * fans.Samples;
-  if (!valueArray || !maskArray || perFan <= 0 || fans.Dimension <= 0 ||
-    valueArray->GetNumberOfComponents() != perFan * fans.Dimension ||
+  // Each count bounded first, so that a crafted file cannot wrap the products below.
+  auto plausible = [](int count) { return count > 0 && count <= 4096; };
+  const bool counted =
+    plausible(fans.Spokes) && plausible(fans.Samples) && plausible(fans.Dimension);
+  const int perFan = counted ? fans.Spokes * fans.Samples : 0;
+  if (!valueArray || !maskArray || !counted ||
+    static_cast<long long>(valueArray->GetNumberOfComponents()) !=
+      static_cast<long long>(perFan) * fans.Dimension ||
     maskArray->GetNumberOfComponents() != perFan || valueArray->GetNumberOfTuples() != n ||
     maskArray->GetNumberOfTuples() != n)
   {

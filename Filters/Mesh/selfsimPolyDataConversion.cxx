@@ -36,6 +36,17 @@ ConversionResult PolyDataToTriangleMesh(
     return result;
   }
 
+  const vtkIdType numberOfCells = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+  if (numberOfPoints > MaximumVertices || numberOfCells > MaximumTriangles)
+  {
+    std::ostringstream message;
+    message << "The mesh is too large: " << numberOfPoints << " points and " << numberOfCells
+            << " polygons or strips, where SelfSim handles at most " << MaximumVertices
+            << " points and " << MaximumTriangles << " triangles. Decimate it first.";
+    result.Status = ConversionStatus::TooLarge;
+    result.Message = message.str();
+    return result;
+  }
   mesh.Vertices.resize(numberOfPoints, 3);
   vtkPoints* points = input->GetPoints();
   vtkIdType nonFinite = 0, firstNonFinite = -1;
@@ -192,6 +203,16 @@ ConversionResult PolyDataToTriangleMesh(
     }
   }
 
+  if (static_cast<long long>(faces.size()) > MaximumTriangles)
+  {
+    std::ostringstream message;
+    message << "The mesh is too large: its polygons and strips make " << faces.size()
+            << " triangles, where SelfSim handles at most " << MaximumTriangles
+            << ". Decimate it first.";
+    result.Status = ConversionStatus::TooLarge;
+    result.Message = message.str();
+    return result;
+  }
   if (faces.empty() && result.CellsWithRepeatedIds.empty())
   {
     result.Status = ConversionStatus::NoPolygons;

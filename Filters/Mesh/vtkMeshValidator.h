@@ -38,7 +38,9 @@
  *   (vtkIdTypeArray, 1 component) mapping the output back to the input.
  *
  * Error codes (GetErrorCode() after Update(), output empty): EmptyInputError,
- * NoPolygonsError, NonFiniteCoordinatesError, RepeatedPointIdsError, InvalidPointIdsError.
+ * NoPolygonsError, NonFiniteCoordinatesError, RepeatedPointIdsError, InvalidPointIdsError,
+ * TooLargeError (more than 100 million points or 200 million triangles: the kernels' 32-bit
+ * indices).
  *
  * @warning Polygon cells that repeat a point id are an error unless RemoveDegenerateFaces is
  * on, which drops them. Non-finite coordinates are always an error.
@@ -69,7 +71,8 @@ public:
     NoPolygonsError,
     NonFiniteCoordinatesError,
     RepeatedPointIdsError,
-    InvalidPointIdsError
+    InvalidPointIdsError,
+    TooLargeError
   };
 
   ///@{

@@ -138,7 +138,9 @@ void vtkMeshWriter::WriteData()
     if (this->Binary)
     {
       xml->SetDataModeToAppended();
-      xml->SetCompressorTypeToZLib();
+      // LZ4: on a 2.1M-vertex mesh with a 100-scale SSDS, 5.5 s to write against 29.7 s with
+      // zlib, for a file 33% larger (signatures are noise to a compressor); VTK reads it since 8.2.
+      xml->SetCompressorTypeToLZ4();
     }
     else
     {

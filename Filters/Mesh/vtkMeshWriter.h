@@ -3,7 +3,7 @@
  * @class   vtkMeshWriter
  * @brief   Writes a surface mesh in the format given by the file extension.
  *
- * Extensions (case-insensitive): `.vtp` (VTK XML PolyData, zlib-compressed, all arrays),
+ * Extensions (case-insensitive): `.vtp` (VTK XML PolyData, LZ4-compressed, all arrays),
  * `.vtk` (legacy VTK, all arrays), `.ply`, `.obj`, `.stl` and `.off` (geometry; PLY keeps
  * point colours named by the input's active scalars when they are unsigned char), `.gii` and
  * `.gii.gz` (GIfTI with the point arrays: vtkGIfTIWriter, GZipBase64Binary, or ASCII when Binary

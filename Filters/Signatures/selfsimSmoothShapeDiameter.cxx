@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <numeric>
 #include <vector>
 
@@ -30,26 +31,58 @@ namespace
 class Factorization
 {
 public:
-  void compute(const SparseMatrix& A)
+  /// Factorises A; false when neither factorisation could be made (out of memory), and the
+  /// caller then falls back to the diagonal preconditioner. Both work on 64-bit indices: with
+  /// int indices CHOLMOD refuses a factor of more than 2^31 entries (a few million vertices) and
+  /// Eigen's simplicial factorisation would overflow its size count.
+  bool compute(const SparseMatrix& A)
   {
-    this->Supernodal.cholmod().print = 0; // CHOLMOD would print its refusal on stdout
-    this->Supernodal.compute(A);
-    this->UseSupernodal = this->Supernodal.info() == Eigen::Success;
-    if (!this->UseSupernodal)
+    this->Mode = Kind::None;
+    try
     {
-      this->Simplicial.compute(A);
+      const WideSparseMatrix wide = A;
+      this->Supernodal.cholmod().print = 0; // CHOLMOD would print its refusal on stdout
+      this->Supernodal.analyzePattern(wide);
+      if (this->Supernodal.cholmod().status >= CHOLMOD_OK)
+      {
+        this->Supernodal.factorize(wide);
+        if (this->Supernodal.info() == Eigen::Success &&
+          this->Supernodal.cholmod().status >= CHOLMOD_OK)
+        {
+          this->Mode = Kind::Supernodal;
+          return true;
+        }
+      }
+      this->Simplicial.compute(wide);
+      if (this->Simplicial.info() == Eigen::Success)
+      {
+        this->Mode = Kind::Simplicial;
+      }
     }
+    catch (const std::bad_alloc&)
+    {
+      // Inside a parallel loop: must not leave this function.
+      this->Mode = Kind::None;
+    }
+    return this->Mode != Kind::None;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const
   {
-    return this->UseSupernodal ? Eigen::VectorXd(this->Supernodal.solve(b))
-                               : Eigen::VectorXd(this->Simplicial.solve(b));
+    return this->Mode == Kind::Supernodal ? Eigen::VectorXd(this->Supernodal.solve(b))
+                                          : Eigen::VectorXd(this->Simplicial.solve(b));
   }
 
 private:
-  Eigen::CholmodSupernodalLLT<SparseMatrix> Supernodal;
-  Eigen::SimplicialLDLT<SparseMatrix> Simplicial;
-  bool UseSupernodal = true;
+  using WideSparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long>;
+  enum class Kind
+  {
+    None,
+    Supernodal,
+    Simplicial
+  };
+  Eigen::CholmodSupernodalLLT<WideSparseMatrix> Supernodal;
+  Eigen::SimplicialLDLT<WideSparseMatrix> Simplicial;
+  Kind Mode = Kind::None;
 };
 /// The per-scale peer (the published code's method) keeps Eigen's simplicial LDLT.
 using DirectFactorization = Eigen::SimplicialLDLT<SparseMatrix>;
@@ -644,18 +677,21 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
     {
       const Window& window = windows[w];
       Factorization anchor;
-      if (window.Anchor > 0.0)
+      // Without memory for the anchor's factor the window's scales are solved with the
+      // diagonal preconditioner: slower, same answers.
+      double anchorLambda = window.Anchor;
+      if (anchorLambda > 0.0)
       {
-        anchor.compute(ScaledSystem(system, 1.0, window.Anchor));
-        factorizations[w] = 1;
+        factorizations[w] = anchor.compute(ScaledSystem(system, 1.0, anchorLambda)) ? 1 : 0;
+        anchorLambda = factorizations[w] ? anchorLambda : 0.0;
       }
-      const Factorization* preconditioner = window.Anchor > 0.0 ? &anchor : nullptr;
+      const Factorization* preconditioner = anchorLambda > 0.0 ? &anchor : nullptr;
       // Scales at or below the anchor: one multi-shift solve gives first answers for all.
       std::vector<int> below;
       std::vector<double> belowLambdas;
       for (int j : window.Columns)
       {
-        if (window.Anchor > 0.0 && lambdaOf(j) <= window.Anchor)
+        if (anchorLambda > 0.0 && lambdaOf(j) <= anchorLambda)
         {
           below.push_back(j);
           belowLambdas.push_back(lambdaOf(j));
@@ -664,7 +700,7 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
       std::vector<Eigen::VectorXd> starts;
       if (!below.empty())
       {
-        iterations[w] += MultiShiftConjugateGradients(system, anchor, window.Anchor, belowLambdas,
+        iterations[w] += MultiShiftConjugateGradients(system, anchor, anchorLambda, belowLambdas,
           rhs, absoluteTolerance, options.MaximumIterations, starts);
       }
       Eigen::VectorXd x = Eigen::VectorXd::Zero(n);

@@ -4,7 +4,8 @@
 // labeled vertices, with its breakdown; the peer in the same run is the objective by its
 // O(k²) definition (what the pair loops of a direct implementation cost).
 //
-// Usage: BenchSimilarity [--quick]
+// Usage: BenchSimilarity [--quick] [--vertices N]   (default 100,002; --vertices 1000000 for the
+//        CT-size goal)
 #include "selfsimBenchTiming.h"
 #include "selfsimSimilarityModel.h"
 #include "selfsimTestMeshes.h"
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -27,10 +29,26 @@ using selfsim::bench::Seconds;
 
 int main(int argc, char** argv)
 {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false;
+  int rings = 400, segments = 251;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "--quick") == 0)
+    {
+      quick = true;
+      rings = 60;
+      segments = 40;
+    }
+    else if (std::strcmp(argv[i], "--vertices") == 0 && i + 1 < argc)
+    {
+      // The default's 400 x 250 aspect, scaled to about the asked vertex count.
+      const double count = std::max(1000.0, std::atof(argv[++i]));
+      rings = static_cast<int>(std::lround(std::sqrt(count * 1.6)));
+      segments = static_cast<int>(std::lround(count / rings)) + 1;
+    }
+  }
   std::printf("threads: %d\n", omp_get_max_threads());
-  const selfsim::TriangleMesh mesh =
-    quick ? selfsim::test::UVSphere(60, 40) : selfsim::test::UVSphere(400, 251);
+  const selfsim::TriangleMesh mesh = selfsim::test::UVSphere(rings, segments);
   const int n = mesh.NumberOfVertices(), a = 100;
   // A smooth multi-scale field standing in for a signature: its pattern coarsens with scale.
   Eigen::MatrixXd S(n, a);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Picking and painting on a 1.3M-face mesh (issue 9: "fast on 1M faces"): the label brush's
-// pick (a ray against its cell locator) and a geodesic dab of radius 3% of the diagonal, against
-// the named peer in the same run, vtkCellPicker with a vtkStaticCellLocator. First-use costs
-// (building locators, centroids, adjacency) are reported apart from the per-event costs.
+// pick (an Embree ray against its triangles) and a geodesic dab of radius 3% of the diagonal,
+// against the named peer in the same run, vtkCellPicker with a vtkStaticCellLocator. First-use
+// costs (building locators, centroids, adjacency) are reported apart from the per-event costs.
 //
 // Usage: BenchWidgets [--quick]   (quick: a 20k-face sphere)
 #include "selfsimBenchTiming.h"
@@ -110,7 +110,7 @@ int main(int argc, char** argv)
     peerHits += picker->Pick(p[0], p[1], 0, renderer) != 0;
     peerPick.push_back(Seconds(start));
   }
-  std::printf("first pick: brush %.1f ms (locator), vtkCellPicker %.1f ms (locator)\n",
+  std::printf("first pick: brush %.1f ms (ray scene), vtkCellPicker %.1f ms (locator)\n",
     1e3 * brushFirst, 1e3 * peerFirst);
   std::printf(
     "pick: brush %.1f us, vtkCellPicker + vtkStaticCellLocator %.1f us (hits %d, %d of %zu); "

@@ -41,6 +41,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 /// Rendering needs an X display (Debian's VTK is X-only): scripts/test.sh runs under xvfb-run.
 #define SELFSIM_REQUIRE_DISPLAY()                                                                  \
@@ -279,6 +280,58 @@ TEST(LabelBrush, StrokesEraseAndUndo)
   rep->GetLastStroke(last, nullptr);
   EXPECT_EQ(last->GetNumberOfIds(), erasedCount);
   brush->Off();
+}
+
+// A triangle mesh is picked by an Embree ray, a mesh with other cells (here the same triangles
+// stored as strips) by a cell locator: the same stroke labels the same cells either way, up to
+// cells whose centroids lie at the brush's rim (the two picks differ by float rounding).
+TEST(LabelBrush, RayAndLocatorPicksAgree)
+{
+  SELFSIM_REQUIRE_DISPLAY();
+  vtkSmartPointer<vtkPolyData> triangles =
+    selfsim::test::ToPolyData(selfsim::test::TriangularGrid(2.0, 0.04));
+  vtkNew<vtkPolyData> strips;
+  strips->SetPoints(triangles->GetPoints());
+  vtkNew<vtkCellArray> stripCells;
+  for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    triangles->GetCellPoints(c, ids);
+    stripCells->InsertNextCell(ids);
+  }
+  strips->SetStrips(stripCells);
+  ASSERT_EQ(strips->GetNumberOfCells(), triangles->GetNumberOfCells());
+
+  std::vector<double> painted[2];
+  vtkPolyData* meshes[2] = { triangles, strips };
+  for (int m = 0; m < 2; ++m)
+  {
+    Scene scene(meshes[m]);
+    vtkNew<vtkLabelBrushWidget> brush;
+    brush->SetInteractor(scene.Interactor);
+    brush->CreateDefaultRepresentation();
+    vtkLabelBrushRepresentation* rep = brush->GetLabelBrushRepresentation();
+    rep->SetMesh(meshes[m]);
+    rep->SetBrushRadius(0.1);
+    rep->SetReachToEuclidean();
+    brush->On();
+    scene.Play(Drag(scene, -0.6, -0.4, 0.5, 0.45, 12, 0));
+    vtkDataArray* labels = meshes[m]->GetCellData()->GetArray("Label");
+    ASSERT_NE(labels, nullptr);
+    for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
+    {
+      painted[m].push_back(labels->GetComponent(c, 0));
+    }
+    brush->Off();
+  }
+  int labeled = 0, different = 0;
+  for (size_t c = 0; c < painted[0].size(); ++c)
+  {
+    labeled += painted[0][c] == 1.0;
+    different += painted[0][c] != painted[1][c];
+  }
+  EXPECT_GT(labeled, 300);
+  EXPECT_LE(different, labeled / 100);
 }
 
 // Two sheets side by side with a gap narrower than the brush: a dab by the gap reaches the

@@ -3,6 +3,7 @@
 #include "vtkMeshReader.h"
 #include "vtkMeshValidator.h"
 
+#include "selfsimPolyDataConversion.h"
 #include "selfsimTestMeshes.h"
 
 #include <vtkCellArray.h>
@@ -431,6 +432,28 @@ TEST(MeshValidatorErrors, InvalidPointIds)
   auto output = Validate(input, &code);
   EXPECT_EQ(code, static_cast<unsigned long>(vtkMeshValidator::InvalidPointIdsError));
   EXPECT_EQ(output->GetNumberOfPoints(), 0);
+}
+
+// More points than the kernels' 32-bit indices allow: refused before the points are read (the
+// array below is allocated but never touched, so the test stays light).
+TEST(MeshValidatorErrors, TooLarge)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(selfsim::MaximumVertices) + 1);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType triangle[3] = { 0, 1, 2 };
+  polys->InsertNextCell(3, triangle);
+  vtkNew<vtkPolyData> input;
+  input->SetPoints(points);
+  input->SetPolys(polys);
+  selfsim::TriangleMesh mesh;
+  const selfsim::ConversionResult result = selfsim::PolyDataToTriangleMesh(input, false, mesh);
+  EXPECT_EQ(result.Status, selfsim::ConversionStatus::TooLarge);
+  EXPECT_NE(result.Message.find("too large"), std::string::npos) << result.Message;
+  EXPECT_EQ(mesh.Vertices.rows(), 0);
+  EXPECT_EQ(selfsim::ErrorCodeFor(result.Status),
+    static_cast<unsigned long>(vtkMeshValidator::TooLargeError));
 }
 
 TEST(MeshValidator, ParametersAreClampedAndPrinted)
