@@ -60,7 +60,7 @@ void SurfacePicker::Update()
   this->Geometry->SetStrips(mesh->GetStrips());
   this->Rays.reset();
   this->Locator = nullptr;
-  // A triangle-only mesh is picked by one Embree ray: 3.4 us against 28 us for the line
+  // A triangle-only mesh is picked by one Embree ray: 3.5 us against 28 us for the line
   // intersection of a cell locator at 1.3M faces (Performance.md "Widgets"). Cell ids are the
   // triangles' indices, as there are no verts or lines before the polys.
   vtkCellArray* polys = mesh->GetPolys();

@@ -13,6 +13,7 @@
 #include <cstdlib>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -190,22 +191,53 @@ void PrintError(const char* program, const std::string& message)
 
 void UseHugePages(char** argv)
 {
+  namespace fs = std::filesystem;
   const char* choice = std::getenv("SELFSIM_HUGE_PAGES");
   const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if ((choice && std::string(choice) == "0") ||
+  if ((choice && std::string(choice) == "0") || std::getenv("SELFSIM_RESTARTED") ||
     (tunables && std::string(tunables).find("glibc.malloc.hugetlb") != std::string::npos))
+  {
+    return;
+  }
+  // Not when the restart would run something else or help nothing: a debugger or tracer
+  // attached, valgrind (its preload; it would not trace the new program), /proc/self/exe not
+  // this program (started through ld.so), transparent huge pages off.
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+  {
+    if (line.rfind("TracerPid:", 0) == 0 && std::atoi(line.c_str() + 10) != 0)
+    {
+      return;
+    }
+  }
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload && std::string(preload).find("vgpreload") != std::string::npos)
+  {
+    return;
+  }
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (error || !argv || !argv[0] || self.filename() != fs::path(argv[0]).filename())
+  {
+    return;
+  }
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(mode, modes);
+  if (modes.find("[never]") != std::string::npos)
   {
     return;
   }
   const std::string value = (tunables && *tunables ? std::string(tunables) + ":" : std::string()) +
     "glibc.malloc.hugetlb=1";
-  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+  // The marker stops a second restart even where the loader drops GLIBC_TUNABLES (setuid).
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0 || setenv("SELFSIM_RESTARTED", "1", 1) != 0)
   {
     return;
   }
   execv("/proc/self/exe", argv);
-  // Still here: the restart failed (no /proc); nothing changes but the variable, which glibc
-  // reads only at start.
+  // Still here: the restart failed; nothing changes but the variables, which glibc reads only
+  // at start.
 }
 
 int RunGuarded(const char* program, const std::function<int()>& command)
@@ -221,14 +253,16 @@ int RunGuarded(const char* program, const std::function<int()>& command)
       "\"Large meshes\" gives each step's bytes per vertex); try a smaller mesh (selfsim "
       "convert can keep its largest component) or fewer scales, rays or eigenpairs");
   }
-  catch (const std::length_error&)
+  catch (const std::length_error& error)
   {
     PrintError(program,
-      "the mesh is too large for this step (an array would exceed its largest possible size)");
+      std::string("an array would exceed its largest possible size (") + error.what() +
+        "): the mesh is too large for this step, or this is a bug to report");
   }
   catch (const std::exception& error)
   {
-    PrintError(program, std::string("unexpected failure: ") + error.what());
+    // A bug, not a bad input: the bad-input catalogue fails on this line.
+    PrintError(program, std::string("unexpected failure (a bug to report): ") + error.what());
   }
   return 1;
 }

@@ -14,10 +14,12 @@ namespace selfsim
 namespace cli
 {
 /// Restarts the program (execv of /proc/self/exe, same arguments, same process) with glibc's
-/// malloc asked for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), unless
-/// GLIBC_TUNABLES already sets it or SELFSIM_HUGE_PAGES=0. Large meshes are bound by TLB misses:
-/// min-cut at 1.2M vertices 1.45 s -> 0.80 s (Performance.md). Call first thing in main; when
-/// the restart fails the program just goes on.
+/// malloc asked for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1). Skipped when
+/// GLIBC_TUNABLES already sets it, SELFSIM_HUGE_PAGES=0, after one restart (SELFSIM_RESTARTED),
+/// under a debugger or valgrind, when /proc/self/exe is not this program (started through
+/// ld.so) and when transparent huge pages are off. Large meshes are bound by TLB misses: the
+/// min-cut kernel at 1.2M vertices takes 0.86 s instead of 1.48 s (Performance.md). Call first
+/// thing in main; when the restart fails the program just goes on.
 void UseHugePages(char** argv);
 
 /// Routes VTK's error and warning messages to stderr as "PROGRAM: error: ..." and

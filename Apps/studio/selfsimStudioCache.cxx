@@ -23,6 +23,8 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -161,6 +163,14 @@ bool Studio::LoadMesh()
   source->InsertNextValue(size);
   this->Mesh->GetFieldData()->AddArray(source);
   // Through vtkMeshWriter: written atomically (a studio killed meanwhile leaves no half cache).
+  // A folder that takes no files only means no cache: a warning, not the writer's errors.
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(cache);
+  if (!this->Opts.NoCache && access(folder.empty() ? "." : folder.c_str(), W_OK) != 0)
+  {
+    std::cerr << "selfsim-studio: warning: not caching " << name << ": cannot write in '"
+              << (folder.empty() ? "." : folder) << "'\n";
+    return true;
+  }
   vtkNew<vtkMeshWriter> writer;
   writer->SetFileName(cache.c_str());
   writer->SetInputData(this->Mesh);

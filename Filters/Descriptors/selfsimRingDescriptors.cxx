@@ -124,6 +124,11 @@ public:
     const double most = std::max(8.0 * static_cast<double>(n), 65536.0);
     auto cells = [&extent](double size)
     { return (extent[0] / size + 1.0) * (extent[1] / size + 1.0) * (extent[2] / size + 1.0); };
+    if (!std::isfinite(cells(this->Cell)))
+    {
+      // A cell of 1e-300, say: the count overflows; start from a cube root of the budget.
+      this->Cell = std::max(extent.maxCoeff(), 1e-300) / std::cbrt(most);
+    }
     while (cells(this->Cell) > most)
     {
       this->Cell *= 1.25 * std::cbrt(cells(this->Cell) / most);

@@ -42,8 +42,8 @@ enum class ConversionStatus
 };
 
 /// The largest meshes the kernels index with 32-bit integers (sparse operators, corner ids,
-/// gradients): far beyond what 24 GiB holds (Performance.md "Large meshes": about 1 kB per
-/// vertex for the lightest steps), so a mesh refused here could not be processed anyway.
+/// gradients): far beyond what 24 GiB holds (Performance.md "Large meshes": 0.4 kB per vertex for
+/// the lightest step), so a mesh refused here could not be processed anyway.
 constexpr long long MaximumVertices = 100000000;
 constexpr long long MaximumTriangles = 200000000;
 

@@ -669,58 +669,86 @@ Eigen::MatrixXd SmoothShapeDiameter(const VertexMatrix& V, const FaceMatrix& F,
   const int wave = std::max(1, omp_get_max_threads());
   std::vector<int> iterations(windows.size(), 0), factorizations(windows.size(), 0);
   std::vector<double> residuals(windows.size(), 0.0);
+  // One window: false when its anchor could not be factorised and lastResort is off (the
+  // caller retries it alone). As the last resort the diagonal preconditioner solves it: the
+  // same system, but at large λ CG may stop at MaximumIterations (LargestResidual above 1).
+  auto solveWindow = [&](int w, bool lastResort)
+  {
+    const Window& window = windows[w];
+    Factorization anchor;
+    double anchorLambda = window.Anchor;
+    if (anchorLambda > 0.0)
+    {
+      bool made = false;
+      try
+      {
+        made = anchor.compute(ScaledSystem(system, 1.0, anchorLambda));
+      }
+      catch (const std::bad_alloc&)
+      {
+        made = false; // inside a parallel loop: must not leave this function
+      }
+      if (!made && !lastResort)
+      {
+        return false;
+      }
+      factorizations[w] = made ? 1 : 0;
+      anchorLambda = made ? anchorLambda : 0.0;
+    }
+    const Factorization* preconditioner = anchorLambda > 0.0 ? &anchor : nullptr;
+    // Scales at or below the anchor: one multi-shift solve gives first answers for all.
+    std::vector<int> below;
+    std::vector<double> belowLambdas;
+    for (int j : window.Columns)
+    {
+      if (anchorLambda > 0.0 && lambdaOf(j) <= anchorLambda)
+      {
+        below.push_back(j);
+        belowLambdas.push_back(lambdaOf(j));
+      }
+    }
+    std::vector<Eigen::VectorXd> starts;
+    if (!below.empty())
+    {
+      iterations[w] += MultiShiftConjugateGradients(system, anchor, anchorLambda, belowLambdas, rhs,
+        absoluteTolerance, options.MaximumIterations, starts);
+    }
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    for (int j : window.Columns)
+    {
+      const auto found = std::find(below.begin(), below.end(), j);
+      if (found != below.end())
+      {
+        x = starts[static_cast<size_t>(found - below.begin())];
+      }
+      // Polishes (usually zero iterations) and checks the true residual; scales above the
+      // capped anchor are solved here, warm-started from their neighbour.
+      double residual = 0.0;
+      iterations[w] += ConjugateGradients(system, lambdaOf(j), rhs, preconditioner, x,
+        absoluteTolerance, options.MaximumIterations, residual);
+      residuals[w] =
+        std::max(residuals[w], residual / std::max(absoluteTolerance / options.Tolerance, 1e-300));
+      // Remove what roundoff put into the kernel, then add the exact kernel part back.
+      const Eigen::VectorXd g = x - Project(system, x);
+      result.col(j) = keepIsolated(kernelPart + g);
+    }
+    return true;
+  };
   for (size_t first = 0; first < windows.size(); first += static_cast<size_t>(wave))
   {
     const int last = static_cast<int>(std::min(windows.size(), first + static_cast<size_t>(wave)));
+    std::vector<char> deferred(windows.size(), 0);
 #pragma omp parallel for schedule(dynamic, 1)
     for (int w = static_cast<int>(first); w < last; ++w)
     {
-      const Window& window = windows[w];
-      Factorization anchor;
-      // Without memory for the anchor's factor the window's scales are solved with the
-      // diagonal preconditioner: slower, same answers.
-      double anchorLambda = window.Anchor;
-      if (anchorLambda > 0.0)
+      deferred[static_cast<size_t>(w)] = solveWindow(w, false) ? 0 : 1;
+    }
+    // An anchor that did not fit beside the others' is factorised again alone.
+    for (int w = static_cast<int>(first); w < last; ++w)
+    {
+      if (deferred[static_cast<size_t>(w)])
       {
-        factorizations[w] = anchor.compute(ScaledSystem(system, 1.0, anchorLambda)) ? 1 : 0;
-        anchorLambda = factorizations[w] ? anchorLambda : 0.0;
-      }
-      const Factorization* preconditioner = anchorLambda > 0.0 ? &anchor : nullptr;
-      // Scales at or below the anchor: one multi-shift solve gives first answers for all.
-      std::vector<int> below;
-      std::vector<double> belowLambdas;
-      for (int j : window.Columns)
-      {
-        if (anchorLambda > 0.0 && lambdaOf(j) <= anchorLambda)
-        {
-          below.push_back(j);
-          belowLambdas.push_back(lambdaOf(j));
-        }
-      }
-      std::vector<Eigen::VectorXd> starts;
-      if (!below.empty())
-      {
-        iterations[w] += MultiShiftConjugateGradients(system, anchor, anchorLambda, belowLambdas,
-          rhs, absoluteTolerance, options.MaximumIterations, starts);
-      }
-      Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-      for (int j : window.Columns)
-      {
-        const auto found = std::find(below.begin(), below.end(), j);
-        if (found != below.end())
-        {
-          x = starts[static_cast<size_t>(found - below.begin())];
-        }
-        // Polishes (usually zero iterations) and checks the true residual; scales above the
-        // capped anchor are solved here, warm-started from their neighbour.
-        double residual = 0.0;
-        iterations[w] += ConjugateGradients(system, lambdaOf(j), rhs, preconditioner, x,
-          absoluteTolerance, options.MaximumIterations, residual);
-        residuals[w] = std::max(
-          residuals[w], residual / std::max(absoluteTolerance / options.Tolerance, 1e-300));
-        // Remove what roundoff put into the kernel, then add the exact kernel part back.
-        const Eigen::VectorXd g = x - Project(system, x);
-        result.col(j) = keepIsolated(kernelPart + g);
+        solveWindow(w, true);
       }
     }
     if (progress && !progress(static_cast<double>(last) / windows.size()))

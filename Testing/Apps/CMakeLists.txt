@@ -481,25 +481,25 @@ add_test(NAME selfsim.atomic_writes COMMAND "${Python3_EXECUTABLE}"
 set_tests_properties(selfsim.atomic_writes PROPERTIES LABELS "app" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "PASSED" FAIL_REGULAR_EXPRESSION "FAIL:")
 
-# The bad-input catalogue (Documentation/Reliability.md "Bad inputs"): every subcommand and the
-# studio on each kind of bad input, one test per row; each checks no crash, an error line, no
-# partial output, the inputs untouched, and that the document says what the commands did.
 # Out of memory (Reliability.md "Limits"): under a 1 GiB address-space limit an SSDS of 10,000
 # scales cannot allocate its result; the program says so in one line, exits 1 and writes
 # nothing. Not under the sanitizers, which reserve terabytes of address space.
 if (NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   add_test(NAME selfsim.out_of_memory COMMAND /bin/sh -c
-    "rm -f \"$2\"; (ulimit -v 1000000 && exec \"$0\" ssds \"$1\" --scales 10000 -o \"$2\" -q); \
-code=$?; if [ -e \"$2\" ]; then echo \"output written\"; fi; echo \"exit $code\""
+    "rm -f \"$2\"; (ulimit -v 1000000 && exec \"$0\" ssds \"$1\" --scales 10000 -o \"$2\" -q) 2>&1; \
+code=$?; if [ -e \"$2\" ]; then echo \"output written\"; fi; echo \"exit $code.\""
     $<TARGET_FILE:selfsim> "${data}/creature.vtp" "${scratch}/out_of_memory.vtp")
   # OpenBLAS sizes its start-up buffers by its thread count, and under too small a limit it
   # retries forever: one thread, and a timeout.
   set_tests_properties(selfsim.out_of_memory PROPERTIES LABELS "app" TIMEOUT 120
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
-    PASS_REGULAR_EXPRESSION "selfsim: error: out of memory: [^\n]*\nexit 1"
+    PASS_REGULAR_EXPRESSION "selfsim: error: out of memory: [^\n]*\nexit 1\\."
     FAIL_REGULAR_EXPRESSION "output written")
 endif ()
 
+# The bad-input catalogue (Documentation/Reliability.md "Bad inputs"): every subcommand and the
+# studio on each kind of bad input, one test per row; each checks no crash, an error line, no
+# partial output, the inputs untouched, and that the document says what the commands did.
 set(catalogue "${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py")
 set(catalogue_arguments --selfsim "$<TARGET_FILE:selfsim>" --studio "$<TARGET_FILE:selfsim-studio>"
   --data "${data}" --work "${scratch}/bad_inputs")

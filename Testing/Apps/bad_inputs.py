@@ -4,7 +4,8 @@
 and the studio run on every kind of bad input, each cell checked for what a user must be able to
 rely on:
 
-- no crash, no hang, no sanitizer report: the exit code is 0 or a documented error code;
+- no crash, no hang, no sanitizer report, no unhandled exception: the exit code is 0 or a
+  documented error code;
 - an error says so on stderr (a line starting "error:");
 - no partial output: after an error the command's outputs do not exist, after success they are
   complete (meshes read back, JSON parses); no temporary file is left behind;
@@ -697,6 +698,10 @@ def run_cell(case, name, tools):
     allowed = (0, 1, 2, 3) if name == "batch" else (0, 1, 2)
     if code not in allowed or "Sanitizer" in stderr or "runtime error:" in stderr:
         problems.append("crashed (exit %d): %s" % (code, stderr[-2000:]))
+    if "unexpected failure" in stderr:
+        # An exception the command did not handle, caught at the top (selfsimCommandLine's
+        # RunGuarded): a bug, even though the exit code is a documented one.
+        problems.append("unhandled exception: %s" % first_line(stderr, r"unexpected failure"))
     after_in = snapshot(case.input)
     if after_in != before_in:
         changed = sorted(set(after_in.items()) ^ set(before_in.items()))

@@ -36,8 +36,6 @@ int main(int argc, char** argv)
     if (std::strcmp(argv[i], "--quick") == 0)
     {
       quick = true;
-      rings = 60;
-      segments = 40;
     }
     else if (std::strcmp(argv[i], "--vertices") == 0 && i + 1 < argc)
     {
@@ -46,6 +44,11 @@ int main(int argc, char** argv)
       rings = static_cast<int>(std::lround(std::sqrt(count * 1.6)));
       segments = static_cast<int>(std::lround(count / rings)) + 1;
     }
+  }
+  if (quick)
+  {
+    rings = 60;
+    segments = 40;
   }
   std::printf("threads: %d\n", omp_get_max_threads());
   const selfsim::TriangleMesh mesh = selfsim::test::UVSphere(rings, segments);

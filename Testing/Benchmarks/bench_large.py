@@ -7,7 +7,8 @@ subdivided 1-to-4 at edge midpoints LEVELS times (vtkLinearSubdivisionFilter: 1.
 level 1, 4.30M at level 2). Each step is its own process: `info`, `sdf`, `ssds`, `hks
 --eigenpairs 100`, `similar` and `segment` (both from the SSDS mesh, with a similar and a
 dissimilar patch of cells). For every step the script prints the wall time, the peak resident
-memory of the process (from wait4) and that peak per vertex, as a Markdown table row.
+memory of the process (GNU time, Debian package `time`) and that peak per vertex, as a Markdown
+table row. The meshes and outputs stay in the work folder (about 5 GB at level 2).
 
 Skips without the shared data. Needs about 20 GiB at level 2 (SSDS is the largest step).
 
