@@ -68,25 +68,10 @@ void SurfacePicker::Update()
     mesh->GetNumberOfStrips() == 0 && polys && polys->GetNumberOfCells() > 0 &&
     polys->IsHomogeneous() == 3)
   {
-    const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
-    const vtkIdType numberOfFaces = polys->GetNumberOfCells();
-    VertexMatrix V(numberOfPoints, 3);
-    for (vtkIdType p = 0; p < numberOfPoints; ++p)
-    {
-      double x[3];
-      mesh->GetPoint(p, x);
-      V.row(p) << x[0], x[1], x[2];
-    }
-    FaceMatrix F(numberOfFaces, 3);
-    vtkIdType count = 0;
-    const vtkIdType* ids = nullptr;
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
-    {
-      polys->GetCellAtId(f, count, ids);
-      F.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
-    }
+    TriangleMesh triangles;
     auto rays = std::make_unique<RayCaster>();
-    if (rays->Build(V, F))
+    if (PolyDataToTriangleMesh(this->Geometry, false, triangles).Ok() &&
+      rays->Build(triangles.Vertices, triangles.Faces))
     {
       this->Rays = std::move(rays);
       return;
